@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(cartpole_smc VERSION 0.1.0 LANGUAGES CXX)
+
+# A C++20 testbed: sliding-mode controllers designed on a textbook cart-pole
+# model, run against analytic plants and a Bullet btMultiBody ground truth.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CARTPOLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CARTPOLE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CARTPOLE_BUILD_BENCH "Build the Google Benchmark suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CARTPOLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Threads REQUIRED)
+
+if(CARTPOLE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(CARTPOLE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# One file per module; each defines its library and its tests.
+include(cmake/core.cmake)
+# include(cmake/cli.cmake)

@@ -1,0 +1,20 @@
+# cartpole_core: models, controllers, observers, references, disturbances,
+# scenarios, analytic plants and the rollout loop. No Bullet, no OSMesa.
+add_library(cartpole_core STATIC
+  src/model/exact_model.cpp
+  src/model/nominal_model.cpp
+  src/plant/analytic_plants.cpp
+  src/sim/atomic_file.cpp
+  src/sim/trajectory_csv.cpp
+)
+target_include_directories(cartpole_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(cartpole_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_definitions(cartpole_core PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+if(CARTPOLE_BUILD_TESTS)
+  add_executable(test_core
+    tests/test_models.cpp
+  )
+  target_link_libraries(test_core PRIVATE cartpole_core GTest::gtest_main)
+  gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
+endif()

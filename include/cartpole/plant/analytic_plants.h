@@ -1,0 +1,50 @@
+#pragma once
+// Analytic plants integrated with classical RK4 at a fixed step.
+//
+// PaperPlant: the paper's own simulation, eq. (32) with the paper's b:
+//   theta_ddot = f(x) + b_paper(x) u + Delta.       (2 states; no cart)
+// ExactPlant: the full rigid-body cart-pole (exact_model.h), 4 states; the
+//   disturbance enters as the pole torque that adds exactly Delta to
+//   theta_ddot at the current state.
+
+#include "cartpole/model/exact_model.h"
+#include "cartpole/model/nominal_model.h"
+#include "cartpole/plant/plant.h"
+
+namespace cartpole {
+
+class PaperPlant final : public Plant {
+ public:
+  explicit PaperPlant(const CartPoleParams& params);
+  [[nodiscard]] std::string_view name() const override { return "paper"; }
+  [[nodiscard]] bool has_cart() const override { return false; }
+  void reset(const CartPoleState& initial) override;
+  void step(const PlantInput& input, double dt) override;
+  [[nodiscard]] CartPoleState state() const override;
+
+ private:
+  NominalModel model_;
+  double theta_ = 0.0;
+  double theta_dot_ = 0.0;
+};
+
+class ExactPlant final : public Plant {
+ public:
+  ExactPlant(const CartPoleParams& params, const Friction& friction);
+  [[nodiscard]] std::string_view name() const override { return "exact"; }
+  [[nodiscard]] bool has_cart() const override { return true; }
+  void reset(const CartPoleState& initial) override;
+  void step(const PlantInput& input, double dt) override;
+  [[nodiscard]] CartPoleState state() const override { return state_; }
+  [[nodiscard]] const ExactModel& model() const { return model_; }
+
+ private:
+  ExactModel model_;
+  CartPoleState state_;
+};
+
+// One classical RK4 step of the exact model with the generalized force held.
+[[nodiscard]] CartPoleState rk4_step(const ExactModel& model, const CartPoleState& s,
+                                     const GeneralizedForce& q, double dt);
+
+}  // namespace cartpole

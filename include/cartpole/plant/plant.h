@@ -1,0 +1,34 @@
+#pragma once
+// Plant: the "true" dynamics a rollout drives. The rollout loop holds the
+// input constant over one physics step of dt seconds (zero-order hold) and
+// knows nothing else about the plant, so analytic and Bullet plants are
+// interchangeable.
+
+#include <string_view>
+
+#include "cartpole/model/exact_model.h"
+
+namespace cartpole {
+
+// Input held over one physics step.
+struct PlantInput {
+  double cart_force = 0.0;         // force on the cart along +x [N]
+  double pole_disturbance = 0.0;   // added to theta_ddot exactly, eq. (33) [rad/s^2]
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+
+  // "paper", "exact" or "bullet".
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  // False when the plant has no cart coordinates (the paper's 2-state
+  // model); x and x_dot of state() are then NaN.
+  [[nodiscard]] virtual bool has_cart() const = 0;
+  virtual void reset(const CartPoleState& initial) = 0;
+  // Advances the state by dt [s] > 0 with `input` held constant.
+  virtual void step(const PlantInput& input, double dt) = 0;
+  [[nodiscard]] virtual CartPoleState state() const = 0;
+};
+
+}  // namespace cartpole

@@ -1,0 +1,104 @@
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <system_error>
+
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+#include "cartpole/sim/trajectory.h"
+
+namespace cartpole {
+
+void Trajectory::reserve(std::size_t rows) {
+  for (auto& c : columns_) c.reserve(rows);
+}
+
+std::size_t Trajectory::add_row() {
+  for (auto& c : columns_) c.push_back(std::numeric_limits<double>::quiet_NaN());
+  return columns_[0].size() - 1;
+}
+
+void write_trajectory_csv(const Trajectory& trajectory, std::string& out) {
+  out.clear();
+  // ~16 bytes per field is typical for shortest round-trip doubles.
+  out.reserve((trajectory.rows() + 1) * kColumnCount * 16);
+  for (std::size_t c = 0; c < kColumnCount; ++c) {
+    if (c > 0) out.push_back(',');
+    out.append(kColumnNames[c]);
+  }
+  out.push_back('\n');
+  char buffer[32];
+  for (std::size_t r = 0; r < trajectory.rows(); ++r) {
+    for (std::size_t c = 0; c < kColumnCount; ++c) {
+      if (c > 0) out.push_back(',');
+      const double v = trajectory.get(r, static_cast<Column>(c));
+      if (std::isnan(v)) continue;
+      const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+      out.append(buffer, result.ptr);
+    }
+    out.push_back('\n');
+  }
+}
+
+namespace {
+
+std::string_view next_field(std::string_view& line) {
+  const std::size_t comma = line.find(',');
+  const std::string_view field = line.substr(0, comma);
+  line = comma == std::string_view::npos ? std::string_view{} : line.substr(comma + 1);
+  return field;
+}
+
+}  // namespace
+
+Trajectory read_trajectory_csv(const std::string& path) {
+  const std::string text = read_file(path);
+  std::string_view rest(text);
+  const auto next_line = [&rest]() {
+    const std::size_t nl = rest.find('\n');
+    std::string_view line = rest.substr(0, nl);
+    rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    return line;
+  };
+
+  std::string_view header = next_line();
+  if (header.empty()) throw InputError(path + ": empty file, expected a trajectory.csv header");
+  std::vector<int> mapping;  // file column -> Column index, or -1
+  bool has_time = false;
+  while (!header.empty() || !mapping.empty()) {
+    const std::string_view name = next_field(header);
+    int index = -1;
+    for (std::size_t c = 0; c < kColumnCount; ++c) {
+      if (kColumnNames[c] == name) index = static_cast<int>(c);
+    }
+    has_time = has_time || index == 0;
+    mapping.push_back(index);
+    if (header.empty()) break;
+  }
+  if (!has_time) throw InputError(path + ": header has no 't' column");
+
+  Trajectory trajectory;
+  std::size_t line_number = 1;
+  while (!rest.empty()) {
+    std::string_view line = next_line();
+    ++line_number;
+    if (line.empty()) continue;
+    const std::size_t row = trajectory.add_row();
+    for (std::size_t f = 0; f < mapping.size(); ++f) {
+      const std::string_view field = next_field(line);
+      if (mapping[f] < 0 || field.empty()) continue;
+      double value = 0.0;
+      const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+      if (result.ec != std::errc() || result.ptr != field.data() + field.size()) {
+        throw InputError(path + ":" + std::to_string(line_number) + ": field " +
+                         std::to_string(f + 1) + " is not a number: '" + std::string(field) + "'");
+      }
+      trajectory.set(row, static_cast<Column>(mapping[f]), value);
+    }
+  }
+  return trajectory;
+}
+
+}  // namespace cartpole

@@ -1,0 +1,139 @@
+// Models against hand-computed values and physics invariants.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/model/exact_model.h"
+#include "cartpole/model/nominal_model.h"
+#include "cartpole/plant/analytic_plants.h"
+
+namespace cartpole {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(NominalModel, PaperFAndBMatchHandComputedValuesAtUpright) {
+  const NominalModel paper(NominalKind::kPaper, CartPoleParams{});
+  // theta = 0: f = 0; b = 1 / (0.25 (4/3 - 0.1/1.1)) = 3.2195121951...
+  EXPECT_DOUBLE_EQ(paper.f(0.0, 1.0), 0.0);
+  EXPECT_NEAR(paper.b(0.0), 1.0 / (0.25 * (4.0 / 3.0 - 0.1 / 1.1)), 1e-15);
+  EXPECT_NEAR(paper.b(0.0), 3.2195121951219512, 1e-12);
+}
+
+TEST(NominalModel, PaperFMatchesHandComputedValueAtGeneralState) {
+  const NominalModel paper(NominalKind::kPaper, CartPoleParams{});
+  // theta = 0.5, theta_dot = 2, computed by hand from eq. (32):
+  const double s = std::sin(0.5), c = std::cos(0.5);
+  const double den = 0.25 * (4.0 / 3.0 - 0.1 * c * c / 1.1);
+  const double f = (9.81 * s - 0.1 * 0.25 * 4.0 * c * s / 1.1) / den;
+  EXPECT_NEAR(paper.f(0.5, 2.0), f, 1e-13);
+  // The literal number, evaluated independently with a desk calculator:
+  // numerator 4.703165 - 0.038249 = 4.664916; denominator 0.25 (1.333333 - 0.070014) = 0.315830.
+  EXPECT_NEAR(paper.f(0.5, 2.0), 14.770343, 1e-5);
+}
+
+TEST(NominalModel, ExactGainIsPaperGainOverTotalMass) {
+  const CartPoleParams p;
+  const NominalModel paper(NominalKind::kPaper, p);
+  const NominalModel exact(NominalKind::kExact, p);
+  for (double theta : {-1.2, -0.3, 0.0, 0.7, 1.4}) {
+    EXPECT_NEAR(paper.b(theta) / exact.b(theta), 1.1, 1e-14) << theta;
+    EXPECT_DOUBLE_EQ(paper.f(theta, 0.4), exact.f(theta, 0.4));
+  }
+  EXPECT_NEAR(paper.b(kPi / 2), 0.0, 1e-15);
+}
+
+TEST(ExactModel, ThetaAccelerationEqualsFPlusTrueGainTimesForce) {
+  const CartPoleParams p;
+  const ExactModel model(p);
+  const NominalModel exact(NominalKind::kExact, p);
+  for (double theta : {-1.0, -0.2, 0.3, 1.1}) {
+    for (double force : {-7.0, 0.0, 3.5}) {
+      const CartPoleState s{0.4, -1.0, theta, 0.8};
+      const CartPoleDerivative d = model.derivative(s, {force, 0.0});
+      EXPECT_NEAR(d.theta_ddot, exact.f(theta, 0.8) + exact.b(theta) * force, 1e-12);
+      EXPECT_NEAR(model.input_gain(theta), exact.b(theta), 1e-14);
+    }
+  }
+}
+
+TEST(ExactModel, MassMatrixByHand) {
+  const ExactModel model(CartPoleParams{});
+  const Eigen::Matrix2d m = model.mass_matrix(0.6);
+  EXPECT_DOUBLE_EQ(m(0, 0), 1.1);
+  EXPECT_NEAR(m(0, 1), -0.1 * 0.25 * std::cos(0.6), 1e-16);
+  EXPECT_NEAR(m(1, 0), m(0, 1), 0.0);
+  // (4/3) m_p l^2 = m_p l^2 + m_p (2l)^2 / 12
+  EXPECT_NEAR(m(1, 1), 0.1 * 0.0625 + 0.1 * 0.25 / 12.0, 1e-16);
+}
+
+TEST(ExactModel, PoleTorqueAddsExactlyTheRequestedThetaAcceleration) {
+  const ExactModel model(CartPoleParams{});
+  for (double theta : {-1.3, 0.0, 0.9}) {
+    const CartPoleState s{0.0, 0.3, theta, -0.6};
+    const double tau = model.pole_torque_for_theta_accel(theta, 0.77);
+    const double base = model.derivative(s, {2.0, 0.0}).theta_ddot;
+    const double disturbed = model.derivative(s, {2.0, tau}).theta_ddot;
+    EXPECT_NEAR(disturbed - base, 0.77, 1e-13) << theta;
+  }
+}
+
+TEST(ExactModel, PositiveForceGivesPositiveThetaAccelerationNearUpright) {
+  // The sign convention: the paper's b > 0 for |theta| < pi/2, and so is the truth's.
+  const ExactModel model(CartPoleParams{});
+  EXPECT_GT(model.derivative({0, 0, 0, 0}, {1.0, 0.0}).theta_ddot, 0.0);
+  EXPECT_LT(model.derivative({0, 0, 2.0, 0}, {1.0, 0.0}).theta_ddot -
+                model.derivative({0, 0, 2.0, 0}, {0.0, 0.0}).theta_ddot,
+            0.0);
+}
+
+TEST(ExactPlant, FreeSwingConservesEnergyWithRk4) {
+  ExactPlant plant(CartPoleParams{}, Friction{});
+  const CartPoleState start{0.0, 0.0, 0.3, 0.0};
+  plant.reset(start);
+  const double e0 = plant.model().energy(start);
+  double worst = 0.0;
+  for (int i = 0; i < 10000; ++i) {  // 10 s at dt = 1e-3
+    plant.step({0.0, 0.0}, 1e-3);
+    worst = std::max(worst, std::abs(plant.model().energy(plant.state()) - e0) / std::abs(e0));
+  }
+  std::printf("free swing 10 s: max relative energy drift %.3e\n", worst);
+  EXPECT_LT(worst, 1e-8);
+  // Momentum along x is conserved too: (m_c+m_p) x_dot - m_p l cos(theta) theta_dot.
+  const CartPoleState s = plant.state();
+  EXPECT_NEAR(1.1 * s.x_dot - 0.1 * 0.25 * std::cos(s.theta) * s.theta_dot, 0.0, 1e-12);
+}
+
+TEST(ExactPlant, ViscousFrictionDissipatesEnergy) {
+  ExactPlant plant(CartPoleParams{}, Friction{0.5, 0.01});
+  const CartPoleState start{0.0, 0.0, 0.3, 0.0};
+  plant.reset(start);
+  double previous = plant.model().energy(start);
+  for (int i = 0; i < 2000; ++i) {
+    plant.step({0.0, 0.0}, 1e-3);
+    const double e = plant.model().energy(plant.state());
+    EXPECT_LE(e, previous + 1e-12);
+    previous = e;
+  }
+}
+
+TEST(PaperPlant, MatchesEquation32UnderConstantInput) {
+  // Small-step RK4 of eq. (32) against a much finer reference integration.
+  PaperPlant coarse(CartPoleParams{});
+  PaperPlant fine(CartPoleParams{});
+  coarse.reset({0, 0, 0.2, 0.0});
+  fine.reset({0, 0, 0.2, 0.0});
+  for (int i = 0; i < 100; ++i) coarse.step({-1.0, 0.3}, 1e-3);
+  for (int i = 0; i < 1000; ++i) fine.step({-1.0, 0.3}, 1e-4);
+  EXPECT_NEAR(coarse.state().theta, fine.state().theta, 1e-11);
+  EXPECT_TRUE(std::isnan(coarse.state().x));
+  // Initial acceleration check: f(0.2, 0) + b(0.2)(-1) + 0.3.
+  const NominalModel paper(NominalKind::kPaper, CartPoleParams{});
+  PaperPlant one(CartPoleParams{});
+  one.reset({0, 0, 0.2, 0.0});
+  one.step({-1.0, 0.3}, 1e-6);
+  EXPECT_NEAR(one.state().theta_dot / 1e-6, paper.f(0.2, 0) - paper.b(0.2) + 0.3, 1e-4);
+}
+
+}  // namespace
+}  // namespace cartpole
