@@ -40,4 +40,4 @@ endif()
 
 # One file per module; each defines its library and its tests.
 include(cmake/core.cmake)
-# include(cmake/cli.cmake)
+include(cmake/cli.cmake)

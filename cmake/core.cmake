@@ -6,6 +6,17 @@ add_library(cartpole_core STATIC
   src/plant/analytic_plants.cpp
   src/sim/atomic_file.cpp
   src/sim/trajectory_csv.cpp
+  src/sim/reference.cpp
+  src/sim/disturbance.cpp
+  src/sim/rollout.cpp
+  src/sim/metrics.cpp
+  src/sim/run_output.cpp
+  src/control/aftsmc_do.cpp
+  src/control/afotvsmc.cpp
+  src/control/simple_controllers.cpp
+  src/control/controller_factory.cpp
+  src/scenario/scenario.cpp
+  src/scenario/scenario_schema.cpp
 )
 target_include_directories(cartpole_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(cartpole_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

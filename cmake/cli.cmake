@@ -1,0 +1,13 @@
+# cartpole_app: what the commands share (plant factory, truth resolution);
+# cartpole: the command-line program.
+add_library(cartpole_app STATIC
+  src/app/plants.cpp
+)
+target_link_libraries(cartpole_app PUBLIC cartpole_core)
+
+add_executable(cartpole
+  src/cli/main.cpp
+  src/cli/run_command.cpp
+)
+target_link_libraries(cartpole PRIVATE cartpole_app CLI11::CLI11)
+set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,34 @@
+#pragma once
+// Performance metrics of one rollout, computed from its trajectory with
+// e1 = theta - theta_ref and the sample period T (left-rectangle integrals).
+//
+//   iae  = sum |e1| T          ise  = sum e1^2 T        itae = sum t |e1| T
+//   settling_time: the first time after which |e1| stays below settle_band
+//   tail = the last half of the run: rms_e1_tail, max_abs_e1_tail
+//   max_abs_u, u_energy = sum u^2 T, u_total_variation = sum |u_k - u_k-1|
+//   delta_rms_error: RMS of Delta - Delta_hat over t >= 1 s (observer only)
+
+#include <optional>
+
+#include "cartpole/sim/trajectory.h"
+
+namespace cartpole {
+
+struct Metrics {
+  double iae = 0.0;                       // [rad s]
+  double ise = 0.0;                       // [rad^2 s]
+  double itae = 0.0;                      // [rad s^2]
+  std::optional<double> settling_time;    // [s]; none if it never settles
+  double rms_e1_tail = 0.0;               // [rad]
+  double max_abs_e1_tail = 0.0;           // [rad]
+  double max_abs_u = 0.0;                 // [N]
+  double u_energy = 0.0;                  // [N^2 s]
+  double u_total_variation = 0.0;         // [N]
+  std::optional<double> delta_rms_error;  // [rad/s^2]; none without an estimate
+};
+
+// `duration` [s] is the planned run length (tail = t >= duration / 2).
+[[nodiscard]] Metrics compute_metrics(const Trajectory& trajectory, double duration,
+                                      double settle_band);
+
+}  // namespace cartpole

@@ -1,0 +1,27 @@
+#pragma once
+// The files of one run folder:
+//   trajectory.csv  one row per control period (trajectory.h)
+//   summary.json    status, diverged_at, reason, controller, plant, seed, metrics...
+//   scenario.toml   the resolved scenario, every key, to repeat the run
+// Each is written to a temporary name and renamed, so a reader never sees a
+// half-written file.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/metrics.h"
+#include "cartpole/sim/rollout.h"
+
+namespace cartpole {
+
+// The summary.json document of a finished rollout.
+[[nodiscard]] nlohmann::ordered_json make_summary(const Scenario& scenario,
+                                                  const RolloutResult& result,
+                                                  const Metrics& metrics);
+// Creates `dir` if needed and writes the three files. Throws std::runtime_error.
+void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
+               const nlohmann::ordered_json& summary);
+
+}  // namespace cartpole

@@ -1,0 +1,12 @@
+#pragma once
+// Each subcommand registers itself on the program's CLI11 app. A command's
+// callback throws InputError for bad input (exit 2) and sets `exit_code` to
+// the command's result otherwise.
+
+#include <CLI/CLI.hpp>
+
+namespace cartpole::cli {
+
+void add_run_command(CLI::App& app, int& exit_code);
+
+}  // namespace cartpole::cli

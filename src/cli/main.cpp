@@ -1,0 +1,29 @@
+// cartpole: sliding-mode control of a cart-pole on analytic and Bullet plants.
+// Exit codes: 0 completed, 2 bad input, 3 a rollout diverged, 1 internal error.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cartpole/sim/errors.h"
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cartpole: sliding-mode controllers on a cart-pole, analytic and Bullet plants"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  cartpole::cli::add_run_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const cartpole::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return exit_code;
+}

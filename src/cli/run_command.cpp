@@ -1,0 +1,76 @@
+// cartpole run SCENARIO [--controller NAME] [--plant NAME] [--set KEY=VALUE]... [--out DIR]
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cartpole/app/plants.h"
+#include "cartpole/control/controller_factory.h"
+#include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/metrics.h"
+#include "cartpole/sim/rollout.h"
+#include "cartpole/sim/run_output.h"
+#include "commands.h"
+
+namespace cartpole::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string controller;
+  std::string plant;
+  std::vector<std::string> overrides;
+  std::string out;
+};
+
+int run(const RunOptions& o) {
+  Scenario scenario = load_scenario(o.scenario);
+  for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
+  if (!o.controller.empty()) scenario.controller = parse_controller_kind(o.controller);
+  if (!o.plant.empty()) scenario.sim.plant = parse_plant_kind(o.plant);
+  validate_scenario(scenario, o.scenario);
+  resolve_truth(scenario);
+
+  const std::string out =
+      !o.out.empty() ? o.out
+                     : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
+                           std::string(to_string(scenario.controller)) + "-" +
+                           std::string(to_string(scenario.sim.plant));
+  const std::unique_ptr<Plant> plant = make_plant(scenario);
+  const std::unique_ptr<Controller> controller = make_controller(scenario);
+  const RolloutResult result = run_rollout(scenario, *plant, *controller);
+  const Metrics metrics = compute_metrics(result.trajectory, scenario.sim.duration,
+                                          scenario.metrics.settle_band);
+  write_run(out, scenario, result, make_summary(scenario, result, metrics));
+
+  if (result.status == RolloutStatus::kOk) {
+    std::printf("%s on %s: ok, settling %s s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",
+                std::string(to_string(scenario.controller)).c_str(),
+                std::string(to_string(scenario.sim.plant)).c_str(),
+                metrics.settling_time ? std::to_string(*metrics.settling_time).c_str() : "never",
+                metrics.rms_e1_tail, metrics.max_abs_u, out.c_str());
+    return 0;
+  }
+  std::printf("%s on %s: diverged at t = %.4f s: %s -> %s\n",
+              std::string(to_string(scenario.controller)).c_str(),
+              std::string(to_string(scenario.sim.plant)).c_str(), *result.stopped_at,
+              result.reason.c_str(), out.c_str());
+  return 3;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one rollout and write trajectory.csv, summary.json, scenario.toml");
+  cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
+  cmd->add_option("--controller", options->controller, "aftsmc-do | afotvsmc | passive | open-loop");
+  cmd->add_option("--plant", options->plant, "paper | exact | bullet");
+  cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  cmd->add_option("--out", options->out, "Output folder (default renders/<scenario>/<controller>-<plant>)");
+  cmd->callback([options, &exit_code]() { exit_code = run(*options); });
+}
+
+}  // namespace cartpole::cli

@@ -1,0 +1,65 @@
+#include "cartpole/control/afotvsmc.h"
+
+#include <cmath>
+
+#include "cartpole/control/sliding_math.h"
+
+namespace cartpole {
+
+Lambda afotvsmc_lambda(double t, double t_f, double e1_0, double e2_0) {
+  if (t >= t_f) return {};  // (4): zero after t_f
+  const double A = -e1_0;
+  const double B = 3.0 * A - t_f * e2_0;
+  const double r = t / t_f;
+  const double m = 1.0 - r;
+  const double g = m * m * m * (A + B * r);
+  const double g1 = -3.0 * m * m * (A + B * r) + B * m * m * m;
+  const double g2 = 6.0 * m * (A + B * r) - 6.0 * B * m * m;
+  return {g, g1 / t_f, g2 / (t_f * t_f)};
+}
+
+AfotvsmcController::AfotvsmcController(const AfotvsmcParams& params, const NominalModel& model)
+    : params_(params), model_(model), b_floor_(params.b_floor * std::abs(model.b(0.0))) {}
+
+void AfotvsmcController::reset(const Observation& first, const ReferenceSample& reference) {
+  t0_ = first.t;
+  e1_0_ = first.theta - reference.value;
+  e2_0_ = first.theta_dot - reference.rate;
+  u_sw_ = 0.0;
+  rho_hat_ = params_.rho_hat0;
+  has_previous_ = false;
+  telemetry_ = {};
+}
+
+double AfotvsmcController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
+  const double e1 = obs.theta - ref.value;  // (2)
+  const double e2 = obs.theta_dot - ref.rate;
+  const Lambda lambda = afotvsmc_lambda(obs.t - t0_, params_.t_f, e1_0_, e2_0_);
+  const double s = e2 + lambda.rate + params_.k * (e1 + lambda.value);  // (3)
+  const double atan_s = std::atan(s);
+  const double reaching = (1.0 + s * s) * (params_.c1 * atan_s +
+                                           params_.c2 * sig_pow(atan_s, params_.eta));  // (5)
+
+  // x2_dot over the last period: backward difference of the measurement; at
+  // the first sample the model's prediction with u = 0.
+  const double x2_dot = has_previous_ ? (obs.theta_dot - previous_theta_dot_) / dt
+                                      : model_.f(obs.theta, obs.theta_dot);
+  const double s_dot = x2_dot - ref.accel + lambda.accel + params_.k * (e2 + lambda.rate);
+  const double sigma = s_dot + reaching;  // (5)
+
+  const double f = model_.f(obs.theta, obs.theta_dot);
+  bool regularized = false;
+  const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized);
+  const double u_eq =
+      f + lambda.accel + params_.k * (e2 + lambda.rate) - ref.accel + reaching;  // (7)
+  telemetry_ = {s, sigma, rho_hat_, ControllerTelemetry::kNone, regularized};
+
+  u_sw_ += dt * (params_.a + rho_hat_) * sign(sigma);                  // (8)
+  if (std::abs(sigma) > params_.nu) rho_hat_ += dt * std::abs(sigma) / params_.chi;  // (9)
+  const double u = -(u_eq + u_sw_) / b;                                 // (6)
+  previous_theta_dot_ = obs.theta_dot;
+  has_previous_ = true;
+  return u;
+}
+
+}  // namespace cartpole

@@ -1,0 +1,98 @@
+#include "cartpole/control/aftsmc_do.h"
+
+#include <cmath>
+
+#include "cartpole/control/sliding_math.h"
+
+namespace cartpole {
+
+double aftsmc_surface(const AftsmcDoParams& p, const TrackingError& e) {
+  // (17) with e1^{p/q} read as sig^{p/q}(e1): q = 2 is not odd (paper-notes).
+  return e.e2 + p.alpha1 * e.e1 + p.alpha2 * sig_pow(e.e1, p.p / p.q);
+}
+
+double aftsmc_surface_rate_terms(const AftsmcDoParams& p, const TrackingError& e) {
+  // (18): d/dt sig^{p/q}(e1) = (p/q) |e1|^{(p-q)/q} e2.
+  return p.alpha1 * e.e2 + p.alpha2 * (p.p / p.q) * std::pow(std::abs(e.e1), (p.p - p.q) / p.q) * e.e2;
+}
+
+double aftsmc_reaching_terms(const AftsmcDoParams& p, double s) {
+  return p.k1 * sig_pow(s, p.gamma1) + p.k2 * sig_pow(s, p.gamma2);  // (19)
+}
+
+double aftsmc_command(const AftsmcDoParams& p, double f, double b, const TrackingError& e,
+                      const ReferenceSample& ref, double sigma, double rho_hat, double delta_hat) {
+  const double s = aftsmc_surface(p, e);
+  const double switching = rho_hat * sat(sigma / p.delta);
+  const double feed_forward = ref.accel - aftsmc_surface_rate_terms(p, e);
+  if (p.law == AftsmcLaw::kPrinted) {
+    const double u_s = feed_forward + aftsmc_reaching_terms(p, s);  // (22)
+    return -(f + u_s + switching + delta_hat) / b;                  // (21)
+  }
+  const double u_s = feed_forward - aftsmc_reaching_terms(p, s);  // (22), corrected signs
+  return (-f + u_s - switching - delta_hat) / b;                   // (21), corrected signs
+}
+
+double solve_sigma(double a, double rho_hat, double delta) {
+  // Inside the boundary layer sigma = a delta / (delta + rho_hat), valid while
+  // |a| <= delta + rho_hat; outside it sigma = a - rho_hat sign(a).
+  if (std::abs(a) <= delta + rho_hat) return a * delta / (delta + rho_hat);
+  return a - rho_hat * sign(a);
+}
+
+double adapt_rho_hat(const AftsmcDoParams& p, double rho_hat, double sigma, double period) {
+  // (25) solved over the period with |sigma| held; written with expm1 so that
+  // rho_hat never decreases by rounding.
+  const double next =
+      rho_hat - (p.rho_max - rho_hat) * std::expm1(-std::abs(sigma) * period / p.chi);
+  return next < p.rho_max ? next : std::nextafter(p.rho_max, 0.0);
+}
+
+AftsmcDoController::AftsmcDoController(const AftsmcDoParams& params, const NominalModel& model)
+    : params_(params),
+      model_(model),
+      b_floor_(params.b_floor * std::abs(model.b(0.0))),
+      observer_(params.tau) {}
+
+void AftsmcDoController::reset(const Observation& first, const ReferenceSample&) {
+  observer_.reset(first.theta_dot);
+  rho_hat_ = params_.rho_hat0;
+  previous_delta_hat_ = 0.0;
+  has_previous_ = false;
+  telemetry_ = {};
+}
+
+double AftsmcDoController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
+  const TrackingError e{obs.theta - ref.value, obs.theta_dot - ref.rate};  // (2)
+  const double f = model_.f(obs.theta, obs.theta_dot);
+  bool regularized = false;
+  const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized);
+  const double delta_hat = observer_.estimate(obs.theta_dot);  // (16)
+
+  // Estimated observer error Delta - Delta_hat. In continuous time the
+  // observer gives Delta_tilde = tau Delta_hat_dot exactly; one backward
+  // difference of Delta_hat over the last period is its causal estimate
+  // (= mean measured x2_dot over that period minus the observer's prediction).
+  const double delta_tilde =
+      has_previous_ ? params_.tau * (delta_hat - previous_delta_hat_) / dt : 0.0;
+
+  // sigma of (19), evaluated under the command it selects: with the
+  // acceleration x2_dot = f + b u + Delta_hat + Delta_tilde and the switching
+  // term entering as -rho_hat sat(sigma/delta), sigma = a - rho_hat sat(sigma/delta).
+  const double s = aftsmc_surface(params_, e);
+  const double u_without_switching = aftsmc_command(params_, f, b, e, ref, 0.0, 0.0, delta_hat);
+  const double x2_dot_without_switching = f + b * u_without_switching + delta_hat + delta_tilde;
+  const double a = x2_dot_without_switching - ref.accel + aftsmc_surface_rate_terms(params_, e) +
+                   aftsmc_reaching_terms(params_, s);
+  const double sigma = solve_sigma(a, rho_hat_, params_.delta);
+  const double u = aftsmc_command(params_, f, b, e, ref, sigma, rho_hat_, delta_hat);
+
+  telemetry_ = {s, sigma, rho_hat_, delta_hat, regularized};
+  observer_.advance(f + b * u, delta_hat, dt);
+  rho_hat_ = adapt_rho_hat(params_, rho_hat_, sigma, dt);  // (25)
+  previous_delta_hat_ = delta_hat;
+  has_previous_ = true;
+  return u;
+}
+
+}  // namespace cartpole

@@ -1,0 +1,65 @@
+#include "cartpole/sim/run_output.h"
+
+#include <filesystem>
+
+#include "cartpole/sim/atomic_file.h"
+
+namespace cartpole {
+
+namespace {
+
+nlohmann::ordered_json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, const Metrics& m) {
+  nlohmann::ordered_json j;
+  j["status"] = std::string(to_string(r.status));
+  j["diverged_at"] = optional_number(r.stopped_at);
+  j["reason"] = r.reason.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.reason);
+  j["controller"] = std::string(to_string(s.controller));
+  if (s.controller == ControllerKind::kAftsmcDo) {
+    j["law"] = s.aftsmc_do.law == AftsmcLaw::kCorrected ? "corrected" : "printed";
+  }
+  j["nominal_model"] = std::string(to_string(s.nominal.kind));
+  j["plant"] = std::string(to_string(s.sim.plant));
+  j["seed"] = s.disturbance.seed;
+  j["duration"] = s.sim.duration;
+  j["samples"] = r.trajectory.rows();
+  j["metrics"] = {
+      {"iae", m.iae},
+      {"ise", m.ise},
+      {"itae", m.itae},
+      {"settling_time", optional_number(m.settling_time)},
+      {"rms_e1_tail", m.rms_e1_tail},
+      {"max_abs_e1_tail", m.max_abs_e1_tail},
+      {"max_abs_u", m.max_abs_u},
+      {"u_energy", m.u_energy},
+      {"u_total_variation", m.u_total_variation},
+      {"delta_rms_error", optional_number(m.delta_rms_error)},
+      {"settle_band", s.metrics.settle_band},
+  };
+  j["regularization"] = {
+      {"what", "nominal |b(x)| raised to b_floor |b(0)| near |theta| = pi/2"},
+      {"active_samples", r.regularization.active_samples},
+      {"active_time", static_cast<double>(r.regularization.active_samples) * s.sim.control_period},
+      {"first_active_at", optional_number(r.regularization.first_active_at)},
+      {"last_active_at", optional_number(r.regularization.last_active_at)},
+  };
+  j["first_half_pi_crossing"] = optional_number(r.first_half_pi_crossing);
+  return j;
+}
+
+void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
+               const nlohmann::ordered_json& summary) {
+  std::filesystem::create_directories(dir);
+  std::string csv;
+  write_trajectory_csv(result.trajectory, csv);
+  write_file_atomically(dir + "/trajectory.csv", csv);
+  write_file_atomically(dir + "/scenario.toml", to_toml(scenario));
+  write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace cartpole
