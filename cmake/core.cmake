@@ -25,6 +25,13 @@ target_compile_definitions(cartpole_core PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SO
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_core
     tests/test_models.cpp
+    tests/test_reference_disturbance.cpp
+    tests/test_observer.cpp
+    tests/test_aftsmc_do.cpp
+    tests/test_afotvsmc.cpp
+    tests/test_closed_loop.cpp
+    tests/test_scenario.cpp
+    tests/test_metrics.cpp
   )
   target_link_libraries(test_core PRIVATE cartpole_core GTest::gtest_main)
   gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)

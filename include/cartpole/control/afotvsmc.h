@@ -36,7 +36,7 @@ struct AfotvsmcParams {
   double nu = 0.05;        // (9) dead zone [rad/s^2]                    (not in paper)
   double t_f = 1.0;        // (4) end of lambda [s]                      (not in paper)
   double rho_hat0 = 0.1;   // rho_hat(0) [rad/s^3]                       (not in paper)
-  double b_floor = 0.1;    // |b| floor as a fraction of |b(0)| (regularisation)
+  double b_floor = 0.02;   // |b| floor as a fraction of |b(0)| (regularisation)
 };
 
 // lambda(t) of (4) with its first two derivatives.

@@ -50,7 +50,7 @@ struct AftsmcDoParams {
   double rho_max = 5.0;    // (23) barrier bound [rad/s^2]            (not in paper)
   double chi = 5.0;        // (25) adaptation constant                (not in paper)
   double rho_hat0 = 0.1;   // rho_hat(0) [rad/s^2], < rho_max         (not in paper)
-  double b_floor = 0.1;    // |b| floor as a fraction of |b(0)| (regularisation)
+  double b_floor = 0.02;   // |b| floor as a fraction of |b(0)| (regularisation)
   AftsmcLaw law = AftsmcLaw::kCorrected;
 };
 

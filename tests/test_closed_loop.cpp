@@ -1,0 +1,160 @@
+// Closed-loop outcomes on the analytic plants, with the numbers they judged.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/control/controller_factory.h"
+#include "cartpole/plant/analytic_plants.h"
+#include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/metrics.h"
+#include "cartpole/sim/rollout.h"
+#include "cartpole/sim/run_output.h"
+
+namespace cartpole {
+namespace {
+
+Scenario paper_scenario(ControllerKind controller) {
+  Scenario s;  // the defaults are Section IV of the paper
+  s.controller = controller;
+  s.truth.params = CartPoleParams{};
+  return s;
+}
+
+RolloutResult run_on_paper_plant(const Scenario& s) {
+  PaperPlant plant(s.truth.params);
+  auto controller = make_controller(s);
+  return run_rollout(s, plant, *controller);
+}
+
+TEST(ClosedLoop, BothControllersTrackFromAGridOfInitialConditions) {
+  for (ControllerKind kind : {ControllerKind::kAftsmcDo, ControllerKind::kAfotvsmc}) {
+    double worst_settle = 0.0, worst_tail = 0.0;
+    for (double theta : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
+      for (double theta_dot : {-2.0, -1.0, 0.0, 1.0, 2.0}) {
+        Scenario s = paper_scenario(kind);
+        s.initial.theta = theta;
+        s.initial.theta_dot = theta_dot;
+        const RolloutResult r = run_on_paper_plant(s);
+        ASSERT_EQ(r.status, RolloutStatus::kOk) << to_string(kind) << " from " << theta << ", "
+                                                << theta_dot << ": " << r.reason;
+        const Metrics m = compute_metrics(r.trajectory, s.sim.duration, s.metrics.settle_band);
+        ASSERT_TRUE(m.settling_time.has_value()) << to_string(kind) << " " << theta << " " << theta_dot;
+        worst_settle = std::max(worst_settle, *m.settling_time);
+        worst_tail = std::max(worst_tail, m.max_abs_e1_tail);
+        if (kind == ControllerKind::kAftsmcDo) {
+          EXPECT_LT(*m.settling_time, 2.0) << theta << ", " << theta_dot;
+          EXPECT_LT(m.max_abs_e1_tail, 1e-3) << theta << ", " << theta_dot;
+        } else {
+          EXPECT_LT(m.max_abs_e1_tail, 1e-2) << theta << ", " << theta_dot;
+        }
+      }
+    }
+    std::printf("%s on the paper plant, 25 initial conditions: worst settling %.3f s, worst tail |e1| %.3e rad\n",
+                std::string(to_string(kind)).c_str(), worst_settle, worst_tail);
+  }
+}
+
+TEST(ClosedLoop, AftsmcDoDoesNotChatterSampleToSample) {
+  // With a smooth disturbance, a sigma estimate that lagged the command by one
+  // period would alternate u from sample to sample (gain rho_hat / delta > 1).
+  // Measure the period-2 content: sum (u_k - 2u_{k-1} + u_{k-2})^2 over
+  // sum (u_k - u_{k-1})^2 is 4 for a pure alternation and ~0 for a smooth u.
+  Scenario s = paper_scenario(ControllerKind::kAftsmcDo);
+  s.disturbance.rand_scale = 0.0;
+  const RolloutResult r = run_on_paper_plant(s);
+  ASSERT_EQ(r.status, RolloutStatus::kOk);
+  const auto& u = r.trajectory.column(Column::kU);
+  const auto& sigma = r.trajectory.column(Column::kSigma);
+  double second = 0.0, first = 0.0, max_step = 0.0, max_sigma = 0.0;
+  for (std::size_t k = 2000; k < u.size(); ++k) {  // t >= 2 s
+    second += std::pow(u[k] - 2 * u[k - 1] + u[k - 2], 2);
+    first += std::pow(u[k] - u[k - 1], 2);
+    max_step = std::max(max_step, std::abs(u[k] - u[k - 1]));
+    max_sigma = std::max(max_sigma, std::abs(sigma[k]));
+  }
+  std::printf("t >= 2 s: period-2 ratio %.3e, max |u_k - u_k-1| %.3e N, max |sigma| %.3e\n",
+              second / first, max_step, max_sigma);
+  EXPECT_LT(second / first, 0.05);
+  EXPECT_LT(max_step, 0.05);
+}
+
+TEST(ClosedLoop, PrintedLawCostsFarMoreControlEffort) {
+  // The printed (21)-(22) doubles x_d_ddot and the alpha terms instead of
+  // cancelling them. It still converges here (near s = 0 the gamma1 < 1 term
+  // has unbounded gain), but it fights its own feed-forward: measure the cost.
+  Scenario corrected = paper_scenario(ControllerKind::kAftsmcDo);
+  Scenario printed = corrected;
+  printed.aftsmc_do.law = AftsmcLaw::kPrinted;
+  const RolloutResult rc = run_on_paper_plant(corrected);
+  const RolloutResult rp = run_on_paper_plant(printed);
+  ASSERT_EQ(rc.status, RolloutStatus::kOk);
+  const Metrics mc = compute_metrics(rc.trajectory, 10.0, 0.02);
+  const Metrics mp = compute_metrics(rp.trajectory, 10.0, 0.02);
+  std::printf("max |u|: corrected %.1f N, printed %.1f N; u energy: %.0f vs %.0f N^2 s\n", mc.max_abs_u,
+              mp.max_abs_u, mc.u_energy, mp.u_energy);
+  EXPECT_GT(mp.max_abs_u, 10.0 * mc.max_abs_u);
+  EXPECT_GT(mp.u_energy, 5.0 * mc.u_energy);
+}
+
+TEST(ClosedLoop, SameSeedSameBytesOtherSeedOtherBytes) {
+  const auto csv_of = [](std::uint64_t seed, PlantKind plant) {
+    Scenario s = paper_scenario(ControllerKind::kAftsmcDo);
+    s.disturbance.seed = seed;
+    s.sim.plant = plant;
+    std::unique_ptr<Plant> p;
+    if (plant == PlantKind::kPaper) p = std::make_unique<PaperPlant>(s.truth.params);
+    else p = std::make_unique<ExactPlant>(s.truth.params, s.truth.friction);
+    auto controller = make_controller(s);
+    const RolloutResult r = run_rollout(s, *p, *controller);
+    std::string csv;
+    write_trajectory_csv(r.trajectory, csv);
+    const Metrics m = compute_metrics(r.trajectory, s.sim.duration, s.metrics.settle_band);
+    return csv + make_summary(s, r, m).dump();
+  };
+  for (PlantKind plant : {PlantKind::kPaper, PlantKind::kExact}) {
+    EXPECT_EQ(csv_of(5, plant), csv_of(5, plant));
+    EXPECT_NE(csv_of(5, plant), csv_of(6, plant));
+  }
+}
+
+TEST(ClosedLoop, DivergenceIsReportedWithTimeAndReason) {
+  Scenario s = paper_scenario(ControllerKind::kAftsmcDo);
+  s.sim.max_abs_u = 30.0;  // the transient needs ~47 N
+  const RolloutResult r = run_on_paper_plant(s);
+  ASSERT_EQ(r.status, RolloutStatus::kDiverged);
+  ASSERT_TRUE(r.stopped_at.has_value());
+  EXPECT_NE(r.reason.find("exceeds sim.max_abs_u = 30 N"), std::string::npos) << r.reason;
+  // No row past the failure, and every logged u is within the bound.
+  EXPECT_LT(r.trajectory.column(Column::kT).back(), *r.stopped_at);
+  for (double u : r.trajectory.column(Column::kU)) EXPECT_LE(std::abs(u), 30.0);
+}
+
+TEST(ClosedLoop, RegularisationIsRecordedWhenThePoleCrossesHorizontal) {
+  // From below horizontal (1.7 rad) swinging up at 3 rad/s to a constant 1 rad:
+  // the pole passes |theta| = pi/2, where b(x) = 0, with momentum.
+  for (ControllerKind kind : {ControllerKind::kAftsmcDo, ControllerKind::kAfotvsmc}) {
+    Scenario s = paper_scenario(kind);
+    s.reference.kind = ReferenceKind::kConstant;
+    s.reference.value = 1.0;
+    s.initial.theta = 1.7;
+    s.initial.theta_dot = -3.0;
+    const RolloutResult r = run_on_paper_plant(s);
+    ASSERT_EQ(r.status, RolloutStatus::kOk) << r.reason;
+    ASSERT_TRUE(r.regularization.first_active_at.has_value());
+    std::printf("%s: regularised for %zu samples from %.3f s to %.3f s\n", std::string(to_string(kind)).c_str(),
+                r.regularization.active_samples, *r.regularization.first_active_at,
+                *r.regularization.last_active_at);
+    EXPECT_GT(r.regularization.active_samples, 5u);
+    EXPECT_LT(*r.regularization.last_active_at, 0.2);
+    EXPECT_EQ(r.first_half_pi_crossing, 0.0);  // it starts beyond pi/2
+    std::size_t flagged = 0;
+    for (double f : r.trajectory.column(Column::kBRegularized)) flagged += f == 1.0;
+    EXPECT_EQ(flagged, r.regularization.active_samples);
+    const Metrics m = compute_metrics(r.trajectory, s.sim.duration, s.metrics.settle_band);
+    EXPECT_LT(m.max_abs_e1_tail, 1e-2);
+  }
+}
+
+}  // namespace
+}  // namespace cartpole

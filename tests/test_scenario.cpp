@@ -1,0 +1,124 @@
+// Scenario parsing, --set overrides and their error messages.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole {
+namespace {
+
+// The InputError message for `toml`, or "" when it parses.
+std::string error_of(const std::string& toml) {
+  try {
+    (void)parse_scenario(toml, "bad.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string override_error(const std::string& assignment) {
+  Scenario s;
+  try {
+    apply_override(s, assignment);
+    validate_scenario(s, "--set");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, EmptyFileGivesThePaperDefaults) {
+  const Scenario s = parse_scenario("", "empty.toml");
+  EXPECT_EQ(s.sim.duration, 10.0);
+  EXPECT_EQ(s.initial.theta, 0.3);
+  EXPECT_EQ(s.initial.theta_dot, -0.2);
+  EXPECT_EQ(s.aftsmc_do.gamma1, 0.8);
+  EXPECT_EQ(s.aftsmc_do.gamma2, 1.3);
+  EXPECT_EQ(s.controller, ControllerKind::kAftsmcDo);
+  EXPECT_EQ(s.reference.kind, ReferenceKind::kPaper);
+  EXPECT_EQ(s.disturbance.kind, DisturbanceKind::kPaper);
+}
+
+TEST(Scenario, ReadsValuesAndIntegersAsReals) {
+  const Scenario s = parse_scenario(
+      "[sim]\nduration = 5\n[controller]\nname = \"afotvsmc\"\n[controller.aftsmc-do]\nk1 = 6.5\n"
+      "[disturbance]\nseed = 17\n",
+      "x.toml");
+  EXPECT_EQ(s.sim.duration, 5.0);
+  EXPECT_EQ(s.controller, ControllerKind::kAfotvsmc);
+  EXPECT_EQ(s.aftsmc_do.k1, 6.5);
+  EXPECT_EQ(s.disturbance.seed, 17u);
+}
+
+TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
+  EXPECT_EQ(error_of("[controller.aftsmc-do]\ngama1 = 0.5\n"),
+            "bad.toml: unknown key 'controller.aftsmc-do.gama1'; keys of [controller.aftsmc-do] are "
+            "alpha1, alpha2, p, q, k1, k2, gamma1, gamma2, tau, delta, rho_max, chi, rho_hat0, "
+            "b_floor, law");
+  EXPECT_EQ(error_of("[controller.aftsmc-do]\ngamma1 = 1.0\n"),
+            "bad.toml: controller.aftsmc-do.gamma1 = 1.0: must be a finite number in (0, 1)");
+  EXPECT_EQ(error_of("[sim]\nduration = \"long\"\n"),
+            "bad.toml: sim.duration must be a finite number in (0, inf), got a string");
+  EXPECT_EQ(error_of("[initial]\ntheta = nan\n"),
+            "bad.toml: initial.theta = nan: must be a finite number in (-inf, inf)");
+  EXPECT_EQ(error_of("[nominal]\npole_mass = -0.1\n"),
+            "bad.toml: nominal.pole_mass = -0.1: must be a finite number in (0, inf)");
+  EXPECT_EQ(error_of("[truth]\ncart_mass = -1\n"),
+            "bad.toml: truth.cart_mass = -1.0: must be a finite number in (0, inf), or nan to take it "
+            "from the URDF");
+  EXPECT_EQ(error_of("[controller]\nname = \"pid\"\n"),
+            "bad.toml: controller.name = \"pid\": must be one of \"aftsmc-do\", \"afotvsmc\", "
+            "\"passive\", \"open-loop\"");
+  EXPECT_EQ(error_of("[controller.aftsmc-do]\np = 1\nq = 2\n"),
+            "bad.toml: controller.aftsmc-do.p = 1.0 must exceed controller.aftsmc-do.q = 2.0 (17)");
+  EXPECT_EQ(error_of("[sim]\ndt = 0.001\ncontrol_period = 0.0015\n"),
+            "bad.toml: sim.control_period = 0.0015 must be a whole multiple (>= 1) of sim.dt = 0.001");
+  EXPECT_EQ(error_of("[simulation]\nduration = 1\n"),
+            "bad.toml: unknown key 'simulation.duration'; the tables are bullet, controller, "
+            "disturbance, initial, metrics, nominal, reference, sim, truth");
+  EXPECT_EQ(error_of("[sim\n"), "bad.toml:1:5: TOML syntax error: Error while parsing table header: "
+                                "expected ']', saw '\\n'");
+}
+
+TEST(Scenario, OverridesNameTheKeyAndTheRange) {
+  EXPECT_EQ(override_error("controller.aftsmc-do.gamma1=1.5"),
+            "--set controller.aftsmc-do.gamma1=1.5: must be a finite number in (0, 1)");
+  EXPECT_EQ(override_error("sim.durration=3"),
+            "--set sim.durration=3: unknown key 'sim.durration'; keys of [sim] are duration, dt, "
+            "control_period, max_abs_u, plant");
+  EXPECT_EQ(override_error("initial.theta=abc"),
+            "--set initial.theta=abc: is not a number: must be a finite number in (-inf, inf)");
+  EXPECT_EQ(override_error("initial.theta=nan"),
+            "--set initial.theta=nan: must be a finite number in (-inf, inf)");
+  EXPECT_EQ(override_error("nominal.cart_mass=-2"),
+            "--set nominal.cart_mass=-2: must be a finite number in (0, inf)");
+  EXPECT_EQ(override_error("disturbance.seed=-1"),
+            "--set disturbance.seed=-1: must be an integer in [0, 18446744073709551615]");
+  EXPECT_EQ(override_error("theta"), "--set theta: expected KEY=VALUE, e.g. sim.duration=5");
+  EXPECT_EQ(override_error("sim.plant=mujoco"),
+            "--set sim.plant=mujoco: must be one of \"paper\", \"exact\", \"bullet\"");
+  EXPECT_EQ(override_error("controller.aftsmc-do.rho_hat0=9"),
+            "--set: controller.aftsmc-do.rho_hat0 = 9.0 must be below controller.aftsmc-do.rho_max = 5.0 (23)");
+}
+
+TEST(Scenario, ResolvedTomlRoundTripsEveryKey) {
+  Scenario s;
+  apply_override(s, "controller.aftsmc-do.k1=6.25");
+  apply_override(s, "disturbance.seed=99");
+  apply_override(s, "controller.aftsmc-do.law=printed");
+  apply_override(s, "sim.dt=0.0005");
+  s.truth.params = CartPoleParams{1.5, 0.12, 0.6, 9.81};
+  const std::string text = to_toml(s);
+  const Scenario back = parse_scenario(text, "resolved.toml");
+  EXPECT_EQ(to_toml(back), text);
+  EXPECT_EQ(back.aftsmc_do.k1, 6.25);
+  EXPECT_EQ(back.disturbance.seed, 99u);
+  EXPECT_EQ(back.aftsmc_do.law, AftsmcLaw::kPrinted);
+  EXPECT_EQ(back.truth.params.pole_length, 0.6);
+}
+
+}  // namespace
+}  // namespace cartpole
