@@ -1,0 +1,110 @@
+// The cartpole program: exit codes, one-line errors, files written atomically.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace cartpole {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_cli;
+using testing::slurp;
+
+const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cartpole_cli_" + name);
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+int line_count(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, RunWritesTheThreeFiles) {
+  const std::string out = fresh_dir("run");
+  const auto r = run_cli({"run", kPaper, "--plant", "paper", "--controller", "aftsmc-do", "--set",
+                          "sim.duration=2", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string header = slurp(out + "/trajectory.csv").substr(0, 100);
+  EXPECT_EQ(header.rfind("t,x,x_dot,theta,theta_dot,theta_ref,theta_ref_dot,u,delta,delta_hat,s,sigma,rho_hat", 0), 0u);
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["status"], "ok");
+  EXPECT_EQ(summary["controller"], "aftsmc-do");
+  EXPECT_EQ(summary["plant"], "paper");
+  EXPECT_EQ(summary["seed"], 0);
+  for (const char* key : {"iae", "ise", "itae", "settling_time", "rms_e1_tail", "max_abs_e1_tail",
+                          "max_abs_u", "u_energy", "u_total_variation", "delta_rms_error"}) {
+    EXPECT_TRUE(summary["metrics"].contains(key)) << key;
+  }
+  EXPECT_NE(slurp(out + "/scenario.toml").find("duration = 2.0"), std::string::npos);
+  // The resolved scenario repeats the run exactly.
+  const std::string again = fresh_dir("run_again");
+  ASSERT_EQ(run_cli({"run", out + "/scenario.toml", "--out", again}).exit_code, 0);
+  EXPECT_EQ(slurp(out + "/trajectory.csv"), slurp(again + "/trajectory.csv"));
+  EXPECT_EQ(slurp(out + "/summary.json"), slurp(again + "/summary.json"));
+}
+
+TEST(Cli, BadInputGivesExitTwoAndOneLineAndNoFiles) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::string out = fresh_dir("bad");
+  const std::string bad_file = fresh_dir("bad_file") + ".toml";
+  {
+    std::ofstream f(bad_file);
+    f << "[nominal]\npole_mass = -0.1\n";
+  }
+  const std::vector<Case> cases = {
+      {{"run", kPaper, "--set", "sim.durration=3", "--out", out}, "unknown key 'sim.durration'"},
+      {{"run", kPaper, "--set", "controller.aftsmc-do.gamma1=1", "--out", out},
+       "controller.aftsmc-do.gamma1=1: must be a finite number in (0, 1)"},
+      {{"run", kPaper, "--set", "initial.theta=nan", "--out", out}, "initial.theta=nan: must be a finite number"},
+      {{"run", kPaper, "--set", "sim.duration=ten", "--out", out}, "sim.duration=ten: is not a number"},
+      {{"run", bad_file, "--out", out}, "nominal.pole_mass = -0.1: must be a finite number in (0, inf)"},
+      {{"run", "/nonexistent/paper.toml", "--out", out}, "/nonexistent/paper.toml: cannot open file"},
+      {{"run", kPaper, "--plant", "mujoco", "--out", out}, "--plant mujoco: must be one of"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_cli(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.expected;
+    EXPECT_EQ(line_count(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "bad input must write nothing";
+  }
+}
+
+TEST(Cli, DivergedRunExitsThreeWithSummary) {
+  const std::string out = fresh_dir("diverged");
+  const auto r = run_cli({"run", kPaper, "--set", "sim.max_abs_u=30", "--out", out});
+  EXPECT_EQ(r.exit_code, 3);
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["status"], "diverged");
+  EXPECT_TRUE(summary["diverged_at"].is_number());
+  EXPECT_NE(summary["reason"].get<std::string>().find("sim.max_abs_u"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+  }
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  const auto top = run_cli({"--help"});
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_NE(top.out.find("run"), std::string::npos);
+  const auto run = run_cli({"run", "--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("--set"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cartpole
