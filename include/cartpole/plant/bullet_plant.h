@@ -1,0 +1,77 @@
+#pragma once
+// BulletPlant: the cart-pole as a Bullet btMultiBody, the project's ground truth.
+//
+//   M(q) q_ddot + h(q, q_dot) = Q,  q = (x, theta), solved by Bullet's
+//   articulated-body algorithm (not by ExactModel), with per step of dt [s]:
+//     Q_x     = F - c_x x_dot                                         [N]
+//     Q_theta = Delta / (M^-1)_{theta theta}(theta) - c_theta theta_dot [N m]
+//   both evaluated at the step's start state and held over the step; the
+//   Q_theta term adds exactly Delta [rad/s^2] to theta_ddot at that state.
+//   In:  PlantInput {F = cart_force [N], Delta = pole_disturbance [rad/s^2]}.
+//   Out: state() = (x [m], x_dot [m/s], theta [rad], theta_dot [rad/s]) read
+//        back from the joints, in the convention of cartpole_params.h.
+//
+// Engine layout (as assets/cartpole.urdf): world z up, gravity (0, 0, -g);
+// fixed base; link 0 = cart, prismatic along +x (joint position = x); link 1
+// = pole, revolute about -y (joint position = theta), centre of mass l above
+// the pivot at theta = 0. No collision shapes.
+//
+// Bullet defaults that would corrupt a ground truth, each switched off here
+// and tested in tests/test_bullet_plant.cpp:
+//   - link damping 0.04 (linear and angular, applied to every link's
+//     spatial velocity inside the articulated-body algorithm) -> 0;
+//   - joint velocity clamp at 100 (m/s or rad/s) -> +infinity;
+//   - sleeping (canSleep) -> off;
+//   - stepSimulation's fixed 1/60 s substep with interpolation -> exactly one
+//     internal step of dt (stepSimulation(dt, 0, dt));
+//   - Bullet clears joint forces after every step -> re-applied every step().
+// Integrators: kRk4 is Bullet's classical RK4 (btMultiBody::useRK4Integration);
+// kEuler is Bullet's default semi-implicit Euler (v += dt a(q, v); q += dt v).
+
+#include <memory>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "cartpole/model/exact_model.h"
+#include "cartpole/plant/plant.h"
+
+namespace cartpole {
+
+enum class BulletIntegrator { kRk4, kEuler };
+
+class BulletPlant final : public Plant {
+ public:
+  BulletPlant(const CartPoleParams& truth, const Friction& friction, BulletIntegrator integrator);
+  ~BulletPlant() override;
+  BulletPlant(const BulletPlant&) = delete;
+  BulletPlant& operator=(const BulletPlant&) = delete;
+  BulletPlant(BulletPlant&&) noexcept;
+  BulletPlant& operator=(BulletPlant&&) noexcept;
+
+  [[nodiscard]] std::string_view name() const override { return "bullet"; }
+  [[nodiscard]] bool has_cart() const override { return true; }
+  // Sets joint positions and velocities and clears every force Bullet holds.
+  void reset(const CartPoleState& initial) override;
+  // One Bullet step of dt [s]; throws std::invalid_argument unless dt is
+  // finite and larger than Bullet's fuzzy-zero step (DBL_EPSILON s), below
+  // which Bullet silently does nothing.
+  void step(const PlantInput& input, double dt) override;
+  [[nodiscard]] CartPoleState state() const override;
+
+  [[nodiscard]] BulletIntegrator integrator() const { return integrator_; }
+  // The same truth as exact equations, for energy and the disturbance torque.
+  [[nodiscard]] const ExactModel& model() const { return model_; }
+  // Pole tip from Bullet's own forward kinematics, world frame (z up) [m].
+  [[nodiscard]] Eigen::Vector3d pole_tip_position() const;
+
+ private:
+  struct Engine;  // Bullet objects; keeps Bullet headers out of this header.
+
+  ExactModel model_;
+  Friction friction_;
+  BulletIntegrator integrator_;
+  std::unique_ptr<Engine> engine_;
+};
+
+}  // namespace cartpole

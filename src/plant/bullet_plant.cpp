@@ -1,0 +1,133 @@
+#include "cartpole/plant/bullet_plant.h"
+
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#ifndef BT_USE_DOUBLE_PRECISION
+#error "BulletPlant needs double-precision Bullet (pkg-config module bullet-float64)"
+#endif
+
+namespace cartpole {
+
+namespace {
+
+constexpr int kCartLink = 0;  // prismatic, joint position x [m]
+constexpr int kPoleLink = 1;  // revolute, joint position theta [rad]
+
+// Bullet's stepSimulation treats |dt| < SIMD_EPSILON (= DBL_EPSILON in double
+// precision) as zero and takes no step.
+constexpr double kMinStep = DBL_EPSILON;  // [s]
+
+// Thin uniform rod along the link's z axis: m (2l)^2 / 12 about both
+// transverse axes (x and y; the joint axis is -y), 0 about its own axis.
+btVector3 rod_inertia(const CartPoleParams& p) {
+  const double transverse = p.pole_inertia_com();
+  return {transverse, transverse, 0.0};
+}
+
+}  // namespace
+
+// Declaration order is construction order: the world keeps raw pointers to
+// the configuration, dispatcher, broadphase and solver declared before it.
+struct BulletPlant::Engine {
+  Engine(const CartPoleParams& truth, BulletIntegrator integrator);
+  ~Engine() { world.removeMultiBody(&body); }
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  // Two links, massless fixed base, canSleep = false.
+  btMultiBody body{2, 0.0, btVector3(0, 0, 0), true, false};
+};
+
+BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integrator) {
+  world.setGravity(btVector3(0, 0, -truth.gravity));
+  // The cart only translates (its joint's motion subspace is pure x
+  // translation), so its rotational inertia never enters the dynamics: 0.
+  body.setupPrismatic(kCartLink, truth.cart_mass, btVector3(0, 0, 0), -1,
+                      btQuaternion::getIdentity(), btVector3(1, 0, 0), btVector3(0, 0, 0),
+                      btVector3(0, 0, 0), true);
+  body.setupRevolute(kPoleLink, truth.pole_mass, rod_inertia(truth), kCartLink,
+                     btQuaternion::getIdentity(), btVector3(0, -1, 0), btVector3(0, 0, 0),
+                     btVector3(0, 0, truth.half_length()), true);
+  body.finalizeMultiDof();
+  body.setLinearDamping(0.0);
+  body.setAngularDamping(0.0);
+  body.setMaxCoordinateVelocity(std::numeric_limits<double>::infinity());
+  body.setCanSleep(false);
+  body.useRK4Integration(integrator == BulletIntegrator::kRk4);
+  world.addMultiBody(&body);
+}
+
+BulletPlant::BulletPlant(const CartPoleParams& truth, const Friction& friction,
+                         BulletIntegrator integrator)
+    : model_(truth, friction),
+      friction_(friction),
+      integrator_(integrator),
+      engine_(std::make_unique<Engine>(truth, integrator)) {
+  reset(CartPoleState{});
+}
+
+BulletPlant::~BulletPlant() = default;
+BulletPlant::BulletPlant(BulletPlant&&) noexcept = default;
+BulletPlant& BulletPlant::operator=(BulletPlant&&) noexcept = default;
+
+void BulletPlant::reset(const CartPoleState& initial) {
+  btMultiBody& body = engine_->body;
+  body.clearForcesAndTorques();
+  body.clearConstraintForces();
+  body.clearVelocities();  // base and joints
+  body.setJointPos(kCartLink, initial.x);  // also refreshes the link's cached transform
+  body.setJointPos(kPoleLink, initial.theta);
+  body.setJointVel(kCartLink, initial.x_dot);
+  body.setJointVel(kPoleLink, initial.theta_dot);
+  body.setPosUpdated(false);
+  body.wakeUp();
+  engine_->world.forwardKinematics();  // world transforms of the links
+}
+
+void BulletPlant::step(const PlantInput& input, double dt) {
+  if (!(std::isfinite(dt) && dt > kMinStep)) {
+    throw std::invalid_argument("BulletPlant::step: dt = " + std::to_string(dt) +
+                                " s; allowed: finite and > 2.2e-16 s");
+  }
+  const CartPoleState s = state();
+  const double cart_force = input.cart_force - friction_.cart_viscous * s.x_dot;
+  const double pole_torque =
+      model_.pole_torque_for_theta_accel(s.theta, input.pole_disturbance) -
+      friction_.pivot_viscous * s.theta_dot;
+  // Bullet zeroes joint forces inside every step, so they are set anew here.
+  engine_->body.addJointTorque(kCartLink, cart_force);
+  engine_->body.addJointTorque(kPoleLink, pole_torque);
+  // maxSubSteps = 0: a single internal step of exactly dt, no interpolation.
+  engine_->world.stepSimulation(dt, 0, dt);
+}
+
+CartPoleState BulletPlant::state() const {
+  const btMultiBody& body = engine_->body;
+  return {body.getJointPos(kCartLink), body.getJointVel(kCartLink), body.getJointPos(kPoleLink),
+          body.getJointVel(kPoleLink)};
+}
+
+Eigen::Vector3d BulletPlant::pole_tip_position() const {
+  const double l = model_.params().half_length();
+  // The link frame sits at the pole's centre of mass; the tip is l further out.
+  const btVector3 tip = engine_->body.localPosToWorld(kPoleLink, btVector3(0, 0, l));
+  return {tip.x(), tip.y(), tip.z()};
+}
+
+}  // namespace cartpole
