@@ -1,0 +1,177 @@
+// load_cartpole_urdf: the shipped file, and every kind of bad file giving one
+// InputError line that names the file and what is wrong.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/model/urdf_truth.h"
+#include "cartpole/plant/analytic_plants.h"
+#include "cartpole/plant/bullet_plant.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole {
+namespace {
+
+const std::string kShipped = std::string(CARTPOLE_ASSET_DIR) + "/cartpole.urdf";
+
+std::string shipped_text() {
+  std::ifstream in(kShipped);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The shipped file with `from` replaced by `to`, written to a temporary file.
+std::string variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = shipped_text();
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in the shipped URDF";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::filesystem::path path =
+      std::filesystem::path(::testing::TempDir()) / ("cartpole_urdf_" + name + ".urdf");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// The InputError message load_cartpole_urdf(path) throws ("" if none).
+std::string error_of(const std::string& path) {
+  try {
+    (void)load_cartpole_urdf(path);
+  } catch (const InputError& e) {
+    std::printf("%s\n", e.what());
+    return e.what();
+  }
+  return "";
+}
+
+void expect_error(const std::string& path, const std::string& says) {
+  const std::string message = error_of(path);
+  EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;  // starts with the file
+  EXPECT_NE(message.find(says), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;  // one line
+}
+
+TEST(UrdfTruth, ShippedFileGivesThePapersCartPole) {
+  const CartPoleParams p = load_cartpole_urdf(kShipped);
+  std::printf("%s: m_c %.17g kg, m_p %.17g kg, 2l %.17g m, g %.17g m/s^2\n", kShipped.c_str(),
+              p.cart_mass, p.pole_mass, p.pole_length, p.gravity);
+  EXPECT_EQ(p.cart_mass, 1.0);
+  EXPECT_EQ(p.pole_mass, 0.1);
+  EXPECT_EQ(p.pole_length, 0.5);
+  EXPECT_EQ(p.gravity, 9.81);
+}
+
+TEST(UrdfTruth, BulletPlantBuiltFromTheFileMatchesTheExactEquations) {
+  const CartPoleParams p = load_cartpole_urdf(kShipped);
+  BulletPlant bullet(p, {}, BulletIntegrator::kRk4);
+  ExactPlant exact(CartPoleParams{}, {});
+  bullet.reset({0.0, 0.0, 0.3, 0.0});
+  exact.reset({0.0, 0.0, 0.3, 0.0});
+  for (int i = 0; i < 2000; ++i) {
+    bullet.step({}, 1e-3);
+    exact.step({}, 1e-3);
+  }
+  std::printf("2 s swing: theta %.15f (Bullet from URDF) vs %.15f (exact)\n", bullet.state().theta,
+              exact.state().theta);
+  EXPECT_NEAR(bullet.state().theta, exact.state().theta, 1e-12);
+}
+
+TEST(UrdfTruth, EquivalentRotatedFramesAreAccepted) {
+  // The pole joint frame turned half a turn about z, with its axis flipped to
+  // +y: in the world the axis is still -y and the centre of mass still above.
+  std::string path = variant("rotated", "<axis xyz=\"0 -1 0\"/>",
+                             "<axis xyz=\"0 1 0\"/>");
+  std::string text;
+  {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  const std::string hinge_origin = "<child link=\"pole\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>";
+  const std::size_t at = text.find(hinge_origin);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, hinge_origin.size(),
+               "<child link=\"pole\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 3.14159265358979323846\"/>");
+  std::ofstream(path) << text;
+  const CartPoleParams p = load_cartpole_urdf(path);
+  EXPECT_NEAR(p.pole_length, 0.5, 1e-15);
+}
+
+TEST(UrdfTruth, MissingFileIsNamed) {
+  const std::string path = "/nonexistent/dir/cartpole.urdf";
+  expect_error(path, "not found");
+}
+
+TEST(UrdfTruth, DirectoryIsNotAFile) { expect_error(::testing::TempDir(), "not a regular file"); }
+
+TEST(UrdfTruth, MalformedXmlIsReported) {
+  expect_error(variant("malformed", "</robot>", "</robt>"), "not a valid URDF");
+}
+
+TEST(UrdfTruth, JointWithoutParentIsReported) {
+  expect_error(variant("dangling", "<parent link=\"cart\"/>", "<parent link=\"wagon\"/>"),
+               "not a valid URDF");
+}
+
+TEST(UrdfTruth, MissingPrismaticJoint) {
+  expect_error(variant("no_prismatic", "type=\"prismatic\"", "type=\"fixed\""),
+               "no prismatic joint");
+}
+
+TEST(UrdfTruth, MissingContinuousJoint) {
+  expect_error(variant("no_continuous", "type=\"continuous\"", "type=\"fixed\""),
+               "no continuous joint");
+}
+
+TEST(UrdfTruth, ExtraJointIsRejected) {
+  expect_error(variant("extra", "</robot>",
+                       "<link name=\"tip\"/><joint name=\"tip_fix\" type=\"fixed\"><parent "
+                       "link=\"pole\"/><child link=\"tip\"/></joint></robot>"),
+               "has 3 joints");
+}
+
+TEST(UrdfTruth, NegativeMassIsRejected) {
+  expect_error(variant("negative_mass", "<mass value=\"0.1\"/>", "<mass value=\"-0.1\"/>"),
+               "pole mass is -0.1 kg");
+}
+
+TEST(UrdfTruth, ZeroCartMassIsRejected) {
+  expect_error(variant("zero_mass", "<mass value=\"1.0\"/>", "<mass value=\"0\"/>"),
+               "cart mass is 0 kg");
+}
+
+TEST(UrdfTruth, MissingInertialIsRejected) {
+  const std::string pole_inertial =
+      "<inertial>\n      <origin xyz=\"0 0 0.25\" rpy=\"0 0 0\"/>\n      <mass value=\"0.1\"/>";
+  expect_error(variant("no_inertial", pole_inertial, "<xinertial>"), "not a valid URDF");
+}
+
+TEST(UrdfTruth, NonUniformRodInertiaIsRejected) {
+  // 1e-6 relative off a uniform rod: beyond the 1e-9 tolerance.
+  expect_error(variant("inertia", "iyy=\"0.00208333333333333\"", "iyy=\"0.00208333541666667\""),
+               "pole inertia about the joint axis");
+}
+
+TEST(UrdfTruth, WrongPoleAxisBreaksTheSignConvention) {
+  expect_error(variant("axis", "<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>"),
+               "continuous axis of 'pole_hinge'");
+}
+
+TEST(UrdfTruth, WrongSliderAxis) {
+  expect_error(variant("slider_axis", "<axis xyz=\"1 0 0\"/>", "<axis xyz=\"0 1 0\"/>"),
+               "prismatic axis of 'cart_slider'");
+}
+
+TEST(UrdfTruth, PoleHangingDownIsRejected) {
+  expect_error(variant("hanging", "<origin xyz=\"0 0 0.25\" rpy=\"0 0 0\"/>\n      <mass value=\"0.1\"/>",
+                       "<origin xyz=\"0 0 -0.25\" rpy=\"0 0 0\"/>\n      <mass value=\"0.1\"/>"),
+               "pole centre of mass offset from the pivot");
+}
+
+}  // namespace
+}  // namespace cartpole
