@@ -40,4 +40,5 @@ endif()
 
 # One file per module; each defines its library and its tests.
 include(cmake/core.cmake)
+include(cmake/bullet.cmake)
 include(cmake/cli.cmake)

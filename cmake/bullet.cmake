@@ -1,0 +1,30 @@
+# Bullet ground truth and the URDF truth model.
+#   cartpole_truth   URDF -> CartPoleParams (urdfdom)
+#   cartpole_bullet  BulletPlant: the cart-pole as a double-precision btMultiBody
+# Debian's CMake FindBullet is float32 only; pkg-config's bullet-float64 adds
+# -DBT_USE_DOUBLE_PRECISION, and a float/double mix fails at link time.
+find_package(urdfdom REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+add_library(cartpole_truth STATIC src/model/urdf_truth.cpp)
+target_link_libraries(cartpole_truth PUBLIC cartpole_core PRIVATE urdfdom::urdfdom_model)
+
+# Bullet stays out of the public header (pimpl), so it is a private dependency.
+add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp)
+target_link_libraries(cartpole_bullet PUBLIC cartpole_core PRIVATE PkgConfig::BULLET)
+
+if(CARTPOLE_BUILD_TESTS)
+  # The tests also drive raw btMultiBody objects to pin down Bullet's behaviour.
+  add_executable(test_bullet
+    tests/test_bullet_plant.cpp
+    tests/test_urdf_truth.cpp
+  )
+  target_link_libraries(test_bullet PRIVATE cartpole_bullet cartpole_truth PkgConfig::BULLET
+                        GTest::gtest_main)
+  gtest_discover_tests(test_bullet DISCOVERY_TIMEOUT 60)
+endif()
+
+if(CARTPOLE_BUILD_BENCH)
+  add_executable(bench_bullet bench/bench_bullet.cpp)
+  target_link_libraries(bench_bullet PRIVATE cartpole_bullet PkgConfig::BULLET benchmark::benchmark)
+endif()
