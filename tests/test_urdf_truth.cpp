@@ -146,9 +146,13 @@ TEST(UrdfTruth, ZeroCartMassIsRejected) {
 }
 
 TEST(UrdfTruth, MissingInertialIsRejected) {
-  const std::string pole_inertial =
-      "<inertial>\n      <origin xyz=\"0 0 0.25\" rpy=\"0 0 0\"/>\n      <mass value=\"0.1\"/>";
-  expect_error(variant("no_inertial", pole_inertial, "<xinertial>"), "not a valid URDF");
+  const std::string text = shipped_text();
+  const std::size_t pole = text.find("<link name=\"pole\">");
+  const std::size_t begin = text.find("<inertial>", pole);
+  const std::size_t end = text.find("</inertial>", begin) + std::string("</inertial>").size();
+  ASSERT_NE(pole, std::string::npos);
+  expect_error(variant("no_inertial", text.substr(begin, end - begin), ""),
+               "pole link 'pole' has no <inertial>");
 }
 
 TEST(UrdfTruth, NonUniformRodInertiaIsRejected) {
