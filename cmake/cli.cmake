@@ -2,6 +2,7 @@
 # cartpole: the command-line program.
 add_library(cartpole_app STATIC
   src/app/plants.cpp
+  src/app/run_scenario.cpp
 )
 target_link_libraries(cartpole_app PUBLIC cartpole_core)
 

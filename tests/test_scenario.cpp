@@ -99,7 +99,8 @@ TEST(Scenario, OverridesNameTheKeyAndTheRange) {
             "--set disturbance.seed=-1: must be an integer in [0, 18446744073709551615]");
   EXPECT_EQ(override_error("theta"), "--set theta: expected KEY=VALUE, e.g. sim.duration=5");
   EXPECT_EQ(override_error("sim.plant=mujoco"),
-            "--set sim.plant=mujoco: must be one of \"paper\", \"exact\", \"bullet\"");
+            "--set sim.plant=mujoco: must be one of \"paper\", \"exact\", \"bullet\", "
+            "\"double-integrator\"");
   EXPECT_EQ(override_error("controller.aftsmc-do.rho_hat0=9"),
             "--set: controller.aftsmc-do.rho_hat0 = 9.0 must be below controller.aftsmc-do.rho_max = 5.0 (23)");
 }

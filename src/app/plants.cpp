@@ -19,6 +19,7 @@ std::unique_ptr<Plant> make_plant(const Scenario& s) {
   switch (s.sim.plant) {
     case PlantKind::kPaper: return std::make_unique<PaperPlant>(s.truth.params);
     case PlantKind::kExact: return std::make_unique<ExactPlant>(s.truth.params, s.truth.friction);
+    case PlantKind::kDoubleIntegrator: return std::make_unique<DoubleIntegratorPlant>();
     case PlantKind::kBullet: break;
   }
   throw InputError("sim.plant = \"bullet\": this build has no Bullet plant");

@@ -5,8 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "cartpole/app/plants.h"
-#include "cartpole/control/controller_factory.h"
+#include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
@@ -31,19 +30,16 @@ int run(const RunOptions& o) {
   if (!o.controller.empty()) scenario.controller = parse_controller_kind(o.controller);
   if (!o.plant.empty()) scenario.sim.plant = parse_plant_kind(o.plant);
   validate_scenario(scenario, o.scenario);
-  resolve_truth(scenario);
 
   const std::string out =
       !o.out.empty() ? o.out
                      : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
                            std::string(to_string(scenario.controller)) + "-" +
                            std::string(to_string(scenario.sim.plant));
-  const std::unique_ptr<Plant> plant = make_plant(scenario);
-  const std::unique_ptr<Controller> controller = make_controller(scenario);
-  const RolloutResult result = run_rollout(scenario, *plant, *controller);
-  const Metrics metrics = compute_metrics(result.trajectory, scenario.sim.duration,
-                                          scenario.metrics.settle_band);
-  write_run(out, scenario, result, make_summary(scenario, result, metrics));
+  const RunOutcome outcome = run_scenario(scenario);
+  const RolloutResult& result = outcome.result;
+  const Metrics& metrics = outcome.metrics;
+  write_run(out, outcome.scenario, result, outcome.summary);
 
   if (result.status == RolloutStatus::kOk) {
     std::printf("%s on %s: ok, settling %s s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",

@@ -5,7 +5,12 @@
 namespace cartpole {
 
 std::string_view to_string(NominalKind kind) {
-  return kind == NominalKind::kPaper ? "paper" : "exact";
+  switch (kind) {
+    case NominalKind::kPaper: return "paper";
+    case NominalKind::kExact: return "exact";
+    case NominalKind::kDoubleIntegrator: return "double-integrator";
+  }
+  return "?";
 }
 
 NominalModel::NominalModel(NominalKind kind, const CartPoleParams& params)
@@ -17,6 +22,7 @@ static double denominator(const CartPoleParams& p, double cos_t) {
 }
 
 double NominalModel::f(double theta, double theta_dot) const {
+  if (kind_ == NominalKind::kDoubleIntegrator) return 0.0;
   const double sin_t = std::sin(theta);
   const double cos_t = std::cos(theta);
   const double numerator =
@@ -27,6 +33,7 @@ double NominalModel::f(double theta, double theta_dot) const {
 }
 
 double NominalModel::b(double theta) const {
+  if (kind_ == NominalKind::kDoubleIntegrator) return 1.0;
   const double cos_t = std::cos(theta);
   const double paper_b = cos_t / denominator(params_, cos_t);  // (32)
   return kind_ == NominalKind::kPaper ? paper_b : paper_b / params_.total_mass();

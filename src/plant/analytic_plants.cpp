@@ -57,6 +57,23 @@ CartPoleState PaperPlant::state() const {
   return {kNone, kNone, theta_, theta_dot_};
 }
 
+void DoubleIntegratorPlant::reset(const CartPoleState& initial) {
+  theta_ = initial.theta;
+  theta_dot_ = initial.theta_dot;
+}
+
+void DoubleIntegratorPlant::step(const PlantInput& input, double dt) {
+  // Exact for a constant acceleration over the step.
+  const double accel = input.cart_force + input.pole_disturbance;
+  theta_ += dt * theta_dot_ + 0.5 * dt * dt * accel;
+  theta_dot_ += dt * accel;
+}
+
+CartPoleState DoubleIntegratorPlant::state() const {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  return {kNone, kNone, theta_, theta_dot_};
+}
+
 ExactPlant::ExactPlant(const CartPoleParams& params, const Friction& friction)
     : model_(params, friction) {}
 

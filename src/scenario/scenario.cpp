@@ -270,6 +270,7 @@ std::string_view to_string(PlantKind kind) {
     case PlantKind::kPaper: return "paper";
     case PlantKind::kExact: return "exact";
     case PlantKind::kBullet: return "bullet";
+    case PlantKind::kDoubleIntegrator: return "double-integrator";
   }
   return "?";
 }
@@ -285,10 +286,12 @@ std::string_view to_string(ControllerKind kind) {
 }
 
 PlantKind parse_plant_kind(std::string_view name) {
-  for (PlantKind k : {PlantKind::kPaper, PlantKind::kExact, PlantKind::kBullet}) {
+  for (PlantKind k : {PlantKind::kPaper, PlantKind::kExact, PlantKind::kBullet,
+                     PlantKind::kDoubleIntegrator}) {
     if (to_string(k) == name) return k;
   }
-  throw InputError("--plant " + std::string(name) + ": must be one of \"paper\", \"exact\", \"bullet\"");
+  throw InputError("--plant " + std::string(name) +
+                   ": must be one of \"paper\", \"exact\", \"bullet\", \"double-integrator\"");
 }
 
 ControllerKind parse_controller_kind(std::string_view name) {

@@ -92,7 +92,7 @@ void visit_scenario(Scenario& s, FieldVisitor& v) {
   v.real("sim.dt", s.sim.dt, Range{0.0, 0.1, true, false}, "s");
   v.real("sim.control_period", s.sim.control_period, Range{0.0, 1.0, true, false}, "s");
   v.real("sim.max_abs_u", s.sim.max_abs_u, kPositive, "N");
-  visit_choice(v, "sim.plant", s.sim.plant, {"paper", "exact", "bullet"});
+  visit_choice(v, "sim.plant", s.sim.plant, {"paper", "exact", "bullet", "double-integrator"});
 
   v.real("initial.x", s.initial.x, kAny, "m");
   v.real("initial.x_dot", s.initial.x_dot, kAny, "m/s");
@@ -105,7 +105,7 @@ void visit_scenario(Scenario& s, FieldVisitor& v) {
   v.real("controller.open-loop.amplitude", s.open_loop.amplitude, kAny, "N");
   v.real("controller.open-loop.omega", s.open_loop.omega, kNonNegative, "rad/s");
 
-  visit_choice(v, "nominal.model", s.nominal.kind, {"paper", "exact"});
+  visit_choice(v, "nominal.model", s.nominal.kind, {"paper", "exact", "double-integrator"});
   visit_body(v, "nominal", s.nominal.params, kPositive);
 
   v.text("truth.urdf", s.truth.urdf);

@@ -17,7 +17,9 @@
 
 namespace cartpole {
 
-enum class NominalKind { kPaper, kExact };
+// kDoubleIntegrator: f = 0, b = 1, the plant class where the fixed-time
+// theory of Section III applies without a state-dependent gain.
+enum class NominalKind { kPaper, kExact, kDoubleIntegrator };
 
 [[nodiscard]] std::string_view to_string(NominalKind kind);
 

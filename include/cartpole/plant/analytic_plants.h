@@ -43,6 +43,21 @@ class ExactPlant final : public Plant {
   CartPoleState state_;
 };
 
+// DoubleIntegratorPlant: theta_ddot = u + Delta (f = 0, b = 1), for checking
+//   the fixed-time claim where its theory applies cleanly. No cart.
+class DoubleIntegratorPlant final : public Plant {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "double-integrator"; }
+  [[nodiscard]] bool has_cart() const override { return false; }
+  void reset(const CartPoleState& initial) override;
+  void step(const PlantInput& input, double dt) override;
+  [[nodiscard]] CartPoleState state() const override;
+
+ private:
+  double theta_ = 0.0;
+  double theta_dot_ = 0.0;
+};
+
 // One classical RK4 step of the exact model with the generalized force held.
 [[nodiscard]] CartPoleState rk4_step(const ExactModel& model, const CartPoleState& s,
                                      const GeneralizedForce& q, double dt);

@@ -20,7 +20,7 @@
 
 namespace cartpole {
 
-enum class PlantKind { kPaper, kExact, kBullet };
+enum class PlantKind { kPaper, kExact, kBullet, kDoubleIntegrator };
 enum class ControllerKind { kAftsmcDo, kAfotvsmc, kPassive, kOpenLoop };
 enum class BulletIntegratorKind { kRk4, kEuler };
 enum class DisturbanceChannel { kPole, kCartForce };
