@@ -7,7 +7,10 @@
 // The loop: pole hanging and swinging, cart held by u = -k_x x - k_v x_dot,
 // so the state stays bounded however long the benchmark runs.
 // After the runs, the ratios plant/raw per integrator and raw/exact are
-// printed; the budget for BulletPlant is 1.2x raw.
+// printed; the budget for BulletPlant is 1.2x raw. On a shared machine run
+//   bench_bullet --benchmark_repetitions=10 --benchmark_min_time=0.2
+//                --benchmark_enable_random_interleaving=true
+// so that load changes hit every benchmark alike.
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -109,12 +112,17 @@ BENCHMARK(BM_ExactPlant);
 // Console output plus, at the end, the ratios of mean real time per step.
 class RatioReporter final : public benchmark::ConsoleReporter {
  public:
+  RatioReporter() : ConsoleReporter(OO_None) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
+    // Iteration runs, or only the "mean" aggregate under
+    // --benchmark_report_aggregates_only; all benchmarks here report in ns.
     for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.iterations == 0) continue;
+      const bool iteration = r.run_type == Run::RT_Iteration && r.iterations > 0;
+      const bool mean = r.run_type == Run::RT_Aggregate && r.aggregate_name == "mean";
+      if (!iteration && !mean) continue;
       Mean& m = ns_[r.run_name.str()];
-      m.sum += r.real_accumulated_time * 1e9 / static_cast<double>(r.iterations);
+      m.sum += r.GetAdjustedRealTime();
       m.count += 1;
     }
   }
