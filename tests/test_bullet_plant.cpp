@@ -565,6 +565,14 @@ TEST(BulletPlant, RejectsStepsBulletWouldSilentlySkip) {
   EXPECT_THROW(plant.step({}, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
 }
 
+TEST(BulletPlant, RejectsParametersBulletWouldSilentlyMisuse) {
+  for (const CartPoleParams& bad :
+       {CartPoleParams{0.0, 0.1, 0.5, 9.81}, CartPoleParams{1.0, -0.1, 0.5, 9.81},
+        CartPoleParams{1.0, 0.1, 0.0, 9.81}, CartPoleParams{1.0, 0.1, 0.5, std::nan("")}}) {
+    EXPECT_THROW(BulletPlant(bad, {}, BulletIntegrator::kRk4), std::invalid_argument);
+  }
+}
+
 TEST(BulletRaw, JointForcesAreClearedAfterEveryStep) {
   RawCartPole raw(RawOptions{.keep_damping = false, .keep_clamp = false});
   raw.set({});

@@ -35,6 +35,21 @@ btVector3 rod_inertia(const CartPoleParams& p) {
   return {transverse, transverse, 0.0};
 }
 
+// Bullet does not complain about a non-positive mass: it zeroes the joint's
+// inverse inertia and carries on with a wrong truth. Refuse it here.
+const CartPoleParams& checked(const CartPoleParams& p) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(p.cart_mass) || !positive(p.pole_mass) || !positive(p.pole_length) ||
+      !std::isfinite(p.gravity)) {
+    throw std::invalid_argument(
+        "BulletPlant: cart_mass = " + std::to_string(p.cart_mass) +
+        " kg, pole_mass = " + std::to_string(p.pole_mass) + " kg, pole_length = " +
+        std::to_string(p.pole_length) + " m, gravity = " + std::to_string(p.gravity) +
+        " m/s^2; allowed: masses and length finite and > 0, gravity finite");
+  }
+  return p;
+}
+
 }  // namespace
 
 // Declaration order is construction order: the world keeps raw pointers to
@@ -75,7 +90,7 @@ BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integr
 
 BulletPlant::BulletPlant(const CartPoleParams& truth, const Friction& friction,
                          BulletIntegrator integrator)
-    : model_(truth, friction),
+    : model_(checked(truth), friction),
       friction_(friction),
       integrator_(integrator),
       engine_(std::make_unique<Engine>(truth, integrator)) {

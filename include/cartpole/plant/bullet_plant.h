@@ -42,6 +42,8 @@ enum class BulletIntegrator { kRk4, kEuler };
 
 class BulletPlant final : public Plant {
  public:
+  // Throws std::invalid_argument unless the masses and the pole length are
+  // finite and > 0 and gravity is finite (Bullet would silently misbehave).
   BulletPlant(const CartPoleParams& truth, const Friction& friction, BulletIntegrator integrator);
   ~BulletPlant() override;
   BulletPlant(const BulletPlant&) = delete;
