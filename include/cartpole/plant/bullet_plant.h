@@ -25,8 +25,15 @@
 //   - stepSimulation's fixed 1/60 s substep with interpolation -> exactly one
 //     internal step of dt (stepSimulation(dt, 0, dt));
 //   - Bullet clears joint forces after every step -> re-applied every step().
-// Integrators: kRk4 is Bullet's classical RK4 (btMultiBody::useRK4Integration);
-// kEuler is Bullet's default semi-implicit Euler (v += dt a(q, v); q += dt v).
+// Integrators:
+//   kRk4   Bullet's classical RK4 (btMultiBody::useRK4Integration): the same
+//          stages as rk4_step of the exact equations, so the two agree to
+//          rounding (about 1e-12 rad over 10 s at dt = 1e-3). Bullet's RK4
+//          branch allocates three scratch arrays per step internally.
+//   kEuler Bullet's default: v += dt a(q, v), then q += dt v. First order, and
+//          not symplectic here (velocity form with a theta-dependent M), so
+//          the energy error drifts with time instead of staying bounded.
+// step() itself allocates nothing.
 
 #include <memory>
 #include <string_view>
