@@ -14,6 +14,10 @@ target_link_libraries(cartpole PRIVATE cartpole_app CLI11::CLI11)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(CARTPOLE_BUILD_TESTS)
+  add_executable(test_realism tests/test_realism.cpp)
+  target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
+  gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)
+
   add_executable(test_cli tests/test_cli.cpp)
   target_link_libraries(test_cli PRIVATE cartpole_core GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE CARTPOLE_CLI_PATH="$<TARGET_FILE:cartpole>")

@@ -11,6 +11,8 @@ add_library(cartpole_core STATIC
   src/sim/rollout.cpp
   src/sim/metrics.cpp
   src/sim/run_output.cpp
+  src/sim/sensor.cpp
+  src/sim/actuator.cpp
   src/control/aftsmc_do.cpp
   src/control/afotvsmc.cpp
   src/control/simple_controllers.cpp

@@ -49,9 +49,10 @@ int run(const RunOptions& o) {
                 metrics.rms_e1_tail, metrics.max_abs_u, out.c_str());
     return 0;
   }
-  std::printf("%s on %s: diverged at t = %.4f s: %s -> %s\n",
+  std::printf("%s on %s: %s at t = %.4f s: %s -> %s\n",
               std::string(to_string(scenario.controller)).c_str(),
-              std::string(to_string(scenario.sim.plant)).c_str(), *result.stopped_at,
+              std::string(to_string(scenario.sim.plant)).c_str(),
+              std::string(to_string(result.status)).c_str(), *result.stopped_at,
               result.reason.c_str(), out.c_str());
   return 3;
 }

@@ -351,6 +351,9 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   if (s.sim.duration / s.sim.control_period > 1e8) {
     fail("sim.duration / sim.control_period must be at most 1e8 samples");
   }
+  if (s.actuator.delay_periods > 100000) {
+    fail("actuator.delay_periods = " + std::to_string(s.actuator.delay_periods) + " must be at most 100000");
+  }
   const AftsmcDoParams& a = s.aftsmc_do;
   if (!(a.p > a.q)) {
     fail("controller.aftsmc-do.p = " + format_real(a.p) + " must exceed controller.aftsmc-do.q = " +

@@ -131,6 +131,15 @@ void visit_scenario(Scenario& s, FieldVisitor& v) {
   visit_choice(v, "disturbance.channel", s.disturbance_channel, {"pole", "cart_force"});
 
   visit_choice(v, "bullet.integrator", s.bullet.integrator, {"rk4", "euler"});
+
+  v.real("actuator.u_max", s.actuator.u_max, kNonNegative, "N, 0 = no saturation");
+  v.real("actuator.lag", s.actuator.lag, kNonNegative, "s, 0 = no lag");
+  v.integer("actuator.delay_periods", s.actuator.delay_periods);
+  v.real("sensor.theta_noise", s.sensor.theta_noise, kNonNegative, "rad, standard deviation");
+  v.real("sensor.theta_dot_noise", s.sensor.theta_dot_noise, kNonNegative, "rad/s, standard deviation");
+  v.real("sensor.theta_resolution", s.sensor.theta_resolution, kNonNegative, "rad, 0 = continuous");
+  v.integer("sensor.seed", s.sensor.seed);
+  v.real("track.half_length", s.track.half_length, kNonNegative, "m, 0 = endless");
   v.real("metrics.settle_band", s.metrics.settle_band, kPositive, "rad");
 }
 

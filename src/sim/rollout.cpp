@@ -4,13 +4,22 @@
 #include <cstdio>
 #include <numbers>
 
+#include "cartpole/control/sliding_math.h"
+#include "cartpole/model/nominal_model.h"
+#include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbance.h"
+#include "cartpole/sim/sensor.h"
 #include "cartpole/sim/reference.h"
 
 namespace cartpole {
 
 std::string_view to_string(RolloutStatus status) {
-  return status == RolloutStatus::kOk ? "ok" : "diverged";
+  switch (status) {
+    case RolloutStatus::kOk: return "ok";
+    case RolloutStatus::kDiverged: return "diverged";
+    case RolloutStatus::kTrackLimit: return "track_limit";
+  }
+  return "?";
 }
 
 namespace {
@@ -30,8 +39,29 @@ std::string describe_u(double u, double bound) {
   return text;
 }
 
+// d(theta_ddot)/dF of the truth, to turn Delta into a matched cart force.
+double truth_input_gain(const Scenario& s, double theta) {
+  switch (s.sim.plant) {
+    case PlantKind::kPaper: return NominalModel(NominalKind::kPaper, s.truth.params).b(theta);
+    case PlantKind::kDoubleIntegrator: return 1.0;
+    case PlantKind::kExact:
+    case PlantKind::kBullet: break;
+  }
+  return ExactModel(s.truth.params).input_gain(theta);
+}
+
+// The plant input for Delta [rad/s^2] through the chosen channel: exactly
+// Delta on theta_ddot, or the cart force F_d = Delta / b_true(theta) whose
+// gain is floored like the controllers' at 2% of |b_true(0)| near pi/2.
+PlantInput disturbed_input(const Scenario& s, double force, double delta, double theta,
+                           double gain_floor) {
+  if (s.disturbance_channel == DisturbanceChannel::kPole) return {force, delta};
+  bool floored = false;
+  return {force + delta / regularized_gain(truth_input_gain(s, theta), gain_floor, floored), 0.0};
+}
+
 void log_row(Trajectory& tr, double t, const CartPoleState& s, const ReferenceSample& ref, double u,
-             double delta, const ControllerTelemetry& tel) {
+             double u_command, double delta, const ControllerTelemetry& tel) {
   const std::size_t r = tr.add_row();
   tr.set(r, Column::kT, t);
   tr.set(r, Column::kX, s.x);
@@ -41,7 +71,7 @@ void log_row(Trajectory& tr, double t, const CartPoleState& s, const ReferenceSa
   tr.set(r, Column::kThetaRef, ref.value);
   tr.set(r, Column::kThetaRefDot, ref.rate);
   tr.set(r, Column::kU, u);
-  tr.set(r, Column::kUCommand, u);
+  tr.set(r, Column::kUCommand, u_command);
   tr.set(r, Column::kDelta, delta);
   tr.set(r, Column::kDeltaHat, tel.delta_hat);
   tr.set(r, Column::kS, tel.s);
@@ -57,25 +87,30 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
   const double dt = scenario.sim.dt;
   const auto periods = static_cast<std::size_t>(std::llround(scenario.sim.duration / period));
   const auto substeps = static_cast<std::size_t>(std::llround(period / dt));
+  const double gain_floor = 0.02 * std::abs(truth_input_gain(scenario, 0.0));
+  const double track = plant.has_cart() ? scenario.track.half_length : 0.0;
 
   RolloutResult result;
   result.trajectory.reserve(periods + 1);
   Disturbance disturbance(scenario.disturbance);
+  Sensor sensor(scenario.sensor);
+  Actuator actuator(scenario.actuator);
   plant.reset(scenario.initial);
+  double applied = 0.0;  // actuator output at the period's start [N]
 
   for (std::size_t k = 0; k <= periods; ++k) {
     const double t = static_cast<double>(k) * period;
     const CartPoleState state = plant.state();
-    const Observation obs{t, state.x, state.x_dot, state.theta, state.theta_dot};
+    const Observation obs = sensor.measure(t, state);
     const ReferenceSample ref = evaluate_reference(scenario.reference, t);
     if (k == 0) controller.reset(obs, ref);
-    const double u = controller.update(obs, ref, period);
+    const double u_command = controller.update(obs, ref, period);
     const ControllerTelemetry telemetry = controller.telemetry();
 
-    if (!std::isfinite(u) || std::abs(u) > scenario.sim.max_abs_u) {
+    if (!std::isfinite(u_command) || std::abs(u_command) > scenario.sim.max_abs_u) {
       result.status = RolloutStatus::kDiverged;
       result.stopped_at = t;
-      result.reason = describe_u(u, scenario.sim.max_abs_u);
+      result.reason = describe_u(u_command, scenario.sim.max_abs_u);
       break;
     }
     if (telemetry.b_regularized) {
@@ -87,20 +122,37 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
       result.first_half_pi_crossing = t;
     }
     if (k < periods) disturbance.begin_control_period();
-    log_row(result.trajectory, t, state, ref, u,
+    const double delayed = actuator.push_command(u_command);
+    // Physics of period k. The row logs the force of its first substep.
+    for (std::size_t j = 0; j < substeps && k < periods; ++j) {
+      const double ts = t + static_cast<double>(j) * dt;
+      const CartPoleState s = j == 0 ? state : plant.state();
+      const double force = actuator.apply(delayed, dt);
+      if (j == 0) applied = force;
+      plant.step(disturbed_input(scenario, force, disturbance.evaluate(s.theta, s.theta_dot, ts),
+                                 s.theta, gain_floor),
+                 dt);
+    }
+    if (k == periods) applied = actuator.apply(delayed, 0.0);  // the force at t_N, no time passes
+    log_row(result.trajectory, t, state, ref, applied, u_command,
             disturbance.evaluate(state.theta, state.theta_dot, t), telemetry);
     if (k == periods) break;
 
-    for (std::size_t j = 0; j < substeps; ++j) {
-      const double ts = t + static_cast<double>(j) * dt;
-      const CartPoleState s = j == 0 ? state : plant.state();
-      plant.step({u, disturbance.evaluate(s.theta, s.theta_dot, ts)}, dt);
-    }
     const CartPoleState next = plant.state();
+    const double t_next = static_cast<double>(k + 1) * period;
     if (!finite_state(next, plant.has_cart())) {
       result.status = RolloutStatus::kDiverged;
-      result.stopped_at = static_cast<double>(k + 1) * period;
+      result.stopped_at = t_next;
       result.reason = "plant state became non-finite (NaN or Inf)";
+      break;
+    }
+    if (track > 0.0 && std::abs(next.x) > track) {
+      char text[128];
+      std::snprintf(text, sizeof text, "cart left the track at x = %.4g m (track.half_length = %.4g m)",
+                    next.x, track);
+      result.status = RolloutStatus::kTrackLimit;
+      result.stopped_at = t_next;
+      result.reason = text;
       break;
     }
   }

@@ -17,7 +17,9 @@ nlohmann::ordered_json optional_number(const std::optional<double>& v) {
 nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, const Metrics& m) {
   nlohmann::ordered_json j;
   j["status"] = std::string(to_string(r.status));
-  j["diverged_at"] = optional_number(r.stopped_at);
+  const bool diverged = r.status == RolloutStatus::kDiverged;
+  j["diverged_at"] = diverged ? optional_number(r.stopped_at) : nlohmann::ordered_json(nullptr);
+  if (r.status == RolloutStatus::kTrackLimit) j["track_limit_at"] = optional_number(r.stopped_at);
   j["reason"] = r.reason.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.reason);
   j["controller"] = std::string(to_string(s.controller));
   if (s.controller == ControllerKind::kAftsmcDo) {

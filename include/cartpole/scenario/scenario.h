@@ -15,8 +15,10 @@
 #include "cartpole/model/cartpole_params.h"
 #include "cartpole/model/exact_model.h"
 #include "cartpole/model/nominal_model.h"
+#include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/reference.h"
+#include "cartpole/sim/sensor.h"
 
 namespace cartpole {
 
@@ -60,6 +62,11 @@ struct BulletSpec {
   BulletIntegratorKind integrator = BulletIntegratorKind::kRk4;
 };
 
+// [track]
+struct TrackParams {
+  double half_length = 0.0;  // |x| beyond this stops the run as "track_limit" [m]; 0 = endless
+};
+
 // [metrics]
 struct MetricsParams {
   double settle_band = 0.02;  // |e1| band for the settling time [rad]
@@ -78,6 +85,9 @@ struct Scenario {
   DisturbanceParams disturbance;
   DisturbanceChannel disturbance_channel = DisturbanceChannel::kPole;
   BulletSpec bullet;
+  ActuatorParams actuator;  // truth side: the controller does not know it
+  SensorParams sensor;      // truth side
+  TrackParams track;        // truth side; ignored on plants without a cart
   MetricsParams metrics;
 };
 

@@ -2,12 +2,14 @@
 // The rollout loop: the only place that knows about time.
 //
 //   for k = 0 .. N (t_k = k T, T = control period):
-//     measure  y_k   = sensor(plant state)
+//     measure  y_k   = sensor(plant state)            (noise, quantisation)
 //     control  u_k   = controller.update(y_k, x_d(t_k), T)     (held over T)
+//     check    u_k finite and |u_k| <= sim.max_abs_u, else stop "diverged"
 //     log      row k
-//     physics  M = T / dt substeps, each with Delta(x, t) at its start state
-//              and u_k held (zero-order hold)
-//     check    state finite, |u| bounded: otherwise stop as "diverged"
+//     physics  M = T / dt substeps, each with the actuator's force (delay,
+//              saturation, lag) and Delta(x, t) at the substep's start state
+//     check    state finite, else "diverged"; |x| on the track, else
+//              "track_limit"
 
 #include <optional>
 #include <string>
@@ -19,7 +21,7 @@
 
 namespace cartpole {
 
-enum class RolloutStatus { kOk, kDiverged };
+enum class RolloutStatus { kOk, kDiverged, kTrackLimit };
 
 [[nodiscard]] std::string_view to_string(RolloutStatus status);
 
