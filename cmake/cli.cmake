@@ -3,18 +3,22 @@
 add_library(cartpole_app STATIC
   src/app/plants.cpp
   src/app/run_scenario.cpp
+  src/app/compare.cpp
+  src/app/validate.cpp
 )
-target_link_libraries(cartpole_app PUBLIC cartpole_core)
+target_link_libraries(cartpole_app PUBLIC cartpole_core cartpole_bullet cartpole_truth)
 
 add_executable(cartpole
   src/cli/main.cpp
   src/cli/run_command.cpp
+  src/cli/compare_command.cpp
+  src/cli/validate_command.cpp
 )
 target_link_libraries(cartpole PRIVATE cartpole_app CLI11::CLI11)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(CARTPOLE_BUILD_TESTS)
-  add_executable(test_realism tests/test_realism.cpp)
+  add_executable(test_realism tests/test_realism.cpp tests/test_bullet_closed_loop.cpp)
   target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
   gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)
 

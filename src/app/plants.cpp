@@ -1,15 +1,31 @@
 #include "cartpole/app/plants.h"
 
 #include <cmath>
+#include <mutex>
 
+#include "cartpole/model/urdf_truth.h"
 #include "cartpole/plant/analytic_plants.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/plant/bullet_plant.h"
 
 namespace cartpole {
 
+namespace {
+
+// load_cartpole_urdf swaps urdfdom's process-wide log handler while it
+// parses; parallel sweeps resolve truths concurrently, so parses take turns.
+CartPoleParams load_urdf_serialized(const std::string& path) {
+  static std::mutex urdf_parse;
+  const std::lock_guard<std::mutex> lock(urdf_parse);
+  return load_cartpole_urdf(path);
+}
+
+}  // namespace
+
 void resolve_truth(Scenario& scenario) {
-  const CartPoleParams urdf;  // TODO(bullet): read assets/cartpole.urdf
   CartPoleParams& p = scenario.truth.params;
+  if (!std::isnan(p.cart_mass) && !std::isnan(p.pole_mass) && !std::isnan(p.pole_length)) return;
+  if (scenario.truth.urdf.empty()) scenario.truth.urdf = CARTPOLE_ASSET_DIR "/cartpole.urdf";
+  const CartPoleParams urdf = load_urdf_serialized(scenario.truth.urdf);
   if (std::isnan(p.cart_mass)) p.cart_mass = urdf.cart_mass;
   if (std::isnan(p.pole_mass)) p.pole_mass = urdf.pole_mass;
   if (std::isnan(p.pole_length)) p.pole_length = urdf.pole_length;
@@ -22,7 +38,10 @@ std::unique_ptr<Plant> make_plant(const Scenario& s) {
     case PlantKind::kDoubleIntegrator: return std::make_unique<DoubleIntegratorPlant>();
     case PlantKind::kBullet: break;
   }
-  throw InputError("sim.plant = \"bullet\": this build has no Bullet plant");
+  const BulletIntegrator integrator = s.bullet.integrator == BulletIntegratorKind::kRk4
+                                          ? BulletIntegrator::kRk4
+                                          : BulletIntegrator::kEuler;
+  return std::make_unique<BulletPlant>(s.truth.params, s.truth.friction, integrator);
 }
 
 }  // namespace cartpole

@@ -8,5 +8,7 @@
 namespace cartpole::cli {
 
 void add_run_command(CLI::App& app, int& exit_code);
+void add_compare_command(CLI::App& app, int& exit_code);
+void add_validate_command(CLI::App& app, int& exit_code);
 
 }  // namespace cartpole::cli

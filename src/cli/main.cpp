@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   cartpole::cli::add_run_command(app, exit_code);
+  cartpole::cli::add_compare_command(app, exit_code);
+  cartpole::cli::add_validate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,8 +17,9 @@ Metrics compute_metrics(const Trajectory& tr, double duration, double settle_ban
 
   double tail_sq = 0.0;
   std::size_t tail_n = 0;
-  double delta_sq = 0.0;
-  std::size_t delta_n = 0;
+  const auto& lumped = tr.column(Column::kDeltaLumped);
+  double delta_sq = 0.0, lumped_sq = 0.0;
+  std::size_t delta_n = 0, lumped_n = 0;
   std::optional<std::size_t> last_outside;
   for (std::size_t k = 0; k < n; ++k) {
     const double e1 = theta[k] - ref[k];
@@ -40,6 +41,10 @@ Metrics compute_metrics(const Trajectory& tr, double duration, double settle_ban
       const double err = delta[k] - delta_hat[k];
       delta_sq += err * err;
       ++delta_n;
+      if (!std::isnan(lumped[k])) {
+        lumped_sq += (lumped[k] - delta_hat[k]) * (lumped[k] - delta_hat[k]);
+        ++lumped_n;
+      }
     }
   }
   if (!last_outside) {
@@ -49,6 +54,7 @@ Metrics compute_metrics(const Trajectory& tr, double duration, double settle_ban
   }
   if (tail_n > 0) m.rms_e1_tail = std::sqrt(tail_sq / static_cast<double>(tail_n));
   if (delta_n > 0) m.delta_rms_error = std::sqrt(delta_sq / static_cast<double>(delta_n));
+  if (lumped_n > 0) m.lumped_delta_rms_error = std::sqrt(lumped_sq / static_cast<double>(lumped_n));
   return m;
 }
 

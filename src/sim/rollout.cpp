@@ -60,6 +60,22 @@ PlantInput disturbed_input(const Scenario& s, double force, double delta, double
   return {force + delta / regularized_gain(truth_input_gain(s, theta), gain_floor, floored), 0.0};
 }
 
+// After the run: the lumped uncertainty the controller's nominal model sees,
+// (1)'s Delta = x2_dot - f - b u with x2_dot the mean over each period. On
+// the paper plant with the paper model it is eq. (33)'s Delta; on exact and
+// bullet it adds the model error (e.g. the 1.1x input gain). No cost in the loop.
+void log_lumped_disturbance(const Scenario& s, Trajectory& tr) {
+  const NominalModel model(s.nominal.kind, s.nominal.params);
+  const double period = s.sim.control_period;
+  for (std::size_t k = 0; k + 1 < tr.rows(); ++k) {
+    const double theta = tr.get(k, Column::kTheta);
+    const double theta_dot = tr.get(k, Column::kThetaDot);
+    const double accel = (tr.get(k + 1, Column::kThetaDot) - theta_dot) / period;
+    tr.set(k, Column::kDeltaLumped,
+           accel - model.f(theta, theta_dot) - model.b(theta) * tr.get(k, Column::kU));
+  }
+}
+
 void log_row(Trajectory& tr, double t, const CartPoleState& s, const ReferenceSample& ref, double u,
              double u_command, double delta, const ControllerTelemetry& tel) {
   const std::size_t r = tr.add_row();
@@ -156,6 +172,7 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
       break;
     }
   }
+  log_lumped_disturbance(scenario, result.trajectory);
   return result;
 }
 

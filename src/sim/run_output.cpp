@@ -41,6 +41,7 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
       {"u_energy", m.u_energy},
       {"u_total_variation", m.u_total_variation},
       {"delta_rms_error", optional_number(m.delta_rms_error)},
+      {"lumped_delta_rms_error", optional_number(m.lumped_delta_rms_error)},
       {"settle_band", s.metrics.settle_band},
   };
   j["regularization"] = {

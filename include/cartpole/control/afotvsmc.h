@@ -31,7 +31,7 @@ struct AfotvsmcParams {
   double c1 = 5.0;         // (5)                                        (not in paper)
   double c2 = 4.0;         // (5)                                        (not in paper)
   double eta = 0.8;        // (5), 0 < eta < 1                           (not in paper)
-  double a = 0.1;          // (8) [rad/s^3]                              (not in paper)
+  double a = 50.0;         // (8) [rad/s^3]                              (not in paper)
   double chi = 2.0;        // (9)                                        (not in paper)
   double nu = 0.05;        // (9) dead zone [rad/s^2]                    (not in paper)
   double t_f = 1.0;        // (4) end of lambda [s]                      (not in paper)

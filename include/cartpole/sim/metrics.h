@@ -6,7 +6,9 @@
 //   settling_time: the first time after which |e1| stays below settle_band
 //   tail = the last half of the run: rms_e1_tail, max_abs_e1_tail
 //   max_abs_u, u_energy = sum u^2 T, u_total_variation = sum |u_k - u_k-1|
-//   delta_rms_error: RMS of Delta - Delta_hat over t >= 1 s (observer only)
+//   delta_rms_error: RMS of Delta - Delta_hat over t >= 1 s (observer only),
+//   lumped_delta_rms_error: the same against delta_lumped, the uncertainty
+//   the observer actually faces (model error included)
 
 #include <optional>
 
@@ -24,7 +26,8 @@ struct Metrics {
   double max_abs_u = 0.0;                 // [N]
   double u_energy = 0.0;                  // [N^2 s]
   double u_total_variation = 0.0;         // [N]
-  std::optional<double> delta_rms_error;  // [rad/s^2]; none without an estimate
+  std::optional<double> delta_rms_error;  // vs the injected Delta (33) [rad/s^2]
+  std::optional<double> lumped_delta_rms_error;  // vs delta_lumped [rad/s^2]
 };
 
 // `duration` [s] is the planned run length (tail = t >= duration / 2).

@@ -29,6 +29,8 @@ enum class Column : std::size_t {
   kRhoHat,         // adaptive bound estimate
   kUCommand,       // controller output before the actuator [N]
   kBRegularized,   // 1 when the nominal b(x) was regularised near |theta| = pi/2
+  kDeltaLumped,    // what the nominal model misses over the period:
+                   // (theta_dot_k+1 - theta_dot_k)/T - f(x_k) - b(x_k) u_k [rad/s^2]
   kCount
 };
 
@@ -38,7 +40,7 @@ inline constexpr std::size_t kColumnCount = static_cast<std::size_t>(Column::kCo
 inline constexpr std::array<std::string_view, kColumnCount> kColumnNames = {
     "t",     "x",     "x_dot", "theta",   "theta_dot", "theta_ref",  "theta_ref_dot",
     "u",     "delta", "delta_hat", "s",   "sigma",     "rho_hat",    "u_command",
-    "b_regularized"};
+    "b_regularized", "delta_lumped"};
 
 class Trajectory {
  public:

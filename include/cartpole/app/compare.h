@@ -1,0 +1,40 @@
+#pragma once
+// compare: every (controller, plant) pair of a scenario with the same seed,
+// each run in its own sub-folder "<controller>-<plant>/", plus compare.json
+// and compare.md with the metrics side by side and, per controller, the
+// model-vs-engine divergence (max |theta_a - theta_b|, max |x_a - x_b| where
+// both plants have a cart, and the metric deltas b - a).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole {
+
+struct CompareSpec {
+  std::string scenario_path;                 // for the record
+  Scenario scenario;                         // overrides applied
+  std::vector<ControllerKind> controllers;
+  std::vector<PlantKind> plants;
+  std::string out_dir;
+};
+
+struct CompareResult {
+  std::vector<RunOutcome> runs;  // controller-major, in spec order
+  nlohmann::ordered_json document;  // compare.json
+  bool all_ok = true;
+};
+
+// Divergence between two runs of the same controller on different plants.
+[[nodiscard]] nlohmann::ordered_json run_divergence(const RunOutcome& reference,
+                                                    const RunOutcome& engine);
+// Runs, writes every run folder, compare.json and compare.md.
+[[nodiscard]] CompareResult run_compare(const CompareSpec& spec);
+// Markdown tables of compare.json.
+[[nodiscard]] std::string compare_markdown(const nlohmann::ordered_json& document);
+
+}  // namespace cartpole

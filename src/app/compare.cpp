@@ -1,0 +1,149 @@
+#include "cartpole/app/compare.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/run_output.h"
+
+namespace cartpole {
+
+namespace {
+
+constexpr const char* kMetricKeys[] = {"settling_time", "iae",        "ise",
+                                       "itae",          "rms_e1_tail", "max_abs_e1_tail",
+                                       "max_abs_u",     "u_energy",   "u_total_variation",
+                                       "delta_rms_error", "lumped_delta_rms_error"};
+
+std::string run_dir_name(const RunOutcome& r) {
+  return std::string(to_string(r.scenario.controller)) + "-" + std::string(to_string(r.scenario.sim.plant));
+}
+
+// max |a - b| of a column over the rows both runs have; null when either lacks it.
+nlohmann::ordered_json max_abs_difference(const Trajectory& a, const Trajectory& b, Column c) {
+  const std::size_t n = std::min(a.rows(), b.rows());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d = a.get(k, c) - b.get(k, c);
+    if (std::isnan(d)) return nullptr;
+    worst = std::max(worst, std::abs(d));
+  }
+  return worst;
+}
+
+std::string format_value(const nlohmann::ordered_json& v) {
+  if (v.is_null()) return "—";
+  if (v.is_string()) return v.get<std::string>();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v.get<double>());
+  return text;
+}
+
+}  // namespace
+
+nlohmann::ordered_json run_divergence(const RunOutcome& reference, const RunOutcome& engine) {
+  nlohmann::ordered_json d;
+  d["controller"] = std::string(to_string(reference.scenario.controller));
+  d["reference_plant"] = std::string(to_string(reference.scenario.sim.plant));
+  d["engine_plant"] = std::string(to_string(engine.scenario.sim.plant));
+  const Trajectory& a = reference.result.trajectory;
+  const Trajectory& b = engine.result.trajectory;
+  d["max_abs_theta_diff"] = max_abs_difference(a, b, Column::kTheta);
+  d["max_abs_x_diff"] = max_abs_difference(a, b, Column::kX);
+  d["max_abs_u_diff"] = max_abs_difference(a, b, Column::kU);
+  nlohmann::ordered_json deltas;
+  const auto& ma = reference.summary["metrics"];
+  const auto& mb = engine.summary["metrics"];
+  for (const char* key : kMetricKeys) {
+    deltas[key] = ma[key].is_number() && mb[key].is_number()
+                      ? nlohmann::ordered_json(mb[key].get<double>() - ma[key].get<double>())
+                      : nlohmann::ordered_json(nullptr);
+  }
+  d["metric_deltas"] = deltas;
+  return d;
+}
+
+CompareResult run_compare(const CompareSpec& spec) {
+  CompareResult out;
+  nlohmann::ordered_json& doc = out.document;
+  doc["scenario"] = spec.scenario_path;
+  doc["seed"] = spec.scenario.disturbance.seed;
+  doc["controllers"] = nlohmann::ordered_json::array();
+  doc["plants"] = nlohmann::ordered_json::array();
+  for (ControllerKind c : spec.controllers) doc["controllers"].push_back(std::string(to_string(c)));
+  for (PlantKind p : spec.plants) doc["plants"].push_back(std::string(to_string(p)));
+  doc["runs"] = nlohmann::ordered_json::array();
+  doc["divergence"] = nlohmann::ordered_json::array();
+
+  std::filesystem::create_directories(spec.out_dir);
+  for (ControllerKind c : spec.controllers) {
+    for (PlantKind p : spec.plants) {
+      Scenario s = spec.scenario;
+      s.controller = c;
+      s.sim.plant = p;
+      RunOutcome run = run_scenario(s);
+      const std::string dir = run_dir_name(run);
+      write_run(spec.out_dir + "/" + dir, run.scenario, run.result, run.summary);
+      out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
+      doc["runs"].push_back({{"controller", std::string(to_string(c))},
+                             {"plant", std::string(to_string(p))},
+                             {"dir", dir},
+                             {"status", run.summary["status"]},
+                             {"stopped_at", run.result.stopped_at ? nlohmann::ordered_json(*run.result.stopped_at)
+                                                                  : nlohmann::ordered_json(nullptr)},
+                             {"metrics", run.summary["metrics"]}});
+      out.runs.push_back(std::move(run));
+    }
+    // Model vs engine: every other plant against the Bullet run when there
+    // is one, else against the last plant listed.
+    const std::size_t base = out.runs.size() - spec.plants.size();
+    std::size_t engine = out.runs.size() - 1;
+    for (std::size_t i = 0; i < spec.plants.size(); ++i) {
+      if (spec.plants[i] == PlantKind::kBullet) engine = base + i;
+    }
+    for (std::size_t i = base; i < out.runs.size(); ++i) {
+      if (i != engine) doc["divergence"].push_back(run_divergence(out.runs[i], out.runs[engine]));
+    }
+  }
+  write_file_atomically(spec.out_dir + "/compare.json", doc.dump(2) + "\n");
+  write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(doc));
+  return out;
+}
+
+std::string compare_markdown(const nlohmann::ordered_json& doc) {
+  std::ostringstream md;
+  md << "# Comparison: " << doc["scenario"].get<std::string>() << " (seed " << doc["seed"] << ")\n\n";
+  md << "## Metrics\n\n| metric |";
+  for (const auto& run : doc["runs"]) {
+    md << ' ' << run["controller"].get<std::string>() << " / " << run["plant"].get<std::string>() << " |";
+  }
+  md << "\n|---|";
+  for (std::size_t i = 0; i < doc["runs"].size(); ++i) md << "---|";
+  md << "\n| status |";
+  for (const auto& run : doc["runs"]) md << ' ' << run["status"].get<std::string>() << " |";
+  md << '\n';
+  for (const char* key : kMetricKeys) {
+    md << "| " << key << " |";
+    for (const auto& run : doc["runs"]) md << ' ' << format_value(run["metrics"][key]) << " |";
+    md << '\n';
+  }
+  md << "\n## Model vs engine\n\n"
+        "| controller | model | engine | max abs theta diff [rad] | max abs x diff [m] | max abs u diff [N] | "
+        "settling delta [s] | iae delta | rms_e1_tail delta | u_energy delta |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& d : doc["divergence"]) {
+    md << "| " << d["controller"].get<std::string>() << " | " << d["reference_plant"].get<std::string>()
+       << " | " << d["engine_plant"].get<std::string>() << " | " << format_value(d["max_abs_theta_diff"])
+       << " | " << format_value(d["max_abs_x_diff"]) << " | " << format_value(d["max_abs_u_diff"]) << " | "
+       << format_value(d["metric_deltas"]["settling_time"]) << " | " << format_value(d["metric_deltas"]["iae"])
+       << " | " << format_value(d["metric_deltas"]["rms_e1_tail"]) << " | "
+       << format_value(d["metric_deltas"]["u_energy"]) << " |\n";
+  }
+  md << "\nDeltas are engine minus model. The paper plant has no cart, so x is compared only between plants "
+        "that have one.\n";
+  return md.str();
+}
+
+}  // namespace cartpole

@@ -1,0 +1,143 @@
+#include "cartpole/app/validate.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "cartpole/model/nominal_model.h"
+#include "cartpole/plant/analytic_plants.h"
+#include "cartpole/plant/bullet_plant.h"
+
+namespace cartpole {
+
+namespace {
+
+struct Deviation {
+  double theta = 0.0;  // max |theta_a - theta_b| [rad]
+  double x = 0.0;      // max |x_a - x_b| [m]
+};
+
+// Runs both plants from `start` under the force F(t) and returns the worst gap.
+template <class Force>
+Deviation compare_plants(Plant& a, Plant& b, const CartPoleState& start, double dt, double duration,
+                         Force force) {
+  a.reset(start);
+  b.reset(start);
+  Deviation worst;
+  const auto steps = static_cast<long>(std::llround(duration / dt));
+  for (long k = 0; k < steps; ++k) {
+    const PlantInput input{force(static_cast<double>(k) * dt), 0.0};
+    a.step(input, dt);
+    b.step(input, dt);
+    worst.theta = std::max(worst.theta, std::abs(a.state().theta - b.state().theta));
+    worst.x = std::max(worst.x, std::abs(a.state().x - b.state().x));
+  }
+  return worst;
+}
+
+// theta_ddot at `s` under `input`, from one tiny step [rad/s^2].
+double theta_accel(Plant& plant, const CartPoleState& s, const PlantInput& input) {
+  constexpr double kTiny = 1e-6;
+  plant.reset(s);
+  plant.step(input, kTiny);
+  return (plant.state().theta_dot - s.theta_dot) / kTiny;
+}
+
+std::string label(const char* format, double v) {
+  char text[96];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+}  // namespace
+
+bool ValidationReport::passed() const {
+  for (const ValidationCheck& c : checks) {
+    if (!c.passed()) return false;
+  }
+  return true;
+}
+
+std::string ValidationReport::table() const {
+  std::ostringstream md;
+  md << "| check | measured | bound | unit | result |\n|---|---|---|---|---|\n";
+  char measured[32], bound[32];
+  for (const ValidationCheck& c : checks) {
+    std::snprintf(measured, sizeof measured, "%.3e", c.measured);
+    std::snprintf(bound, sizeof bound, "%.1e", c.bound);
+    md << "| " << c.name << " | " << measured << " | " << bound << " | " << c.unit << " | "
+       << (c.passed() ? "pass" : "FAIL") << " |\n";
+  }
+  return md.str();
+}
+
+nlohmann::ordered_json ValidationReport::json() const {
+  nlohmann::ordered_json j;
+  j["passed"] = passed();
+  j["checks"] = nlohmann::ordered_json::array();
+  for (const ValidationCheck& c : checks) {
+    j["checks"].push_back({{"name", c.name}, {"measured", c.measured}, {"bound", c.bound},
+                           {"unit", c.unit}, {"passed", c.passed()}});
+  }
+  return j;
+}
+
+ValidationReport validate_bullet(const CartPoleParams& truth, double dt, double duration) {
+  ValidationReport report;
+  BulletPlant bullet(truth, Friction{}, BulletIntegrator::kRk4);
+  BulletPlant euler(truth, Friction{}, BulletIntegrator::kEuler);
+  ExactPlant exact(truth, Friction{});
+  const auto no_force = [](double) { return 0.0; };
+
+  // Free swing: RK4 in Bullet is RK4 of the same equations, so the gap is
+  // round-off (measured ~1e-12 rad over 10 s).
+  const CartPoleState swings[] = {{0.0, 0.0, 0.3, 0.0}, {0.2, -0.5, 1.0, 2.0}, {0.0, 1.0, 2.8, -3.0}};
+  for (const CartPoleState& s : swings) {
+    const Deviation d = compare_plants(bullet, exact, s, dt, duration, no_force);
+    report.checks.push_back({label("free swing from theta = %.1f: theta, bullet vs exact", s.theta), d.theta, 1e-9, "rad"});
+    report.checks.push_back({label("free swing from theta = %.1f: x, bullet vs exact", s.theta), d.x, 1e-9, "m"});
+  }
+  // Forced sine input on the cart.
+  const auto sine = [](double t) { return 2.0 * std::sin(5.0 * t); };
+  const Deviation forced = compare_plants(bullet, exact, {0.0, 0.0, 0.3, 0.0}, dt, duration, sine);
+  report.checks.push_back({"forced 2 sin(5t) N: theta, bullet vs exact", forced.theta, 1e-9, "rad"});
+  report.checks.push_back({"forced 2 sin(5t) N: x, bullet vs exact", forced.x, 1e-9, "m"});
+
+  // Energy in a free swing of the Bullet plant.
+  const ExactModel model(truth);
+  bullet.reset({0.0, 0.0, 1.0, 0.0});
+  const double e0 = model.energy(bullet.state());
+  double drift = 0.0;
+  for (long k = 0; k < std::llround(duration / dt); ++k) {
+    bullet.step({0.0, 0.0}, dt);
+    drift = std::max(drift, std::abs(model.energy(bullet.state()) - e0) / std::abs(e0));
+  }
+  report.checks.push_back({"energy drift, free swing from theta = 1.0", drift, 1e-9, "relative"});
+
+  // Input gain: magnitude against the exact model, sign against the paper's b.
+  const NominalModel paper(NominalKind::kPaper, truth);
+  for (double theta : {-1.2, -0.5, 0.0, 0.5, 1.2, 2.0}) {
+    const CartPoleState s{0.0, 0.0, theta, 0.0};
+    const double gain = theta_accel(bullet, s, {1.0, 0.0}) - theta_accel(bullet, s, {0.0, 0.0});
+    const double expected = model.input_gain(theta);
+    report.checks.push_back({label("input gain at theta = %.1f vs exact", theta),
+                             std::abs(gain - expected) / std::abs(expected), 1e-5, "relative"});
+    report.checks.push_back({label("input gain sign at theta = %.1f vs paper b", theta),
+                             (gain > 0) == (paper.b(theta) > 0) ? 0.0 : 1.0, 0.0, "0 = same sign"});
+  }
+  // The pole disturbance adds exactly Delta to theta_ddot.
+  for (double theta : {-0.8, 0.3, 1.3}) {
+    const CartPoleState s{0.0, 0.5, theta, -1.0};
+    const double added = theta_accel(bullet, s, {2.0, 0.7}) - theta_accel(bullet, s, {2.0, 0.0});
+    report.checks.push_back({label("disturbance 0.7 rad/s^2 added to theta_ddot at theta = %.1f", theta),
+                             std::abs(added - 0.7), 1e-6, "rad/s^2"});
+  }
+  // Bullet's default (semi-implicit Euler) integrator: first order, bound from
+  // its measured constant (<= 500 rad/s per unit dt on these swings).
+  const Deviation euler_gap = compare_plants(euler, exact, {0.0, 0.0, 0.3, 0.0}, dt, duration, no_force);
+  report.checks.push_back({"Euler integrator from theta = 0.3: theta vs exact (first order)", euler_gap.theta,
+                           500.0 * dt, "rad"});
+  return report;
+}
+
+}  // namespace cartpole

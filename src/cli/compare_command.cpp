@@ -1,0 +1,65 @@
+// cartpole compare SCENARIO [--controllers A,B] [--plants P,Q,...] [--set KEY=VALUE]... [--out DIR]
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cartpole/app/compare.h"
+#include "commands.h"
+
+namespace cartpole::cli {
+
+namespace {
+
+struct CompareOptions {
+  std::string scenario;
+  std::vector<std::string> controllers{"aftsmc-do", "afotvsmc"};
+  std::vector<std::string> plants{"paper", "exact", "bullet"};
+  std::vector<std::string> overrides;
+  std::string out;
+};
+
+int compare(const CompareOptions& o) {
+  CompareSpec spec;
+  spec.scenario_path = o.scenario;
+  spec.scenario = load_scenario(o.scenario);
+  for (const std::string& assignment : o.overrides) apply_override(spec.scenario, assignment);
+  validate_scenario(spec.scenario, o.scenario);
+  for (const std::string& c : o.controllers) spec.controllers.push_back(parse_controller_kind(c));
+  for (const std::string& p : o.plants) spec.plants.push_back(parse_plant_kind(p));
+  spec.out_dir = !o.out.empty() ? o.out
+                                : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare";
+  const CompareResult result = run_compare(spec);
+  for (const auto& run : result.document["runs"]) {
+    std::printf("%-10s %-8s %-9s settling %-8s tail rms |e1| %-10.3g max |u| %.4g N\n",
+                run["controller"].get<std::string>().c_str(), run["plant"].get<std::string>().c_str(),
+                run["status"].get<std::string>().c_str(),
+                run["metrics"]["settling_time"].is_null()
+                    ? "never"
+                    : std::to_string(run["metrics"]["settling_time"].get<double>()).substr(0, 6).c_str(),
+                run["metrics"]["rms_e1_tail"].get<double>(), run["metrics"]["max_abs_u"].get<double>());
+  }
+  std::printf("-> %s/compare.md\n", spec.out_dir.c_str());
+  return result.all_ok ? 0 : 3;
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Run every controller on every plant with the same seed; write compare.json and compare.md");
+  cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
+  cmd->add_option("--controllers", options->controllers, "Comma-separated controllers")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--plants", options->plants, "Comma-separated plants: paper, exact, bullet, double-integrator")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  cmd->add_option("--out", options->out, "Output folder (default renders/<scenario>/compare)");
+  cmd->callback([options, &exit_code]() { exit_code = compare(*options); });
+}
+
+}  // namespace cartpole::cli

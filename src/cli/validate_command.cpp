@@ -1,0 +1,53 @@
+// cartpole validate [--dt DT] [--duration T] [--urdf FILE] [--out DIR]
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cartpole/app/plants.h"
+#include "cartpole/app/validate.h"
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+#include "commands.h"
+
+namespace cartpole::cli {
+
+namespace {
+
+struct ValidateOptions {
+  double dt = 1e-3;
+  double duration = 10.0;
+  std::string urdf;
+  std::string out;
+};
+
+int validate(const ValidateOptions& o) {
+  if (!(o.dt > 0.0 && o.dt <= 0.01)) throw InputError("--dt must be in (0, 0.01] s");
+  if (!(o.duration > 0.0 && o.duration <= 1000.0)) throw InputError("--duration must be in (0, 1000] s");
+  Scenario scenario;
+  scenario.truth.urdf = o.urdf;
+  resolve_truth(scenario);
+  const ValidationReport report = validate_bullet(scenario.truth.params, o.dt, o.duration);
+  std::printf("Bullet plant vs exact equations (dt = %g s, %g s each)\n\n%s\n%s\n", o.dt, o.duration,
+              report.table().c_str(), report.passed() ? "all checks passed" : "SOME CHECKS FAILED");
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    write_file_atomically(o.out + "/validate.json", report.json().dump(2) + "\n");
+    write_file_atomically(o.out + "/validate.md", report.table());
+  }
+  return report.passed() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ValidateOptions>();
+  CLI::App* cmd = app.add_subcommand("validate", "Check the Bullet plant against the exact equations; non-zero exit on failure");
+  cmd->add_option("--dt", options->dt, "Physics step [s]")->capture_default_str();
+  cmd->add_option("--duration", options->duration, "Length of each trajectory check [s]")->capture_default_str();
+  cmd->add_option("--urdf", options->urdf, "Truth URDF (default assets/cartpole.urdf)");
+  cmd->add_option("--out", options->out, "Also write validate.json and validate.md here");
+  cmd->callback([options, &exit_code]() { exit_code = validate(*options); });
+}
+
+}  // namespace cartpole::cli
