@@ -97,13 +97,63 @@ TEST(Cli, DivergedRunExitsThreeWithSummary) {
   }
 }
 
+TEST(Cli, TruthComesFromTheUrdfUnlessOverridden) {
+  const std::string out = fresh_dir("truth");
+  ASSERT_EQ(run_cli({"run", kPaper, "--plant", "bullet", "--set", "sim.duration=0.5", "--out", out}).exit_code, 0);
+  const std::string resolved = slurp(out + "/scenario.toml");
+  EXPECT_NE(resolved.find("cart_mass = 1.0  # kg"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("pole_length = 0.5  # m (full length 2l)"), std::string::npos);
+  const std::string heavy = fresh_dir("truth_heavy");
+  ASSERT_EQ(run_cli({"run", kPaper, "--plant", "bullet", "--set", "sim.duration=0.5", "--set",
+                     "truth.pole_mass=0.12", "--out", heavy})
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(heavy + "/scenario.toml").find("pole_mass = 0.12  # kg"), std::string::npos);
+  EXPECT_NE(slurp(out + "/trajectory.csv"), slurp(heavy + "/trajectory.csv"));
+  const auto bad = run_cli({"run", kPaper, "--set", "truth.urdf=/nonexistent.urdf", "--out", fresh_dir("no_urdf")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("/nonexistent.urdf"), std::string::npos) << bad.err;
+  EXPECT_EQ(line_count(bad.err), 1) << bad.err;
+}
+
+TEST(Cli, CompareWritesEveryRunAndTheTables) {
+  const std::string out = fresh_dir("compare");
+  const auto r = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,afotvsmc", "--plants", "paper,bullet",
+                          "--set", "sim.duration=2", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* dir : {"aftsmc-do-paper", "aftsmc-do-bullet", "afotvsmc-paper", "afotvsmc-bullet"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + dir + "/summary.json")) << dir;
+  }
+  const auto doc = nlohmann::json::parse(slurp(out + "/compare.json"));
+  EXPECT_EQ(doc["runs"].size(), 4u);
+  ASSERT_EQ(doc["divergence"].size(), 2u);
+  EXPECT_EQ(doc["divergence"][0]["reference_plant"], "paper");
+  EXPECT_EQ(doc["divergence"][0]["engine_plant"], "bullet");
+  EXPECT_NE(slurp(out + "/compare.md").find("## Model vs engine"), std::string::npos);
+  const auto bad = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,lqr", "--out", fresh_dir("compare_bad")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--controller lqr: must be one of"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, ValidatePassesAndPrintsItsTable) {
+  const auto r = run_cli({"validate", "--duration", "2"});
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("| input gain at theta = 2.0 vs exact |"), std::string::npos);
+  EXPECT_NE(r.out.find("all checks passed"), std::string::npos);
+  const auto bad = run_cli({"validate", "--dt", "0"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--dt must be in (0, 0.01] s"), std::string::npos);
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
   const auto top = run_cli({"--help"});
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_NE(top.out.find("run"), std::string::npos);
-  const auto run = run_cli({"run", "--help"});
-  EXPECT_EQ(run.exit_code, 0);
-  EXPECT_NE(run.out.find("--set"), std::string::npos);
+  for (const char* cmd : {"run", "compare", "validate"}) {
+    const auto help = run_cli({cmd, "--help"});
+    EXPECT_EQ(help.exit_code, 0) << cmd;
+    EXPECT_NE(help.out.find("--out"), std::string::npos) << cmd;
+  }
 }
 
 }  // namespace
