@@ -28,3 +28,8 @@ if(CARTPOLE_BUILD_TESTS)
   add_dependencies(test_cli cartpole)
   gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 endif()
+
+if(CARTPOLE_BUILD_BENCH)
+  add_executable(bench_rollout bench/bench_rollout.cpp)
+  target_link_libraries(bench_rollout PRIVATE cartpole_app benchmark::benchmark)
+endif()

@@ -139,19 +139,23 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
     }
     if (k < periods) disturbance.begin_control_period();
     const double delayed = actuator.push_command(u_command);
-    // Physics of period k. The row logs the force of its first substep.
+    const double delta = disturbance.evaluate(state.theta, state.theta_dot, t);
+    // Physics of period k. The row logs the force and Delta of its first substep.
     for (std::size_t j = 0; j < substeps && k < periods; ++j) {
-      const double ts = t + static_cast<double>(j) * dt;
-      const CartPoleState s = j == 0 ? state : plant.state();
       const double force = actuator.apply(delayed, dt);
-      if (j == 0) applied = force;
+      if (j == 0) {
+        applied = force;
+        plant.step(disturbed_input(scenario, force, delta, state.theta, gain_floor), dt);
+        continue;
+      }
+      const CartPoleState s = plant.state();
+      const double ts = t + static_cast<double>(j) * dt;
       plant.step(disturbed_input(scenario, force, disturbance.evaluate(s.theta, s.theta_dot, ts),
                                  s.theta, gain_floor),
                  dt);
     }
     if (k == periods) applied = actuator.apply(delayed, 0.0);  // the force at t_N, no time passes
-    log_row(result.trajectory, t, state, ref, applied, u_command,
-            disturbance.evaluate(state.theta, state.theta_dot, t), telemetry);
+    log_row(result.trajectory, t, state, ref, applied, u_command, delta, telemetry);
     if (k == periods) break;
 
     const CartPoleState next = plant.state();

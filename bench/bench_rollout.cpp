@@ -1,0 +1,106 @@
+// Cost of the closed loop, per control step, against its floors:
+//   rollout/<plant>     run_rollout (sensor, controller, actuator, disturbance,
+//                       logging into the preallocated trajectory)
+//   bare/<plant>        the same plant and controller in a hand-written loop:
+//                       measure, update, step; nothing else
+//   rk4_floor           PaperPlant::step alone (the analytic RK4 floor)
+//   csv                 formatting the trajectory as CSV, per row
+// Compare rollout/X with bare/X in the same run: the target is <= 1.2x.
+//   bench_rollout --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+#include <memory>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "cartpole/app/plants.h"
+#include "cartpole/control/controller_factory.h"
+#include "cartpole/plant/analytic_plants.h"
+#include "cartpole/sim/reference.h"
+#include "cartpole/sim/rollout.h"
+#include "cartpole/sim/trajectory.h"
+
+namespace cartpole {
+namespace {
+
+Scenario scenario_on(PlantKind plant) {
+  Scenario s;
+  s.sim.plant = plant;
+  s.sim.duration = 2.0;
+  resolve_truth(s);
+  return s;
+}
+
+void BM_Rollout(benchmark::State& state, PlantKind kind) {
+  const Scenario s = scenario_on(kind);
+  auto plant = make_plant(s);
+  auto controller = make_controller(s);
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    RolloutResult r = run_rollout(s, *plant, *controller);
+    benchmark::DoNotOptimize(r.trajectory.rows());
+    steps += r.trajectory.rows() - 1;
+  }
+  state.counters["ns_per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_Bare(benchmark::State& state, PlantKind kind) {
+  const Scenario s = scenario_on(kind);
+  auto plant = make_plant(s);
+  auto controller = make_controller(s);
+  const auto periods = static_cast<std::size_t>(s.sim.duration / s.sim.control_period);
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    plant->reset(s.initial);
+    for (std::size_t k = 0; k < periods; ++k) {
+      const double t = static_cast<double>(k) * s.sim.control_period;
+      const CartPoleState x = plant->state();
+      const Observation obs{t, x.x, x.x_dot, x.theta, x.theta_dot};
+      const ReferenceSample ref = evaluate_reference(s.reference, t);
+      if (k == 0) controller->reset(obs, ref);
+      const double u = controller->update(obs, ref, s.sim.control_period);
+      plant->step({u, 0.5}, s.sim.dt);
+    }
+    benchmark::DoNotOptimize(plant->state().theta);
+    steps += periods;
+  }
+  state.counters["ns_per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_Rk4Floor(benchmark::State& state) {
+  PaperPlant plant(CartPoleParams{});
+  plant.reset({0, 0, 0.3, -0.2});
+  for (auto _ : state) {
+    plant.step({0.1, 0.0}, 1e-3);
+    benchmark::DoNotOptimize(plant.state().theta);
+  }
+}
+
+void BM_Csv(benchmark::State& state) {
+  const Scenario s = scenario_on(PlantKind::kExact);
+  auto plant = make_plant(s);
+  auto controller = make_controller(s);
+  const RolloutResult r = run_rollout(s, *plant, *controller);
+  std::string out;
+  for (auto _ : state) {
+    write_trajectory_csv(r.trajectory, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["ns_per_row"] = benchmark::Counter(static_cast<double>(r.trajectory.rows()),
+                                                    benchmark::Counter::kIsIterationInvariantRate |
+                                                        benchmark::Counter::kInvert);
+  state.counters["bytes_per_row"] = static_cast<double>(out.size()) / static_cast<double>(r.trajectory.rows());
+}
+
+BENCHMARK_CAPTURE(BM_Rollout, paper, PlantKind::kPaper)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Bare, paper, PlantKind::kPaper)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Rollout, bullet, PlantKind::kBullet)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Bare, bullet, PlantKind::kBullet)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Rk4Floor);
+BENCHMARK(BM_Csv)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace cartpole
+
+BENCHMARK_MAIN();
