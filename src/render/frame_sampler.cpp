@@ -1,0 +1,75 @@
+#include "cartpole/render/frame_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cartpole/sim/errors.h"
+#include "number_format.h"
+
+namespace cartpole {
+
+FrameClock make_frame_clock(const RenderOptions& options, double data_t0, double data_t1) {
+  const double t0 = options.t0.value_or(data_t0);
+  const double t1 = options.t1.value_or(data_t1);
+  const std::string window = "[" + format_number(t0) + ", " + format_number(t1) + "] s";
+  if (!(t0 < t1)) {
+    throw InputError("--t0/--t1: the window " + window +
+                     " is empty; need t0 < t1 (the trajectory covers [" + format_number(data_t0) +
+                     ", " + format_number(data_t1) + "] s)");
+  }
+  if (t1 < data_t0 || t0 > data_t1) {
+    throw InputError("--t0/--t1: the window " + window + " lies outside the trajectory's [" +
+                     format_number(data_t0) + ", " + format_number(data_t1) + "] s");
+  }
+  FrameClock clock;
+  clock.t0 = t0;
+  clock.step = options.speed / options.fps;
+  // 1e-9 absorbs rounding so that a window of exactly n steps gives n + 1 frames.
+  const double frames = std::floor((t1 - t0) / clock.step + 1e-9) + 1.0;
+  if (frames > kMaxFrames) {
+    throw InputError("--fps/--speed: the window " + window + " at " + format_number(options.fps) +
+                     " frames/s and speed " + format_number(options.speed) + " needs " +
+                     format_number(frames) + " frames; at most " + format_number(kMaxFrames) +
+                     " are allowed");
+  }
+  clock.count = static_cast<std::size_t>(frames);
+  return clock;
+}
+
+namespace {
+
+double lerp(double a, double b, double w) { return a + (b - a) * w; }
+
+}  // namespace
+
+RunPose sample_pose(const Trajectory& trajectory, double t) {
+  const auto& times = trajectory.column(Column::kT);
+  const std::size_t n = times.size();
+  // Rows i, i + 1 bracket t; w is the weight of row i + 1.
+  std::size_t i = 0;
+  double w = 0.0;
+  if (n >= 2 && t > times.front()) {
+    if (t >= times.back()) {
+      i = n - 2;
+      w = 1.0;
+    } else {
+      const auto upper = std::upper_bound(times.begin(), times.end(), t);
+      i = static_cast<std::size_t>(upper - times.begin()) - 1;
+      w = (t - times[i]) / (times[i + 1] - times[i]);
+    }
+  }
+  const std::size_t j = n >= 2 ? i + 1 : i;
+  const auto value = [&](Column c) { return lerp(trajectory.get(i, c), trajectory.get(j, c), w); };
+
+  RunPose pose;
+  pose.x = value(Column::kX);
+  pose.x_dot = value(Column::kXDot);
+  if (!std::isfinite(pose.x_dot)) pose.x_dot = 0.0;
+  pose.theta = value(Column::kTheta);
+  pose.theta_ref = value(Column::kThetaRef);
+  pose.u = value(Column::kU);
+  pose.ended = t > times.back();
+  return pose;
+}
+
+}  // namespace cartpole

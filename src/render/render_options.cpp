@@ -1,0 +1,72 @@
+#include "cartpole/render/render_options.h"
+
+#include <cmath>
+#include <string>
+
+#include "number_format.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole {
+
+namespace {
+
+void check_side(const char* option, int value) {
+  if (value < 16 || value > kMaxImageSide) {
+    throw InputError(std::string(option) + " must be an integer in [16, " +
+                     std::to_string(kMaxImageSide) + "] px, got " + std::to_string(value));
+  }
+}
+
+void check_positive(const char* option, double value, double max, const char* unit) {
+  if (!(value > 0.0) || !(value <= max)) {
+    throw InputError(std::string(option) + " must be in (0, " + format_number(max) + "]" + unit +
+                     ", got " + format_number(value));
+  }
+}
+
+}  // namespace
+
+void validate_render_options(const RenderOptions& options) {
+  check_side("--width", options.width);
+  check_side("--height", options.height);
+  check_positive("--fps", options.fps, 1000.0, " frames/s");
+  check_positive("--speed", options.speed, 1000.0, " (trajectory seconds per video second)");
+  for (const auto& [name, value] : {std::pair{"--t0", options.t0}, std::pair{"--t1", options.t1}}) {
+    if (value && !std::isfinite(*value)) {
+      throw InputError(std::string(name) + " must be a finite time in s, got " +
+                       format_number(*value));
+    }
+  }
+  if (options.t0 && options.t1 && !(*options.t0 < *options.t1)) {
+    throw InputError("--t0/--t1: the window [" + format_number(*options.t0) + ", " +
+                     format_number(*options.t1) + "] s is empty; need t0 < t1");
+  }
+  if (!std::isfinite(options.fixed_camera_x)) {
+    throw InputError("--camera-x must be a finite position in m, got " +
+                     format_number(options.fixed_camera_x));
+  }
+  if (!options.write_frames && !options.write_video) {
+    throw InputError("nothing to write: pass --video, --frames or both");
+  }
+  if (options.write_video && (options.width % 2 != 0 || options.height % 2 != 0)) {
+    throw InputError("--video needs an even --width and --height (H.264 yuv420p), got " +
+                     std::to_string(options.width) + "x" + std::to_string(options.height));
+  }
+  if (options.msaa_samples < 0 || options.msaa_samples > 16) {
+    throw InputError("msaa samples must be in [0, 16], got " +
+                     std::to_string(options.msaa_samples));
+  }
+  if (options.png_threads < 0 || options.png_threads > 64) {
+    throw InputError("png threads must be in [0, 64] (0 = one per core), got " +
+                     std::to_string(options.png_threads));
+  }
+  if (options.video_crf < 0 || options.video_crf > 51) {
+    throw InputError("--crf must be an integer in [0, 51], got " +
+                     std::to_string(options.video_crf));
+  }
+  if (options.ffmpeg_program.empty()) {
+    throw InputError("--ffmpeg must name a program, got an empty string");
+  }
+}
+
+}  // namespace cartpole

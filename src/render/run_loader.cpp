@@ -1,0 +1,110 @@
+#include "cartpole/render/run_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+#include "number_format.h"
+
+namespace cartpole {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A label from summary.json: a string, or an object's "name"/"type" string.
+std::optional<std::string> label_field(const nlohmann::json& summary, const char* key) {
+  const auto it = summary.find(key);
+  if (it == summary.end()) return std::nullopt;
+  if (it->is_string()) return it->get<std::string>();
+  if (it->is_object()) {
+    for (const char* inner : {"name", "type"}) {
+      const auto sub = it->find(inner);
+      if (sub != it->end() && sub->is_string()) return sub->get<std::string>();
+    }
+  }
+  return std::nullopt;
+}
+
+void read_summary(const fs::path& path, RunToRender& run) {
+  if (!fs::exists(path)) return;  // labels fall back to the folder name
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(read_file(path.string()));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!summary.is_object()) throw InputError(path.string() + ": expected a JSON object");
+  if (auto controller = label_field(summary, "controller")) run.controller = *controller;
+  if (auto plant = label_field(summary, "plant")) run.plant = *plant;
+  if (auto status = label_field(summary, "status")) run.status = *status;
+}
+
+// truth.pole_length from scenario.toml; NaN (meaning "from the URDF") or
+// absent keeps the default.
+void read_pole_length(const fs::path& path, RunToRender& run) {
+  if (!fs::exists(path)) return;
+  toml::table table;
+  try {
+    table = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path.string() + ": not valid TOML (" + std::string(e.description()) + ")");
+  }
+  const toml::node_view node = table["truth"]["pole_length"];
+  if (!node) return;
+  const std::optional<double> value = node.value<double>();
+  if (!value) throw InputError(path.string() + ": truth.pole_length must be a number in m");
+  if (std::isnan(*value)) return;
+  if (!(*value > 0.0) || !(*value < 100.0)) {
+    throw InputError(path.string() + ": truth.pole_length must be in (0, 100) m, got " +
+                     format_number(*value));
+  }
+  run.pole_length = *value;
+}
+
+}  // namespace
+
+void validate_run_trajectory(const Trajectory& trajectory, const std::string& source) {
+  if (trajectory.rows() == 0) throw InputError(source + ": the trajectory has no rows");
+  const auto& t = trajectory.column(Column::kT);
+  const auto& x = trajectory.column(Column::kX);
+  const auto& theta = trajectory.column(Column::kTheta);
+  for (std::size_t r = 0; r < trajectory.rows(); ++r) {
+    const std::string row = " at data row " + std::to_string(r + 1);
+    if (!std::isfinite(t[r])) throw InputError(source + ": t is not finite" + row);
+    if (r > 0 && !(t[r] > t[r - 1])) {
+      throw InputError(source + ": t must increase strictly, but " + format_number(t[r]) +
+                       " follows " + format_number(t[r - 1]) + row);
+    }
+    if (!std::isfinite(x[r])) throw InputError(source + ": x is missing or not finite" + row);
+    if (!std::isfinite(theta[r])) {
+      throw InputError(source + ": theta is missing or not finite" + row);
+    }
+  }
+}
+
+RunToRender load_run(const std::string& run_dir) {
+  const fs::path dir(run_dir);
+  if (!fs::is_directory(dir)) {
+    throw InputError("RUN_DIR " + run_dir + ": not a directory");
+  }
+  const fs::path csv = dir / "trajectory.csv";
+  if (!fs::is_regular_file(csv)) {
+    throw InputError("RUN_DIR " + run_dir + ": no trajectory.csv in it (is it a run folder?)");
+  }
+  RunToRender run;
+  run.name = fs::weakly_canonical(dir).filename().string();
+  run.trajectory = read_trajectory_csv(csv.string());
+  validate_run_trajectory(run.trajectory, csv.string());
+  read_summary(dir / "summary.json", run);
+  read_pole_length(dir / "scenario.toml", run);
+  return run;
+}
+
+}  // namespace cartpole

@@ -1,0 +1,181 @@
+// Option validation, frame sampling and run loading: bad input gives one
+// InputError line naming the option (or file) and the allowed range.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "cartpole/render/frame_sampler.h"
+#include "cartpole/render/render_options.h"
+#include "cartpole/render/render_runs.h"
+#include "cartpole/render/run_loader.h"
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+#include "test_render_support.h"
+
+namespace cartpole {
+namespace {
+
+// Runs f, expects InputError whose message contains every fragment.
+void expect_input_error(const std::function<void()>& f, std::initializer_list<const char*> parts) {
+  try {
+    f();
+    ADD_FAILURE() << "expected InputError containing '" << *parts.begin() << "'";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+    for (const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << message;
+  }
+}
+
+TEST(RenderOptions, DefaultsAreValid) { EXPECT_NO_THROW(validate_render_options({})); }
+
+TEST(RenderOptions, BadValuesNameTheOptionAndRange) {
+  const auto with = [](auto change) {
+    return [change] {
+      RenderOptions o;
+      change(o);
+      validate_render_options(o);
+    };
+  };
+  expect_input_error(with([](RenderOptions& o) { o.width = 0; }), {"--width", "[16, 8192]", "got 0"});
+  expect_input_error(with([](RenderOptions& o) { o.width = -640; }), {"--width", "got -640"});
+  expect_input_error(with([](RenderOptions& o) { o.height = 9000; }), {"--height", "got 9000"});
+  expect_input_error(with([](RenderOptions& o) { o.fps = 0.0; }), {"--fps", "(0, 1000]"});
+  expect_input_error(with([](RenderOptions& o) { o.fps = -30.0; }), {"--fps", "got -30"});
+  expect_input_error(with([](RenderOptions& o) { o.fps = std::nan(""); }), {"--fps"});
+  expect_input_error(with([](RenderOptions& o) { o.speed = 0.0; }), {"--speed", "(0, 1000]"});
+  expect_input_error(with([](RenderOptions& o) { o.speed = -1.0; }), {"--speed", "got -1"});
+  expect_input_error(with([](RenderOptions& o) { o.t0 = 2.0, o.t1 = 1.0; }),
+                     {"--t0/--t1", "[2, 1] s is empty"});
+  expect_input_error(with([](RenderOptions& o) { o.t0 = 1.0, o.t1 = 1.0; }), {"empty"});
+  expect_input_error(with([](RenderOptions& o) { o.width = 641; }),
+                     {"--video", "even", "641x720"});
+  expect_input_error(with([](RenderOptions& o) { o.write_video = false; }), {"--video", "--frames"});
+  expect_input_error(with([](RenderOptions& o) { o.video_crf = 60; }), {"--crf", "[0, 51]"});
+  // Odd sizes are fine for PNG frames.
+  RenderOptions frames;
+  frames.write_video = false;
+  frames.write_frames = true;
+  frames.width = 641;
+  EXPECT_NO_THROW(validate_render_options(frames));
+}
+
+TEST(FrameClock, CountsFramesFromFpsSpeedAndWindow) {
+  RenderOptions o;
+  FrameClock c = make_frame_clock(o, 0.0, 10.0);
+  EXPECT_EQ(c.count, 601U);  // 10 s at 60 fps, both ends
+  EXPECT_DOUBLE_EQ(c.time(600), 10.0);
+  o.speed = 0.25;
+  c = make_frame_clock(o, 0.0, 10.0);
+  EXPECT_EQ(c.count, 2401U);
+  EXPECT_DOUBLE_EQ(c.step, 0.25 / 60.0);
+  o.speed = 1.0;
+  o.t0 = 2.0;
+  o.t1 = 3.0;
+  c = make_frame_clock(o, 0.0, 10.0);
+  EXPECT_EQ(c.count, 61U);
+  EXPECT_DOUBLE_EQ(c.time(0), 2.0);
+}
+
+TEST(FrameClock, RejectsEmptyOutsideOrHugeWindows) {
+  RenderOptions o;
+  expect_input_error([&] { (void)make_frame_clock(o, 1.0, 1.0); }, {"--t0/--t1", "empty"});
+  o.t0 = 20.0;
+  o.t1 = 30.0;
+  expect_input_error([&] { (void)make_frame_clock(o, 0.0, 10.0); }, {"outside", "[0, 10] s"});
+  o.t0 = std::nullopt;
+  o.t1 = std::nullopt;
+  o.speed = 1e-4;
+  expect_input_error([&] { (void)make_frame_clock(o, 0.0, 10.0); }, {"--fps/--speed", "at most"});
+}
+
+TEST(SamplePose, InterpolatesLinearlyAndHoldsTheEnds) {
+  Trajectory tr;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t r = tr.add_row();
+    tr.set(r, Column::kT, 0.1 * k);
+    tr.set(r, Column::kX, 1.0 * k);
+    tr.set(r, Column::kTheta, k == 2 ? -0.2 : 0.2 * k);
+    tr.set(r, Column::kU, 10.0);
+  }
+  RunPose p = sample_pose(tr, 0.05);
+  EXPECT_NEAR(p.x, 0.5, 1e-12);
+  EXPECT_NEAR(p.theta, 0.1, 1e-12);
+  EXPECT_TRUE(std::isnan(p.theta_ref)) << "not logged stays NaN";
+  EXPECT_EQ(p.x_dot, 0.0) << "not logged: 0";
+  p = sample_pose(tr, 0.175);
+  EXPECT_NEAR(p.theta, 0.2 - 0.4 * 0.75, 1e-12);
+  p = sample_pose(tr, -1.0);
+  EXPECT_EQ(p.x, 0.0);
+  EXPECT_FALSE(p.ended);
+  p = sample_pose(tr, 5.0);
+  EXPECT_EQ(p.x, 2.0);
+  EXPECT_TRUE(p.ended);
+}
+
+TEST(LoadRun, ReadsLabelsAndThePoleLength) {
+  test::TempDir tmp;
+  const std::string dir = tmp.path() + "/run";
+  test::write_run_dir(dir, test::constant_trajectory({}), "afotvsmc", "bullet", 0.8);
+  const RunToRender run = load_run(dir);
+  EXPECT_EQ(run.controller, "afotvsmc");
+  EXPECT_EQ(run.plant, "bullet");
+  EXPECT_EQ(run.status, "ok");
+  EXPECT_DOUBLE_EQ(run.pole_length, 0.8);
+  EXPECT_EQ(run.trajectory.rows(), 101U);
+}
+
+TEST(LoadRun, PoleLengthDefaultsWhenAbsentOrNan) {
+  test::TempDir tmp;
+  const std::string dir = tmp.path() + "/run";
+  test::write_run_dir(dir, test::constant_trajectory({}));
+  EXPECT_DOUBLE_EQ(load_run(dir).pole_length, kDefaultPoleLength);
+  write_file_atomically(dir + "/scenario.toml", "[truth]\npole_length = nan\n");
+  EXPECT_DOUBLE_EQ(load_run(dir).pole_length, kDefaultPoleLength);
+  write_file_atomically(dir + "/scenario.toml", "[truth]\nurdf = \"x.urdf\"\n");
+  EXPECT_DOUBLE_EQ(load_run(dir).pole_length, kDefaultPoleLength);
+}
+
+TEST(LoadRun, BadRunFoldersAreClearErrors) {
+  test::TempDir tmp;
+  expect_input_error([&] { (void)load_run(tmp.path() + "/nope"); }, {"RUN_DIR", "not a directory"});
+  const std::string empty = tmp.path() + "/empty";
+  std::filesystem::create_directory(empty);
+  expect_input_error([&] { (void)load_run(empty); }, {"RUN_DIR", "no trajectory.csv"});
+
+  const std::string dir = tmp.path() + "/run";
+  test::write_run_dir(dir, test::constant_trajectory({}));
+  write_file_atomically(dir + "/scenario.toml", "[truth]\npole_length = -0.5\n");
+  expect_input_error([&] { (void)load_run(dir); },
+                     {"scenario.toml", "truth.pole_length", "(0, 100) m", "-0.5"});
+  write_file_atomically(dir + "/scenario.toml", "[truth]\npole_length = \"long\"\n");
+  expect_input_error([&] { (void)load_run(dir); }, {"truth.pole_length", "number"});
+  std::filesystem::remove(dir + "/scenario.toml");
+  write_file_atomically(dir + "/summary.json", "{ not json");
+  expect_input_error([&] { (void)load_run(dir); }, {"summary.json", "not valid JSON"});
+  std::filesystem::remove(dir + "/summary.json");
+  write_file_atomically(dir + "/trajectory.csv", "t,x,theta\n0,0,0\n0,0,0\n");
+  expect_input_error([&] { (void)load_run(dir); }, {"trajectory.csv", "t must increase", "row 2"});
+  write_file_atomically(dir + "/trajectory.csv", "t,x,theta\n0,0,\n");
+  expect_input_error([&] { (void)load_run(dir); }, {"theta is missing"});
+}
+
+TEST(RenderRuns, ValidatesBeforeWritingAnything) {
+  test::TempDir tmp;
+  RunToRender run;
+  run.name = "r";
+  run.trajectory = test::constant_trajectory({});
+  RenderOptions o;
+  o.width = 0;
+  const std::string out = tmp.path() + "/out";
+  expect_input_error([&] { (void)render_runs({run}, o, out); }, {"--width"});
+  expect_input_error([&] { (void)render_runs({}, RenderOptions{}, out); }, {"RUN_DIR"});
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace cartpole
