@@ -1,0 +1,153 @@
+// Experiments that pin down OSMesa/GL behaviours the renderer depends on.
+// Each test is the experiment that found the behaviour.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include "cartpole/render/image.h"
+#include "cartpole/render/offscreen_target.h"
+#include "cartpole/render/osmesa_context.h"
+#include "cartpole/render/subprocess.h"
+
+namespace cartpole {
+namespace {
+
+// Clears to red and fills the top half of the viewport (NDC y > 0) with green.
+void draw_green_top_half() {
+  glClearColor(1.0F, 0.0F, 0.0F, 1.0F);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glColor3f(0.0F, 1.0F, 0.0F);
+  glBegin(GL_QUADS);
+  glVertex2f(-1.0F, 0.0F);
+  glVertex2f(1.0F, 0.0F);
+  glVertex2f(1.0F, 1.0F);
+  glVertex2f(-1.0F, 1.0F);
+  glEnd();
+  glFinish();
+}
+
+TEST(OsmesaTraps, ContextIsLlvmpipeCompatibilityProfile) {
+  OsmesaContext context(16, 16);
+  std::printf("GL: %s\n", context.description().c_str());
+  EXPECT_NE(context.description().find("Compatibility"), std::string::npos);
+}
+
+TEST(OsmesaTraps, OsmesaBufferIsBottomUp) {
+  OsmesaContext context(8, 8);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, 8, 8);
+  draw_green_top_half();
+  const std::vector<unsigned char>& buffer = context.buffer();
+  // First row in memory is the bottom of the picture: red. Last is the top: green.
+  EXPECT_EQ(buffer[0], 255);
+  EXPECT_EQ(buffer[1], 0);
+  const std::size_t last_row = 7 * 8 * 4;
+  EXPECT_EQ(buffer[last_row + 0], 0);
+  EXPECT_EQ(buffer[last_row + 1], 255);
+}
+
+TEST(OsmesaTraps, OffscreenTargetImagesAreTopDown) {
+  OsmesaContext context(8, 8);
+  for (const int samples : {0, 4}) {
+    OffscreenTarget target(8, 8, samples);
+    draw_green_top_half();
+    Image image;
+    target.read_rgb(image);
+    ASSERT_EQ(image.rgb.size(), 8U * 8U * 3U);
+    EXPECT_EQ(image.pixel(3, 0)[1], 255) << "top row should be green, samples " << samples;
+    EXPECT_EQ(image.pixel(3, 7)[0], 255) << "bottom row should be red, samples " << samples;
+  }
+}
+
+TEST(OsmesaTraps, ReadPixelsFromMultisampledFboIsAnError) {
+  OsmesaContext context(8, 8);
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  if (max_samples < 2) GTEST_SKIP() << "no MSAA here";
+  GLuint fbo = 0, rb = 0;
+  glGenFramebuffers(1, &fbo);
+  glGenRenderbuffers(1, &rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE));
+  glViewport(0, 0, 8, 8);
+  draw_green_top_half();
+  unsigned char pixel[3] = {7, 7, 7};
+  glReadPixels(0, 0, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, pixel);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  EXPECT_NE(pixel[0], 255) << "nothing is read without a resolve";
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteRenderbuffers(1, &rb);
+}
+
+// Blitting a multisampled FBO straight into OSMesa's own buffer: with an
+// OSMESA_RGB buffer this gives black and no GL error (Mesa 22.3 llvmpipe;
+// with OSMESA_RGBA it happens to work). OffscreenTarget therefore always
+// resolves into an FBO of its own, which this test checks works.
+TEST(OsmesaTraps, BlitIntoOsmesaRgbBufferIsSilentlyBlack) {
+  const int w = 16, h = 16;
+  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGB, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                            OSMESA_CONTEXT_MINOR_VERSION, 0, 0};
+  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  ASSERT_NE(context, nullptr);
+  std::vector<unsigned char> buffer(w * h * 3, 7);
+  ASSERT_TRUE(OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, w, h));
+
+  bool resolved_ok = false;
+  {
+    OffscreenTarget target(w, h, 4);
+    glClearColor(0.0F, 0.0F, 1.0F, 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT);
+    Image image;
+    target.read_rgb(image);
+    resolved_ok = image.pixel(5, 5)[2] == 255 && image.pixel(5, 5)[0] == 0;
+
+    // Same picture, blitted to the default framebuffer (OSMesa's buffer).
+    target.bind();
+    glClear(GL_COLOR_BUFFER_BIT);
+    GLint draw_fbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(draw_fbo));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << "the failure is silent";
+    glFinish();
+  }
+  const unsigned char* centre = &buffer[(h / 2 * w + w / 2) * 3];
+  const bool black = centre[0] == 0 && centre[1] == 0 && centre[2] == 0;
+  OSMesaDestroyContext(context);
+  EXPECT_TRUE(resolved_ok) << "resolving into our own FBO must give the drawn colour";
+  if (!black) {
+    GTEST_SKIP() << "this Mesa blits into an RGB OSMesa buffer correctly (got " << int(centre[0])
+                 << "," << int(centre[1]) << "," << int(centre[2]) << "); the trap is gone";
+  }
+}
+
+// test_render_link_probe is linked with -lGL before libOSMesa. Its gl*
+// calls go to libGL's dispatcher, which has no context: nothing draws and
+// nothing fails, unless OsmesaContext's check catches it.
+TEST(OsmesaTraps, LibGlLinkedFirstIsCaughtAtContextCreation) {
+  const CaptureResult r = run_and_capture({CARTPOLE_RENDER_LINK_PROBE});
+  std::printf("%s", r.out.c_str());
+  EXPECT_NE(r.out.find("raw: GL_RENDERER is null"), std::string::npos);
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("link it with -lOSMesa"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace cartpole
