@@ -1,0 +1,186 @@
+// OsmesaRenderer: the Renderer on OSMesa. Per frame: for each viewport (one
+// in the overlay layout, one tile per run otherwise) draw sky, ground and
+// rail, the solid cart-pole, translucent ghosts (other runs, the reference
+// pole) and the 2-D overlay; then resolve the MSAA target and read it back.
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "cartpole/render/camera.h"
+#include "cartpole/render/offscreen_target.h"
+#include "cartpole/render/osmesa_context.h"
+#include "cartpole/render/renderer.h"
+#include "gl_headers.h"
+#include "gl_shapes.h"
+#include "gl_text.h"
+#include "overlay_painter.h"
+#include "palette.h"
+#include "scene_painter.h"
+
+namespace cartpole {
+
+namespace {
+
+struct Viewport {
+  int x = 0, y = 0, width = 0, height = 0;  // GL convention: y from the bottom [px]
+};
+
+// Tiles in a near-square grid, filled row by row from the top left.
+std::vector<Viewport> tile_viewports(int width, int height, std::size_t count) {
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  const int rows = static_cast<int>((count + static_cast<std::size_t>(cols) - 1) /
+                                    static_cast<std::size_t>(cols));
+  std::vector<Viewport> out;
+  for (std::size_t i = 0; i < count; ++i) {
+    const int c = static_cast<int>(i) % cols;
+    const int r = static_cast<int>(i) / cols;
+    const int x0 = c * width / cols, x1 = (c + 1) * width / cols;
+    const int top = r * height / rows, bottom = (r + 1) * height / rows;
+    out.push_back({x0, height - bottom, x1 - x0, bottom - top});
+  }
+  return out;
+}
+
+float text_size_for(int viewport_height) {
+  return std::clamp(std::round(static_cast<float>(viewport_height) / 34.0F), 10.0F, 30.0F);
+}
+
+class OsmesaRenderer final : public Renderer {
+ public:
+  explicit OsmesaRenderer(const SceneSetup& setup)
+      : setup_(setup),
+        max_pole_(max_pole_length(setup)),
+        geometry_(make_scene_geometry(max_pole_)),
+        context_(setup.width, setup.height),
+        target_(setup.width, setup.height, setup.msaa_samples),
+        scene_(geometry_, shapes_),
+        overlay_(text_) {
+    if (setup.runs.empty()) throw std::invalid_argument("SceneSetup has no runs");
+  }
+
+  // GL objects are deleted in the context that made them: make it current
+  // before the members go (another renderer's context may be current).
+  ~OsmesaRenderer() override {
+    try {
+      context_.make_current();
+    } catch (const std::exception&) {
+      // Nothing to do: the context goes anyway.
+    }
+  }
+  OsmesaRenderer(const OsmesaRenderer&) = delete;
+  OsmesaRenderer& operator=(const OsmesaRenderer&) = delete;
+
+  const Image& render(const FrameState& frame) override {
+    if (frame.poses.size() != setup_.runs.size()) {
+      throw std::invalid_argument("FrameState has " + std::to_string(frame.poses.size()) +
+                                  " poses for " + std::to_string(setup_.runs.size()) + " runs");
+    }
+    context_.make_current();
+    target_.bind();
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(palette::kHorizon.r, palette::kHorizon.g, palette::kHorizon.b, 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+    if (setup_.layout == Layout::kOverlay || setup_.runs.size() == 1) {
+      draw_viewport({0, 0, setup_.width, setup_.height}, frame, 0, true);
+    } else {
+      const auto tiles = tile_viewports(setup_.width, setup_.height, setup_.runs.size());
+      for (std::size_t i = 0; i < tiles.size(); ++i) draw_viewport(tiles[i], frame, i, false);
+      draw_separators(tiles);
+    }
+    target_.read_rgb(image_);
+    return image_;
+  }
+
+ private:
+  static double max_pole_length(const SceneSetup& setup) {
+    double m = 0.0;
+    for (const RunStyle& r : setup.runs) m = std::max(m, r.pole_length);
+    return m;
+  }
+
+  // Draws run `primary` (and, if `overlay_all`, every other run as a ghost).
+  void draw_viewport(const Viewport& vp, const FrameState& frame, std::size_t primary,
+                     bool overlay_all) {
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glScissor(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT);
+
+    const RunPose& pose = frame.poses[primary];
+    View view;
+    view.aspect = static_cast<double>(vp.width) / vp.height;
+    view.framing = frame_camera(geometry_, max_pole_, view.aspect);
+    const bool follow = setup_.camera == CameraMode::kFollow;
+    view.camera_x = follow ? pose.x : setup_.fixed_camera_x;
+    // 180-degree shutter: the exposure is half the frame interval.
+    view.frame_step = frame.frame_step;
+    view.ground_blur = follow ? 0.5 * std::fabs(pose.x_dot) * frame.frame_step : 0.0;
+
+    scene_.begin(view);
+    scene_.cart_pole(view, pose, setup_.runs[primary].pole_length, Appearance{});
+    if (overlay_all) {
+      for (std::size_t i = 0; i < frame.poses.size(); ++i) {
+        if (i == primary) continue;
+        Appearance ghost;
+        ghost.ghost = true;
+        ghost.colour = setup_.runs[i].colour;
+        ghost.alpha = 0.45F;
+        scene_.cart_pole(view, frame.poses[i], setup_.runs[i].pole_length, ghost);
+      }
+    }
+    scene_.reference_pole(view, pose.x, pose.theta_ref, setup_.runs[primary].pole_length);
+
+    const float s = text_size_for(vp.height);
+    overlay_.begin(vp.width, vp.height);
+    overlay_.info_panel(setup_.runs[primary], pose, frame.t, s);
+    std::vector<RunStyle> bar_runs{setup_.runs[primary]};
+    std::vector<RunPose> bar_poses{pose};
+    if (overlay_all && setup_.runs.size() > 1) {
+      overlay_.legend(setup_.runs, frame.poses, s);
+      bar_runs = setup_.runs;
+      bar_poses = frame.poses;
+    }
+    const double half_width = view.framing.half_height * view.aspect;
+    overlay_.travel_bar(bar_runs, bar_poses, view.camera_x - half_width,
+                        view.camera_x + half_width, s);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+  }
+
+  void draw_separators(const std::vector<Viewport>& tiles) {
+    glViewport(0, 0, setup_.width, setup_.height);
+    overlay_.begin(setup_.width, setup_.height);
+    const float thickness = std::max(2.0F, static_cast<float>(setup_.height) / 360.0F);
+    for (const Viewport& t : tiles) {
+      const auto x1 = static_cast<float>(t.x + t.width);
+      const auto top = static_cast<float>(setup_.height - t.y - t.height);
+      const auto bottom = static_cast<float>(setup_.height - t.y);
+      if (t.x + t.width < setup_.width) overlay_.line(x1, top, x1, bottom, thickness, palette::kTileSeparator);
+      if (t.y > 0) overlay_.line(static_cast<float>(t.x), bottom, x1, bottom, thickness, palette::kTileSeparator);
+    }
+    glDisable(GL_BLEND);
+  }
+
+  SceneSetup setup_;
+  double max_pole_;
+  SceneGeometry geometry_;
+  // GL objects below need the context: declared after it, destroyed before it.
+  OsmesaContext context_;
+  OffscreenTarget target_;
+  ShapeLibrary shapes_;
+  TextRenderer text_;
+  ScenePainter scene_;
+  OverlayPainter overlay_;
+  Image image_;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> make_osmesa_renderer(const SceneSetup& setup) {
+  return std::make_unique<OsmesaRenderer>(setup);
+}
+
+}  // namespace cartpole

@@ -1,0 +1,395 @@
+#include "scene_painter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "gl_headers.h"
+#include "palette.h"
+
+namespace cartpole {
+
+namespace {
+
+constexpr int kGroundTexels = 512;       // texture side; one texture = one tile
+constexpr double kGroundTile = 1.0;      // tile period [m]
+constexpr double kGroundBand = 5.0;      // band width [m]; bands alternate, period 10 m
+constexpr double kGroundExtent = 300.0;  // ground drawn to +-300 m around the camera
+constexpr double kGroundFar = 200.0;     // and 200 m behind the rail [m]
+constexpr double kRailTickSpacing = 0.5; // [m]
+
+void colour(const Rgb& c, float alpha = 1.0F) { glColor4f(c.r, c.g, c.b, alpha); }
+
+double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+// Tile pattern: light base, thin lines every 1/4 tile, a darker tile edge.
+std::vector<std::uint8_t> ground_pattern(float mean[3]) {
+  std::vector<std::uint8_t> texels(kGroundTexels * kGroundTexels * 3);
+  const auto line_distance = [](int i, int period) {
+    const int r = i % period;
+    return std::min(r, period - r);
+  };
+  double sum[3] = {0.0, 0.0, 0.0};
+  for (int v = 0; v < kGroundTexels; ++v) {
+    for (int u = 0; u < kGroundTexels; ++u) {
+      Rgb c = palette::kGround;
+      if (line_distance(u, kGroundTexels / 4) < 2 || line_distance(v, kGroundTexels / 4) < 2) {
+        c = palette::kGroundMinor;
+      }
+      if (line_distance(u, kGroundTexels) < 4 || line_distance(v, kGroundTexels) < 4) {
+        c = palette::kGroundMajor;
+      }
+      std::uint8_t* p = &texels[(static_cast<std::size_t>(v) * kGroundTexels + u) * 3];
+      const float rgb[3] = {c.r, c.g, c.b};
+      for (int k = 0; k < 3; ++k) {
+        p[k] = static_cast<std::uint8_t>(std::lround(rgb[k] * 255.0F));
+        sum[k] += p[k];
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    mean[k] = static_cast<float>(sum[k] / (255.0 * kGroundTexels * kGroundTexels));
+  }
+  return texels;
+}
+
+// Opacity of a pattern of `period` [m] blurred over `blur` [m].
+float pattern_contrast(double blur, double period) {
+  return static_cast<float>(std::clamp(1.0 - blur / period, 0.0, 1.0));
+}
+
+}  // namespace
+
+ScenePainter::ScenePainter(const SceneGeometry& geometry, const ShapeLibrary& shapes)
+    : g_(geometry), shapes_(shapes) {
+  const std::vector<std::uint8_t> texels = ground_pattern(ground_mean_);
+  glGenTextures(1, &ground_texture_);
+  glBindTexture(GL_TEXTURE_2D, ground_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, kGroundTexels, kGroundTexels, 0, GL_RGB,
+               GL_UNSIGNED_BYTE, texels.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  // No anisotropic filtering: llvmpipe supports it, but even 2x makes a
+  // 640x480 frame ~20x slower (measured: 3.5 ms -> 70 ms); trilinear plus
+  // the distance fog is enough for a ground seen at a grazing angle.
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+ScenePainter::~ScenePainter() { glDeleteTextures(1, &ground_texture_); }
+
+void ScenePainter::begin(const View& view) {
+  sky();
+
+  const CameraFraming& f = view.framing;
+  const double near_plane = 0.1;
+  const double far_plane = kGroundFar + f.distance + 50.0;
+  const double top = near_plane * std::tan(0.5 * f.fov_y);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-top * view.aspect, top * view.aspect, -top, top, near_plane, far_plane);
+  // Level camera in front of the pole plane, looking along -z.
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslated(0.0, -f.eye_height, -(g_.pole_plane_z + f.distance));
+
+  const GLfloat fog_colour[4] = {palette::kHorizon.r, palette::kHorizon.g, palette::kHorizon.b,
+                                 1.0F};
+  glEnable(GL_FOG);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogfv(GL_FOG_COLOR, fog_colour);
+  glFogf(GL_FOG_START, static_cast<GLfloat>(f.distance + 4.0));
+  glFogf(GL_FOG_END, static_cast<GLfloat>(f.distance + 90.0));
+
+  // Key light from the upper right front, a weak fill from the camera.
+  const GLfloat key_position[4] = {0.45F, 0.9F, 0.65F, 0.0F};
+  const GLfloat key_diffuse[4] = {0.70F, 0.70F, 0.68F, 1.0F};
+  const GLfloat fill_position[4] = {-0.3F, 0.2F, 1.0F, 0.0F};
+  const GLfloat fill_diffuse[4] = {0.22F, 0.22F, 0.24F, 1.0F};
+  const GLfloat ambient[4] = {0.36F, 0.36F, 0.38F, 1.0F};
+  const GLfloat black[4] = {0.0F, 0.0F, 0.0F, 1.0F};
+  glLightfv(GL_LIGHT0, GL_POSITION, key_position);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, key_diffuse);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, black);
+  glLightfv(GL_LIGHT1, GL_POSITION, fill_position);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, fill_diffuse);
+  glLightfv(GL_LIGHT1, GL_SPECULAR, black);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_LIGHT1);
+  glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+
+  ground(view);
+  rail(view);
+}
+
+void ScenePainter::sky() {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_FOG);
+  glBegin(GL_QUADS);
+  colour(palette::kHorizon);
+  glVertex2f(0.0F, 0.0F);
+  glVertex2f(1.0F, 0.0F);
+  glVertex2f(1.0F, 0.5F);  // the level camera puts the horizon at mid-height
+  glVertex2f(0.0F, 0.5F);
+  glVertex2f(0.0F, 0.5F);
+  glVertex2f(1.0F, 0.5F);
+  colour(palette::kSkyTop);
+  glVertex2f(1.0F, 1.0F);
+  glVertex2f(0.0F, 1.0F);
+  glEnd();
+}
+
+void ScenePainter::ground(const View& view) {
+  // Drawn first, without depth: nothing in the scene is below it.
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_LIGHTING);
+  const double x0 = -kGroundExtent;
+  const double x1 = kGroundExtent;
+  const double z0 = -kGroundFar;
+  const double z1 = g_.pole_plane_z + view.framing.distance + 1.0;
+  // s = world x / tile, reduced by an integer to keep float precision.
+  const double s_offset = view.camera_x / kGroundTile - std::floor(view.camera_x / kGroundTile);
+
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, ground_texture_);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glBegin(GL_QUADS);
+  const auto vertex = [&](double x, double z) {
+    glTexCoord2d(x / kGroundTile + s_offset, z / kGroundTile);
+    glVertex3d(x, 0.0, z);
+  };
+  vertex(x0, z1);
+  vertex(x1, z1);
+  vertex(x1, z0);
+  vertex(x0, z0);
+  glEnd();
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glDisable(GL_TEXTURE_2D);
+
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Motion blur of the tile pattern: cover it with its own mean colour.
+  const float tile_blur = 1.0F - pattern_contrast(view.ground_blur, kGroundTile);
+  if (tile_blur > 0.0F) {
+    glColor4f(ground_mean_[0], ground_mean_[1], ground_mean_[2], tile_blur);
+    glBegin(GL_QUADS);
+    glVertex3d(x0, 0.0, z1);
+    glVertex3d(x1, 0.0, z1);
+    glVertex3d(x1, 0.0, z0);
+    glVertex3d(x0, 0.0, z0);
+    glEnd();
+  }
+  // Bands: every other 5 m slightly darker, fading with a 10 m period.
+  const float band_alpha = 0.07F * pattern_contrast(view.ground_blur, 2.0 * kGroundBand);
+  if (band_alpha > 0.0F) {
+    glColor4f(0.0F, 0.0F, 0.0F, band_alpha);
+    glBegin(GL_QUADS);
+    const double first = std::floor((view.camera_x + x0) / (2.0 * kGroundBand));
+    const double last = std::ceil((view.camera_x + x1) / (2.0 * kGroundBand));
+    for (double k = first; k <= last; k += 1.0) {
+      const double a = std::max(x0, k * 2.0 * kGroundBand - view.camera_x);
+      const double b = std::min(x1, k * 2.0 * kGroundBand + kGroundBand - view.camera_x);
+      if (b <= a) continue;
+      glVertex3d(a, 0.0, z1);
+      glVertex3d(b, 0.0, z1);
+      glVertex3d(b, 0.0, z0);
+      glVertex3d(a, 0.0, z0);
+    }
+    glEnd();
+  }
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+}
+
+void ScenePainter::rail(const View& view) {
+  glEnable(GL_LIGHTING);
+  const double half_view = view.framing.half_height * view.aspect *
+                           (1.0 + g_.pole_plane_z / view.framing.distance) + 1.0;
+  const double rail_y = g_.rail_top - 0.5 * g_.rail_thickness;
+  colour(palette::kRail);
+  shapes_.box(0.0, rail_y, 0.0, 2.0 * kGroundExtent, g_.rail_thickness, g_.rail_depth);
+
+  // Supports every post_spacing metres, with a foot plate. A post of width
+  // w that moves `blur` during the exposure is, box-filtered, a smear of
+  // width w + blur at opacity w / (w + blur).
+  const double post_bottom_height = g_.rail_top - g_.rail_thickness;
+  const double post_width = 0.05;
+  const double smear = post_width + view.ground_blur;
+  const auto post_alpha = static_cast<float>(post_width / smear);
+  const bool blurred = post_alpha < 0.98F;
+  if (blurred) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+  }
+  colour(palette::kPost, blurred ? post_alpha : 1.0F);
+  const double first = std::floor((view.camera_x - half_view - 40.0) / g_.post_spacing);
+  const double last = std::ceil((view.camera_x + half_view + 40.0) / g_.post_spacing);
+  for (double k = first; k <= last; k += 1.0) {
+    const double x = k * g_.post_spacing - view.camera_x;
+    shapes_.box(x, 0.5 * post_bottom_height, -0.02, blurred ? smear : post_width,
+                post_bottom_height, post_width);
+    shapes_.box(x, 0.006, -0.02, 0.16 + (blurred ? view.ground_blur : 0.0), 0.012, 0.16);
+  }
+  if (blurred) {
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  // Tick marks on the rail's front face: the finest motion cue, faded by blur.
+  const float tick_alpha = pattern_contrast(view.ground_blur, kRailTickSpacing);
+  if (tick_alpha > 0.0F) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    colour(palette::kRailTick, tick_alpha);
+    const double t_first = std::floor((view.camera_x - half_view) / kRailTickSpacing);
+    const double t_last = std::ceil((view.camera_x + half_view) / kRailTickSpacing);
+    for (double k = t_first; k <= t_last; k += 1.0) {
+      const double x = k * kRailTickSpacing - view.camera_x;
+      const bool metre = std::fmod(std::fabs(k), 2.0) < 0.5;
+      const double h = (metre ? 0.8 : 0.45) * g_.rail_thickness;
+      shapes_.box(x, g_.rail_top - 0.5 * h, 0.5 * g_.rail_depth + 0.001, 0.006, h, 0.002);
+    }
+    glDisable(GL_BLEND);
+  }
+}
+
+template <typename Draw>
+void ScenePainter::as_ghost(const Rgb& c, float alpha, Draw draw) {
+  // Two passes: depth of the ghost's nearest surfaces first, then colour
+  // only where that depth is met, so each pixel is tinted once. The
+  // polygon offset keeps ghosts behind the solid cart-pole they overlap.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(2.0F, 8.0F);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  draw();
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDisable(GL_COLOR_MATERIAL);
+  const GLfloat material[4] = {c.r, c.g, c.b, alpha};
+  glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, material);
+  draw();
+  glEnable(GL_COLOR_MATERIAL);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void ScenePainter::cart_pole(const View& view, const RunPose& pose, double pole_length,
+                             const Appearance& appearance) {
+  const double x_rel = pose.x - view.camera_x;
+  blur_ = 0.5 * std::fabs(pose.x_dot) * view.frame_step;
+  glEnable(GL_LIGHTING);
+  if (appearance.ghost) {
+    as_ghost(appearance.colour, appearance.alpha, [&] {
+      cart(x_rel, pose.x, true);
+      pole(x_rel, pose.theta, pole_length);
+      pivot(x_rel);
+    });
+    return;
+  }
+  cart(x_rel, pose.x, false);
+  colour(palette::kPole);
+  pole(x_rel, pose.theta, pole_length);
+  pivot(x_rel);
+}
+
+void ScenePainter::reference_pole(const View& view, double x, double theta_ref,
+                                  double pole_length) {
+  if (!std::isfinite(theta_ref)) return;
+  glEnable(GL_LIGHTING);
+  as_ghost(palette::kReference, palette::kReferenceAlpha,
+           [&] { pole(x - view.camera_x, theta_ref, pole_length); });
+}
+
+void ScenePainter::cart(double x_rel, double x_world, bool ghost) {
+  const double body_y = g_.cart_bottom + 0.5 * g_.cart_height;
+  if (!ghost) colour(palette::kCart);
+  shapes_.box(x_rel, body_y, 0.0, g_.cart_width, g_.cart_height, g_.cart_depth);
+  if (!ghost) colour(palette::kCartTrim);
+  shapes_.box(x_rel, g_.cart_bottom + 0.06 * g_.cart_height, 0.0, g_.cart_width + 0.006,
+              0.12 * g_.cart_height, g_.cart_depth + 0.006);
+
+  // Wheels on the front and back faces, standing on the rail; they roll
+  // (rotation -x / r about z) so slow motion is visible on the cart itself.
+  const double r = g_.wheel_radius;
+  const double wheel_y = g_.rail_top + r;
+  const double wheel_z = 0.5 * g_.cart_depth + 0.5 * g_.wheel_thickness;
+  const double roll = -degrees(x_world / r);
+  // The spoke looks the same every half turn: fade it as the wheel turns
+  // through more of that during one exposure.
+  const float spoke_alpha =
+      static_cast<float>(std::clamp(1.0 - (blur_ / r) / std::numbers::pi, 0.0, 1.0));
+  for (const double side : {-1.0, 1.0}) {
+    for (const double along : {-0.34, 0.34}) {
+      const double wx = x_rel + along * g_.cart_width;
+      const double wz = side * wheel_z;
+      if (!ghost) colour(palette::kTyre);
+      shapes_.cylinder_z(wx, wheel_y, wz, r, g_.wheel_thickness);
+      if (ghost || side < 0.0) continue;
+      colour(palette::kHub);
+      shapes_.cylinder_z(wx, wheel_y, wz + 0.5 * g_.wheel_thickness, 0.42 * r, 0.004);
+      if (spoke_alpha <= 0.0F) continue;
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      colour(palette::kHub, spoke_alpha);
+      glPushMatrix();
+      glTranslated(wx, wheel_y, wz + 0.5 * g_.wheel_thickness + 0.002);
+      glRotated(std::fmod(roll, 360.0), 0.0, 0.0, 1.0);
+      shapes_.box(0.0, 0.0, 0.0, 1.7 * r, 0.18 * r, 0.003);
+      glPopMatrix();
+      glDisable(GL_BLEND);
+    }
+  }
+}
+
+void ScenePainter::pole(double x_rel, double theta, double pole_length) {
+  // Rotating +y by theta counter-clockwise about +z puts the tip at
+  // (-sin theta, cos theta) * 2l: the project's convention.
+  glPushMatrix();
+  glTranslated(x_rel, g_.pivot_height, g_.pole_plane_z);
+  glRotated(degrees(theta), 0.0, 0.0, 1.0);
+  shapes_.cylinder_y(g_.pole_radius, pole_length);
+  glPopMatrix();
+}
+
+void ScenePainter::pivot(double x_rel) {
+  const double face_z = 0.5 * g_.cart_depth;
+  const double axle_length = g_.pole_plane_z - face_z;
+  const bool tinted = glIsEnabled(GL_COLOR_MATERIAL) == GL_TRUE;
+  if (tinted) colour(palette::kHub);
+  shapes_.cylinder_z(x_rel, g_.pivot_height, face_z + 0.5 * axle_length, 0.35 * g_.pole_radius + 0.004,
+                     axle_length);
+  if (tinted) colour(palette::kPivot);
+  shapes_.cylinder_z(x_rel, g_.pivot_height, g_.pole_plane_z, 1.9 * g_.pole_radius,
+                     3.0 * g_.pole_radius);
+  if (tinted) colour(palette::kPivotCentre);
+  shapes_.sphere(x_rel, g_.pivot_height, g_.pole_plane_z + 1.5 * g_.pole_radius,
+                 0.55 * g_.pole_radius);
+}
+
+}  // namespace cartpole
