@@ -1,0 +1,59 @@
+#pragma once
+// VideoWriter: H.264 MP4 through the ffmpeg program. In: RGB frames of the
+// size given at construction (both sides even, as yuv420p needs). Out: the
+// MP4 at `path`, encoded into "<path>.tmp" and renamed by finish(); on any
+// failure the .tmp is removed and nothing appears at `path`.
+//
+// ffmpeg is started with an argument vector (posix_spawnp, no shell) as
+//   ffmpeg -f rawvideo -pixel_format rgb24 -video_size WxH -framerate F -i pipe:0
+//          -c:v libx264 -preset veryfast -crf C -pix_fmt yuv420p -f mp4 <path>.tmp
+// and its stderr goes to "<path>.log", quoted in the error if it fails.
+
+#include <memory>
+#include <string>
+
+#include "cartpole/render/image.h"
+#include "cartpole/render/subprocess.h"
+
+namespace cartpole {
+
+struct VideoSettings {
+  int width = 0;      // [px], even
+  int height = 0;     // [px], even
+  double fps = 60.0;  // [1/s]
+  int crf = 18;       // x264 quality, 0..51 (lower is better)
+  std::string ffmpeg_program = "ffmpeg";
+};
+
+class VideoWriter {
+ public:
+  // Starts ffmpeg. Throws InputError saying how to install ffmpeg when the
+  // program is not found.
+  VideoWriter(const VideoSettings& settings, std::string path);
+  // Without finish(): stops ffmpeg and removes the partial file.
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  // Sends one frame. Throws std::runtime_error (with ffmpeg's log) if
+  // ffmpeg has stopped reading.
+  void write(const Image& frame);
+  // Ends the stream, waits for ffmpeg and renames the file into place.
+  // Throws std::runtime_error with ffmpeg's log if it failed.
+  void finish();
+  [[nodiscard]] std::size_t frames_written() const { return frames_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& what);
+  void discard();
+
+  VideoSettings settings_;
+  std::string path_;
+  std::string tmp_path_;
+  std::string log_path_;
+  std::unique_ptr<Subprocess> ffmpeg_;
+  std::size_t frames_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace cartpole

@@ -1,0 +1,149 @@
+#include "cartpole/render/render_runs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <thread>
+
+#include "cartpole/render/frame_sampler.h"
+#include "cartpole/render/png_sequence_writer.h"
+#include "cartpole/render/renderer.h"
+#include "cartpole/render/video_writer.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void make_output_directory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw InputError("--out " + dir.string() + ": cannot create the directory (" + ec.message() + ")");
+  }
+}
+
+// frame_NNNNNN.png left from an earlier, longer render would make the
+// sequence look longer than it is.
+void remove_stale_frames(const fs::path& dir, std::size_t count) {
+  const std::regex pattern(R"(frame_(\d{6,})\.png(\.tmp)?)");
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    std::smatch match;
+    const std::string name = entry.path().filename().string();
+    if (!std::regex_match(name, match, pattern)) continue;
+    if (match[2].matched || std::stoull(match[1].str()) > count) fs::remove(entry.path(), ec);
+  }
+}
+
+int png_threads(const RenderOptions& options) {
+  if (options.png_threads > 0) return options.png_threads;
+  return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+}
+
+}  // namespace
+
+SceneSetup make_scene_setup(const std::vector<RunToRender>& runs, const RenderOptions& options,
+                            double t0, double t1) {
+  SceneSetup setup;
+  setup.width = options.width;
+  setup.height = options.height;
+  setup.msaa_samples = options.msaa_samples;
+  setup.layout = options.layout;
+  setup.camera = options.camera;
+  setup.fixed_camera_x = options.fixed_camera_x;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunToRender& run = runs[i];
+    RunStyle style;
+    style.title = run.controller.empty() ? run.name : run.controller;
+    style.subtitle = run.plant;
+    style.pole_length = run.pole_length;
+    style.colour = run_colour(i);
+    const Trajectory& tr = run.trajectory;
+    style.t_end = tr.column(Column::kT).back();
+    if (run.status != "ok") style.end_note = run.status;
+    // Travel within the window: the sampled ends plus every row inside.
+    const double a = sample_pose(tr, t0).x;
+    const double b = sample_pose(tr, t1).x;
+    style.x_min = std::min(a, b);
+    style.x_max = std::max(a, b);
+    for (std::size_t r = 0; r < tr.rows(); ++r) {
+      const double t = tr.get(r, Column::kT);
+      if (t < t0 || t > t1) continue;
+      style.x_min = std::min(style.x_min, tr.get(r, Column::kX));
+      style.x_max = std::max(style.x_max, tr.get(r, Column::kX));
+    }
+    setup.runs.push_back(std::move(style));
+  }
+  return setup;
+}
+
+RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptions& options,
+                         const std::string& out_dir) {
+  validate_render_options(options);
+  if (runs.empty()) throw InputError("RUN_DIR: give at least one run folder");
+  double data_t0 = 0.0, data_t1 = 0.0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    validate_run_trajectory(runs[i].trajectory, "run " + runs[i].name);
+    const auto& t = runs[i].trajectory.column(Column::kT);
+    data_t0 = i == 0 ? t.front() : std::min(data_t0, t.front());
+    data_t1 = i == 0 ? t.back() : std::max(data_t1, t.back());
+  }
+  const FrameClock clock = make_frame_clock(options, data_t0, data_t1);
+  const double t1 = clock.time(clock.count - 1);
+
+  RenderReport report;
+  report.t0 = clock.t0;
+  report.t1 = t1;
+  const fs::path out(out_dir);
+  make_output_directory(out);
+
+  // Start ffmpeg first: a missing program fails before any work.
+  std::unique_ptr<VideoWriter> video;
+  if (options.write_video) {
+    VideoSettings settings;
+    settings.width = options.width;
+    settings.height = options.height;
+    settings.fps = options.fps;
+    settings.crf = options.video_crf;
+    settings.ffmpeg_program = options.ffmpeg_program;
+    report.video_path = (out / "video.mp4").string();
+    video = std::make_unique<VideoWriter>(settings, report.video_path);
+  }
+  std::unique_ptr<PngSequenceWriter> frames;
+  if (options.write_frames) {
+    const fs::path dir = out / "frames";
+    make_output_directory(dir);
+    report.frames_dir = dir.string();
+    frames = std::make_unique<PngSequenceWriter>(report.frames_dir, png_threads(options));
+  }
+
+  const std::unique_ptr<Renderer> renderer =
+      make_osmesa_renderer(make_scene_setup(runs, options, clock.t0, t1));
+  FrameState frame;
+  frame.frame_step = clock.step;
+  frame.poses.resize(runs.size());
+  for (std::size_t k = 0; k < clock.count; ++k) {
+    frame.t = clock.time(k);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      frame.poses[i] = sample_pose(runs[i].trajectory, frame.t);
+    }
+    const Image& image = renderer->render(frame);
+    if (video) video->write(image);
+    if (frames) frames->push(k + 1, image);
+  }
+  if (frames) {
+    frames->finish();
+    remove_stale_frames(report.frames_dir, clock.count);
+  }
+  if (video) video->finish();
+  report.frames = clock.count;
+  return report;
+}
+
+}  // namespace cartpole
