@@ -40,5 +40,6 @@ endif()
 
 # One file per module; each defines its library and its tests.
 include(cmake/core.cmake)
+include(cmake/render.cmake)
 include(cmake/bullet.cmake)
 include(cmake/cli.cmake)

@@ -1,0 +1,66 @@
+# cartpole_render: offscreen rendering of saved rollouts (OSMesa llvmpipe),
+# PNG frames (stb_image_write) and MP4 video (the ffmpeg program).
+#
+# Link OSMesa only. libGL must not come before it on the link line: gl*
+# symbols would then bind to libGL's dispatcher, which has no context, and
+# every draw call would silently do nothing (tests/test_render_osmesa.cpp
+# keeps a probe program linked that way to prove the runtime check catches it).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(cartpole_render STATIC
+  src/render/camera.cpp
+  src/render/frame_sampler.cpp
+  src/render/gl_shapes.cpp
+  src/render/gl_text.cpp
+  src/render/number_format.cpp
+  src/render/offscreen_target.cpp
+  src/render/osmesa_context.cpp
+  src/render/osmesa_renderer.cpp
+  src/render/overlay_painter.cpp
+  src/render/png_sequence_writer.cpp
+  src/render/render_options.cpp
+  src/render/render_runs.cpp
+  src/render/run_colour.cpp
+  src/render/run_loader.cpp
+  src/render/scene_painter.cpp
+  src/render/subprocess.cpp
+  src/render/video_writer.cpp
+)
+target_link_libraries(cartpole_render
+  PUBLIC cartpole_core
+  PRIVATE PkgConfig::OSMESA PkgConfig::STB Threads::Threads)
+
+# `cartpole render ...`: the CLI11 subcommand, kept apart so the library
+# does not depend on CLI11.
+add_library(cartpole_render_cli STATIC src/cli/render_command.cpp)
+target_include_directories(cartpole_render_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(cartpole_render_cli PUBLIC cartpole_render CLI11::CLI11)
+
+if(CARTPOLE_BUILD_TESTS)
+  add_executable(test_render
+    tests/test_render_cli.cpp
+    tests/test_render_options.cpp
+    tests/test_render_osmesa.cpp
+    tests/test_render_outputs.cpp
+    tests/test_render_scene.cpp
+    tests/test_render_support.cpp
+    tests/test_render_text.cpp
+  )
+  target_link_libraries(test_render PRIVATE cartpole_render_cli PkgConfig::OSMESA PkgConfig::STB
+                                            GTest::gtest_main)
+  # White-box tests of the text and overlay code use the private headers.
+  target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+  # The wrong link order on purpose: libGL before libOSMesa.
+  add_executable(test_render_link_probe tests/test_render_link_probe.cpp)
+  target_link_libraries(test_render_link_probe PRIVATE -lGL cartpole_render PkgConfig::OSMESA)
+  add_dependencies(test_render test_render_link_probe)
+  target_compile_definitions(test_render PRIVATE
+    CARTPOLE_RENDER_LINK_PROBE="$<TARGET_FILE:test_render_link_probe>")
+  gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
+endif()
+
+if(CARTPOLE_BUILD_BENCH)
+  add_executable(bench_render bench/bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE cartpole_render benchmark::benchmark)
+endif()
