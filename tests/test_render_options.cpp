@@ -90,7 +90,7 @@ TEST(FrameClock, RejectsEmptyOutsideOrHugeWindows) {
   o.t0 = std::nullopt;
   o.t1 = std::nullopt;
   o.speed = 1e-4;
-  expect_input_error([&] { (void)make_frame_clock(o, 0.0, 10.0); }, {"--fps/--speed", "at most"});
+  expect_input_error([&] { (void)make_frame_clock(o, 0.0, 10.0); }, {"--t0/--t1", "--speed", "at most"});
 }
 
 TEST(SamplePose, InterpolatesLinearlyAndHoldsTheEnds) {
@@ -162,6 +162,26 @@ TEST(LoadRun, BadRunFoldersAreClearErrors) {
   expect_input_error([&] { (void)load_run(dir); }, {"trajectory.csv", "t must increase", "row 2"});
   write_file_atomically(dir + "/trajectory.csv", "t,x,theta\n0,0,\n");
   expect_input_error([&] { (void)load_run(dir); }, {"theta is missing"});
+}
+
+TEST(LoadRun, ARunWithoutCartPositionIsDrawnAtRest) {
+  // The "paper" plant models theta only: x and x_dot are empty in every row.
+  test::TempDir tmp;
+  const std::string dir = tmp.path() + "/run";
+  test::write_run_dir(dir, test::constant_trajectory({}));
+  write_file_atomically(dir + "/trajectory.csv", "t,x,x_dot,theta\n0,,,0.3\n0.05,,,0.2\n0.1,,,0.1\n");
+  const RunToRender run = load_run(dir);
+  EXPECT_FALSE(has_cart_position(run.trajectory));
+  EXPECT_EQ(sample_pose(run.trajectory, 0.07).x, 0.0);
+  RenderOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.write_video = false;
+  o.write_frames = true;
+  EXPECT_EQ(render_runs({run}, o, tmp.path() + "/out").frames, 7U);
+
+  write_file_atomically(dir + "/trajectory.csv", "t,x,theta\n0,0,0\n0.1,,0\n");
+  expect_input_error([&] { (void)load_run(dir); }, {"x is missing", "row 2", "every row or in none"});
 }
 
 TEST(RenderRuns, ValidatesBeforeWritingAnything) {

@@ -8,18 +8,30 @@
 
 namespace cartpole {
 
+namespace {
+
+// "[a, b] s"
+std::string interval(double a, double b) {
+  std::string s = "[";
+  s += format_number(a);
+  s += ", ";
+  s += format_number(b);
+  s += "] s";
+  return s;
+}
+
+}  // namespace
+
 FrameClock make_frame_clock(const RenderOptions& options, double data_t0, double data_t1) {
   const double t0 = options.t0.value_or(data_t0);
   const double t1 = options.t1.value_or(data_t1);
-  const std::string window = "[" + format_number(t0) + ", " + format_number(t1) + "] s";
+  const std::string window = "--t0/--t1: the window " + interval(t0, t1);
+  const std::string data = interval(data_t0, data_t1);
   if (!(t0 < t1)) {
-    throw InputError("--t0/--t1: the window " + window +
-                     " is empty; need t0 < t1 (the trajectory covers [" + format_number(data_t0) +
-                     ", " + format_number(data_t1) + "] s)");
+    throw InputError(window + " is empty; need t0 < t1 (the trajectory covers " + data + ")");
   }
   if (t1 < data_t0 || t0 > data_t1) {
-    throw InputError("--t0/--t1: the window " + window + " lies outside the trajectory's [" +
-                     format_number(data_t0) + ", " + format_number(data_t1) + "] s");
+    throw InputError(window + " lies outside the trajectory's " + data);
   }
   FrameClock clock;
   clock.t0 = t0;
@@ -27,10 +39,11 @@ FrameClock make_frame_clock(const RenderOptions& options, double data_t0, double
   // 1e-9 absorbs rounding so that a window of exactly n steps gives n + 1 frames.
   const double frames = std::floor((t1 - t0) / clock.step + 1e-9) + 1.0;
   if (frames > kMaxFrames) {
-    throw InputError("--fps/--speed: the window " + window + " at " + format_number(options.fps) +
-                     " frames/s and speed " + format_number(options.speed) + " needs " +
-                     format_number(frames) + " frames; at most " + format_number(kMaxFrames) +
-                     " are allowed");
+    std::string message = window;
+    message += " at " + format_number(options.fps) + " frames/s and --speed ";
+    message += format_number(options.speed) + " needs " + format_number(frames);
+    message += " frames; at most " + format_number(kMaxFrames) + " are allowed";
+    throw InputError(message);
   }
   clock.count = static_cast<std::size_t>(frames);
   return clock;
@@ -63,6 +76,7 @@ RunPose sample_pose(const Trajectory& trajectory, double t) {
 
   RunPose pose;
   pose.x = value(Column::kX);
+  if (!std::isfinite(pose.x)) pose.x = 0.0;
   pose.x_dot = value(Column::kXDot);
   if (!std::isfinite(pose.x_dot)) pose.x_dot = 0.0;
   pose.theta = value(Column::kTheta);

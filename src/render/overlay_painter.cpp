@@ -107,8 +107,10 @@ void OverlayPainter::info_panel(const RunStyle& style, const RunPose& pose, doub
       {"\xCE\xB8", format_degrees(pose.theta)},
       {"\xCE\xB8 ref", format_degrees(pose.theta_ref), true},
       {"u", format_signed(pose.u, 1, " N")},
-      {"x", format_signed(pose.x, x_abs < 100.0 ? 3 : 1, " m")},
-      {"v", format_signed(pose.x_dot, v_abs < 100.0 ? 2 : 1, " m/s")},
+      {"x", style.has_cart_position ? format_signed(pose.x, x_abs < 100.0 ? 3 : 1, " m")
+                                    : "not modelled"},
+      {"v", style.has_cart_position ? format_signed(pose.x_dot, v_abs < 100.0 ? 2 : 1, " m/s")
+                                    : "not modelled"},
   };
   const float margin = std::round(0.8F * s);
   const float pad = std::round(0.75F * s);

@@ -64,6 +64,7 @@ SceneSetup make_scene_setup(const std::vector<RunToRender>& runs, const RenderOp
     style.subtitle = run.plant;
     style.pole_length = run.pole_length;
     style.colour = run_colour(i);
+    style.has_cart_position = has_cart_position(run.trajectory);
     const Trajectory& tr = run.trajectory;
     style.t_end = tr.column(Column::kT).back();
     if (run.status != "ok") style.end_note = run.status;
@@ -74,7 +75,7 @@ SceneSetup make_scene_setup(const std::vector<RunToRender>& runs, const RenderOp
     style.x_max = std::max(a, b);
     for (std::size_t r = 0; r < tr.rows(); ++r) {
       const double t = tr.get(r, Column::kT);
-      if (t < t0 || t > t1) continue;
+      if (t < t0 || t > t1 || !style.has_cart_position) continue;
       style.x_min = std::min(style.x_min, tr.get(r, Column::kX));
       style.x_max = std::max(style.x_max, tr.get(r, Column::kX));
     }

@@ -70,8 +70,16 @@ void read_pole_length(const fs::path& path, RunToRender& run) {
 
 }  // namespace
 
+bool has_cart_position(const Trajectory& trajectory) {
+  for (const double x : trajectory.column(Column::kX)) {
+    if (!std::isnan(x)) return true;
+  }
+  return false;
+}
+
 void validate_run_trajectory(const Trajectory& trajectory, const std::string& source) {
   if (trajectory.rows() == 0) throw InputError(source + ": the trajectory has no rows");
+  const bool has_x = has_cart_position(trajectory);
   const auto& t = trajectory.column(Column::kT);
   const auto& x = trajectory.column(Column::kX);
   const auto& theta = trajectory.column(Column::kTheta);
@@ -82,7 +90,10 @@ void validate_run_trajectory(const Trajectory& trajectory, const std::string& so
       throw InputError(source + ": t must increase strictly, but " + format_number(t[r]) +
                        " follows " + format_number(t[r - 1]) + row);
     }
-    if (!std::isfinite(x[r])) throw InputError(source + ": x is missing or not finite" + row);
+    if (has_x && !std::isfinite(x[r])) {
+      throw InputError(source + ": x is missing or not finite" + row +
+                       " (a run has x in every row or in none)");
+    }
     if (!std::isfinite(theta[r])) {
       throw InputError(source + ": theta is missing or not finite" + row);
     }

@@ -32,7 +32,7 @@ struct FrameClock {
 
 // The state of one run at one frame time.
 struct RunPose {
-  double x = 0.0;          // cart position [m]
+  double x = 0.0;          // cart position [m] (0 when not logged)
   double x_dot = 0.0;      // cart velocity [m/s] (0 when not logged)
   double theta = 0.0;      // pole angle from upright, CCW positive [rad]
   double theta_ref = 0.0;  // reference [rad]; NaN when not logged

@@ -16,8 +16,12 @@ struct RunToRender {
   std::string plant;       // summary.json "plant", e.g. "bullet"
   std::string status;      // summary.json "status", e.g. "ok", "diverged"; may be empty
   double pole_length = 0.5;  // full pole length 2l of the truth [m]
-  Trajectory trajectory;     // t strictly increasing; t, x, theta finite
+  Trajectory trajectory;     // t strictly increasing; t, theta finite; x finite or all NaN
 };
+
+// False when the trajectory has no cart position at all (the "paper" plant
+// models theta only): the cart is then drawn at rest at x = 0.
+[[nodiscard]] bool has_cart_position(const Trajectory& trajectory);
 
 // Default pole length when scenario.toml does not give truth.pole_length [m].
 inline constexpr double kDefaultPoleLength = 0.5;
@@ -28,7 +32,8 @@ inline constexpr double kDefaultPoleLength = 0.5;
 [[nodiscard]] RunToRender load_run(const std::string& run_dir);
 
 // Checks what the renderer relies on: at least one row, t finite and strictly
-// increasing, x and theta finite. `source` names the run in the message.
+// increasing, theta finite, x finite in every row or in none. `source`
+// names the run in the message.
 void validate_run_trajectory(const Trajectory& trajectory, const std::string& source);
 
 }  // namespace cartpole

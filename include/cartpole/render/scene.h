@@ -20,6 +20,7 @@ struct RunStyle {
   std::string subtitle;  // second label part, e.g. the plant name
   double pole_length = 0.5;  // full pole length 2l [m]
   Rgb colour;             // ghost / legend colour in the overlay layout
+  bool has_cart_position = true;  // false: the plant has no x (drawn at rest at x = 0)
   double x_min = 0.0;     // cart travel within the render window [m]
   double x_max = 0.0;
   double t_end = 0.0;     // time of the run's last logged row [s]
