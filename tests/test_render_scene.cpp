@@ -8,6 +8,8 @@
 #include <numbers>
 #include <string>
 
+#include <unistd.h>
+
 #include "cartpole/render/camera.h"
 #include "cartpole/render/png_sequence_writer.h"
 #include "cartpole/render/renderer.h"
@@ -246,7 +248,8 @@ TEST(RenderScene, WritesASampleFrameForInspection) {
   frame.t = 2.35;
   frame.frame_step = 1.0 / 60.0;
   frame.poses = {test::pose_of(a), test::pose_of(b)};
-  const std::string path = ::testing::TempDir() + "cartpole_render_sample.png";
+  const std::string path =
+      ::testing::TempDir() + "cartpole_render_sample_" + std::to_string(::getpid()) + ".png";
   write_file_atomically(path, encode_png(renderer->render(frame)));
   std::printf("sample frame: %s\n", path.c_str());
 }
