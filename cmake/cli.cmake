@@ -13,8 +13,9 @@ add_executable(cartpole
   src/cli/run_command.cpp
   src/cli/compare_command.cpp
   src/cli/validate_command.cpp
+  src/cli/render_after_run.cpp
 )
-target_link_libraries(cartpole PRIVATE cartpole_app CLI11::CLI11)
+target_link_libraries(cartpole PRIVATE cartpole_app cartpole_render_cli CLI11::CLI11)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(CARTPOLE_BUILD_TESTS)

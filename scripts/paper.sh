@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/cartpole validate --out renders/paper/validate
 build/cartpole compare assets/scenarios/paper.toml --controllers aftsmc-do,afotvsmc \
-  --plants paper,exact,bullet --out renders/paper
+  --plants paper,exact,bullet --out renders/paper --video

@@ -1,4 +1,5 @@
 // cartpole compare SCENARIO [--controllers A,B] [--plants P,Q,...] [--set KEY=VALUE]... [--out DIR]
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -7,6 +8,7 @@
 
 #include "cartpole/app/compare.h"
 #include "commands.h"
+#include "render_after_run.h"
 
 namespace cartpole::cli {
 
@@ -18,7 +20,31 @@ struct CompareOptions {
   std::vector<std::string> plants{"paper", "exact", "bullet"};
   std::vector<std::string> overrides;
   std::string out;
+  RenderRequest render;
 };
+
+// The videos of a comparison: the controllers side by side on the engine
+// plant (Bullet when present, else the last plant listed), and for each
+// controller the engine run solid with its other-plant runs as ghosts.
+void render_compare(const CompareSpec& spec, const RenderRequest& request) {
+  const std::string engine(to_string(
+      std::find(spec.plants.begin(), spec.plants.end(), PlantKind::kBullet) != spec.plants.end()
+          ? PlantKind::kBullet
+          : spec.plants.back()));
+  std::vector<std::string> side_by_side;
+  for (ControllerKind c : spec.controllers) {
+    const std::string controller(to_string(c));
+    side_by_side.push_back(spec.out_dir + "/" + controller + "-" + engine);
+    if (spec.plants.size() < 2) continue;
+    std::vector<std::string> model_vs_engine{side_by_side.back()};
+    for (PlantKind p : spec.plants) {
+      if (to_string(p) != engine) model_vs_engine.push_back(spec.out_dir + "/" + controller + "-" + std::string(to_string(p)));
+    }
+    render_run_dirs(model_vs_engine, Layout::kOverlay, request,
+                    spec.out_dir + "/video-" + controller + "-model-vs-engine");
+  }
+  render_run_dirs(side_by_side, Layout::kTiles, request, spec.out_dir + "/video-controllers-" + engine);
+}
 
 int compare(const CompareOptions& o) {
   CompareSpec spec;
@@ -31,6 +57,7 @@ int compare(const CompareOptions& o) {
   spec.out_dir = !o.out.empty() ? o.out
                                 : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare";
   const CompareResult result = run_compare(spec);
+  if (o.render.any()) render_compare(spec, o.render);
   for (const auto& run : result.document["runs"]) {
     std::printf("%-10s %-8s %-9s settling %-8s tail rms |e1| %-10.3g max |u| %.4g N\n",
                 run["controller"].get<std::string>().c_str(), run["plant"].get<std::string>().c_str(),
@@ -59,6 +86,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
   cmd->add_option("--out", options->out, "Output folder (default renders/<scenario>/compare)");
+  add_render_flags(*cmd, options->render);
   cmd->callback([options, &exit_code]() { exit_code = compare(*options); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "cartpole/sim/errors.h"
 #include "commands.h"
+#include "render_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"cartpole: sliding-mode controllers on a cart-pole, analytic and Bullet plants"};
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   cartpole::cli::add_run_command(app, exit_code);
   cartpole::cli::add_compare_command(app, exit_code);
   cartpole::cli::add_validate_command(app, exit_code);
+  cartpole::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

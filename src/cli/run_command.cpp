@@ -11,6 +11,7 @@
 #include "cartpole/sim/rollout.h"
 #include "cartpole/sim/run_output.h"
 #include "commands.h"
+#include "render_after_run.h"
 
 namespace cartpole::cli {
 
@@ -22,6 +23,7 @@ struct RunOptions {
   std::string plant;
   std::vector<std::string> overrides;
   std::string out;
+  RenderRequest render;
 };
 
 int run(const RunOptions& o) {
@@ -40,6 +42,7 @@ int run(const RunOptions& o) {
   const RolloutResult& result = outcome.result;
   const Metrics& metrics = outcome.metrics;
   write_run(out, outcome.scenario, result, outcome.summary);
+  if (o.render.any()) render_run_dirs({out}, Layout::kOverlay, o.render, out);
 
   if (result.status == RolloutStatus::kOk) {
     std::printf("%s on %s: ok, settling %s s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",
@@ -67,6 +70,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--plant", options->plant, "paper | exact | bullet");
   cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
   cmd->add_option("--out", options->out, "Output folder (default renders/<scenario>/<controller>-<plant>)");
+  add_render_flags(*cmd, options->render);
   cmd->callback([options, &exit_code]() { exit_code = run(*options); });
 }
 

@@ -126,6 +126,12 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
 
   const std::unique_ptr<Renderer> renderer =
       make_osmesa_renderer(make_scene_setup(runs, options, clock.t0, t1));
+  // In an overlay a run without a cart (the paper plant) rides on the solid
+  // run's cart, so its pole is compared where the eye is, not left at x = 0.
+  std::vector<bool> rides_on_first(runs.size(), false);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    rides_on_first[i] = options.layout == Layout::kOverlay && !has_cart_position(runs[i].trajectory);
+  }
   FrameState frame;
   frame.frame_step = clock.step;
   frame.poses.resize(runs.size());
@@ -133,6 +139,10 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
     frame.t = clock.time(k);
     for (std::size_t i = 0; i < runs.size(); ++i) {
       frame.poses[i] = sample_pose(runs[i].trajectory, frame.t);
+      if (rides_on_first[i]) {
+        frame.poses[i].x = frame.poses[0].x;
+        frame.poses[i].x_dot = frame.poses[0].x_dot;
+      }
     }
     const Image& image = renderer->render(frame);
     if (video) video->write(image);

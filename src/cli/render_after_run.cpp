@@ -1,0 +1,30 @@
+#include "render_after_run.h"
+
+#include <cstdio>
+
+#include "cartpole/render/render_runs.h"
+#include "cartpole/render/run_loader.h"
+
+namespace cartpole::cli {
+
+void add_render_flags(CLI::App& cmd, RenderRequest& request) {
+  cmd.add_flag("--video", request.video, "Also render video.mp4 (H.264, 1280x720, 60 fps; needs ffmpeg)");
+  cmd.add_flag("--render", request.frames, "Also render PNG frames (frames/frame_000001.png ...)");
+}
+
+void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,
+                     const RenderRequest& request, const std::string& out_dir) {
+  RenderOptions options;
+  options.write_video = request.video;
+  options.write_frames = request.frames;
+  options.layout = layout;
+  std::vector<RunToRender> runs;
+  for (const std::string& dir : run_dirs) runs.push_back(load_run(dir));
+  const RenderReport report = render_runs(runs, options, out_dir);
+  std::printf("rendered %zu frames", report.frames);
+  if (!report.video_path.empty()) std::printf(" -> %s", report.video_path.c_str());
+  if (!report.frames_dir.empty()) std::printf(" -> %s/", report.frames_dir.c_str());
+  std::printf("\n");
+}
+
+}  // namespace cartpole::cli

@@ -1,0 +1,26 @@
+#pragma once
+// `run --video/--render` and `compare --video/--render`: render the run
+// folders just written, with the render command's default options.
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cartpole/render/render_options.h"
+
+namespace cartpole::cli {
+
+struct RenderRequest {
+  bool video = false;   // --video: video.mp4
+  bool frames = false;  // --render: frames/frame_000001.png ...
+  [[nodiscard]] bool any() const { return video || frames; }
+};
+
+// Adds --video and --render to a command.
+void add_render_flags(CLI::App& cmd, RenderRequest& request);
+// Renders `run_dirs` into `out_dir` and prints where the outputs went.
+void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,
+                     const RenderRequest& request, const std::string& out_dir);
+
+}  // namespace cartpole::cli
