@@ -145,11 +145,22 @@ TEST(Cli, ValidatePassesAndPrintsItsTable) {
   EXPECT_NE(bad.err.find("--dt must be in (0, 0.01] s"), std::string::npos);
 }
 
+TEST(Cli, RunRendersFramesInOneGo) {
+  const std::string out = fresh_dir("render");
+  const auto r = run_cli({"run", kPaper, "--plant", "bullet", "--set", "sim.duration=0.25", "--render", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 0.25 s at 60 frames/s: frames at t = 0, 1/60, ..., 15/60.
+  EXPECT_TRUE(fs::exists(out + "/frames/frame_000001.png"));
+  EXPECT_TRUE(fs::exists(out + "/frames/frame_000016.png"));
+  EXPECT_FALSE(fs::exists(out + "/frames/frame_000017.png"));
+  EXPECT_FALSE(fs::exists(out + "/video.mp4"));
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
   const auto top = run_cli({"--help"});
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_NE(top.out.find("run"), std::string::npos);
-  for (const char* cmd : {"run", "compare", "validate"}) {
+  for (const char* cmd : {"run", "compare", "validate", "render"}) {
     const auto help = run_cli({cmd, "--help"});
     EXPECT_EQ(help.exit_code, 0) << cmd;
     EXPECT_NE(help.out.find("--out"), std::string::npos) << cmd;

@@ -9,6 +9,10 @@
 #include "commands.h"
 #include "render_command.h"
 
+// LeakSanitizer hook (CARTPOLE_SANITIZE builds): Mesa keeps a few hundred
+// bytes per destroyed OSMesa context, which is not this program's leak.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+
 int main(int argc, char** argv) {
   CLI::App app{"cartpole: sliding-mode controllers on a cart-pole, analytic and Bullet plants"};
   app.require_subcommand(1);
