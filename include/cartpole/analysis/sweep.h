@@ -1,0 +1,60 @@
+#pragma once
+// A sweep: one scenario, run for each controller on one plant at every point
+// of a SweepSpec. Rollout i is a pure function of (plan, i):
+//   controller c = i / points, point p = i % points (sweep_spec.h),
+//   scenario = base, controller and plant set, then each parameter applied
+//   with apply_override.
+// so results do not depend on the number of threads or on sharding.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cartpole/analysis/progress.h"
+#include "cartpole/analysis/sweep_row.h"
+#include "cartpole/analysis/sweep_spec.h"
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole::analysis {
+
+struct SweepPlan {
+  std::string scenario_path;           // as given on the command line
+  std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the file first
+  Scenario base;                       // the file with the overrides applied, truth resolved
+  std::vector<ControllerKind> controllers;
+  PlantKind plant = PlantKind::kPaper;
+  SweepSpec spec;
+
+  [[nodiscard]] std::size_t rollouts() const { return controllers.size() * spec.points(); }
+};
+
+// "aftsmc-do,afotvsmc" -> the controllers, each once. Throws InputError.
+[[nodiscard]] std::vector<ControllerKind> parse_controller_list(const std::string& text);
+
+// Loads and checks everything before any rollout runs: the scenario file, the
+// overrides, controller and plant names (comma-separated list / one name),
+// and the spec against the base scenario. Throws InputError.
+[[nodiscard]] SweepPlan make_sweep_plan(const std::string& scenario_path,
+                                        const std::vector<std::string>& overrides,
+                                        const std::string& controllers, const std::string& plant,
+                                        SweepSpec spec);
+
+// The "sweep" object of sweep.json: everything needed to repeat the sweep
+// (scenario path, overrides, plant, controllers, parameter keys, spec,
+// point and rollout counts, the resolved base scenario as TOML).
+[[nodiscard]] nlohmann::ordered_json describe_sweep(const SweepPlan& plan);
+
+// Rollout `index` < plan.rollouts(). Values the schema rejects give an
+// "invalid" row; errors of the set-up itself (e.g. a plant this build lacks)
+// are thrown.
+[[nodiscard]] SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index);
+
+// The rollouts of `shard`, in index order, on `jobs` threads.
+[[nodiscard]] std::vector<SweepRow> run_sweep(const SweepPlan& plan, const Shard& shard, unsigned jobs,
+                                              ProgressLine& progress);
+// Indices of the rollouts that `shard` runs.
+[[nodiscard]] std::vector<std::size_t> shard_indices(std::size_t rollouts, const Shard& shard);
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,64 @@
+#pragma once
+// One rollout of a sweep as a row of sweep.csv:
+//   index, controller, <parameter keys...>, status, <metrics...>, stopped_at, duration, reason
+// status is "ok", "diverged" (the rollout stopped itself, see stopped_at and
+// reason) or "invalid" (the parameter values were rejected by the scenario
+// schema; reason says why, no metrics). A missing value is an empty field.
+// Numbers are written as the shortest decimal that parses back to the same
+// double, so a row read back equals the row written, bit for bit.
+//
+// The metrics are those of summary.json (run_output.h), in its order, without
+// settle_band (a setting, not a result); all are "lower is better".
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cartpole::analysis {
+
+// The metric names of this build's summary.json.
+[[nodiscard]] std::vector<std::string> metric_names();
+// Index of `name` in `names`; throws InputError listing them if absent.
+[[nodiscard]] std::size_t metric_index(const std::vector<std::string>& names, std::string_view name);
+
+using MetricValues = std::vector<std::optional<double>>;
+// The values of `names` in a summary.json "metrics" object (null = empty).
+[[nodiscard]] MetricValues metric_values(const nlohmann::ordered_json& summary_metrics,
+                                         const std::vector<std::string>& names);
+
+struct SweepRow {
+  std::size_t index = 0;           // rollout index in the whole (unsharded) sweep
+  std::string controller;          // "aftsmc-do", ...
+  std::vector<double> parameters;  // in the sweep's key order
+  std::string status;              // ok | diverged | invalid
+  MetricValues metrics;            // in the sweep's metric order; empty values for invalid rows
+  std::optional<double> stopped_at;  // [s], diverged rows
+  double duration = 0.0;           // planned run length sim.duration [s]
+  std::string reason;              // why it diverged or was invalid
+
+  // Settling time (metrics[settling]) with "never settled" and "diverged"
+  // counted as the run's duration [s]; empty for invalid rows.
+  [[nodiscard]] std::optional<double> capped_settling_time(std::size_t settling) const;
+};
+
+// Column layout of a sweep.csv.
+struct SweepColumns {
+  std::vector<std::string> keys;     // parameter keys
+  std::vector<std::string> metrics;  // metric names
+};
+
+// The header line (no newline).
+[[nodiscard]] std::string sweep_csv_header(const SweepColumns& columns);
+// One CSV line (no newline).
+[[nodiscard]] std::string sweep_csv_line(const SweepRow& row);
+// Parses a header line; throws InputError naming `where` if it is not one.
+[[nodiscard]] SweepColumns parse_sweep_csv_header(std::string_view line, const std::string& where);
+// Parses a line written by sweep_csv_line. Throws InputError naming `where` (file:line).
+[[nodiscard]] SweepRow parse_sweep_csv_line(std::string_view line, const SweepColumns& columns,
+                                            const std::string& where);
+
+}  // namespace cartpole::analysis

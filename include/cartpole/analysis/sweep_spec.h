@@ -1,0 +1,89 @@
+#pragma once
+// What a sweep varies: grid axes (--grid KEY=LO:HI:N) and random parameters
+// (--random KEY=uniform(LO,HI) | KEY=normal(MU,SD), --samples N, --seed S).
+//
+// Points: the grid is the Cartesian product of its axes (the last axis varies
+// fastest); each grid point is run with `samples` random draws, so a sweep has
+// points() = grid_points() * samples points per controller, and point
+// p = g * samples + k is grid point g with random sample k. Sample k's values
+// come from SampleStream(seed, k), so every grid point and every controller
+// sees the same random draws (common random numbers: differences between
+// controllers are not sampling noise).
+//
+// Keys are scenario keys (as for --set); a key's values are applied to the
+// scenario with apply_override, so the same key names and ranges hold.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole::analysis {
+
+// N points LO, LO + (HI - LO)/(N - 1), ..., HI (inclusive); N = 1 gives LO.
+struct GridAxis {
+  std::string key;
+  double lo = 0.0;
+  double hi = 0.0;
+  std::size_t n = 1;
+  [[nodiscard]] double value(std::size_t i) const;
+};
+
+enum class Distribution { kUniform, kNormal };
+
+// uniform(a, b): [a, b); normal(a, b): mean a, standard deviation b.
+struct RandomParam {
+  std::string key;
+  Distribution distribution = Distribution::kUniform;
+  double a = 0.0;
+  double b = 0.0;
+};
+
+struct SweepSpec {
+  std::vector<GridAxis> grid;
+  std::vector<RandomParam> random;
+  std::uint64_t samples = 1;  // random draws per grid point (>= 1)
+  std::uint64_t seed = 0;     // of the random draws
+
+  [[nodiscard]] std::size_t grid_points() const;  // 1 without axes
+  [[nodiscard]] std::size_t points() const;       // grid_points() * samples
+  // Grid keys in axis order, then random keys: the parameter columns.
+  [[nodiscard]] std::vector<std::string> keys() const;
+  // The values of point p < points(), in keys() order.
+  [[nodiscard]] std::vector<double> point(std::size_t p) const;
+};
+
+// "KEY=LO:HI:N". Throws InputError: "--grid <text>: <what>".
+[[nodiscard]] GridAxis parse_grid_axis(std::string_view text);
+// "KEY=uniform(LO,HI)" or "KEY=normal(MU,SD)". Throws InputError.
+[[nodiscard]] RandomParam parse_random_param(std::string_view text);
+// Checks the spec against a base scenario: distinct keys, samples >= 1,
+// samples > 1 only with random parameters, and every key and end value
+// accepted by apply_override (grid LO and HI; the uniform's LO and HI; the
+// normal's mean). Throws InputError with the same message --set gives.
+void validate_sweep_spec(const SweepSpec& spec, const Scenario& base);
+
+// --shard K/N: this process runs the rollouts with index % N == K - 1.
+struct Shard {
+  std::size_t k = 1;  // 1-based slice
+  std::size_t n = 1;  // number of slices
+  [[nodiscard]] bool contains(std::size_t index) const { return index % n == k - 1; }
+};
+// "K/N" with 1 <= K <= N. Throws InputError.
+[[nodiscard]] Shard parse_shard(std::string_view text);
+
+// Shortest decimal that parses back to the same double ("0.1", "3", "1e-05").
+[[nodiscard]] std::string format_number(double value);
+// Applies "key=format_number(value)" to the scenario (apply_override).
+void apply_parameter(Scenario& scenario, const std::string& key, double value);
+
+[[nodiscard]] nlohmann::ordered_json to_json(const SweepSpec& spec);
+// Inverse of to_json; throws InputError naming `origin` on a malformed spec.
+[[nodiscard]] SweepSpec sweep_spec_from_json(const nlohmann::ordered_json& j, const std::string& origin);
+
+}  // namespace cartpole::analysis

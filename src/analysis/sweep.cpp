@@ -1,0 +1,107 @@
+#include "cartpole/analysis/sweep.h"
+
+#include "cartpole/analysis/parallel.h"
+#include "cartpole/app/plants.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole::analysis {
+
+std::vector<ControllerKind> parse_controller_list(const std::string& text) {
+  std::vector<ControllerKind> kinds;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string name = text.substr(start, comma - start);
+    if (name.empty()) throw InputError("--controllers " + text + ": expected NAME[,NAME...], e.g. aftsmc-do,afotvsmc");
+    const ControllerKind kind = parse_controller_kind(name);
+    for (ControllerKind k : kinds) {
+      if (k == kind) throw InputError("--controllers " + text + ": " + name + " is listed twice");
+    }
+    kinds.push_back(kind);
+    start = comma + 1;
+  }
+  return kinds;
+}
+
+SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<std::string>& overrides,
+                          const std::string& controllers, const std::string& plant, SweepSpec spec) {
+  SweepPlan plan;
+  plan.scenario_path = scenario_path;
+  plan.overrides = overrides;
+  plan.base = load_scenario(scenario_path);
+  for (const std::string& o : overrides) apply_override(plan.base, o);
+  validate_scenario(plan.base, scenario_path);
+  // Once here rather than in every rollout (the URDF parse is serialised).
+  resolve_truth(plan.base);
+  plan.controllers = parse_controller_list(controllers);
+  plan.plant = plant.empty() ? plan.base.sim.plant : parse_plant_kind(plant);
+  validate_sweep_spec(spec, plan.base);
+  plan.spec = std::move(spec);
+  return plan;
+}
+
+nlohmann::ordered_json describe_sweep(const SweepPlan& plan) {
+  nlohmann::ordered_json j;
+  j["scenario"] = plan.scenario_path;
+  j["overrides"] = plan.overrides;
+  j["plant"] = std::string(to_string(plan.plant));
+  j["controllers"] = nlohmann::ordered_json::array();
+  for (ControllerKind c : plan.controllers) j["controllers"].push_back(std::string(to_string(c)));
+  j["parameters"] = plan.spec.keys();
+  j["metrics"] = metric_names();
+  j["spec"] = to_json(plan.spec);
+  j["points_per_controller"] = plan.spec.points();
+  j["rollouts"] = plan.rollouts();
+  j["base_scenario"] = to_toml(plan.base);
+  return j;
+}
+
+SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index) {
+  const std::size_t points = plan.spec.points();
+  SweepRow row;
+  row.index = index;
+  const ControllerKind controller = plan.controllers.at(index / points);
+  row.controller = std::string(to_string(controller));
+  row.parameters = plan.spec.point(index % points);
+  const std::vector<std::string> names = metric_names();
+  row.metrics.assign(names.size(), std::nullopt);
+
+  Scenario scenario = plan.base;
+  scenario.controller = controller;
+  scenario.sim.plant = plan.plant;
+  const std::vector<std::string> keys = plan.spec.keys();
+  try {
+    for (std::size_t k = 0; k < keys.size(); ++k) apply_parameter(scenario, keys[k], row.parameters[k]);
+    validate_scenario(scenario, "rollout " + std::to_string(index));
+  } catch (const InputError& e) {
+    row.status = "invalid";
+    row.duration = scenario.sim.duration;
+    row.reason = e.what();
+    return row;
+  }
+  const RunOutcome outcome = run_scenario(scenario);
+  row.status = std::string(to_string(outcome.result.status));
+  row.metrics = metric_values(outcome.summary.at("metrics"), names);
+  row.stopped_at = outcome.result.stopped_at;
+  row.duration = outcome.scenario.sim.duration;
+  row.reason = outcome.result.reason;
+  return row;
+}
+
+std::vector<std::size_t> shard_indices(std::size_t rollouts, const Shard& shard) {
+  std::vector<std::size_t> indices;
+  for (std::size_t i = shard.k - 1; i < rollouts; i += shard.n) indices.push_back(i);
+  return indices;
+}
+
+std::vector<SweepRow> run_sweep(const SweepPlan& plan, const Shard& shard, unsigned jobs, ProgressLine& progress) {
+  const std::vector<std::size_t> indices = shard_indices(plan.rollouts(), shard);
+  std::vector<SweepRow> rows(indices.size());
+  run_parallel(
+      indices.size(), jobs, [&](std::size_t slot) { rows[slot] = run_sweep_rollout(plan, indices[slot]); },
+      progress);
+  return rows;
+}
+
+}  // namespace cartpole::analysis

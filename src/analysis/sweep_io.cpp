@@ -1,0 +1,150 @@
+#include "cartpole/analysis/sweep_io.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "cartpole/analysis/sweep_summary.h"
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole::analysis {
+
+std::vector<std::string> SweepTable::keys() const { return sweep.at("parameters").get<std::vector<std::string>>(); }
+
+std::vector<std::string> SweepTable::metrics() const { return sweep.at("metrics").get<std::vector<std::string>>(); }
+
+std::vector<std::string> SweepTable::controllers() const {
+  return sweep.at("controllers").get<std::vector<std::string>>();
+}
+
+SweepSpec SweepTable::spec() const { return sweep_spec_from_json(sweep.at("spec"), "sweep.json"); }
+
+std::string sweep_csv_text(const SweepTable& table) {
+  std::string text = sweep_csv_header(table.columns()) + "\n";
+  for (const SweepRow& row : table.rows) text += sweep_csv_line(row) + "\n";
+  return text;
+}
+
+std::string sweep_json_text(const SweepTable& table) {
+  nlohmann::ordered_json j;
+  j["sweep"] = table.sweep;
+  if (table.shard) {
+    j["shard"] = {{"k", table.shard->k}, {"n", table.shard->n}, {"rollouts", table.rows.size()}};
+  } else {
+    j["shard"] = nullptr;
+  }
+  j["definitions"] = sweep_definitions();
+  j["controllers"] = summarize_sweep(table.rows, table.metrics(), table.controllers());
+  return j.dump(2) + "\n";
+}
+
+std::string sweep_summary_text(const SweepTable& table) {
+  const nlohmann::ordered_json summary = summarize_sweep(table.rows, table.metrics(), table.controllers());
+  const auto stat = [](const nlohmann::ordered_json& s, const char* key) {
+    if (!s.contains(key) || s[key].is_null()) return std::string("-");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", s[key].get<double>());
+    return std::string(text);
+  };
+  std::string out;
+  for (const auto& [controller, s] : summary.items()) {
+    const auto& st = s["metrics"]["settling_time"];
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "%-10s %zu rollouts, %zu ok, %zu diverged, %zu invalid; settling median %s s, p95 %s s, "
+                  "worst %s s, CVaR0.9 %s s\n",
+                  controller.c_str(), s["count"].get<std::size_t>(), s["ok"].get<std::size_t>(),
+                  s["diverged"].get<std::size_t>(), s["invalid"].get<std::size_t>(), stat(st, "median").c_str(),
+                  stat(st, "p95").c_str(), stat(st, "worst").c_str(), stat(s, "settling_time_cvar_0.9").c_str());
+    out += line;
+  }
+  return out;
+}
+
+void write_sweep_outputs(const std::string& dir, const SweepTable& table) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir + "/sweep.csv", sweep_csv_text(table));
+  write_file_atomically(dir + "/sweep.json", sweep_json_text(table));
+}
+
+SweepTable read_sweep_dir(const std::string& dir) {
+  const std::string json_path = dir + "/sweep.json";
+  const std::string csv_path = dir + "/sweep.csv";
+  SweepTable table;
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(read_file(json_path));
+    table.sweep = j.at("sweep");
+    (void)table.keys();
+    (void)table.metrics();
+    (void)table.controllers();
+    (void)table.spec();
+    if (!j.at("shard").is_null()) {
+      table.shard = Shard{j.at("shard").at("k").get<std::size_t>(), j.at("shard").at("n").get<std::size_t>()};
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(json_path + ": not a sweep.json: " + e.what());
+  }
+  const std::string text = read_file(csv_path);
+  std::size_t line_no = 0;
+  std::size_t start = 0;
+  SweepColumns columns;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + start, end - start);
+    const std::string where = csv_path + ":" + std::to_string(++line_no);
+    if (line_no == 1) {
+      columns = parse_sweep_csv_header(line, where);
+      if (columns.keys != table.keys() || columns.metrics != table.metrics()) {
+        throw InputError(where + ": the columns differ from those sweep.json names");
+      }
+    } else if (!line.empty()) {
+      table.rows.push_back(parse_sweep_csv_line(line, columns, where));
+    }
+    start = end + 1;
+  }
+  if (line_no == 0) throw InputError(csv_path + ": empty file");
+  return table;
+}
+
+SweepTable merge_sweep_dirs(const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw InputError("merge: give at least one sweep folder");
+  SweepTable merged;
+  for (std::size_t d = 0; d < dirs.size(); ++d) {
+    SweepTable part = read_sweep_dir(dirs[d]);
+    if (d == 0) {
+      merged.sweep = part.sweep;
+    } else if (part.sweep != merged.sweep) {
+      throw InputError("merge: " + dirs[d] + " is from a different sweep than " + dirs[0] +
+                       " (their \"sweep\" objects in sweep.json differ)");
+    }
+    for (SweepRow& row : part.rows) merged.rows.push_back(std::move(row));
+  }
+  std::sort(merged.rows.begin(), merged.rows.end(),
+            [](const SweepRow& a, const SweepRow& b) { return a.index < b.index; });
+  const std::size_t total = merged.sweep.at("rollouts").get<std::size_t>();
+  std::vector<std::size_t> missing;
+  std::size_t expect = 0;
+  for (const SweepRow& row : merged.rows) {
+    if (row.index < expect) throw InputError("merge: rollout " + std::to_string(row.index) + " appears twice");
+    if (row.index >= total) {
+      throw InputError("merge: rollout " + std::to_string(row.index) + " is beyond the sweep's " +
+                       std::to_string(total) + " rollouts");
+    }
+    for (; expect < row.index; ++expect) missing.push_back(expect);
+    expect = row.index + 1;
+  }
+  for (; expect < total; ++expect) missing.push_back(expect);
+  if (!missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 8; ++i) list += (i ? ", " : "") + std::to_string(missing[i]);
+    if (missing.size() > 8) list += ", ...";
+    throw InputError("merge: " + std::to_string(missing.size()) + " of " + std::to_string(total) +
+                     " rollouts are missing (" + list + "): is a shard folder left out?");
+  }
+  return merged;
+}
+
+}  // namespace cartpole::analysis

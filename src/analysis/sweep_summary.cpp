@@ -1,0 +1,86 @@
+#include "cartpole/analysis/sweep_summary.h"
+
+#include <algorithm>
+
+#include "cartpole/analysis/statistics.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+nlohmann::ordered_json stats_of(const std::vector<double>& values) {
+  nlohmann::ordered_json j;
+  j["n"] = values.size();
+  if (values.empty()) {
+    j["median"] = nullptr;
+    j["p95"] = nullptr;
+    j["worst"] = nullptr;
+  } else {
+    j["median"] = median(values);
+    j["p95"] = percentile(values, 0.95);
+    j["worst"] = *std::max_element(values.begin(), values.end());
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json summarize_controller(const std::vector<SweepRow>& rows, const std::vector<std::string>& names,
+                                            const std::string& controller) {
+  std::size_t count = 0, ok = 0, diverged = 0, invalid = 0, never_settled = 0;
+  const std::size_t settling = metric_index(names, "settling_time");
+  std::vector<std::vector<double>> values(names.size());
+  for (const SweepRow& row : rows) {
+    if (row.controller != controller) continue;
+    ++count;
+    if (row.status == "ok") ++ok;
+    if (row.status == "diverged") ++diverged;
+    if (row.status == "invalid") ++invalid;
+    if (row.status == "ok" && !row.metrics[settling]) ++never_settled;
+    if (const auto t = row.capped_settling_time(settling)) values[settling].push_back(*t);
+    if (row.status != "ok") continue;
+    for (std::size_t m = 0; m < names.size() && m < row.metrics.size(); ++m) {
+      if (m != settling && row.metrics[m]) values[m].push_back(*row.metrics[m]);
+    }
+  }
+  nlohmann::ordered_json j;
+  j["count"] = count;
+  j["ok"] = ok;
+  j["diverged"] = diverged;
+  j["invalid"] = invalid;
+  j["success_rate"] = count == 0 ? nlohmann::ordered_json(nullptr)
+                                 : nlohmann::ordered_json(static_cast<double>(ok) / static_cast<double>(count));
+  j["never_settled"] = never_settled;
+  j["settling_time_cvar_0.9"] = values[settling].empty() ? nlohmann::ordered_json(nullptr)
+                                                          : nlohmann::ordered_json(cvar_upper(values[settling], 0.9));
+  nlohmann::ordered_json metrics;
+  for (std::size_t m = 0; m < names.size(); ++m) metrics[names[m]] = stats_of(values[m]);
+  j["metrics"] = metrics;
+  return j;
+}
+
+nlohmann::ordered_json summarize_sweep(const std::vector<SweepRow>& rows, const std::vector<std::string>& metrics,
+                                       const std::vector<std::string>& controllers) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const std::string& c : controllers) j[c] = summarize_controller(rows, metrics, c);
+  return j;
+}
+
+nlohmann::ordered_json sweep_definitions() {
+  return {
+      {"index", "rollout i = c * points + p: controller c (spec order), point p = g * samples + k "
+                "(grid point g, last axis fastest; random sample k)"},
+      {"random", "sample k draws from mt19937_64 seeded splitmix64(seed + 0x9E3779B97F4A7C15 (k + 1)), "
+                 "uniform = top 53 bits, normal = Box-Muller; the same draws for every grid point and controller"},
+      {"status", "ok; diverged (the rollout stopped, see stopped_at); invalid (values rejected by the schema)"},
+      {"success_rate", "ok / count"},
+      {"median", "type-7 percentile at 0.5 (linear interpolation between closest ranks)"},
+      {"p95", "type-7 percentile at 0.95"},
+      {"worst", "maximum (every metric is lower-is-better)"},
+      {"settling_time", "over ok and diverged rows; never settled or diverged counts as the run's duration"},
+      {"other metrics", "over ok rows"},
+      {"settling_time_cvar_0.9", "mean of the worst 10 % of capped settling times (Rockafellar-Uryasev CVaR)"},
+  };
+}
+
+}  // namespace cartpole::analysis
