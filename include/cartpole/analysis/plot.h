@@ -1,0 +1,79 @@
+#pragma once
+// gnuplot figures: a Figure describes panels of line series read from CSV
+// files; gnuplot_script() turns it into a script and Gnuplot::draw() writes
+// the script as <dir>/<name>.gp and renders <dir>/<name>.png with the
+// gnuplot program (pngcairo terminal).
+//
+// The script is meant to be kept and restyled: it reads the data files by
+// paths relative to its own folder, and writes <name>.png unless the variable
+// `outfile` is set, so `cd <dir> && gnuplot <name>.gp` redraws the figure.
+// draw() runs gnuplot with an argument vector (posix_spawnp, no shell) in
+// <dir>, with outfile = '<name>.png.tmp', and renames the result to
+// <name>.png only when gnuplot succeeded: a reader never sees half a PNG.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cartpole/sim/trajectory.h"
+
+namespace cartpole::analysis {
+
+// One plotted line: `plot '<file>' using <using_spec> with <style> title '<title>'`.
+struct PlotSeries {
+  std::string file;        // CSV file, relative to the figure's folder (or absolute)
+  std::string using_spec;  // gnuplot `using`, e.g. "1:4" (column numbers are 1-based)
+  std::string title;       // legend entry; gnuplot enhanced text ("θ_{ref}")
+  std::string style;       // gnuplot `with` clause, e.g. "lines lw 2 lc rgb '#1f77b4'"
+};
+
+// One set of axes.
+struct PlotPanel {
+  std::string title;                  // above the axes (may be empty)
+  std::string xlabel;                 // with unit, e.g. "time t [s]"
+  std::string ylabel;                 // with unit, e.g. "θ [rad]"
+  std::vector<std::string> settings;  // extra gnuplot commands before `plot`
+  std::vector<PlotSeries> series;
+};
+
+struct Figure {
+  std::string name;    // file stem inside the folder: <name>.gp, <name>.png
+  std::string title;   // figure title (above the first panel)
+  int width = 1000;    // [px]
+  int height = 600;    // [px]
+  std::vector<PlotPanel> panels;  // stacked top to bottom
+  bool csv = true;     // data files are comma-separated with a header line
+};
+
+// The gnuplot script of `figure`.
+[[nodiscard]] std::string gnuplot_script(const Figure& figure);
+// `text` as a single-quoted gnuplot string ('' for a quote inside).
+[[nodiscard]] std::string gnuplot_quote(std::string_view text);
+
+// 1-based column number of `name` in the header line of a CSV file, for a
+// gnuplot `using`. Throws InputError naming the file and the column.
+[[nodiscard]] int csv_column(const std::string& csv_path, std::string_view name);
+[[nodiscard]] int csv_column(const std::string& csv_path, Column column);
+
+struct DrawResult {
+  std::string script;  // path of the .gp file, always written
+  std::string png;     // path of the PNG
+  bool rendered = false;  // false when gnuplot is not installed
+};
+
+// Finds gnuplot on PATH once; draws figures.
+class Gnuplot {
+ public:
+  Gnuplot();
+  [[nodiscard]] bool available() const { return available_; }
+  // What to tell the user when gnuplot is missing (one line).
+  [[nodiscard]] static std::string missing_message();
+  // Writes <dir>/<name>.gp and, if gnuplot is available, <dir>/<name>.png.
+  // Throws std::runtime_error with gnuplot's first error line if it fails.
+  DrawResult draw(const std::string& dir, const Figure& figure) const;
+
+ private:
+  bool available_ = false;
+};
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,205 @@
+#include "cartpole/analysis/plot.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string_view rest(path);
+  while (true) {
+    const std::size_t colon = rest.find(':');
+    const std::string dir(rest.substr(0, colon));
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
+    if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return true;
+    if (colon == std::string_view::npos) return false;
+    rest.remove_prefix(colon + 1);
+  }
+}
+
+struct ProcessResult {
+  int exit_code = -1;
+  std::string err;
+};
+
+// Runs argv[0] (searched on PATH) in `dir` with stdin and stdout on
+// /dev/null, capturing stderr.
+ProcessResult run_program(const std::vector<std::string>& args, const std::string& dir) {
+  int pipe_fds[2];
+  if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 2);
+  std::vector<std::string> owned = args;
+  std::vector<char*> argv;
+  for (std::string& a : owned) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawn_error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(pipe_fds[1]);
+  ProcessResult result;
+  if (spawn_error != 0) {
+    close(pipe_fds[0]);
+    throw std::runtime_error("cannot run " + args[0] + ": " + std::strerror(spawn_error));
+  }
+  char buffer[4096];
+  ssize_t n = 0;
+  while ((n = read(pipe_fds[0], buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR)) {
+    if (n > 0) result.err.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(pipe_fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+// The first line of gnuplot's stderr that says something.
+std::string first_error_line(const std::string& err) {
+  std::size_t start = 0;
+  std::string fallback;
+  while (start < err.size()) {
+    std::size_t end = err.find('\n', start);
+    if (end == std::string::npos) end = err.size();
+    std::string line = err.substr(start, end - start);
+    if (line.find_first_not_of(" \t^") != std::string::npos) {
+      if (fallback.empty()) fallback = line;
+      if (line.find("rror") != std::string::npos || line.find(": ") != std::string::npos) return line;
+    }
+    start = end + 1;
+  }
+  return fallback.empty() ? "no message" : fallback;
+}
+
+}  // namespace
+
+std::string gnuplot_quote(std::string_view text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'') out += '\'';
+    out += c;
+  }
+  return out + "'";
+}
+
+std::string gnuplot_script(const Figure& f) {
+  std::string s;
+  s += "# " + f.name + ".gp, written by cartpole. Redraw: cd to this folder, then gnuplot " + f.name + ".gp\n";
+  s += "# Data files are read as they are; restyle freely.\n";
+  s += "if (!exists(\"outfile\")) outfile = " + gnuplot_quote(f.name + ".png") + "\n";
+  s += "set terminal pngcairo size " + std::to_string(f.width) + "," + std::to_string(f.height) +
+       " enhanced font 'DejaVu Sans,12' linewidth 1.2\n";
+  s += "set output outfile\n";
+  if (f.csv) {
+    s += "set datafile separator ','\n";
+    s += "set datafile columnheaders\n";
+  }
+  s += "set grid lc rgb '#d9d9d9' lw 1\n";
+  s += "set key top right opaque box lc rgb '#bbbbbb'\n";
+  s += "set tics nomirror out\n";
+  s += "set border 3 lw 1\n";
+  const bool multi = f.panels.size() > 1;
+  if (multi) {
+    s += "set multiplot layout " + std::to_string(f.panels.size()) + ",1";
+    if (!f.title.empty()) s += " title " + gnuplot_quote(f.title) + " font ',14'";
+    s += "\nset lmargin 14\n";  // the same left margin lines up the panels' time axes
+  }
+  for (std::size_t p = 0; p < f.panels.size(); ++p) {
+    const PlotPanel& panel = f.panels[p];
+    s += "\n# panel " + std::to_string(p + 1) + "\n";
+    s += "unset logscale\nset autoscale\n";
+    const std::string title = panel.title.empty() && !multi ? f.title : panel.title;
+    s += "set title " + gnuplot_quote(title) + (title == f.title ? " font ',14'" : "") + "\n";
+    s += "set xlabel " + gnuplot_quote(panel.xlabel) + "\n";
+    s += "set ylabel " + gnuplot_quote(panel.ylabel) + "\n";
+    for (const std::string& setting : panel.settings) s += setting + "\n";
+    s += "plot";
+    for (std::size_t i = 0; i < panel.series.size(); ++i) {
+      const PlotSeries& series = panel.series[i];
+      s += (i == 0 ? " " : ", \\\n     ") + gnuplot_quote(series.file) + " using " + series.using_spec +
+           " with " + series.style + " title " + gnuplot_quote(series.title);
+    }
+    if (panel.series.empty()) s += " NaN notitle";
+    s += "\n";
+  }
+  if (multi) s += "unset multiplot\n";
+  s += "unset output\n";
+  return s;
+}
+
+int csv_column(const std::string& csv_path, std::string_view name) {
+  std::ifstream in(csv_path);
+  std::string header;
+  if (!in || !std::getline(in, header)) throw InputError(csv_path + ": cannot read the header line");
+  if (!header.empty() && header.back() == '\r') header.pop_back();
+  int column = 1;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = header.find(',', start);
+    if (header.substr(start, comma == std::string::npos ? std::string::npos : comma - start) == name) return column;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+    ++column;
+  }
+  throw InputError(csv_path + ": no column '" + std::string(name) + "' in the header");
+}
+
+int csv_column(const std::string& csv_path, Column column) {
+  return csv_column(csv_path, kColumnNames[static_cast<std::size_t>(column)]);
+}
+
+Gnuplot::Gnuplot() : available_(on_path("gnuplot")) {}
+
+std::string Gnuplot::missing_message() {
+  return "gnuplot is not on PATH, so no PNG was drawn; the gnuplot scripts (*.gp) were written: "
+         "install it with `apt-get install gnuplot-nox` and run them, or rerun this command";
+}
+
+DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure) const {
+  fs::create_directories(dir);
+  DrawResult result;
+  result.script = dir + "/" + figure.name + ".gp";
+  result.png = dir + "/" + figure.name + ".png";
+  write_file_atomically(result.script, gnuplot_script(figure));
+  if (!available_) return result;
+  const std::string tmp_name = figure.name + ".png.tmp";
+  const std::string tmp = dir + "/" + tmp_name;
+  const ProcessResult run =
+      run_program({"gnuplot", "-e", "outfile=" + gnuplot_quote(tmp_name), figure.name + ".gp"}, dir);
+  if (run.exit_code != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("gnuplot failed on " + result.script + " (exit " + std::to_string(run.exit_code) +
+                             "): " + first_error_line(run.err));
+  }
+  fs::rename(tmp, result.png);
+  result.rendered = true;
+  return result;
+}
+
+}  // namespace cartpole::analysis
