@@ -1,0 +1,58 @@
+#pragma once
+// The paper's figures from a compare folder (compare_set.h), in
+// COMPARE_DIR/figures/, one set per plant present, every controller on the
+// same axes (data read straight from each run's trajectory.csv):
+//   fig2_theta_<plant>        theta(t) with theta_ref(t)              (Fig. 2)
+//   fig2e_error_<plant>       |e1(t)| = |theta - theta_ref|, log scale, settle band
+//   fig3_theta_dot_<plant>    theta_dot(t)                           (Fig. 3)
+//   fig4_s_<plant>            s(t), each controller's own surface    (Fig. 4)
+//   fig5_u_<plant>            u(t)                                   (Fig. 5)
+//   fig6_delta_<plant>        Delta_hat(t) against Delta(t)          (Fig. 6)
+// and, for each model-vs-engine pair (compare.json "divergence"; paper vs
+// bullet when it is absent) whose two runs exist:
+//   model_vs_engine_<controller>_<model>_<engine>: theta on both plants,
+//   and their difference (from model_vs_engine_....csv beside the script).
+// Each figure is a .gp script and, when gnuplot is installed, a PNG.
+
+#include <string>
+#include <vector>
+
+#include "cartpole/analysis/compare_set.h"
+#include "cartpole/analysis/plot.h"
+
+namespace cartpole::analysis {
+
+struct CompareFigure {
+  Figure figure;
+  std::string caption;  // one line for the report
+  std::string group;    // the plant, or "model vs engine"
+};
+
+// A data file a figure reads that is derived from two runs (path relative to
+// COMPARE_DIR/figures, CSV content).
+struct DerivedData {
+  std::string name;
+  std::string content;
+};
+
+struct ComparePlan {
+  std::vector<CompareFigure> figures;
+  std::vector<DerivedData> data;
+};
+
+// The figures (and derived data) for the runs present. Reads the runs'
+// trajectories; throws InputError if one is malformed.
+[[nodiscard]] ComparePlan plan_compare_figures(const CompareSet& set);
+
+struct CompareFiguresResult {
+  std::string folder;                // COMPARE_DIR/figures
+  std::vector<DrawResult> drawn;     // one per figure
+  bool gnuplot_missing = false;      // scripts written, no PNG
+};
+
+// Writes COMPARE_DIR/figures/. Without gnuplot it writes the scripts and
+// prints Gnuplot::missing_message() once on stderr. Throws InputError for a
+// missing or malformed compare folder, std::runtime_error if gnuplot fails.
+CompareFiguresResult write_compare_figures(const std::string& compare_dir);
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,24 @@
+#pragma once
+// COMPARE_DIR/report.md: a readable account of a compare folder
+// (compare_set.h) with
+//   - the run set-up, read from a run's scenario.toml (duration, steps,
+//     initial state, reference, disturbance, nominal model, every gain),
+//   - the metrics of every run side by side, with units,
+//   - the figures of compare_figures.h as image links (a note instead where
+//     a PNG was not drawn),
+//   - the model-vs-engine divergence of compare.json,
+//   - one verdict line per paper claim and plant (paper_claims.h),
+//     "reproduced" or "not reproduced", with the numbers.
+// Works with whatever controllers and plants are present.
+
+#include <string>
+
+namespace cartpole::analysis {
+
+// The report text. Throws InputError for a missing or malformed compare folder.
+[[nodiscard]] std::string compare_report_markdown(const std::string& compare_dir);
+// Writes COMPARE_DIR/report.md atomically (call write_compare_figures first
+// for the PNGs it links).
+void write_compare_report(const std::string& compare_dir);
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,59 @@
+#pragma once
+// Reads the folder the compare command writes:
+//   COMPARE_DIR/compare.json          runs, divergence (see compare.h)
+//   COMPARE_DIR/<controller>-<plant>/ trajectory.csv, summary.json, scenario.toml
+// Works with whatever controllers and plants are present; a run whose folder
+// or trajectory.csv is missing is kept with has_trajectory = false.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cartpole::analysis {
+
+struct CompareRunEntry {
+  std::string controller;  // "aftsmc-do", ...
+  std::string plant;       // "paper", "exact", "bullet", ...
+  std::string dir;         // as in compare.json (relative to COMPARE_DIR unless absolute)
+  std::string status;      // "ok", "diverged", ...
+  nlohmann::ordered_json metrics;  // as in summary.json; null when absent
+  std::string run_dir;     // COMPARE_DIR/dir (or dir when absolute)
+  bool has_trajectory = false;
+
+  [[nodiscard]] std::string trajectory_path() const { return run_dir + "/trajectory.csv"; }
+};
+
+// One model-vs-engine pair of compare.json "divergence".
+struct ComparePair {
+  std::string controller;
+  std::string reference_plant;  // the model side, e.g. "paper"
+  std::string engine_plant;     // e.g. "bullet"
+  nlohmann::ordered_json entry; // the divergence object (null when derived)
+};
+
+struct CompareSet {
+  std::string dir;                       // COMPARE_DIR
+  nlohmann::ordered_json document;       // compare.json
+  std::vector<std::string> controllers;  // in compare.json order
+  std::vector<std::string> plants;
+  std::vector<CompareRunEntry> runs;
+  std::vector<ComparePair> pairs;        // "divergence", or paper vs bullet when it is absent
+
+  // The run of (controller, plant), or nullptr.
+  [[nodiscard]] const CompareRunEntry* find(const std::string& controller, const std::string& plant) const;
+};
+
+// Throws InputError naming compare.json when it is missing or malformed.
+[[nodiscard]] CompareSet read_compare_set(const std::string& compare_dir);
+
+// "AFTSMC-DO", "AFOTVSMC", ...: a controller's name for legends.
+[[nodiscard]] std::string controller_label(const std::string& controller);
+// A controller's line colour ('#rrggbb'): AFTSMC-DO blue, AFOTVSMC red,
+// others from a palette by `order`.
+[[nodiscard]] std::string controller_colour(const std::string& controller, std::size_t order);
+// "paper model (32)", "Bullet engine", ...: a plant's name for titles.
+[[nodiscard]] std::string plant_label(const std::string& plant);
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,52 @@
+#pragma once
+// The paper's claims (abstract and Section IV) as tests on two runs of the
+// same scenario and plant, AFTSMC-DO (proposed) against AFOTVSMC (baseline):
+//
+//   faster convergence            settling_time   proposed < baseline
+//   lower steady-state error      rms_e1_tail     proposed < baseline
+//   better tracking under Delta   iae             proposed < baseline
+//   lower control effort          u_energy and max_abs_u both lower
+//   accurate Delta estimation     RMS(Delta - Delta_hat) <= kEstimationRatio * RMS(Delta)
+//
+// The estimation test uses the lumped uncertainty (lumped_delta_rms_error,
+// against delta_lumped: what the nominal model misses, model error included,
+// the quantity the observer (16) estimates) where the summary has it, else
+// delta_rms_error against the injected Delta of (33).
+//
+// A run that did not finish ("diverged") loses every comparison; a settling
+// time of null (never settled) counts as infinite. The estimation test also
+// reports the floor no causal observer can beat when Delta contains the
+// held rand(1) term of (33): its standard deviation rand_scale / sqrt(12).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cartpole::analysis {
+
+// delta_rms_error at most this fraction of RMS(Delta): at least 96 % of the
+// disturbance's mean-square removed by the estimate.
+inline constexpr double kEstimationRatio = 0.2;
+
+struct ClaimInput {
+  nlohmann::ordered_json proposed;  // AFTSMC-DO summary metrics
+  std::string proposed_status;      // "ok", "diverged"
+  nlohmann::ordered_json baseline;  // AFOTVSMC summary metrics
+  std::string baseline_status;
+  std::string estimation_key = "delta_rms_error";  // or "lumped_delta_rms_error"
+  std::optional<double> disturbance_rms;   // RMS of what that key compares against, t >= 1 s [rad/s^2]
+  std::optional<double> estimation_floor;  // std of the unpredictable part of Delta [rad/s^2]
+};
+
+struct ClaimVerdict {
+  std::string claim;                // "faster convergence"
+  std::string measure;              // "settling time"
+  std::optional<bool> reproduced;   // empty: not decidable from these runs
+  std::string evidence;             // the numbers
+};
+
+[[nodiscard]] std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& input);
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,261 @@
+#include "cartpole/analysis/compare_figures.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "cartpole/analysis/sweep_spec.h"
+#include "cartpole/sim/atomic_file.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFolder = "figures";
+
+std::string colour_of(const std::string& controller, std::size_t order) { return controller_colour(controller, order); }
+
+// A run's trajectory.csv as the figure folder sees it.
+std::string data_path(const CompareRunEntry& run) {
+  return fs::path(run.dir).is_absolute() ? run.trajectory_path() : "../" + run.dir + "/trajectory.csv";
+}
+
+// Loaded trajectories and the column numbers of their headers.
+class RunData {
+ public:
+  const Trajectory& trajectory(const CompareRunEntry& run) {
+    auto it = cache_.find(run.dir);
+    if (it == cache_.end()) it = cache_.emplace(run.dir, read_trajectory_csv(run.trajectory_path())).first;
+    return it->second;
+  }
+  // Whether the column has at least one value.
+  bool has(const CompareRunEntry& run, Column c) {
+    for (double v : trajectory(run).column(c)) {
+      if (!std::isnan(v)) return true;
+    }
+    return false;
+  }
+  std::string using_time(const CompareRunEntry& run, Column c) const {
+    return std::to_string(csv_column(run.trajectory_path(), Column::kT)) + ":" +
+           std::to_string(csv_column(run.trajectory_path(), c));
+  }
+
+ private:
+  std::map<std::string, Trajectory> cache_;
+};
+
+std::vector<const CompareRunEntry*> runs_on(const CompareSet& set, const std::string& plant) {
+  std::vector<const CompareRunEntry*> runs;
+  for (const std::string& c : set.controllers) {
+    const CompareRunEntry* r = set.find(c, plant);
+    if (r != nullptr && r->has_trajectory) runs.push_back(r);
+  }
+  return runs;
+}
+
+std::string style(const std::string& colour, double width, int dash = 1) {
+  char text[96];
+  std::snprintf(text, sizeof text, "lines lw %.1f dt %d lc rgb '%s'", width, dash, colour.c_str());
+  return text;
+}
+
+std::optional<double> settle_band_of(const CompareRunEntry& r) {
+  if (r.metrics.is_object() && r.metrics.contains("settle_band") && r.metrics["settle_band"].is_number()) {
+    return r.metrics["settle_band"].get<double>();
+  }
+  return std::nullopt;
+}
+
+std::string status_note(const CompareRunEntry& r) {
+  return r.status == "ok" ? std::string() : " (" + r.status + ")";
+}
+
+PlotPanel time_panel(const std::string& ylabel, double duration) {
+  PlotPanel p;
+  p.xlabel = "time t [s]";
+  p.ylabel = ylabel;
+  p.settings.push_back("set xrange [0:" + format_number(duration) + "]");
+  return p;
+}
+
+// One figure with every controller's `column` against time.
+CompareFigure signal_figure(const CompareSet& set, RunData& data, const std::string& plant, const std::string& stem,
+                            const std::string& title, const std::string& ylabel, Column column,
+                            const std::string& caption, double duration) {
+  CompareFigure f;
+  f.group = plant;
+  f.caption = caption;
+  f.figure.name = stem + "_" + plant;
+  f.figure.title = title + ", " + plant_label(plant);
+  PlotPanel panel = time_panel(ylabel, duration);
+  std::size_t order = 0;
+  for (const CompareRunEntry* r : runs_on(set, plant)) {
+    if (!data.has(*r, column)) continue;
+    panel.series.push_back({data_path(*r), data.using_time(*r, column), controller_label(r->controller) + status_note(*r),
+                            style(colour_of(r->controller, order++), 2.0)});
+  }
+  f.figure.panels.push_back(panel);
+  return f;
+}
+
+double duration_of(RunData& data, const std::vector<const CompareRunEntry*>& runs) {
+  double t = 0.0;
+  for (const CompareRunEntry* r : runs) {
+    const auto& time = data.trajectory(*r).column(Column::kT);
+    if (!time.empty()) t = std::max(t, time.back());
+  }
+  return t > 0.0 ? t : 1.0;
+}
+
+void add_plant_figures(const CompareSet& set, RunData& data, const std::string& plant, ComparePlan& plan) {
+  const std::vector<const CompareRunEntry*> runs = runs_on(set, plant);
+  if (runs.empty()) return;
+  const double duration = duration_of(data, runs);
+  const std::string on = " on the " + plant_label(plant);
+
+  CompareFigure theta = signal_figure(set, data, plant, "fig2_theta", "Fig. 2: pole angle θ(t)", "θ [rad]",
+                                      Column::kTheta, "Fig. 2, pole angle θ(t) and the reference" + on, duration);
+  const CompareRunEntry& first = *runs.front();
+  theta.figure.panels[0].series.push_back({data_path(first), data.using_time(first, Column::kThetaRef),
+                                           "reference θ_d (34)", "lines lw 1.5 dt 2 lc rgb '#000000'"});
+  plan.figures.push_back(theta);
+
+  CompareFigure error;
+  error.group = plant;
+  error.caption = "Tracking error |e_1| = |θ - θ_d| on a log scale, with the settle band" + on;
+  error.figure.name = "fig2e_error_" + plant;
+  error.figure.title = "Tracking error |e_1(t)|, " + plant_label(plant);
+  PlotPanel ep = time_panel("|θ - θ_d| [rad]", duration);
+  ep.settings.push_back("set logscale y");
+  ep.settings.push_back("set format y '10^{%T}'");
+  std::size_t order = 0;
+  for (const CompareRunEntry* r : runs) {
+    const std::string file = r->trajectory_path();
+    const std::string u = std::to_string(csv_column(file, Column::kT)) + ":(abs(column(" +
+                          std::to_string(csv_column(file, Column::kTheta)) + ") - column(" +
+                          std::to_string(csv_column(file, Column::kThetaRef)) + ")) + 1e-12)";
+    ep.series.push_back({data_path(*r), u, controller_label(r->controller) + status_note(*r),
+                         style(colour_of(r->controller, order++), 1.5)});
+  }
+  const std::optional<double> band = settle_band_of(first);
+  if (band) {
+    ep.settings.push_back("set arrow from graph 0, first " + format_number(*band) + " to graph 1, first " +
+                          format_number(*band) + " nohead dt 3 lw 1.5 lc rgb '#555555'");
+    ep.settings.push_back("set label 'settle band " + format_number(*band) +
+                          " rad' at graph 0.99, first " + format_number(*band * 1.6) + " right tc rgb '#555555'");
+  }
+  error.figure.panels.push_back(ep);
+  plan.figures.push_back(error);
+
+  plan.figures.push_back(signal_figure(set, data, plant, "fig3_theta_dot", "Fig. 3: angular velocity dθ/dt",
+                                       "dθ/dt [rad/s]", Column::kThetaDot, "Fig. 3, angular velocity" + on, duration));
+  plan.figures.push_back(signal_figure(set, data, plant, "fig4_s", "Fig. 4: sliding surface s(t)", "s [rad/s]",
+                                       Column::kS,
+                                       "Fig. 4, sliding surface s(t): (17) for AFTSMC-DO, (3) for AFOTVSMC" + on,
+                                       duration));
+  plan.figures.push_back(signal_figure(set, data, plant, "fig5_u", "Fig. 5: control law u(t)", "u [N]", Column::kU,
+                                       "Fig. 5, control force u(t)" + on, duration));
+
+  // Fig. 6: the estimate of each controller that has one, over the true Delta.
+  CompareFigure delta;
+  delta.group = plant;
+  delta.figure.name = "fig6_delta_" + plant;
+  delta.figure.title = "Fig. 6: disturbance Δ and its estimate, " + plant_label(plant);
+  PlotPanel dp = time_panel("Δ, estimate of Δ [rad/s^2]", duration);
+  const CompareRunEntry* truth_run = nullptr;
+  order = 0;
+  std::vector<PlotSeries> estimates;
+  for (const CompareRunEntry* r : runs) {
+    const std::string colour = colour_of(r->controller, order++);
+    if (!data.has(*r, Column::kDeltaHat)) continue;
+    if (truth_run == nullptr) truth_run = r;
+    estimates.push_back({data_path(*r), data.using_time(*r, Column::kDeltaHat),
+                         "estimate (16), " + controller_label(r->controller), style(colour, 2.0)});
+  }
+  if (truth_run != nullptr && data.has(*truth_run, Column::kDelta)) {
+    dp.series.push_back({data_path(*truth_run), data.using_time(*truth_run, Column::kDelta),
+                         "true Δ (33), " + controller_label(truth_run->controller) + " run",
+                         "lines lw 0.6 lc rgb '#a0a0a0'"});
+  }
+  for (PlotSeries& s : estimates) dp.series.push_back(s);
+  if (!estimates.empty()) {
+    delta.caption = "Fig. 6, disturbance estimate against the true Δ" + on;
+    delta.figure.panels.push_back(dp);
+    plan.figures.push_back(delta);
+  }
+}
+
+// theta of two runs aligned by sample, and their difference.
+DerivedData difference_data(const std::string& name, const Trajectory& model, const Trajectory& engine) {
+  std::string csv = "t,theta_model,theta_engine,theta_engine_minus_model\n";
+  const std::size_t n = std::min(model.rows(), engine.rows());
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = model.get(k, Column::kTheta), b = engine.get(k, Column::kTheta);
+    csv += format_number(model.get(k, Column::kT)) + "," + format_number(a) + "," + format_number(b) + "," +
+           format_number(b - a) + "\n";
+  }
+  return {name + ".csv", csv};
+}
+
+void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
+  for (const ComparePair& pair : set.pairs) {
+    const CompareRunEntry* model = set.find(pair.controller, pair.reference_plant);
+    const CompareRunEntry* engine = set.find(pair.controller, pair.engine_plant);
+    if (model == nullptr || engine == nullptr || !model->has_trajectory || !engine->has_trajectory) continue;
+    const std::string name = "model_vs_engine_" + pair.controller + "_" + pair.reference_plant + "_" + pair.engine_plant;
+    plan.data.push_back(difference_data(name, data.trajectory(*model), data.trajectory(*engine)));
+    const double duration = duration_of(data, {model, engine});
+    CompareFigure f;
+    f.group = "model vs engine";
+    f.caption = controller_label(pair.controller) + ": θ on the " + plant_label(pair.reference_plant) + " and on " +
+                plant_label(pair.engine_plant) + ", and their difference";
+    f.figure.name = name;
+    f.figure.title = controller_label(pair.controller) + ": " + plant_label(pair.reference_plant) + " vs " +
+                     plant_label(pair.engine_plant);
+    f.figure.height = 800;
+    const std::string colour = colour_of(pair.controller, 0);
+    PlotPanel top = time_panel("θ [rad]", duration);
+    top.title = "pole angle on both plants";
+    top.series.push_back({data_path(*model), data.using_time(*model, Column::kTheta),
+                          plant_label(pair.reference_plant) + status_note(*model), style(colour, 2.0)});
+    top.series.push_back({data_path(*engine), data.using_time(*engine, Column::kTheta),
+                          plant_label(pair.engine_plant) + status_note(*engine), style("#ff7f0e", 2.0, 2)});
+    top.series.push_back({data_path(*model), data.using_time(*model, Column::kThetaRef), "reference θ_d",
+                          "lines lw 1 dt 3 lc rgb '#000000'"});
+    PlotPanel bottom = time_panel("θ_{" + pair.engine_plant + "} - θ_{" + pair.reference_plant + "} [rad]", duration);
+    bottom.title = "difference, engine minus model";
+    bottom.series.push_back({name + ".csv", "1:4", "difference", style("#444444", 1.5)});
+    f.figure.panels = {top, bottom};
+    plan.figures.push_back(f);
+  }
+}
+
+}  // namespace
+
+ComparePlan plan_compare_figures(const CompareSet& set) {
+  ComparePlan plan;
+  RunData data;
+  for (const std::string& plant : set.plants) add_plant_figures(set, data, plant, plan);
+  add_pair_figures(set, data, plan);
+  return plan;
+}
+
+CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
+  const CompareSet set = read_compare_set(compare_dir);
+  const ComparePlan plan = plan_compare_figures(set);
+  CompareFiguresResult result;
+  result.folder = compare_dir + "/" + kFolder;
+  fs::create_directories(result.folder);
+  for (const DerivedData& d : plan.data) write_file_atomically(result.folder + "/" + d.name, d.content);
+  const Gnuplot gnuplot;
+  for (const CompareFigure& f : plan.figures) result.drawn.push_back(gnuplot.draw(result.folder, f.figure));
+  result.gnuplot_missing = !gnuplot.available();
+  if (result.gnuplot_missing) std::fprintf(stderr, "note: %s\n", Gnuplot::missing_message().c_str());
+  return result;
+}
+
+}  // namespace cartpole::analysis

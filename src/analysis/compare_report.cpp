@@ -1,0 +1,262 @@
+#include "cartpole/analysis/compare_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "cartpole/analysis/compare_figures.h"
+#include "cartpole/analysis/compare_set.h"
+#include "cartpole/analysis/paper_claims.h"
+#include "cartpole/analysis/sweep_spec.h"
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+#include "cartpole/sim/trajectory.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::map<std::string, std::string>& metric_units() {
+  static const std::map<std::string, std::string> units = {
+      {"iae", "rad s"},          {"ise", "rad^2 s"},          {"itae", "rad s^2"},
+      {"settling_time", "s"},    {"rms_e1_tail", "rad"},      {"max_abs_e1_tail", "rad"},
+      {"max_abs_u", "N"},        {"u_energy", "N^2 s"},       {"u_total_variation", "N"},
+      {"delta_rms_error", "rad/s^2"}, {"lumped_delta_rms_error", "rad/s^2"}, {"settle_band", "rad"}};
+  return units;
+}
+
+std::string number(const nlohmann::ordered_json& v) {
+  if (v.is_null()) return "—";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v.get<double>());
+  return text;
+}
+
+std::string toml_value(const toml::node& node) {
+  if (const auto* f = node.as_floating_point()) return format_number(f->get());
+  if (const auto* i = node.as_integer()) return std::to_string(i->get());
+  if (const auto* s = node.as_string()) return s->get();
+  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+  return "?";
+}
+
+// The run whose scenario.toml describes the set-up: the first that has one.
+const CompareRunEntry* setup_run(const CompareSet& set) {
+  for (const CompareRunEntry& r : set.runs) {
+    if (fs::is_regular_file(r.run_dir + "/scenario.toml")) return &r;
+  }
+  return nullptr;
+}
+
+void write_setup(std::ostringstream& md, const CompareSet& set, const toml::table* scenario,
+                 const std::string& source) {
+  md << "## Set-up\n\n";
+  if (scenario == nullptr) {
+    md << "No run folder has a scenario.toml.\n\n";
+    return;
+  }
+  md << "From `" << source << "` (every run uses the same scenario, only the controller and the plant differ).\n\n";
+  md << "| key | value |\n|---|---|\n";
+  static constexpr const char* kKeys[] = {
+      "sim.duration",       "sim.dt",           "sim.control_period", "initial.theta", "initial.theta_dot",
+      "reference.kind",     "reference.value",  "disturbance.kind",   "disturbance.seed", "disturbance.rand_scale",
+      "nominal.model",      "nominal.cart_mass", "nominal.pole_mass", "nominal.pole_length",
+      "truth.cart_mass",    "truth.pole_mass",  "truth.pole_length",  "metrics.settle_band"};
+  for (const char* key : kKeys) {
+    const toml::node* node = scenario->at_path(key).node();
+    if (node != nullptr) md << "| " << key << " | " << toml_value(*node) << " |\n";
+  }
+  md << "\n";
+  for (const std::string& controller : set.controllers) {
+    const toml::node* node = scenario->at_path("controller." + controller).node();
+    const toml::table* gains = node != nullptr ? node->as_table() : nullptr;
+    if (gains == nullptr) continue;
+    md << "Gains of " << controller_label(controller) << " (`[controller." << controller << "]`): ";
+    bool first = true;
+    for (const auto& [name, value] : *gains) {
+      md << (first ? "" : ", ") << name.str() << " = " << toml_value(value);
+      first = false;
+    }
+    md << ".\n\n";
+  }
+}
+
+void write_metrics(std::ostringstream& md, const CompareSet& set) {
+  md << "## Metrics\n\nFrom compare.json; e1 = θ - θ_d; the settling time is the first time after which |e1| stays "
+        "in the settle band; the tail is the second half of the run.\n\n| metric [unit] |";
+  for (const CompareRunEntry& r : set.runs) md << ' ' << controller_label(r.controller) << " / " << r.plant << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < set.runs.size(); ++i) md << "---|";
+  md << "\n| status |";
+  for (const CompareRunEntry& r : set.runs) md << ' ' << r.status << " |";
+  md << '\n';
+  std::vector<std::string> keys;
+  for (const CompareRunEntry& r : set.runs) {
+    if (!r.metrics.is_object()) continue;
+    for (const auto& [key, value] : r.metrics.items()) {
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+    }
+  }
+  for (const std::string& key : keys) {
+    const auto unit = metric_units().find(key);
+    md << "| " << key << (unit != metric_units().end() ? " [" + unit->second + "]" : std::string()) << " |";
+    for (const CompareRunEntry& r : set.runs) {
+      md << ' ' << (r.metrics.is_object() && r.metrics.contains(key) ? number(r.metrics[key]) : "—") << " |";
+    }
+    md << '\n';
+  }
+  md << '\n';
+}
+
+void write_figure(std::ostringstream& md, const CompareSet& set, const CompareFigure& f) {
+  const std::string png = "figures/" + f.figure.name + ".png";
+  if (fs::is_regular_file(set.dir + "/" + png)) {
+    md << "![" << f.caption << "](" << png << ")\n\n*" << f.caption << ".*\n\n";
+  } else {
+    md << "- " << f.caption << ": not drawn; run `gnuplot " << f.figure.name << ".gp` in `figures/`.\n\n";
+  }
+}
+
+void write_divergence(std::ostringstream& md, const CompareSet& set, const std::vector<CompareFigure>& figures) {
+  md << "## Model vs engine\n\n";
+  bool any = false;
+  for (const ComparePair& p : set.pairs) any = any || !p.entry.is_null();
+  if (any) {
+    md << "Per controller, the same inputs on a model plant and on the engine plant (compare.json `divergence`; "
+          "deltas are engine minus model; x is compared only where both plants have a cart).\n\n"
+          "| controller | model | engine | max abs θ diff [rad] | max abs x diff [m] | settling Δ [s] | IAE Δ "
+          "[rad s] | tail RMS e1 Δ [rad] | u energy Δ [N^2 s] |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const ComparePair& p : set.pairs) {
+      if (p.entry.is_null()) continue;
+      const auto& d = p.entry;
+      const auto get = [&d](const char* key) { return d.contains(key) ? number(d[key]) : std::string("—"); };
+      const auto delta = [&d](const char* key) {
+        return d.contains("metric_deltas") && d["metric_deltas"].contains(key) ? number(d["metric_deltas"][key])
+                                                                              : std::string("—");
+      };
+      md << "| " << controller_label(p.controller) << " | " << p.reference_plant << " | " << p.engine_plant << " | "
+         << get("max_abs_theta_diff") << " | " << get("max_abs_x_diff") << " | " << delta("settling_time") << " | "
+         << delta("iae") << " | " << delta("rms_e1_tail") << " | " << delta("u_energy") << " |\n";
+    }
+    md << '\n';
+  } else {
+    md << "compare.json lists no model-vs-engine pairs.\n\n";
+  }
+  for (const CompareFigure& f : figures) {
+    if (f.group == "model vs engine") write_figure(md, set, f);
+  }
+}
+
+// RMS of a disturbance column over t >= 1 s (the window of delta_rms_error).
+std::optional<double> disturbance_rms(const CompareRunEntry& run, Column column) {
+  if (!run.has_trajectory) return std::nullopt;
+  const Trajectory tr = read_trajectory_csv(run.trajectory_path());
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < tr.rows(); ++k) {
+    const double d = tr.get(k, column);
+    if (tr.get(k, Column::kT) >= 1.0 && !std::isnan(d)) {
+      sum += d * d;
+      ++n;
+    }
+  }
+  return n > 0 ? std::optional<double>(std::sqrt(sum / static_cast<double>(n))) : std::nullopt;
+}
+
+std::optional<double> estimation_floor(const toml::table* scenario) {
+  if (scenario == nullptr) return std::nullopt;
+  const auto kind = scenario->at_path("disturbance.kind").value<std::string>();
+  const auto scale = scenario->at_path("disturbance.rand_scale").value<double>();
+  if (!kind || *kind != "paper" || !scale) return std::nullopt;
+  return std::abs(*scale) / std::sqrt(12.0);
+}
+
+void write_claims(std::ostringstream& md, const CompareSet& set, const toml::table* scenario) {
+  md << "## The paper's claims\n\n"
+        "AFTSMC-DO against AFOTVSMC on each plant (paper_claims.h): a claim is reproduced when AFTSMC-DO is strictly "
+        "better on its measure; a run that diverged loses; accurate estimation means RMS(Δ - estimate) <= "
+     << kEstimationRatio << " RMS(Δ) over t >= 1 s, with Δ the lumped uncertainty the observer (16) estimates "
+        "(model error included) where the summary has lumped_delta_rms_error.\n\n";
+  bool any = false;
+  for (const std::string& plant : set.plants) {
+    const CompareRunEntry* a = set.find("aftsmc-do", plant);
+    const CompareRunEntry* b = set.find("afotvsmc", plant);
+    if (a == nullptr || b == nullptr) continue;
+    any = true;
+    ClaimInput in;
+    in.proposed = a->metrics;
+    in.proposed_status = a->status;
+    in.baseline = b->metrics;
+    in.baseline_status = b->status;
+    const bool lumped = a->metrics.is_object() && a->metrics.contains("lumped_delta_rms_error") &&
+                        a->metrics["lumped_delta_rms_error"].is_number();
+    in.estimation_key = lumped ? "lumped_delta_rms_error" : "delta_rms_error";
+    in.disturbance_rms = disturbance_rms(*a, lumped ? Column::kDeltaLumped : Column::kDelta);
+    in.estimation_floor = estimation_floor(scenario);
+    md << "### On the " << plant_label(plant) << "\n\n";
+    for (const ClaimVerdict& v : evaluate_paper_claims(in)) {
+      const std::string verdict = !v.reproduced ? "not decidable" : (*v.reproduced ? "reproduced" : "not reproduced");
+      md << "- " << v.claim << ": **" << verdict << "** (" << v.evidence << ")\n";
+    }
+    md << '\n';
+  }
+  if (!any) md << "Not evaluated: no plant has both an AFTSMC-DO and an AFOTVSMC run.\n\n";
+}
+
+}  // namespace
+
+std::string compare_report_markdown(const std::string& compare_dir) {
+  const CompareSet set = read_compare_set(compare_dir);
+  const ComparePlan plan = plan_compare_figures(set);
+  std::optional<toml::table> scenario;
+  std::string source;
+  if (const CompareRunEntry* r = setup_run(set)) {
+    source = r->dir + "/scenario.toml";
+    const std::string path = r->run_dir + "/scenario.toml";
+    try {
+      scenario = toml::parse(read_file(path), path);
+    } catch (const toml::parse_error& e) {
+      throw InputError(path + ": TOML syntax error: " + std::string(e.description()));
+    }
+  }
+  const toml::table* table = scenario ? &*scenario : nullptr;
+
+  std::ostringstream md;
+  const std::string name = set.document.value("scenario", std::string("(unnamed scenario)"));
+  md << "# AFTSMC-DO and AFOTVSMC: " << name << "\n\n";
+  md << "Seed " << (set.document.contains("seed") ? set.document["seed"].dump() : std::string("?"))
+     << "; controllers:";
+  for (const std::string& c : set.controllers) md << ' ' << controller_label(c);
+  md << "; plants:";
+  for (const std::string& p : set.plants) md << ' ' << p;
+  md << ". Each run's files are in `<controller>-<plant>/` beside this report.\n\n";
+  write_setup(md, set, table, source);
+  write_metrics(md, set);
+  md << "## Figures\n\n";
+  for (const std::string& plant : set.plants) {
+    bool header = false;
+    for (const CompareFigure& f : plan.figures) {
+      if (f.group != plant) continue;
+      if (!header) md << "### " << plant_label(plant) << "\n\n";
+      header = true;
+      write_figure(md, set, f);
+    }
+  }
+  write_divergence(md, set, plan.figures);
+  write_claims(md, set, table);
+  return md.str();
+}
+
+void write_compare_report(const std::string& compare_dir) {
+  write_file_atomically(compare_dir + "/report.md", compare_report_markdown(compare_dir));
+}
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,108 @@
+#include "cartpole/analysis/compare_set.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string string_or(const nlohmann::ordered_json& j, const char* key, const std::string& fallback) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+}  // namespace
+
+const CompareRunEntry* CompareSet::find(const std::string& controller, const std::string& plant) const {
+  for (const CompareRunEntry& r : runs) {
+    if (r.controller == controller && r.plant == plant) return &r;
+  }
+  return nullptr;
+}
+
+CompareSet read_compare_set(const std::string& compare_dir) {
+  const std::string path = compare_dir + "/compare.json";
+  CompareSet set;
+  set.dir = compare_dir;
+  try {
+    set.document = nlohmann::ordered_json::parse(read_file(path));
+    for (const auto& run : set.document.at("runs")) {
+      CompareRunEntry e;
+      e.controller = run.at("controller").get<std::string>();
+      e.plant = run.at("plant").get<std::string>();
+      e.dir = string_or(run, "dir", e.controller + "-" + e.plant);
+      e.status = string_or(run, "status", "unknown");
+      e.metrics = run.contains("metrics") ? run.at("metrics") : nlohmann::ordered_json(nullptr);
+      e.run_dir = fs::path(e.dir).is_absolute() ? e.dir : compare_dir + "/" + e.dir;
+      e.has_trajectory = fs::is_regular_file(e.trajectory_path());
+      if (!contains(set.controllers, e.controller)) set.controllers.push_back(e.controller);
+      if (!contains(set.plants, e.plant)) set.plants.push_back(e.plant);
+      set.runs.push_back(std::move(e));
+    }
+    // Listed order wins where compare.json gives it.
+    if (set.document.contains("controllers")) {
+      std::vector<std::string> ordered;
+      for (const auto& c : set.document["controllers"]) {
+        if (contains(set.controllers, c.get<std::string>())) ordered.push_back(c.get<std::string>());
+      }
+      for (const std::string& c : set.controllers) if (!contains(ordered, c)) ordered.push_back(c);
+      set.controllers = ordered;
+    }
+    if (set.document.contains("plants")) {
+      std::vector<std::string> ordered;
+      for (const auto& p : set.document["plants"]) {
+        if (contains(set.plants, p.get<std::string>())) ordered.push_back(p.get<std::string>());
+      }
+      for (const std::string& p : set.plants) if (!contains(ordered, p)) ordered.push_back(p);
+      set.plants = ordered;
+    }
+    if (set.document.contains("divergence") && set.document["divergence"].is_array()) {
+      for (const auto& d : set.document["divergence"]) {
+        set.pairs.push_back(ComparePair{d.at("controller").get<std::string>(),
+                                        d.at("reference_plant").get<std::string>(),
+                                        d.at("engine_plant").get<std::string>(), d});
+      }
+    } else {
+      for (const std::string& c : set.controllers) {
+        if (set.find(c, "paper") && set.find(c, "bullet")) set.pairs.push_back(ComparePair{c, "paper", "bullet", nullptr});
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not a compare.json: " + e.what());
+  }
+  return set;
+}
+
+std::string controller_label(const std::string& controller) {
+  std::string label = controller;
+  std::transform(label.begin(), label.end(), label.begin(), [](unsigned char c) { return std::toupper(c); });
+  return label;
+}
+
+std::string controller_colour(const std::string& controller, std::size_t order) {
+  if (controller == "aftsmc-do") return "#1f77b4";
+  if (controller == "afotvsmc") return "#d62728";
+  static constexpr const char* kOthers[] = {"#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  return kOthers[order % 5];
+}
+
+std::string plant_label(const std::string& plant) {
+  if (plant == "paper") return "paper model (32)";
+  if (plant == "exact") return "exact rigid-body model";
+  if (plant == "bullet") return "Bullet engine";
+  if (plant == "double-integrator") return "double integrator";
+  return plant;
+}
+
+}  // namespace cartpole::analysis
