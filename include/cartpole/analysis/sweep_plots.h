@@ -1,0 +1,30 @@
+#pragma once
+// Robustness figures of a sweep, in <sweep dir>/plots/:
+//   heatmap_settling_time_<controller>  settling time over a 2-D grid (when
+//       the grid has exactly 2 axes of >= 2 points): the worst over the
+//       point's random samples, never settled or diverged = the duration;
+//   mc_<metric>_<controller>            histogram and empirical CDF of a
+//       metric over the Monte Carlo samples (when the sweep has --random);
+//   cdf_<metric>                        the CDFs of all controllers together.
+// The data each figure reads is written beside its script as
+// <name>.csv, derived from sweep.csv.
+
+#include <string>
+#include <vector>
+
+#include "cartpole/analysis/plot.h"
+#include "cartpole/analysis/sweep_io.h"
+
+namespace cartpole::analysis {
+
+struct SweepPlotsResult {
+  std::vector<DrawResult> drawn;
+  bool gnuplot_missing = false;
+};
+
+// `metric` names the Monte Carlo metric (throws InputError if unknown).
+// Throws std::runtime_error if gnuplot fails.
+SweepPlotsResult write_sweep_plots(const std::string& sweep_dir, const SweepTable& table,
+                                   const std::string& metric = "settling_time");
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,194 @@
+#include "cartpole/analysis/sweep_plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "cartpole/analysis/compare_set.h"
+#include "cartpole/sim/atomic_file.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+// Escapes gnuplot enhanced-text markup in a scenario key (e.g. rho_max).
+std::string plain(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+// The value a row contributes for `metric`: the capped settling time, or the
+// metric of an ok row.
+std::optional<double> row_value(const SweepRow& row, std::size_t metric, std::size_t settling) {
+  if (metric == settling) return row.capped_settling_time(settling);
+  if (row.status != "ok" || metric >= row.metrics.size()) return std::nullopt;
+  return row.metrics[metric];
+}
+
+std::string metric_unit(const std::string& metric) {
+  static const std::map<std::string, std::string> units = {
+      {"iae", "rad s"},       {"ise", "rad^2 s"},    {"itae", "rad s^2"},  {"settling_time", "s"},
+      {"rms_e1_tail", "rad"}, {"max_abs_e1_tail", "rad"}, {"max_abs_u", "N"}, {"u_energy", "N^2 s"},
+      {"u_total_variation", "N"}, {"delta_rms_error", "rad/s^2"}, {"lumped_delta_rms_error", "rad/s^2"}};
+  const auto it = units.find(metric);
+  return it == units.end() ? std::string() : " [" + it->second + "]";
+}
+
+struct Output {
+  std::vector<std::pair<std::string, std::string>> data;  // file name, content
+  std::vector<Figure> figures;
+};
+
+void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
+  if (spec.grid.size() != 2 || spec.grid[0].n < 2 || spec.grid[1].n < 2) return;
+  const std::vector<std::string> metrics = table.metrics();
+  const std::size_t settling = metric_index(metrics, "settling_time");
+  const std::size_t points = spec.points();
+  const std::size_t cells = spec.grid_points();
+  const bool labels = cells <= 144;
+  for (std::size_t c = 0; c < table.controllers().size(); ++c) {
+    const std::string controller = table.controllers()[c];
+    std::vector<double> worst(cells, std::numeric_limits<double>::quiet_NaN());
+    for (const SweepRow& row : table.rows) {
+      if (row.index / points != c) continue;
+      const std::size_t cell = (row.index % points) / spec.samples;
+      const std::optional<double> v = row.capped_settling_time(settling);
+      if (v && !(worst[cell] >= *v)) worst[cell] = *v;
+    }
+    std::string csv = table.keys()[0] + "," + table.keys()[1] + ",worst_settling_time\n";
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+      const double x = spec.grid[0].value(cell / spec.grid[1].n);
+      const double y = spec.grid[1].value(cell % spec.grid[1].n);
+      csv += format_number(x) + "," + format_number(y) + "," + (std::isnan(worst[cell]) ? "NaN" : format_number(worst[cell])) + "\n";
+    }
+    Figure f;
+    f.name = "heatmap_settling_time_" + controller;
+    f.title = "Settling time over the grid, " + controller_label(controller) +
+              (spec.samples > 1 ? " (worst of " + std::to_string(spec.samples) + " samples per cell)" : "");
+    f.width = 900;
+    f.height = 700;
+    PlotPanel p;
+    p.xlabel = plain(spec.grid[0].key);
+    p.ylabel = plain(spec.grid[1].key);
+    const double dx = (spec.grid[0].hi - spec.grid[0].lo) / static_cast<double>(spec.grid[0].n - 1);
+    const double dy = (spec.grid[1].hi - spec.grid[1].lo) / static_cast<double>(spec.grid[1].n - 1);
+    p.settings = {"set view map",
+                  "set xrange [" + format_number(spec.grid[0].lo - dx / 2) + ":" + format_number(spec.grid[0].hi + dx / 2) + "]",
+                  "set yrange [" + format_number(spec.grid[1].lo - dy / 2) + ":" + format_number(spec.grid[1].hi + dy / 2) + "]",
+                  "set cblabel 'settling time [s] (never settled or diverged = duration)'",
+                  "set palette defined (0 '#ffffcc', 0.35 '#fed976', 0.6 '#fd8d3c', 0.8 '#e31a1c', 1 '#800026')",
+                  "set cbrange [0:*]",
+                  "set grid front",
+                  "unset key"};
+    for (std::size_t a = 0; a < 2; ++a) {  // a tic at every grid value when there are few
+      if (spec.grid[a].n > 12) continue;
+      std::string tics = std::string(a == 0 ? "set xtics (" : "set ytics (");
+      for (std::size_t i = 0; i < spec.grid[a].n; ++i) tics += (i ? ", " : "") + format_number(spec.grid[a].value(i));
+      p.settings.push_back(tics + ")");
+    }
+    p.series.push_back({f.name + ".csv", "1:2:3", "settling time", "image"});
+    if (labels) {
+      p.series.push_back({f.name + ".csv", "1:2:(sprintf('%.2f', $3))", "", "labels font ',9' tc rgb '#202020'"});
+    }
+    f.panels.push_back(p);
+    out.data.emplace_back(f.name + ".csv", csv);
+    out.figures.push_back(f);
+  }
+}
+
+void add_monte_carlo(const SweepTable& table, const SweepSpec& spec, const std::string& metric, Output& out) {
+  if (spec.random.empty()) return;
+  const std::vector<std::string> metrics = table.metrics();
+  const std::size_t m = metric_index(metrics, metric);
+  const std::size_t settling = metric_index(metrics, "settling_time");
+  const std::size_t points = spec.points();
+  Figure overlay;
+  overlay.name = "cdf_" + metric;
+  overlay.title = "Empirical CDF of " + plain(metric) + " over " + std::to_string(points) + " sampled scenarios";
+  PlotPanel all;
+  all.xlabel = plain(metric) + metric_unit(metric);
+  all.ylabel = "fraction of runs ≤ value";
+  all.settings = {"set yrange [0:1.02]", "set key bottom right opaque box"};
+  for (std::size_t c = 0; c < table.controllers().size(); ++c) {
+    const std::string controller = table.controllers()[c];
+    std::vector<double> values;
+    for (const SweepRow& row : table.rows) {
+      if (row.index / points != c) continue;
+      if (const auto v = row_value(row, m, settling)) values.push_back(*v);
+    }
+    if (values.empty()) continue;
+    std::sort(values.begin(), values.end());
+    const std::string colour = controller_colour(controller, c);
+    const std::string cdf_name = "cdf_" + metric + "_" + controller + ".csv";
+    std::string cdf = metric + ",fraction\n";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      cdf += format_number(values[i]) + "," + format_number(static_cast<double>(i + 1) / static_cast<double>(values.size())) + "\n";
+    }
+    out.data.emplace_back(cdf_name, cdf);
+    // Histogram: ceil(sqrt(n)) bins clamped to [5, 40] over [min, max].
+    const std::size_t bins = std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(std::sqrt(values.size()))), 5, 40);
+    const double lo = values.front(), hi = values.back();
+    const double width = hi > lo ? (hi - lo) / static_cast<double>(bins) : 1.0;
+    std::vector<std::size_t> counts(bins, 0);
+    for (double v : values) counts[std::min(bins - 1, static_cast<std::size_t>((v - lo) / width))]++;
+    const std::string hist_name = "hist_" + metric + "_" + controller + ".csv";
+    std::string hist = "bin_centre,count\n";
+    for (std::size_t b = 0; b < bins; ++b) {
+      hist += format_number(lo + width * (static_cast<double>(b) + 0.5)) + "," + std::to_string(counts[b]) + "\n";
+    }
+    out.data.emplace_back(hist_name, hist);
+
+    Figure f;
+    f.name = "mc_" + metric + "_" + controller;
+    f.title = controller_label(controller) + ": " + plain(metric) + " over " + std::to_string(values.size()) +
+              " Monte Carlo runs";
+    f.height = 800;
+    PlotPanel h;
+    h.title = "histogram";
+    h.xlabel = plain(metric) + metric_unit(metric);
+    h.ylabel = "runs";
+    h.settings = {"set style fill solid 0.6 border lc rgb '#333333'", "set boxwidth " + format_number(width * 0.9),
+                  "set yrange [0:*]", "set key top left opaque box"};
+    h.series.push_back({hist_name, "1:2", controller_label(controller), "boxes lc rgb '" + colour + "'"});
+    PlotPanel e;
+    e.title = "empirical CDF";
+    e.xlabel = h.xlabel;
+    e.ylabel = "fraction of runs ≤ value";
+    e.settings = {"set yrange [0:1.02]", "set key bottom right opaque box"};
+    e.series.push_back({cdf_name, "1:2", controller_label(controller), "steps lw 2 lc rgb '" + colour + "'"});
+    f.panels = {h, e};
+    out.figures.push_back(f);
+    all.series.push_back({cdf_name, "1:2", controller_label(controller), "steps lw 2 lc rgb '" + colour + "'"});
+  }
+  if (!all.series.empty()) {
+    overlay.panels.push_back(all);
+    out.figures.push_back(overlay);
+  }
+}
+
+}  // namespace
+
+SweepPlotsResult write_sweep_plots(const std::string& sweep_dir, const SweepTable& table, const std::string& metric) {
+  const SweepSpec spec = table.spec();
+  (void)metric_index(table.metrics(), metric);
+  Output out;
+  add_heatmaps(table, spec, out);
+  add_monte_carlo(table, spec, metric, out);
+  SweepPlotsResult result;
+  if (out.figures.empty()) return result;
+  const std::string dir = sweep_dir + "/plots";
+  std::filesystem::create_directories(dir);
+  for (const auto& [name, content] : out.data) write_file_atomically(dir + "/" + name, content);
+  const Gnuplot gnuplot;
+  for (const Figure& f : out.figures) result.drawn.push_back(gnuplot.draw(dir, f));
+  result.gnuplot_missing = !gnuplot.available();
+  return result;
+}
+
+}  // namespace cartpole::analysis
