@@ -1,0 +1,107 @@
+#include "cartpole/analysis/fixed_time_study.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "cartpole/analysis/parallel.h"
+#include "cartpole/analysis/sweep.h"
+#include "cartpole/app/plants.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/sim/errors.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+bool parse_positive(std::string_view text, double& out) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(out) && out > 0.0;
+}
+
+// The first time after which |column| stays <= band; none if it ends outside.
+std::optional<double> time_inside(const Trajectory& tr, Column column, double band) {
+  const auto& t = tr.column(Column::kT);
+  const auto& v = tr.column(column);
+  if (t.empty()) return std::nullopt;
+  std::optional<std::size_t> last_outside;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!(std::abs(v[k]) <= band)) last_outside = k;
+  }
+  if (!last_outside) return t[0];
+  if (*last_outside + 1 < t.size()) return t[*last_outside + 1];
+  return std::nullopt;
+}
+
+double grid_value(double half_width, std::size_t i, std::size_t points) {
+  if (i + 1 == points) return half_width;
+  return -half_width + 2.0 * half_width * static_cast<double>(i) / static_cast<double>(points - 1);
+}
+
+}  // namespace
+
+Box parse_box(std::string_view text) {
+  const std::size_t comma = text.find(',');
+  Box box;
+  if (comma == std::string_view::npos || !parse_positive(text.substr(0, comma), box.theta) ||
+      !parse_positive(text.substr(comma + 1), box.theta_dot)) {
+    throw InputError("--box " + std::string(text) +
+                     ": expected THETA,THETA_DOT, two finite numbers > 0 (rad, rad/s), e.g. 0.5,1");
+  }
+  return box;
+}
+
+FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& progress) {
+  FixedTimeStudy study;
+  study.options = o;
+  study.base = load_scenario(o.scenario_path);
+  for (const std::string& assignment : o.overrides) apply_override(study.base, assignment);
+  if (!o.plant.empty()) study.base.sim.plant = parse_plant_kind(o.plant);
+  validate_scenario(study.base, o.scenario_path);
+  resolve_truth(study.base);  // once, not in every rollout
+  std::vector<ControllerKind> kinds = parse_controller_list(o.controllers);
+  for (ControllerKind k : kinds) study.controllers.emplace_back(to_string(k));
+  if (o.points < 2) throw InputError("--points " + std::to_string(o.points) + ": must be an integer >= 2");
+  if (!(o.s_band > 0.0) || !std::isfinite(o.s_band)) throw InputError("--s-band: must be a finite number > 0 (rad/s)");
+  study.boxes = o.boxes.empty() ? kDefaultBoxes : o.boxes;
+  study.bound = fixed_time_bound(study.base.aftsmc_do, study.base.metrics.settle_band);
+
+  const ReferenceSample ref0 = evaluate_reference(study.base.reference, 0.0);
+  const std::size_t per_box = kinds.size() * o.points * o.points;
+  const std::size_t count = study.boxes.size() * per_box;
+  study.runs.resize(count);
+  const double ideal_band = reaching_time(study.base.aftsmc_do, o.s_band);
+  run_parallel(
+      count, o.jobs,
+      [&](std::size_t i) {
+        FixedTimeRun& run = study.runs[i];
+        run.box = i / per_box;
+        const std::size_t rest = i % per_box;
+        const std::size_t c = rest / (o.points * o.points);
+        const std::size_t cell = rest % (o.points * o.points);
+        const Box& box = study.boxes[run.box];
+        run.controller = study.controllers[c];
+        run.e1_0 = grid_value(box.theta, cell / o.points, o.points);
+        run.e2_0 = grid_value(box.theta_dot, cell % o.points, o.points);
+        Scenario s = study.base;
+        s.controller = kinds[c];
+        s.initial.theta = ref0.value + run.e1_0;
+        s.initial.theta_dot = ref0.rate + run.e2_0;
+        const RunOutcome out = run_scenario(s);
+        run.status = std::string(to_string(out.result.status));
+        run.settling_time = out.result.status == RolloutStatus::kOk ? out.metrics.settling_time : std::nullopt;
+        run.s_time = out.result.status == RolloutStatus::kOk ? time_inside(out.result.trajectory, Column::kS, o.s_band)
+                                                            : std::nullopt;
+        if (kinds[c] == ControllerKind::kAftsmcDo) {
+          const double s0 = aftsmc_surface(s.aftsmc_do, TrackingError{run.e1_0, run.e2_0});
+          run.ideal_s_time = std::max(0.0, reaching_time(s.aftsmc_do, s0) - ideal_band);
+        }
+        run.max_abs_u = out.metrics.max_abs_u;
+        run.stopped_at = out.result.stopped_at;
+      },
+      progress);
+  return study;
+}
+
+}  // namespace cartpole::analysis
