@@ -1,0 +1,90 @@
+// cartpole fixed-time SCENARIO [--box THETA,THETA_DOT]... [--plant P] [--controllers A[,B]]
+//   [--set KEY=VALUE]... [--points N] [--s-band S] [--jobs J] [--out DIR]
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cartpole/analysis/fixed_time_study.h"
+#include "cartpole/analysis/plot.h"
+#include "commands.h"
+
+namespace cartpole::cli {
+
+namespace {
+
+struct FixedTimeCliOptions {
+  std::string scenario;
+  std::vector<std::string> boxes;
+  std::string plant;
+  std::string controllers = "aftsmc-do";
+  std::vector<std::string> overrides;
+  std::size_t points = 5;
+  double s_band = 0.01;
+  unsigned jobs = 0;
+  std::string out;
+};
+
+int run(const FixedTimeCliOptions& c) {
+  analysis::FixedTimeOptions o;
+  o.scenario_path = c.scenario;
+  o.overrides = c.overrides;
+  o.plant = c.plant;
+  o.controllers = c.controllers;
+  for (const std::string& b : c.boxes) o.boxes.push_back(analysis::parse_box(b));
+  o.points = c.points;
+  o.s_band = c.s_band;
+  o.jobs = c.jobs > 0 ? c.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t boxes = o.boxes.empty() ? analysis::kDefaultBoxes.size() : o.boxes.size();
+  std::size_t controllers = 1 + static_cast<std::size_t>(std::count(c.controllers.begin(), c.controllers.end(), ','));
+  analysis::ProgressLine progress("fixed-time", boxes * controllers * o.points * o.points);
+  const analysis::FixedTimeStudy study = analysis::run_fixed_time_study(o, progress);
+  const std::string out = !c.out.empty() ? c.out
+                                         : "renders/" + std::filesystem::path(c.scenario).stem().string() +
+                                               "/fixed-time-" + std::string(to_string(study.base.sim.plant));
+  const bool drawn = analysis::write_fixed_time_outputs(out, study);
+  if (!drawn) std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
+  std::printf("bound: settle into |e1| < %g rad within %.4g s (sup T_s %.4g s + T_e %.4g s; standard %.4g s)\n",
+              study.bound.band, study.bound.total_sup, study.bound.reach_sup, study.bound.band_time,
+              study.bound.total_standard);
+  for (std::size_t b = 0; b < study.boxes.size(); ++b) {
+    for (const std::string& ctrl : study.controllers) {
+      double worst = 0.0;
+      std::size_t ok = 0, settled = 0, runs = 0;
+      for (const auto& r : study.runs) {
+        if (r.box != b || r.controller != ctrl) continue;
+        ++runs;
+        ok += r.status == "ok";
+        settled += r.settling_time.has_value();
+        worst = std::max(worst, r.settling_time.value_or(study.base.sim.duration));
+      }
+      std::printf("box |e1| <= %-6g |e2| <= %-6g %-10s %zu/%zu settled, worst settling %.4g s\n",
+                  study.boxes[b].theta, study.boxes[b].theta_dot, ctrl.c_str(), settled, runs, worst);
+    }
+  }
+  std::printf("-> %s/fixed_time.md\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_fixed_time_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<FixedTimeCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "fixed-time", "Worst settling time over growing boxes of initial conditions, against the fixed-time bound");
+  cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
+  cmd->add_option("--box", o->boxes, "Box THETA,THETA_DOT: |e1(0)| <= THETA rad, |e2(0)| <= THETA_DOT rad/s (repeatable)");
+  cmd->add_option("--plant", o->plant, "paper | exact | bullet | double-integrator (default: the scenario's)");
+  cmd->add_option("--controllers", o->controllers, "Comma-separated controllers")->capture_default_str();
+  cmd->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  cmd->add_option("--points", o->points, "Initial conditions per axis and box (>= 2)")->capture_default_str();
+  cmd->add_option("--s-band", o->s_band, "|s| band for the measured reaching time [rad/s]")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
+  cmd->add_option("--out", o->out, "Output folder (default renders/<scenario>/fixed-time-<plant>)");
+  cmd->callback([o, &exit_code]() { exit_code = run(*o); });
+}
+
+}  // namespace cartpole::cli

@@ -1,0 +1,110 @@
+// The sweep, merge and fixed-time commands: --jobs and --shard give the same
+// bytes, bad specs give exit 2 and one line, outputs land where asked.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace cartpole {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_cli;
+using testing::slurp;
+
+const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cartpole_sweep_cli_" + name);
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+std::vector<std::string> sweep_args(const std::string& out) {
+  return {"sweep", kPaper, "--set", "sim.duration=1", "--grid", "controller.aftsmc-do.k1=2:6:3", "--random",
+          "initial.theta=uniform(0.1,0.5)", "--samples", "2", "--seed", "3", "--out", out, "--no-plots"};
+}
+
+TEST(SweepCli, JobsAndShardsGiveTheSameBytes) {
+  const std::string one = fresh_dir("j1"), two = fresh_dir("j2");
+  auto a = sweep_args(one);
+  a.insert(a.end(), {"--jobs", "1"});
+  auto b = sweep_args(two);
+  b.insert(b.end(), {"--jobs", "2"});
+  const auto r1 = run_cli(a);
+  const auto r2 = run_cli(b);
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  std::printf("%s%s", r1.out.c_str(), r2.out.c_str());
+  EXPECT_EQ(slurp(one + "/sweep.csv"), slurp(two + "/sweep.csv"));
+  EXPECT_EQ(slurp(one + "/sweep.json"), slurp(two + "/sweep.json"));
+  EXPECT_EQ(r1.err, "");  // no progress line when stderr is not a terminal
+
+  std::vector<std::string> merge = {"merge"};
+  for (const char* k : {"1/2", "2/2"}) {
+    const std::string dir = fresh_dir(std::string("shard") + k[0]);
+    auto args = sweep_args(dir);
+    args.insert(args.end(), {"--shard", k});
+    const auto r = run_cli(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    merge.push_back(dir);
+  }
+  const std::string merged = fresh_dir("merged");
+  merge.insert(merge.end(), {"--out", merged, "--no-plots"});
+  const auto m = run_cli(merge);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_EQ(slurp(merged + "/sweep.csv"), slurp(one + "/sweep.csv"));
+  EXPECT_EQ(slurp(merged + "/sweep.json"), slurp(one + "/sweep.json"));
+  const auto j = nlohmann::json::parse(slurp(one + "/sweep.json"));
+  EXPECT_EQ(j["sweep"]["rollouts"], 12);
+  EXPECT_TRUE(j["shard"].is_null());
+  EXPECT_EQ(j["controllers"]["aftsmc-do"]["count"], 6);
+}
+
+TEST(SweepCli, BadInputGivesExitTwoAndOneLine) {
+  const std::string out = fresh_dir("bad");
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {{"sweep", kPaper, "--grid", "sim.durration=1:2:2", "--out", out}, "unknown key 'sim.durration'"},
+      {{"sweep", kPaper, "--grid", "sim.duration=2:1:2", "--out", out}, "LO = 2 must not exceed HI = 1"},
+      {{"sweep", kPaper, "--grid", "sim.duration=1:2:0", "--out", out}, "N = 0 must be an integer >= 1"},
+      {{"sweep", kPaper, "--random", "initial.theta=beta(1,2)", "--out", out}, "unknown distribution 'beta'"},
+      {{"sweep", kPaper, "--samples", "5", "--out", out}, "needs at least one --random"},
+      {{"sweep", kPaper, "--shard", "3/2", "--out", out}, "--shard 3/2: expected K/N"},
+      {{"sweep", kPaper, "--controllers", "aftsmc-do,pid", "--out", out}, "--controller pid: must be one of"},
+      {{"sweep", kPaper, "--metric", "speed", "--out", out}, "unknown metric 'speed'"},
+      {{"merge", "/nonexistent/shard", "--out", out}, "/nonexistent/shard/sweep.json: cannot open file"},
+      {{"fixed-time", kPaper, "--box", "1", "--out", out}, "--box 1: expected THETA,THETA_DOT"},
+      {{"fixed-time", kPaper, "--points", "1", "--out", out}, "--points 1: must be an integer >= 2"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_cli(c.args);
+    std::printf("%s", r.err.c_str());
+    EXPECT_EQ(r.exit_code, 2) << c.expected << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(SweepCli, FixedTimeWritesItsFiles) {
+  const std::string out = fresh_dir("fixed_time");
+  const auto r = run_cli({"fixed-time", kPaper, "--set", "reference.kind=constant", "--set", "reference.value=0",
+                          "--set", "sim.duration=2", "--box", "0.2,0.2", "--box", "0.6,1", "--points", "2",
+                          "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::printf("%s", r.out.c_str());
+  for (const char* f : {"fixed_time.csv", "fixed_time.json", "fixed_time.md"}) EXPECT_TRUE(fs::exists(out + "/" + f));
+  const auto j = nlohmann::json::parse(slurp(out + "/fixed_time.json"));
+  EXPECT_EQ(j["boxes"].size(), 2u);
+  EXPECT_NEAR(j["bound"]["reach_standard"].get<double>(), 1.0 + 1.0 / 1.2, 1e-12);
+}
+
+}  // namespace
+}  // namespace cartpole
