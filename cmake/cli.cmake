@@ -11,11 +11,14 @@ target_link_libraries(cartpole_app PUBLIC cartpole_core cartpole_bullet cartpole
 add_executable(cartpole
   src/cli/main.cpp
   src/cli/run_command.cpp
+  src/cli/sweep_command.cpp
+  src/cli/merge_command.cpp
+  src/cli/fixed_time_command.cpp
   src/cli/compare_command.cpp
   src/cli/validate_command.cpp
   src/cli/render_after_run.cpp
 )
-target_link_libraries(cartpole PRIVATE cartpole_app cartpole_render_cli CLI11::CLI11)
+target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_render_cli CLI11::CLI11)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(CARTPOLE_BUILD_TESTS)

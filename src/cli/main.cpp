@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   cartpole::cli::add_run_command(app, exit_code);
+  cartpole::cli::add_sweep_command(app, exit_code);
+  cartpole::cli::add_merge_command(app, exit_code);
+  cartpole::cli::add_fixed_time_command(app, exit_code);
   cartpole::cli::add_compare_command(app, exit_code);
   cartpole::cli::add_validate_command(app, exit_code);
   cartpole::cli::add_render_command(app);

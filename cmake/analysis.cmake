@@ -1,0 +1,45 @@
+# cartpole_analysis: gnuplot figures, the compare figures and report,
+# parameter sweeps (grid, Monte Carlo, shards, merge) and the fixed-time study.
+add_library(cartpole_analysis STATIC
+  src/analysis/statistics.cpp
+  src/analysis/sample_stream.cpp
+  src/analysis/sweep_spec.cpp
+  src/analysis/sweep_row.cpp
+  src/analysis/sweep_summary.cpp
+  src/analysis/progress.cpp
+  src/analysis/parallel.cpp
+  src/analysis/sweep.cpp
+  src/analysis/sweep_io.cpp
+  src/analysis/plot.cpp
+  src/analysis/compare_set.cpp
+  src/analysis/compare_figures.cpp
+  src/analysis/paper_claims.cpp
+  src/analysis/compare_report.cpp
+  src/analysis/sweep_plots.cpp
+  src/analysis/fixed_time_bound.cpp
+  src/analysis/fixed_time_study.cpp
+  src/analysis/fixed_time_outputs.cpp
+)
+target_link_libraries(cartpole_analysis PUBLIC cartpole_app cartpole_core Threads::Threads)
+
+if(CARTPOLE_BUILD_TESTS)
+  # stb_image (optional) lets the figure tests look at pixels, not only headers.
+  pkg_check_modules(STB IMPORTED_TARGET stb)
+  add_executable(test_analysis
+    tests/test_analysis_statistics.cpp
+    tests/test_analysis_plot.cpp
+    tests/test_analysis_compare.cpp
+    tests/test_analysis_fixed_time.cpp
+    tests/test_sweep_spec.cpp
+    tests/test_sweep_run.cpp
+    tests/test_sweep_cli.cpp
+  )
+  target_link_libraries(test_analysis PRIVATE cartpole_analysis GTest::gtest_main)
+  if(STB_FOUND)
+    target_link_libraries(test_analysis PRIVATE PkgConfig::STB)
+    target_compile_definitions(test_analysis PRIVATE CARTPOLE_HAVE_STB=1)
+  endif()
+  target_compile_definitions(test_analysis PRIVATE CARTPOLE_CLI_PATH="$<TARGET_FILE:cartpole>")
+  add_dependencies(test_analysis cartpole)
+  gtest_discover_tests(test_analysis DISCOVERY_TIMEOUT 60)
+endif()
