@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/analysis/compare_figures.h"
+#include "cartpole/analysis/compare_report.h"
 #include "cartpole/app/compare.h"
 #include "commands.h"
 #include "render_after_run.h"
@@ -57,6 +59,8 @@ int compare(const CompareOptions& o) {
   spec.out_dir = !o.out.empty() ? o.out
                                 : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare";
   const CompareResult result = run_compare(spec);
+  (void)analysis::write_compare_figures(spec.out_dir);
+  analysis::write_compare_report(spec.out_dir);
   if (o.render.any()) render_compare(spec, o.render);
   for (const auto& run : result.document["runs"]) {
     std::printf("%-10s %-8s %-9s settling %-8s tail rms |e1| %-10.3g max |u| %.4g N\n",
@@ -67,7 +71,8 @@ int compare(const CompareOptions& o) {
                     : std::to_string(run["metrics"]["settling_time"].get<double>()).substr(0, 6).c_str(),
                 run["metrics"]["rms_e1_tail"].get<double>(), run["metrics"]["max_abs_u"].get<double>());
   }
-  std::printf("-> %s/compare.md\n", spec.out_dir.c_str());
+  std::printf("-> %s/compare.md, %s/report.md, %s/figures/\n", spec.out_dir.c_str(), spec.out_dir.c_str(),
+              spec.out_dir.c_str());
   return result.all_ok ? 0 : 3;
 }
 
