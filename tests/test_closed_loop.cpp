@@ -125,9 +125,18 @@ TEST(ClosedLoop, DivergenceIsReportedWithTimeAndReason) {
   ASSERT_EQ(r.status, RolloutStatus::kDiverged);
   ASSERT_TRUE(r.stopped_at.has_value());
   EXPECT_NE(r.reason.find("exceeds sim.max_abs_u = 30 N"), std::string::npos) << r.reason;
-  // No row past the failure, and every logged u is within the bound.
-  EXPECT_LT(r.trajectory.column(Column::kT).back(), *r.stopped_at);
-  for (double u : r.trajectory.column(Column::kU)) EXPECT_LE(std::abs(u), 30.0);
+  // The last row is the failing sample: its state and command, no applied
+  // force (NaN, an empty CSV field); no row past it; every applied u within the bound.
+  const Trajectory& tr = r.trajectory;
+  const std::size_t last = tr.rows() - 1;
+  EXPECT_EQ(tr.get(last, Column::kT), *r.stopped_at);
+  EXPECT_TRUE(std::isnan(tr.get(last, Column::kU)));
+  EXPECT_GT(std::abs(tr.get(last, Column::kUCommand)), 30.0);
+  for (std::size_t k = 0; k < last; ++k) EXPECT_LE(std::abs(tr.get(k, Column::kU)), 30.0);
+  const Metrics m = compute_metrics(tr, s.sim.duration, s.metrics.settle_band);
+  EXPECT_TRUE(std::isfinite(m.u_energy));
+  EXPECT_TRUE(std::isnan(m.rms_e1_tail));  // stopped before the tail: no tail metrics
+  EXPECT_EQ(m.horizon, *r.stopped_at);
 }
 
 TEST(ClosedLoop, RegularisationIsRecordedWhenThePoleCrossesHorizontal) {

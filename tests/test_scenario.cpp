@@ -96,7 +96,13 @@ TEST(Scenario, OverridesNameTheKeyAndTheRange) {
   EXPECT_EQ(override_error("nominal.cart_mass=-2"),
             "--set nominal.cart_mass=-2: must be a finite number in (0, inf)");
   EXPECT_EQ(override_error("disturbance.seed=-1"),
-            "--set disturbance.seed=-1: must be an integer in [0, 18446744073709551615]");
+            "--set disturbance.seed=-1: must be an integer in [0, 9223372036854775807]");
+  EXPECT_EQ(override_error("disturbance.seed=18446744073709551615"),
+            "--set disturbance.seed=18446744073709551615: must be an integer in [0, 9223372036854775807]");
+  EXPECT_EQ(override_error("sim.duration=0.0015"),
+            "--set: sim.duration = 0.0015 must be a whole multiple of sim.control_period = 0.001");
+  EXPECT_EQ(override_error("sim.dt=1e-9"),
+            "--set: sim.duration / sim.dt = 1e+10 physics steps: at most 1e8 per rollout");
   EXPECT_EQ(override_error("theta"), "--set theta: expected KEY=VALUE, e.g. sim.duration=5");
   EXPECT_EQ(override_error("sim.plant=mujoco"),
             "--set sim.plant=mujoco: must be one of \"paper\", \"exact\", \"bullet\", "

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cartpole/app/plants.h"
 #include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
 #include "cartpole/sim/run_output.h"
 
 namespace cartpole {
@@ -77,10 +79,30 @@ CompareResult run_compare(const CompareSpec& spec) {
   doc["runs"] = nlohmann::ordered_json::array();
   doc["divergence"] = nlohmann::ordered_json::array();
 
+  for (std::size_t i = 0; i < spec.controllers.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (spec.controllers[i] == spec.controllers[j]) {
+        throw InputError("--controllers: " + std::string(to_string(spec.controllers[i])) + " is listed twice");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < spec.plants.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (spec.plants[i] == spec.plants[j]) {
+        throw InputError("--plants: " + std::string(to_string(spec.plants[i])) + " is listed twice");
+      }
+    }
+  }
+  if (spec.controllers.empty() || spec.plants.empty()) {
+    throw InputError("--controllers and --plants need at least one name each");
+  }
+  check_output_dir(spec.out_dir, "--out");
+  Scenario resolved = spec.scenario;
+  resolve_truth(resolved);  // a bad URDF fails here, before any folder exists
   std::filesystem::create_directories(spec.out_dir);
   for (ControllerKind c : spec.controllers) {
     for (PlantKind p : spec.plants) {
-      Scenario s = spec.scenario;
+      Scenario s = resolved;
       s.controller = c;
       s.sim.plant = p;
       RunOutcome run = run_scenario(s);

@@ -38,10 +38,7 @@ std::unique_ptr<Plant> make_plant(const Scenario& s) {
     case PlantKind::kDoubleIntegrator: return std::make_unique<DoubleIntegratorPlant>();
     case PlantKind::kBullet: break;
   }
-  const BulletIntegrator integrator = s.bullet.integrator == BulletIntegratorKind::kRk4
-                                          ? BulletIntegrator::kRk4
-                                          : BulletIntegrator::kEuler;
-  return std::make_unique<BulletPlant>(s.truth.params, s.truth.friction, integrator);
+  return std::make_unique<BulletPlant>(s.truth.params, s.truth.friction, s.bullet.integrator);
 }
 
 }  // namespace cartpole

@@ -1,5 +1,6 @@
 // cartpole: sliding-mode control of a cart-pole on analytic and Bullet plants.
-// Exit codes: 0 completed, 2 bad input, 3 a rollout diverged, 1 internal error.
+// Exit codes: 0 completed, 2 bad input, 3 a rollout stopped early (diverged,
+// track_limit), 1 an internal error or a failed `validate` check.
 #include <cstdio>
 #include <exception>
 
@@ -26,9 +27,15 @@ int main(int argc, char** argv) {
   cartpole::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that already printed its error line
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    std::fprintf(stderr, "error: %s (see --help)\n", e.what());
+    return 2;
   } catch (const cartpole::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

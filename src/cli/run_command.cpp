@@ -38,11 +38,16 @@ int run(const RunOptions& o) {
                      : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
                            std::string(to_string(scenario.controller)) + "-" +
                            std::string(to_string(scenario.sim.plant));
+  check_output_dir(out, "--out");
   const RunOutcome outcome = run_scenario(scenario);
   const RolloutResult& result = outcome.result;
   const Metrics& metrics = outcome.metrics;
   write_run(out, outcome.scenario, result, outcome.summary);
-  if (o.render.any()) render_run_dirs({out}, Layout::kOverlay, o.render, out);
+  if (o.render.any() && result.trajectory.rows() >= 2) {
+    render_run_dirs({out}, Layout::kOverlay, o.render, out);
+  } else if (o.render.any()) {
+    std::printf("nothing to render: the run stopped at its first sample\n");
+  }
 
   if (result.status == RolloutStatus::kOk) {
     std::printf("%s on %s: ok, settling %s s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",

@@ -2,6 +2,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -92,7 +93,6 @@ BulletPlant::BulletPlant(const CartPoleParams& truth, const Friction& friction,
                          BulletIntegrator integrator)
     : model_(checked(truth), friction),
       friction_(friction),
-      integrator_(integrator),
       engine_(std::make_unique<Engine>(truth, integrator)) {
   reset(CartPoleState{});
 }
@@ -117,8 +117,9 @@ void BulletPlant::reset(const CartPoleState& initial) {
 
 void BulletPlant::step(const PlantInput& input, double dt) {
   if (!(std::isfinite(dt) && dt > kMinStep)) {
-    throw std::invalid_argument("BulletPlant::step: dt = " + std::to_string(dt) +
-                                " s; allowed: finite and > 2.2e-16 s");
+    char text[96];
+    std::snprintf(text, sizeof text, "BulletPlant::step: dt = %g s; allowed: finite and > 2.2e-16 s", dt);
+    throw std::invalid_argument(text);
   }
   const CartPoleState s = state();
   const double cart_force = input.cart_force - friction_.cart_viscous * s.x_dot;

@@ -188,13 +188,13 @@ class OverrideWriter final : public FieldVisitor {
   void integer(const std::string& key, std::uint64_t& value) override {
     if (key != key_) return;
     matched = true;
-    std::uint64_t parsed = 0;
+    std::int64_t parsed = 0;
     const char* end = value_.data() + value_.size();
     const auto result = std::from_chars(value_.data(), end, parsed);
-    if (value_.empty() || result.ec != std::errc() || result.ptr != end) {
-      fail("must be an integer in [0, 18446744073709551615]");
+    if (value_.empty() || result.ec != std::errc() || result.ptr != end || parsed < 0) {
+      fail("must be an integer in [0, 9223372036854775807]");  // TOML's integer range
     }
-    value = parsed;
+    value = static_cast<std::uint64_t>(parsed);
   }
   void choice(const std::string& key, int& index, std::initializer_list<std::string_view> names) override {
     if (key != key_) return;
@@ -348,8 +348,14 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
     fail("sim.duration = " + format_real(s.sim.duration) + " must be at least sim.control_period = " +
          format_real(s.sim.control_period));
   }
-  if (s.sim.duration / s.sim.control_period > 1e8) {
-    fail("sim.duration / sim.control_period must be at most 1e8 samples");
+  const double periods = s.sim.duration / s.sim.control_period;
+  if (std::abs(periods - std::round(periods)) > 1e-6 * periods) {
+    fail("sim.duration = " + format_real(s.sim.duration) + " must be a whole multiple of sim.control_period = " +
+         format_real(s.sim.control_period));
+  }
+  if (s.sim.duration / s.sim.dt > 1e8) {
+    fail("sim.duration / sim.dt = " + format_real(s.sim.duration / s.sim.dt) +
+         " physics steps: at most 1e8 per rollout");
   }
   if (s.actuator.delay_periods > 100000) {
     fail("actuator.delay_periods = " + std::to_string(s.actuator.delay_periods) + " must be at most 100000");

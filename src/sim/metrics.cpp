@@ -28,14 +28,16 @@ Metrics compute_metrics(const Trajectory& tr, double duration, double settle_ban
     m.iae += ae * period;
     m.ise += e1 * e1 * period;
     m.itae += t[k] * ae * period;
-    m.u_energy += u[k] * u[k] * period;
-    m.max_abs_u = std::max(m.max_abs_u, std::abs(u[k]));
-    if (k > 0) m.u_total_variation += std::abs(u[k] - u[k - 1]);
+    if (std::isfinite(u[k])) {
+      m.u_energy += u[k] * u[k] * period;
+      m.max_abs_u = std::max(m.max_abs_u, std::abs(u[k]));
+      if (k > 0 && std::isfinite(u[k - 1])) m.u_total_variation += std::abs(u[k] - u[k - 1]);
+    }
     if (!(ae < settle_band)) last_outside = k;
     if (t[k] >= 0.5 * duration) {
       tail_sq += e1 * e1;
       ++tail_n;
-      m.max_abs_e1_tail = std::max(m.max_abs_e1_tail, ae);
+      m.max_abs_e1_tail = tail_n == 1 ? ae : std::max(m.max_abs_e1_tail, ae);
     }
     if (t[k] >= 1.0 && !std::isnan(delta_hat[k])) {
       const double err = delta[k] - delta_hat[k];
@@ -53,6 +55,7 @@ Metrics compute_metrics(const Trajectory& tr, double duration, double settle_ban
     m.settling_time = t[*last_outside + 1];
   }
   if (tail_n > 0) m.rms_e1_tail = std::sqrt(tail_sq / static_cast<double>(tail_n));
+  m.horizon = t[n - 1];
   if (delta_n > 0) m.delta_rms_error = std::sqrt(delta_sq / static_cast<double>(delta_n));
   if (lumped_n > 0) m.lumped_delta_rms_error = std::sqrt(lumped_sq / static_cast<double>(lumped_n));
   return m;

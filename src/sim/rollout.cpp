@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "cartpole/control/sliding_math.h"
@@ -60,19 +61,26 @@ PlantInput disturbed_input(const Scenario& s, double force, double delta, double
   return {force + delta / regularized_gain(truth_input_gain(s, theta), gain_floor, floored), 0.0};
 }
 
-// After the run: the lumped uncertainty the controller's nominal model sees,
-// (1)'s Delta = x2_dot - f - b u with x2_dot the mean over each period. On
-// the paper plant with the paper model it is eq. (33)'s Delta; on exact and
-// bullet it adds the model error (e.g. the 1.1x input gain). No cost in the loop.
+// After the run: the lumped uncertainty as the controller's observer sees it,
+// (1)'s Delta = x2_dot - f - b u with x2_dot the mean over each period, u the
+// controller's command and b its (regularised) nominal gain. On the paper
+// plant with the paper model it is eq. (33)'s Delta; on exact and bullet it
+// adds the model error (e.g. the 1.1x input gain), and with an actuator
+// model the actuator's effect. No cost in the loop.
 void log_lumped_disturbance(const Scenario& s, Trajectory& tr) {
   const NominalModel model(s.nominal.kind, s.nominal.params);
+  const double fraction =
+      s.controller == ControllerKind::kAfotvsmc ? s.afotvsmc.b_floor : s.aftsmc_do.b_floor;
+  const double floor = fraction * std::abs(model.b(0.0));
   const double period = s.sim.control_period;
   for (std::size_t k = 0; k + 1 < tr.rows(); ++k) {
     const double theta = tr.get(k, Column::kTheta);
     const double theta_dot = tr.get(k, Column::kThetaDot);
     const double accel = (tr.get(k + 1, Column::kThetaDot) - theta_dot) / period;
+    bool regularized = false;
+    const double b = regularized_gain(model.b(theta), floor, regularized);
     tr.set(k, Column::kDeltaLumped,
-           accel - model.f(theta, theta_dot) - model.b(theta) * tr.get(k, Column::kU));
+           accel - model.f(theta, theta_dot) - b * tr.get(k, Column::kUCommand));
   }
 }
 
@@ -124,9 +132,13 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
     const ControllerTelemetry telemetry = controller.telemetry();
 
     if (!std::isfinite(u_command) || std::abs(u_command) > scenario.sim.max_abs_u) {
+      // The failing sample is logged with its state and command; no force
+      // was applied (u empty), so nothing after it is simulated.
       result.status = RolloutStatus::kDiverged;
       result.stopped_at = t;
       result.reason = describe_u(u_command, scenario.sim.max_abs_u);
+      log_row(result.trajectory, t, state, ref, std::numeric_limits<double>::quiet_NaN(), u_command,
+              disturbance.evaluate(state.theta, state.theta_dot, t), telemetry);
       break;
     }
     if (telemetry.b_regularized) {
@@ -143,16 +155,11 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
     // Physics of period k. The row logs the force and Delta of its first substep.
     for (std::size_t j = 0; j < substeps && k < periods; ++j) {
       const double force = actuator.apply(delayed, dt);
-      if (j == 0) {
-        applied = force;
-        plant.step(disturbed_input(scenario, force, delta, state.theta, gain_floor), dt);
-        continue;
-      }
-      const CartPoleState s = plant.state();
-      const double ts = t + static_cast<double>(j) * dt;
-      plant.step(disturbed_input(scenario, force, disturbance.evaluate(s.theta, s.theta_dot, ts),
-                                 s.theta, gain_floor),
-                 dt);
+      const CartPoleState s = j == 0 ? state : plant.state();
+      const double d = j == 0 ? delta
+                              : disturbance.evaluate(s.theta, s.theta_dot, t + static_cast<double>(j) * dt);
+      if (j == 0) applied = force;
+      plant.step(disturbed_input(scenario, force, d, s.theta, gain_floor), dt);
     }
     if (k == periods) applied = actuator.apply(delayed, 0.0);  // the force at t_N, no time passes
     log_row(result.trajectory, t, state, ref, applied, u_command, delta, telemetry);

@@ -1,8 +1,10 @@
 #include "cartpole/sim/run_output.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "cartpole/sim/atomic_file.h"
+#include "cartpole/sim/errors.h"
 
 namespace cartpole {
 
@@ -10,6 +12,10 @@ namespace {
 
 nlohmann::ordered_json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v);
 }
 
 }  // namespace
@@ -35,14 +41,15 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
       {"ise", m.ise},
       {"itae", m.itae},
       {"settling_time", optional_number(m.settling_time)},
-      {"rms_e1_tail", m.rms_e1_tail},
-      {"max_abs_e1_tail", m.max_abs_e1_tail},
+      {"rms_e1_tail", number_or_null(m.rms_e1_tail)},
+      {"max_abs_e1_tail", number_or_null(m.max_abs_e1_tail)},
       {"max_abs_u", m.max_abs_u},
       {"u_energy", m.u_energy},
       {"u_total_variation", m.u_total_variation},
       {"delta_rms_error", optional_number(m.delta_rms_error)},
       {"lumped_delta_rms_error", optional_number(m.lumped_delta_rms_error)},
       {"settle_band", s.metrics.settle_band},
+      {"horizon", m.horizon},
   };
   j["regularization"] = {
       {"what", "nominal |b(x)| raised to b_floor |b(0)| near |theta| = pi/2"},
@@ -53,6 +60,13 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
   };
   j["first_half_pi_crossing"] = optional_number(r.first_half_pi_crossing);
   return j;
+}
+
+void check_output_dir(const std::string& dir, const std::string& option) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    throw InputError(option + " " + dir + ": exists and is not a directory");
+  }
 }
 
 void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,

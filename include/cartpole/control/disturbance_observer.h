@@ -25,7 +25,6 @@ class DisturbanceObserver {
   void advance(double model_accel, double delta_hat, double period) {
     z_ += period * (model_accel + delta_hat);
   }
-  [[nodiscard]] double tau() const { return tau_; }
 
  private:
   double tau_;     // filter time constant [s]

@@ -41,11 +41,10 @@
 #include <Eigen/Core>
 
 #include "cartpole/model/exact_model.h"
+#include "cartpole/plant/bullet_integrator.h"
 #include "cartpole/plant/plant.h"
 
 namespace cartpole {
-
-enum class BulletIntegrator { kRk4, kEuler };
 
 class BulletPlant final : public Plant {
  public:
@@ -68,7 +67,6 @@ class BulletPlant final : public Plant {
   void step(const PlantInput& input, double dt) override;
   [[nodiscard]] CartPoleState state() const override;
 
-  [[nodiscard]] BulletIntegrator integrator() const { return integrator_; }
   // The same truth as exact equations, for energy and the disturbance torque.
   [[nodiscard]] const ExactModel& model() const { return model_; }
   // Pole tip from Bullet's own forward kinematics, world frame (z up) [m].
@@ -79,7 +77,6 @@ class BulletPlant final : public Plant {
 
   ExactModel model_;
   Friction friction_;
-  BulletIntegrator integrator_;
   std::unique_ptr<Engine> engine_;
 };
 

@@ -15,6 +15,7 @@
 #include "cartpole/model/cartpole_params.h"
 #include "cartpole/model/exact_model.h"
 #include "cartpole/model/nominal_model.h"
+#include "cartpole/plant/bullet_integrator.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/reference.h"
@@ -24,7 +25,6 @@ namespace cartpole {
 
 enum class PlantKind { kPaper, kExact, kBullet, kDoubleIntegrator };
 enum class ControllerKind { kAftsmcDo, kAfotvsmc, kPassive, kOpenLoop };
-enum class BulletIntegratorKind { kRk4, kEuler };
 enum class DisturbanceChannel { kPole, kCartForce };
 
 [[nodiscard]] std::string_view to_string(PlantKind kind);
@@ -59,7 +59,7 @@ struct TruthSpec {
 
 // [bullet]
 struct BulletSpec {
-  BulletIntegratorKind integrator = BulletIntegratorKind::kRk4;
+  BulletIntegrator integrator = BulletIntegrator::kRk4;
 };
 
 // [track]

@@ -10,6 +10,7 @@
 //   lumped_delta_rms_error: the same against delta_lumped, the uncertainty
 //   the observer actually faces (model error included)
 
+#include <limits>
 #include <optional>
 
 #include "cartpole/sim/trajectory.h"
@@ -21,8 +22,10 @@ struct Metrics {
   double ise = 0.0;                       // [rad^2 s]
   double itae = 0.0;                      // [rad s^2]
   std::optional<double> settling_time;    // [s]; none if it never settles
-  double rms_e1_tail = 0.0;               // [rad]
-  double max_abs_e1_tail = 0.0;           // [rad]
+  // Tail metrics are NaN (null in summary.json) if the run stopped before the tail.
+  double rms_e1_tail = std::numeric_limits<double>::quiet_NaN();      // [rad]
+  double max_abs_e1_tail = std::numeric_limits<double>::quiet_NaN();  // [rad]
+  double horizon = 0.0;                   // time the integrals cover: last sample [s]
   double max_abs_u = 0.0;                 // [N]
   double u_energy = 0.0;                  // [N^2 s]
   double u_total_variation = 0.0;         // [N]
@@ -30,7 +33,10 @@ struct Metrics {
   std::optional<double> lumped_delta_rms_error;  // vs delta_lumped [rad/s^2]
 };
 
-// `duration` [s] is the planned run length (tail = t >= duration / 2).
+// `duration` [s] is the planned run length (tail = t >= duration / 2). A run
+// that stopped early has integrals over its shorter horizon only, and no
+// tail metrics if it stopped before the tail. Non-finite u (the sample that
+// stopped a run) is left out of the effort metrics.
 [[nodiscard]] Metrics compute_metrics(const Trajectory& trajectory, double duration,
                                       double settle_band);
 

@@ -20,6 +20,9 @@ namespace cartpole {
 [[nodiscard]] nlohmann::ordered_json make_summary(const Scenario& scenario,
                                                   const RolloutResult& result,
                                                   const Metrics& metrics);
+// Throws InputError unless `dir` is absent or a directory: checked before a
+// run so that a bad --out costs nothing.
+void check_output_dir(const std::string& dir, const std::string& option);
 // Creates `dir` if needed and writes the three files. Throws std::runtime_error.
 void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
                const nlohmann::ordered_json& summary);
