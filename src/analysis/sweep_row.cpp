@@ -5,6 +5,7 @@
 
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/sim/errors.h"
+#include "cartpole/sim/rollout.h"
 #include "cartpole/sim/run_output.h"
 
 namespace cartpole::analysis {
@@ -94,8 +95,15 @@ MetricValues metric_values(const nlohmann::ordered_json& m, const std::vector<st
   return values;
 }
 
+bool is_sweep_status(std::string_view status) {
+  for (RolloutStatus s : {RolloutStatus::kOk, RolloutStatus::kDiverged, RolloutStatus::kTrackLimit}) {
+    if (status == to_string(s)) return true;
+  }
+  return status == kInvalidStatus;
+}
+
 std::optional<double> SweepRow::capped_settling_time(std::size_t settling) const {
-  if (status == "invalid") return std::nullopt;
+  if (status == kInvalidStatus) return std::nullopt;
   if (status == "ok" && settling < metrics.size() && metrics[settling]) return std::min(*metrics[settling], duration);
   return duration;
 }
@@ -157,8 +165,8 @@ SweepRow parse_sweep_csv_line(std::string_view line, const SweepColumns& c, cons
   row.controller = f[i++];
   for (const std::string& key : c.keys) row.parameters.push_back(parse_number(f[i++], where, key));
   row.status = f[i++];
-  if (row.status != "ok" && row.status != "diverged" && row.status != "invalid") {
-    throw InputError(where + ": status '" + row.status + "' must be ok, diverged or invalid");
+  if (!is_sweep_status(row.status)) {
+    throw InputError(where + ": status '" + row.status + "' must be ok, diverged, track_limit or invalid");
   }
   for (const std::string& m : c.metrics) row.metrics.push_back(parse_optional(f[i++], where, m));
   row.stopped_at = parse_optional(f[i++], where, "stopped_at");

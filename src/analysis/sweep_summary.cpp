@@ -27,7 +27,7 @@ nlohmann::ordered_json stats_of(const std::vector<double>& values) {
 
 nlohmann::ordered_json summarize_controller(const std::vector<SweepRow>& rows, const std::vector<std::string>& names,
                                             const std::string& controller) {
-  std::size_t count = 0, ok = 0, diverged = 0, invalid = 0, never_settled = 0;
+  std::size_t count = 0, ok = 0, diverged = 0, track_limit = 0, invalid = 0, never_settled = 0;
   const std::size_t settling = metric_index(names, "settling_time");
   std::vector<std::vector<double>> values(names.size());
   for (const SweepRow& row : rows) {
@@ -35,7 +35,8 @@ nlohmann::ordered_json summarize_controller(const std::vector<SweepRow>& rows, c
     ++count;
     if (row.status == "ok") ++ok;
     if (row.status == "diverged") ++diverged;
-    if (row.status == "invalid") ++invalid;
+    if (row.status == "track_limit") ++track_limit;
+    if (row.status == kInvalidStatus) ++invalid;
     if (row.status == "ok" && !row.metrics[settling]) ++never_settled;
     if (const auto t = row.capped_settling_time(settling)) values[settling].push_back(*t);
     if (row.status != "ok") continue;
@@ -47,6 +48,7 @@ nlohmann::ordered_json summarize_controller(const std::vector<SweepRow>& rows, c
   j["count"] = count;
   j["ok"] = ok;
   j["diverged"] = diverged;
+  j["track_limit"] = track_limit;
   j["invalid"] = invalid;
   j["success_rate"] = count == 0 ? nlohmann::ordered_json(nullptr)
                                  : nlohmann::ordered_json(static_cast<double>(ok) / static_cast<double>(count));
@@ -72,12 +74,15 @@ nlohmann::ordered_json sweep_definitions() {
                 "(grid point g, last axis fastest; random sample k)"},
       {"random", "sample k draws from mt19937_64 seeded splitmix64(seed + 0x9E3779B97F4A7C15 (k + 1)), "
                  "uniform = top 53 bits, normal = Box-Muller; the same draws for every grid point and controller"},
-      {"status", "ok; diverged (the rollout stopped, see stopped_at); invalid (values rejected by the schema)"},
+      {"status", "ok; diverged (the rollout stopped: state not finite or |u| too large, see stopped_at); "
+                 "track_limit (the rollout stopped: the cart left the track, see stopped_at); "
+                 "invalid (values rejected by the schema)"},
       {"success_rate", "ok / count"},
       {"median", "type-7 percentile at 0.5 (linear interpolation between closest ranks)"},
       {"p95", "type-7 percentile at 0.95"},
       {"worst", "maximum (every metric is lower-is-better)"},
-      {"settling_time", "over ok and diverged rows; never settled or diverged counts as the run's duration"},
+      {"settling_time", "over ok, diverged and track_limit rows; never settled, diverged or track_limit counts as "
+                        "the run's duration"},
       {"other metrics", "over ok rows"},
       {"settling_time_cvar_0.9", "mean of the worst 10 % of capped settling times (Rockafellar-Uryasev CVaR)"},
   };

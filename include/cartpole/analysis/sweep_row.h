@@ -1,9 +1,10 @@
 #pragma once
 // One rollout of a sweep as a row of sweep.csv:
 //   index, controller, <parameter keys...>, status, <metrics...>, stopped_at, duration, reason
-// status is "ok", "diverged" (the rollout stopped itself, see stopped_at and
-// reason) or "invalid" (the parameter values were rejected by the scenario
-// schema; reason says why, no metrics). A missing value is an empty field.
+// status is a rollout status (to_string(RolloutStatus): "ok"; "diverged" or
+// "track_limit", the rollout stopped itself, see stopped_at and reason) or
+// "invalid" (the parameter values were rejected by the scenario schema;
+// reason says why, no metrics). A missing value is an empty field.
 // Numbers are written as the shortest decimal that parses back to the same
 // double, so a row read back equals the row written, bit for bit.
 //
@@ -25,6 +26,11 @@ namespace cartpole::analysis {
 // Index of `name` in `names`; throws InputError listing them if absent.
 [[nodiscard]] std::size_t metric_index(const std::vector<std::string>& names, std::string_view name);
 
+// The status of a row whose values the schema rejected.
+inline constexpr std::string_view kInvalidStatus = "invalid";
+// Whether `status` is one a sweep.csv row may have: a rollout status or "invalid".
+[[nodiscard]] bool is_sweep_status(std::string_view status);
+
 using MetricValues = std::vector<std::optional<double>>;
 // The values of `names` in a summary.json "metrics" object (null = empty).
 [[nodiscard]] MetricValues metric_values(const nlohmann::ordered_json& summary_metrics,
@@ -34,14 +40,15 @@ struct SweepRow {
   std::size_t index = 0;           // rollout index in the whole (unsharded) sweep
   std::string controller;          // "aftsmc-do", ...
   std::vector<double> parameters;  // in the sweep's key order
-  std::string status;              // ok | diverged | invalid
+  std::string status;              // ok | diverged | track_limit | invalid
   MetricValues metrics;            // in the sweep's metric order; empty values for invalid rows
-  std::optional<double> stopped_at;  // [s], diverged rows
+  std::optional<double> stopped_at;  // [s], diverged and track_limit rows
   double duration = 0.0;           // planned run length sim.duration [s]
-  std::string reason;              // why it diverged or was invalid
+  std::string reason;              // why it stopped or was invalid
 
-  // Settling time (metrics[settling]) with "never settled" and "diverged"
-  // counted as the run's duration [s]; empty for invalid rows.
+  // Settling time (metrics[settling]) with "never settled" and a stopped run
+  // (diverged, track_limit) counted as the run's duration [s]; empty for
+  // invalid rows.
   [[nodiscard]] std::optional<double> capped_settling_time(std::size_t settling) const;
 };
 

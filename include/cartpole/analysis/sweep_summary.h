@@ -1,12 +1,13 @@
 #pragma once
 // Statistics of a sweep per controller: the "controllers" object of sweep.json.
 //
-// For each controller: count, ok, diverged, invalid, success_rate = ok / count,
+// For each controller: count, ok, diverged, track_limit, invalid,
+// success_rate = ok / count (a stopped run, diverged or track_limit, fails),
 // never_settled (ok rows that never entered the settle band), and for each
 // metric {n, median, p95, worst} (statistics.h: p95 is the type-7 95th
 // percentile, worst the maximum, all metrics being "lower is better"):
-//   - settling_time over ok and diverged rows, a run that never settles or
-//     diverges counting as its duration (SweepRow::capped_settling_time);
+//   - settling_time over ok, diverged and track_limit rows, a run that never
+//     settles or stops counting as its duration (SweepRow::capped_settling_time);
 //   - every other metric over ok rows that have it.
 // settling_time_cvar_0.9: CVaR_0.9 of that capped settling time (the mean of
 // the worst 10 % of runs). Statistics of an empty set are null.
