@@ -1,6 +1,8 @@
 // The sweep, merge and fixed-time commands: --jobs and --shard give the same
 // bytes, bad specs give exit 2 and one line, outputs land where asked.
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -79,9 +81,22 @@ TEST(SweepCli, BadInputGivesExitTwoAndOneLine) {
       {{"sweep", kPaper, "--shard", "3/2", "--out", out}, "--shard 3/2: expected K/N"},
       {{"sweep", kPaper, "--controllers", "aftsmc-do,pid", "--out", out}, "--controller pid: must be one of"},
       {{"sweep", kPaper, "--metric", "speed", "--out", out}, "unknown metric 'speed'"},
+      {{"sweep", kPaper, "--samples", "-1", "--out", out}, "--samples -1: must be an integer >= 1"},
+      {{"sweep", kPaper, "--seed", "-1", "--out", out}, "--seed -1: must be an integer in [0, 18446744073709551615]"},
+      {{"sweep", kPaper, "--grid", "initial.theta=0:1:100000000000", "--out", out},
+       "N = 100000000000 is too large; at most 10000000 rollouts are allowed"},
+      {{"sweep", kPaper, "--grid", "initial.theta=0:1:4000", "--grid", "initial.theta_dot=0:1:4000", "--out", out},
+       "the sweep has 16000000 points per controller; at most 10000000 rollouts are allowed"},
+      {{"sweep", kPaper, "--random", "disturbance.seed=uniform(0,10)", "--out", out},
+       "disturbance.seed is an integer key: use --grid"},
+      {{"sweep", kPaper, "--grid", "disturbance.seed=0:10:4", "--out", out},
+       "disturbance.seed is an integer key, but point 2 is 3.33333333333333"},
+      {{"merge", "/nonexistent/shard", "--out", out, "--metric", "nope"}, "unknown metric 'nope'"},
       {{"merge", "/nonexistent/shard", "--out", out}, "/nonexistent/shard/sweep.json: cannot open file"},
       {{"fixed-time", kPaper, "--box", "1", "--out", out}, "--box 1: expected THETA,THETA_DOT"},
       {{"fixed-time", kPaper, "--points", "1", "--out", out}, "--points 1: must be an integer >= 2"},
+      {{"fixed-time", kPaper, "--points", "-1", "--out", out}, "--points -1: must be an integer >= 2"},
+      {{"fixed-time", kPaper, "--points", "100000", "--out", out}, "must be at most 10000000 rollouts"},
   };
   for (const Case& c : cases) {
     const auto r = run_cli(c.args);
@@ -91,6 +106,82 @@ TEST(SweepCli, BadInputGivesExitTwoAndOneLine) {
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(SweepCli, AnOutThatIsAFileIsRefusedBeforeAnyWork) {
+  const std::string dir = fresh_dir("out_file");
+  fs::create_directories(dir);
+  const std::string file = dir + "/not-a-folder";
+  { std::ofstream(file) << "keep me\n"; }
+  const std::string shard = dir + "/shard";
+  const std::vector<std::vector<std::string>> commands = {
+      {"sweep", kPaper, "--set", "sim.duration=1", "--out", file},
+      {"merge", shard, "--out", file},
+      {"fixed-time", kPaper, "--points", "2", "--out", file},
+  };
+  for (const auto& args : commands) {
+    const auto r = run_cli(args);
+    std::printf("%s", r.err.c_str());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err, "error: --out " + file + ": exists and is not a folder\n");
+    EXPECT_EQ(r.out, "");  // nothing ran
+  }
+  EXPECT_EQ(slurp(file), "keep me\n");
+  fs::remove_all(dir);
+}
+
+// The paper reference drives the cart of the exact plant off a 2 m track at
+// about 0.6 s: every rollout stops with status track_limit. Such rows must be
+// counted, merge must read them back, and the shards must merge to the bytes
+// of the whole sweep.
+TEST(SweepCli, TrackLimitRowsAreCountedAndMergeByteIdentically) {
+  const auto args = [](const std::string& out) {
+    return std::vector<std::string>{"sweep", kPaper, "--set", "sim.duration=1", "--set", "track.half_length=2",
+                                    "--plant", "exact", "--grid", "initial.theta=0.1:0.3:3", "--out", out,
+                                    "--no-plots"};
+  };
+  const std::string whole = fresh_dir("track_whole");
+  const auto r = run_cli(args(whole));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::printf("%s", r.out.c_str());
+  EXPECT_NE(r.out.find("aftsmc-do  3 rollouts, 0 ok, 0 diverged, 3 track_limit, 0 invalid"), std::string::npos)
+      << r.out;
+  std::vector<std::string> merge = {"merge"};
+  for (const char* k : {"1/2", "2/2"}) {
+    const std::string dir = fresh_dir(std::string("track_shard") + k[0]);
+    auto a = args(dir);
+    a.insert(a.end(), {"--shard", k});
+    const auto s = run_cli(a);
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    merge.push_back(dir);
+  }
+  const std::string merged = fresh_dir("track_merged");
+  merge.insert(merge.end(), {"--out", merged, "--no-plots"});
+  const auto m = run_cli(merge);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_EQ(slurp(merged + "/sweep.csv"), slurp(whole + "/sweep.csv"));
+  EXPECT_EQ(slurp(merged + "/sweep.json"), slurp(whole + "/sweep.json"));
+
+  const std::string csv = slurp(whole + "/sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7) << csv;
+  const auto j = nlohmann::json::parse(slurp(whole + "/sweep.json"));
+  for (const char* c : {"aftsmc-do", "afotvsmc"}) {
+    const auto& s = j["controllers"][c];
+    EXPECT_EQ(s["count"], 3);
+    EXPECT_EQ(s["ok"], 0);
+    EXPECT_EQ(s["diverged"], 0);
+    EXPECT_EQ(s["track_limit"], 3);
+    EXPECT_EQ(s["invalid"], 0);
+    EXPECT_EQ(s["success_rate"], 0.0);
+    // A run that stops never settles: its settling time is the duration.
+    EXPECT_EQ(s["metrics"]["settling_time"]["n"], 3);
+    EXPECT_EQ(s["metrics"]["settling_time"]["worst"], 1.0);
+    EXPECT_EQ(s["metrics"]["settling_time"]["median"], 1.0);
+  }
+  // base_scenario records the plant that ran (--plant), not the file's.
+  EXPECT_EQ(j["sweep"]["plant"], "exact");
+  EXPECT_NE(j["sweep"]["base_scenario"].get<std::string>().find("plant = \"exact\""), std::string::npos);
+  EXPECT_NE(j["definitions"]["status"].get<std::string>().find("track_limit"), std::string::npos);
 }
 
 TEST(SweepCli, FixedTimeWritesItsFiles) {

@@ -33,6 +33,14 @@ TEST(SweepSpec, GridAxisIsInclusiveAndEndsExactlyAtHi) {
   EXPECT_EQ(a.value(3), 10.0);
   // 0.1:0.7:7 would give 0.7000000000000001 for the last point by the formula.
   EXPECT_EQ(parse_grid_axis("x=0.1:0.7:7").value(6), 0.7);
+  // Interior points are rounded to 15 digits: the formula gives 0.30000000000000004.
+  EXPECT_EQ(parse_grid_axis("x=0.2:0.4:3").value(1), 0.3);
+  EXPECT_EQ(format_number(parse_grid_axis("x=0.1:0.7:7").value(2)), "0.3");
+  // The ends are LO and HI bit for bit, even when they have 17 digits.
+  const GridAxis odd{"x", 0.1 + 0.2, 0.7000000000000001, 4};
+  EXPECT_EQ(odd.value(0), 0.1 + 0.2);
+  EXPECT_EQ(odd.value(3), 0.7000000000000001);
+  for (std::size_t i = 0; i + 1 < 4; ++i) EXPECT_LT(odd.value(i), odd.value(i + 1));
   // N = 1 means LO.
   EXPECT_EQ(parse_grid_axis("x=2:5:1").value(0), 2.0);
   EXPECT_EQ(parse_grid_axis("x=-1e-3:2e-3:2").lo, -1e-3);
@@ -145,6 +153,51 @@ TEST(SweepSpec, KeysAreValidatedLikeSet) {
   SweepSpec integer_key;  // a grid of whole numbers works on an integer key
   integer_key.grid = {parse_grid_axis("disturbance.seed=0:9:10")};
   EXPECT_EQ(check(integer_key), "");
+
+  // Every point of a grid on an integer key must be whole, not only LO and HI.
+  SweepSpec fractional;
+  fractional.grid = {parse_grid_axis("disturbance.seed=0:10:4")};
+  const std::string m3 = check(fractional);
+  std::printf("%s\n", m3.c_str());
+  EXPECT_EQ(m3, "--grid disturbance.seed=0:10:4: disturbance.seed is an integer key, but point 2 is "
+                "3.33333333333333; use integer LO and HI with (HI - LO) / (N - 1) whole");
+  SweepSpec drawn;  // random draws are never whole numbers
+  drawn.random = {parse_random_param("disturbance.seed=uniform(0,10)")};
+  const std::string m4 = check(drawn);
+  std::printf("%s\n", m4.c_str());
+  EXPECT_EQ(m4, "--random disturbance.seed=uniform(0,10): disturbance.seed is an integer key: use --grid "
+                "disturbance.seed=LO:HI:N");
+  SweepSpec real_key;  // a real key that refuses 0.5 by its range is not taken for an integer key
+  real_key.random = {parse_random_param("controller.aftsmc-do.gamma2=uniform(1.5,2)")};  // (1, inf)
+  EXPECT_EQ(check(real_key), "");
+}
+
+TEST(SweepSpec, SizeIsCheckedAndCapped) {
+  const Scenario base;
+  const auto check = [&](SweepSpec spec) { return error_of([&] { validate_sweep_spec(spec, base); }); };
+  SweepSpec overflow;  // 2^32 x 2^32 points overflow std::size_t
+  overflow.grid = {GridAxis{"initial.theta", 0, 1, std::size_t{1} << 32},
+                   GridAxis{"initial.theta_dot", 0, 1, std::size_t{1} << 32}};
+  EXPECT_NE(error_of([&] { (void)overflow.points(); }).find("the sweep has too many points"), std::string::npos);
+  EXPECT_NE(check(overflow).find("at most 10000000 rollouts"), std::string::npos) << check(overflow);
+
+  SweepSpec huge_axis;
+  huge_axis.grid = {parse_grid_axis("initial.theta=0:1:100000000000")};
+  EXPECT_EQ(check(huge_axis), "--grid initial.theta=0:1:100000000000: N = 100000000000 is too large; at most "
+                              "10000000 rollouts are allowed");
+  SweepSpec product;
+  product.grid = {parse_grid_axis("initial.theta=0:1:4000"), parse_grid_axis("initial.theta_dot=0:1:4000")};
+  EXPECT_EQ(check(product), "the sweep has 16000000 points per controller; at most 10000000 rollouts are allowed");
+  SweepSpec many_samples;
+  many_samples.random = {parse_random_param("initial.theta=uniform(0,1)")};
+  many_samples.samples = std::uint64_t{1} << 63;
+  EXPECT_NE(check(many_samples).find("at most 10000000 rollouts are allowed"), std::string::npos);
+  SweepSpec zero;
+  zero.samples = 0;
+  EXPECT_EQ(check(zero), "--samples 0: must be an integer >= 1");
+  SweepSpec fine;
+  fine.grid = {parse_grid_axis("initial.theta=0:1:1000"), parse_grid_axis("initial.theta_dot=0:1:1000")};
+  EXPECT_EQ(check(fine), "");
 }
 
 TEST(SweepSpec, ShardsPartitionTheIndices) {

@@ -34,9 +34,9 @@ std::optional<double> time_inside(const Trajectory& tr, Column column, double ba
   return std::nullopt;
 }
 
+// Point i of `points` spanning [-half_width, half_width], as a sweep's grid axis.
 double grid_value(double half_width, std::size_t i, std::size_t points) {
-  if (i + 1 == points) return half_width;
-  return -half_width + 2.0 * half_width * static_cast<double>(i) / static_cast<double>(points - 1);
+  return GridAxis{"", -half_width, half_width, points}.value(i);
 }
 
 }  // namespace
@@ -63,6 +63,12 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
   std::vector<ControllerKind> kinds = parse_controller_list(o.controllers);
   for (ControllerKind k : kinds) study.controllers.emplace_back(to_string(k));
   if (o.points < 2) throw InputError("--points " + std::to_string(o.points) + ": must be an integer >= 2");
+  const std::size_t boxes = o.boxes.empty() ? kDefaultBoxes.size() : o.boxes.size();
+  if (o.points > kMaxRollouts || o.points * o.points > kMaxRollouts / (boxes * kinds.size())) {
+    throw InputError("--points " + std::to_string(o.points) + ": " + std::to_string(boxes) + " boxes x " +
+                     std::to_string(kinds.size()) + " controllers x points^2 must be at most " +
+                     std::to_string(kMaxRollouts) + " rollouts");
+  }
   if (!(o.s_band > 0.0) || !std::isfinite(o.s_band)) throw InputError("--s-band: must be a finite number > 0 (rad/s)");
   study.boxes = o.boxes.empty() ? kDefaultBoxes : o.boxes;
   study.bound = fixed_time_bound(study.base.aftsmc_do, study.base.metrics.settle_band);

@@ -31,12 +31,20 @@ SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<st
   plan.overrides = overrides;
   plan.base = load_scenario(scenario_path);
   for (const std::string& o : overrides) apply_override(plan.base, o);
+  plan.plant = plant.empty() ? plan.base.sim.plant : parse_plant_kind(plant);
+  // The plant every rollout runs on, so that base_scenario in sweep.json says so.
+  plan.base.sim.plant = plan.plant;
   validate_scenario(plan.base, scenario_path);
   // Once here rather than in every rollout (the URDF parse is serialised).
   resolve_truth(plan.base);
   plan.controllers = parse_controller_list(controllers);
-  plan.plant = plant.empty() ? plan.base.sim.plant : parse_plant_kind(plant);
   validate_sweep_spec(spec, plan.base);
+  std::size_t rollouts = 0;
+  if (__builtin_mul_overflow(plan.controllers.size(), spec.points(), &rollouts) || rollouts > kMaxRollouts) {
+    throw InputError("the sweep has " + std::to_string(plan.controllers.size()) + " controllers x " +
+                     std::to_string(spec.points()) + " points; at most " + std::to_string(kMaxRollouts) +
+                     " rollouts are allowed");
+  }
   plan.spec = std::move(spec);
   return plan;
 }
@@ -75,7 +83,7 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index) {
     for (std::size_t k = 0; k < keys.size(); ++k) apply_parameter(scenario, keys[k], row.parameters[k]);
     validate_scenario(scenario, "rollout " + std::to_string(index));
   } catch (const InputError& e) {
-    row.status = "invalid";
+    row.status = std::string(kInvalidStatus);
     row.duration = scenario.sim.duration;
     row.reason = e.what();
     return row;

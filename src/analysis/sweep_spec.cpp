@@ -1,6 +1,7 @@
 #include "cartpole/analysis/sweep_spec.h"
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -51,6 +52,19 @@ void check_value(const Scenario& base, const std::string& key, double value, con
   }
 }
 
+// Whether `key` holds an integer (disturbance.seed, ...): apply_override then
+// refuses a fractional value as "must be an integer" (a real key accepts it
+// or refuses it with its range).
+bool is_integer_key(const Scenario& base, const std::string& key) {
+  Scenario copy = base;
+  try {
+    apply_override(copy, key + "=0.5");
+  } catch (const InputError& e) {
+    return std::string_view(e.what()).find("must be an integer") != std::string_view::npos;
+  }
+  return false;
+}
+
 std::string describe(const GridAxis& a) {
   return "--grid " + a.key + "=" + format_number(a.lo) + ":" + format_number(a.hi) + ":" +
          std::to_string(a.n);
@@ -64,18 +78,36 @@ std::string describe(const RandomParam& r) {
 }  // namespace
 
 double GridAxis::value(std::size_t i) const {
-  if (n <= 1) return lo;
+  if (n <= 1 || i == 0) return lo;
   if (i + 1 >= n) return hi;  // exactly HI, not LO + (HI - LO) rounded
-  return lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
+  const double v = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
+  // Interior points to 15 significant digits, so that 0.2:0.4:3 gives 0.3, not
+  // 0.30000000000000004 (a change of at most 5e-16 relative; to_chars and
+  // from_chars round correctly, so this is the same on every platform).
+  char text[32];
+  const auto w = std::to_chars(text, text + sizeof text, v, std::chars_format::general, 15);
+  double rounded = v;
+  std::from_chars(text, w.ptr, rounded);
+  return std::clamp(rounded, lo, hi);
+}
+
+// a * b; throws InputError when it overflows.
+static std::size_t multiply_points(std::size_t a, std::size_t b) {
+  std::size_t product = 0;
+  if (__builtin_mul_overflow(a, b, &product)) {
+    throw InputError("the sweep has too many points (the product of the grid's N and --samples overflows); at most " +
+                     std::to_string(kMaxRollouts) + " rollouts are allowed");
+  }
+  return product;
 }
 
 std::size_t SweepSpec::grid_points() const {
   std::size_t count = 1;
-  for (const GridAxis& a : grid) count *= a.n;
+  for (const GridAxis& a : grid) count = multiply_points(count, a.n);
   return count;
 }
 
-std::size_t SweepSpec::points() const { return grid_points() * static_cast<std::size_t>(samples); }
+std::size_t SweepSpec::points() const { return multiply_points(grid_points(), static_cast<std::size_t>(samples)); }
 
 std::vector<std::string> SweepSpec::keys() const {
   std::vector<std::string> keys;
@@ -164,7 +196,11 @@ RandomParam parse_random_param(std::string_view text) {
 }
 
 void validate_sweep_spec(const SweepSpec& spec, const Scenario& base) {
-  if (spec.samples < 1) throw InputError("--samples 0: must be an integer >= 1");
+  if (spec.samples < 1) throw InputError("--samples " + std::to_string(spec.samples) + ": must be an integer >= 1");
+  if (spec.samples > kMaxRollouts) {
+    throw InputError("--samples " + std::to_string(spec.samples) + ": at most " + std::to_string(kMaxRollouts) +
+                     " rollouts are allowed");
+  }
   if (spec.samples > 1 && spec.random.empty()) {
     throw InputError("--samples " + std::to_string(spec.samples) +
                      ": needs at least one --random KEY=uniform(LO,HI) or KEY=normal(MU,SD)");
@@ -174,10 +210,32 @@ void validate_sweep_spec(const SweepSpec& spec, const Scenario& base) {
     if (!seen.insert(key).second) throw InputError("sweep key '" + key + "' is given twice");
   }
   for (const GridAxis& a : spec.grid) {
+    if (a.n > kMaxRollouts) {
+      throw InputError(describe(a) + ": N = " + std::to_string(a.n) + " is too large; at most " +
+                       std::to_string(kMaxRollouts) + " rollouts are allowed");
+    }
+  }
+  const std::size_t points = spec.points();  // throws on overflow
+  if (points > kMaxRollouts) {
+    throw InputError("the sweep has " + std::to_string(points) + " points per controller; at most " +
+                     std::to_string(kMaxRollouts) + " rollouts are allowed");
+  }
+  for (const GridAxis& a : spec.grid) {
     check_value(base, a.key, a.lo, describe(a));
     check_value(base, a.key, a.hi, describe(a));
+    if (!is_integer_key(base, a.key)) continue;
+    for (std::size_t i = 0; i < a.n; ++i) {
+      const double v = a.value(i);
+      if (v != std::floor(v)) {
+        throw InputError(describe(a) + ": " + a.key + " is an integer key, but point " + std::to_string(i + 1) +
+                         " is " + format_number(v) + "; use integer LO and HI with (HI - LO) / (N - 1) whole");
+      }
+    }
   }
   for (const RandomParam& r : spec.random) {
+    if (is_integer_key(base, r.key)) {
+      throw InputError(describe(r) + ": " + r.key + " is an integer key: use --grid " + r.key + "=LO:HI:N");
+    }
     if (r.distribution == Distribution::kUniform) {
       check_value(base, r.key, r.a, describe(r));
       check_value(base, r.key, r.b, describe(r));
@@ -185,7 +243,7 @@ void validate_sweep_spec(const SweepSpec& spec, const Scenario& base) {
       check_value(base, r.key, r.a, describe(r));
     }
   }
-  if (spec.points() == 0) throw InputError("the sweep has no points");
+  if (points == 0) throw InputError("the sweep has no points");
 }
 
 Shard parse_shard(std::string_view text) {

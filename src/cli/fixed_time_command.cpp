@@ -10,6 +10,8 @@
 
 #include "cartpole/analysis/fixed_time_study.h"
 #include "cartpole/analysis/plot.h"
+#include "cartpole/analysis/sweep_io.h"
+#include "cartpole/sim/errors.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -22,20 +24,22 @@ struct FixedTimeCliOptions {
   std::string plant;
   std::string controllers = "aftsmc-do";
   std::vector<std::string> overrides;
-  std::size_t points = 5;
+  std::int64_t points = 5;  // signed, so that --points -1 is refused, not 2^64 - 1
   double s_band = 0.01;
   unsigned jobs = 0;
   std::string out;
 };
 
 int run(const FixedTimeCliOptions& c) {
+  if (!c.out.empty()) analysis::check_output_folder(c.out);
   analysis::FixedTimeOptions o;
   o.scenario_path = c.scenario;
   o.overrides = c.overrides;
   o.plant = c.plant;
   o.controllers = c.controllers;
   for (const std::string& b : c.boxes) o.boxes.push_back(analysis::parse_box(b));
-  o.points = c.points;
+  if (c.points < 2) throw InputError("--points " + std::to_string(c.points) + ": must be an integer >= 2");
+  o.points = static_cast<std::size_t>(c.points);
   o.s_band = c.s_band;
   o.jobs = c.jobs > 0 ? c.jobs : std::max(1u, std::thread::hardware_concurrency());
   const std::size_t boxes = o.boxes.empty() ? analysis::kDefaultBoxes.size() : o.boxes.size();
@@ -45,6 +49,7 @@ int run(const FixedTimeCliOptions& c) {
   const std::string out = !c.out.empty() ? c.out
                                          : "renders/" + std::filesystem::path(c.scenario).stem().string() +
                                                "/fixed-time-" + std::string(to_string(study.base.sim.plant));
+  if (c.out.empty()) analysis::check_output_folder(out);
   const bool drawn = analysis::write_fixed_time_outputs(out, study);
   if (!drawn) std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
   std::printf("bound: settle into |e1| < %g rad within %.4g s (sup T_s %.4g s + T_e %.4g s; standard %.4g s)\n",

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cartpole/analysis/sweep_io.h"
+#include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_summary.h"
 #include "commands.h"
 
@@ -23,7 +24,12 @@ struct MergeOptions {
 };
 
 int run(const MergeOptions& o) {
+  // Checked before anything is read or written.
+  (void)analysis::metric_index(analysis::metric_names(), o.metric);
+  analysis::check_output_folder(o.out);
   const analysis::SweepTable table = analysis::merge_sweep_dirs(o.dirs);
+  // The shards may come from another build: the metric must be one of theirs.
+  (void)analysis::metric_index(table.metrics(), o.metric);
   analysis::write_sweep_outputs(o.out, table);
   std::fputs(analysis::sweep_summary_text(table).c_str(), stdout);
   std::printf("merged %zu folders, %zu rollouts -> %s\n", o.dirs.size(), table.rows.size(), o.out.c_str());

@@ -1,6 +1,7 @@
 // cartpole sweep SCENARIO [--controllers A,B] [--plant P] [--set KEY=VALUE]...
 //   [--grid KEY=LO:HI:N]... [--random KEY=uniform(LO,HI)|normal(MU,SD)]... [--samples N] [--seed S]
 //   [--jobs J] [--shard K/N] [--metric NAME] [--no-plots] [--out DIR]
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -29,8 +30,8 @@ struct SweepOptions {
   std::vector<std::string> overrides;
   std::vector<std::string> grid;
   std::vector<std::string> random;
-  std::uint64_t samples = 1;
-  std::uint64_t seed = 0;
+  std::int64_t samples = 1;  // signed, so that --samples -1 is refused, not 2^64 - 1
+  std::string seed = "0";  // text, so that --seed -1 is refused, not taken as 2^64 - 1
   unsigned jobs = 0;
   std::string shard;
   std::string metric = "settling_time";
@@ -52,20 +53,27 @@ void draw_sweep_plots(const std::string& dir, const analysis::SweepTable& table,
 namespace {
 
 int run(const SweepOptions& o) {
+  // Everything that needs no rollout is checked first: a bad option costs nothing.
+  (void)analysis::metric_index(analysis::metric_names(), o.metric);
+  if (!o.out.empty()) analysis::check_output_folder(o.out);
+  if (o.samples < 1) throw InputError("--samples " + std::to_string(o.samples) + ": must be an integer >= 1");
   analysis::SweepSpec spec;
   for (const std::string& g : o.grid) spec.grid.push_back(analysis::parse_grid_axis(g));
   for (const std::string& r : o.random) spec.random.push_back(analysis::parse_random_param(r));
-  spec.samples = o.samples;
-  spec.seed = o.seed;
+  spec.samples = static_cast<std::uint64_t>(o.samples);
+  const auto parsed = std::from_chars(o.seed.data(), o.seed.data() + o.seed.size(), spec.seed);
+  if (o.seed.empty() || parsed.ec != std::errc() || parsed.ptr != o.seed.data() + o.seed.size()) {
+    throw InputError("--seed " + o.seed + ": must be an integer in [0, 18446744073709551615]");
+  }
   const analysis::SweepPlan plan = analysis::make_sweep_plan(o.scenario, o.overrides, o.controllers, o.plant, spec);
   const std::optional<analysis::Shard> shard =
       o.shard.empty() ? std::nullopt : std::optional<analysis::Shard>(analysis::parse_shard(o.shard));
-  (void)analysis::metric_index(analysis::metric_names(), o.metric);
   const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::string out = o.out;
   if (out.empty()) {
     out = "renders/" + std::filesystem::path(o.scenario).stem().string() + "/sweep";
     if (shard) out += "-shard-" + std::to_string(shard->k) + "-of-" + std::to_string(shard->n);
+    analysis::check_output_folder(out);
   }
 
   analysis::SweepTable table;

@@ -22,7 +22,7 @@ namespace cartpole::analysis {
 struct SweepPlan {
   std::string scenario_path;           // as given on the command line
   std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the file first
-  Scenario base;                       // the file with the overrides applied, truth resolved
+  Scenario base;                       // the file with the overrides and the plant applied, truth resolved
   std::vector<ControllerKind> controllers;
   PlantKind plant = PlantKind::kPaper;
   SweepSpec spec;
@@ -35,7 +35,8 @@ struct SweepPlan {
 
 // Loads and checks everything before any rollout runs: the scenario file, the
 // overrides, controller and plant names (comma-separated list / one name),
-// and the spec against the base scenario. Throws InputError.
+// and the spec against the base scenario, and at most kMaxRollouts rollouts.
+// Throws InputError.
 [[nodiscard]] SweepPlan make_sweep_plan(const std::string& scenario_path,
                                         const std::vector<std::string>& overrides,
                                         const std::string& controllers, const std::string& plant,

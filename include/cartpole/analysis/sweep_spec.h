@@ -25,7 +25,13 @@
 
 namespace cartpole::analysis {
 
+// The most rollouts a sweep may have (over all controllers), so that a typo
+// in N or --samples is an error, not a sweep that never ends.
+inline constexpr std::size_t kMaxRollouts = 10'000'000;
+
 // N points LO, LO + (HI - LO)/(N - 1), ..., HI (inclusive); N = 1 gives LO.
+// The ends are exactly LO and HI; interior points are rounded to 15
+// significant digits (0.2:0.4:3 gives 0.3, not 0.30000000000000004).
 struct GridAxis {
   std::string key;
   double lo = 0.0;
@@ -50,6 +56,7 @@ struct SweepSpec {
   std::uint64_t samples = 1;  // random draws per grid point (>= 1)
   std::uint64_t seed = 0;     // of the random draws
 
+  // Both throw InputError when the product overflows std::size_t.
   [[nodiscard]] std::size_t grid_points() const;  // 1 without axes
   [[nodiscard]] std::size_t points() const;       // grid_points() * samples
   // Grid keys in axis order, then random keys: the parameter columns.
@@ -63,9 +70,11 @@ struct SweepSpec {
 // "KEY=uniform(LO,HI)" or "KEY=normal(MU,SD)". Throws InputError.
 [[nodiscard]] RandomParam parse_random_param(std::string_view text);
 // Checks the spec against a base scenario: distinct keys, samples >= 1,
-// samples > 1 only with random parameters, and every key and end value
-// accepted by apply_override (grid LO and HI; the uniform's LO and HI; the
-// normal's mean). Throws InputError with the same message --set gives.
+// samples > 1 only with random parameters, at most kMaxRollouts points, and
+// every key and end value accepted by apply_override (grid LO and HI; the
+// uniform's LO and HI; the normal's mean). On an integer key (e.g.
+// disturbance.seed) every grid point must be a whole number and --random is
+// refused. Throws InputError with the same message --set gives.
 void validate_sweep_spec(const SweepSpec& spec, const Scenario& base);
 
 // --shard K/N: this process runs the rollouts with index % N == K - 1.
