@@ -1,6 +1,7 @@
 // The compare figures and report on a compare folder built here from short
 // runs (run_scenario + write_run) and a compare.json written by the test.
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -28,7 +29,8 @@ const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.t
 // Builds COMPARE_DIR with a run per (controller, plant) and compare.json;
 // the second plant, when given, plays the engine in "divergence".
 std::string build_compare_dir(const std::string& name, const std::vector<std::string>& controllers,
-                              const std::vector<std::string>& plants) {
+                              const std::vector<std::string>& plants,
+                              const std::vector<std::string>& overrides = {"sim.duration=1.5"}) {
   const fs::path dir = fs::temp_directory_path() / ("cartpole_compare_" + name);
   fs::remove_all(dir);
   nlohmann::ordered_json doc;
@@ -42,7 +44,7 @@ std::string build_compare_dir(const std::string& name, const std::vector<std::st
     std::vector<RunOutcome> runs;
     for (const std::string& p : plants) {
       Scenario s = load_scenario(kPaper);
-      apply_override(s, "sim.duration=1.5");
+      for (const std::string& o : overrides) apply_override(s, o);
       s.controller = parse_controller_kind(c);
       s.sim.plant = parse_plant_kind(p);
       runs.push_back(run_scenario(s));
@@ -165,6 +167,97 @@ TEST(CompareReport, WorksWithWhateverRunsArePresent) {
   EXPECT_THROW(write_compare_report(dir + "-nonexistent"), InputError);
 }
 
+std::vector<std::string> figure_names(const CompareFiguresResult& r) {
+  std::vector<std::string> names;
+  for (const DrawResult& d : r.drawn) names.push_back(fs::path(d.script).stem().string());
+  return names;
+}
+
+// The passive controller has no sliding surface (s is NaN throughout) and no
+// estimate: Fig. 4 and Fig. 6 are left out instead of an empty plot that
+// gnuplot refuses, and the report is written.
+TEST(CompareFigures, PassiveControllerLeavesOutTheFiguresItHasNoDataFor) {
+  const std::string dir = build_compare_dir("passive", {"passive"}, {"paper"}, {"sim.duration=1"});
+  const CompareFiguresResult r = write_compare_figures(dir);
+  EXPECT_EQ(figure_names(r), (std::vector<std::string>{"fig2_theta_paper", "fig2e_error_paper",
+                                                       "fig3_theta_dot_paper", "fig5_u_paper"}));
+  EXPECT_EQ(r.failed, std::vector<std::string>{});
+  EXPECT_FALSE(fs::exists(dir + "/figures/fig4_s_paper.gp"));
+  for (const DrawResult& d : r.drawn) EXPECT_FALSE(contains(read_file(d.script), "NaN notitle")) << d.script;
+  ASSERT_NO_THROW(write_compare_report(dir));
+  const std::string md = read_file(dir + "/report.md");
+  EXPECT_TRUE(contains(md, "Fig. 2, pole angle"));
+  EXPECT_FALSE(contains(md, "Fig. 4"));
+  if (!r.gnuplot_missing) {
+    for (const DrawResult& d : r.drawn) EXPECT_TRUE(d.rendered) << d.png;
+  }
+}
+
+// Runs that stop at once: one with a single row (|u| over sim.max_abs_u at
+// t = 0) and one whose trajectory.csv has no rows, with null metrics. The
+// figures that have data are drawn, the others left out, and report.md
+// says "not decidable" where both runs failed.
+TEST(CompareReport, RunsWithZeroOrOneRowAndNullMetrics) {
+  const std::string dir =
+      build_compare_dir("stopped", {"aftsmc-do", "afotvsmc"}, {"paper"}, {"sim.duration=1", "sim.max_abs_u=1e-9"});
+  const std::string csv = dir + "/afotvsmc-paper/trajectory.csv";
+  const std::string text = read_file(csv);
+  write_file_atomically(csv, text.substr(0, text.find('\n') + 1));  // the header alone
+  auto doc = nlohmann::ordered_json::parse(read_file(dir + "/compare.json"));
+  for (auto& [key, value] : doc["runs"][1]["metrics"].items()) value = nullptr;
+  write_file_atomically(dir + "/compare.json", doc.dump(2));
+
+  CompareFiguresResult r;
+  ASSERT_NO_THROW(r = write_compare_figures(dir));
+  EXPECT_EQ(r.failed, std::vector<std::string>{});
+  for (const std::string& name : figure_names(r)) {
+    EXPECT_FALSE(contains(read_file(dir + "/figures/" + name + ".gp"), "afotvsmc-paper")) << name;
+  }
+  ASSERT_NO_THROW(write_compare_report(dir));
+  const std::string md = read_file(dir + "/report.md");
+  std::printf("%s", md.substr(md.find("## The paper's claims")).c_str());
+  EXPECT_TRUE(contains(md, "| status | diverged | diverged |")) << md;
+  EXPECT_TRUE(contains(md, "| rms_e1_tail [rad] | — | — |")) << md;
+  EXPECT_TRUE(contains(md, "- faster convergence: **not decidable** (settling time: AFTSMC-DO diverged vs "
+                           "AFOTVSMC diverged)"))
+      << md;
+}
+
+// A figure gnuplot fails on is a warning and a line in `failed`; the other
+// figures and the report are still written.
+TEST(CompareFigures, AGnuplotFailureIsAWarningNotAnError) {
+  const std::string dir = build_compare_dir("gnuplot_fails", {"aftsmc-do"}, {"paper"}, {"sim.duration=0.5"});
+  const fs::path bin = fs::path(dir) / "fake-bin";
+  fs::create_directories(bin);
+  // Fails on Fig. 4 only, like gnuplot on an empty plot; draws the others.
+  write_file_atomically((bin / "gnuplot").string(),
+                        "#!/bin/sh\n"
+                        "for a; do script=$a; done\n"
+                        "case $script in fig4_s_*) echo \"line 20: all points y value undefined!\" >&2; exit 1;; esac\n"
+                        "printf '\\211PNG' > \"$(echo \"$2\" | sed \"s/^outfile='//; s/'$//\")\"\n");
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  fs::create_directories(dir + "/figures");
+  write_file_atomically(dir + "/figures/fig4_s_paper.png", "stale PNG of an earlier compare");
+  const char* old_path = std::getenv("PATH");
+  const std::string saved = old_path != nullptr ? old_path : "";
+  setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
+  CompareFiguresResult r;
+  EXPECT_NO_THROW(r = write_compare_figures(dir));
+  setenv("PATH", saved.c_str(), 1);
+  ASSERT_EQ(r.failed.size(), 1u);
+  std::printf("%s\n", r.failed[0].c_str());
+  EXPECT_TRUE(contains(r.failed[0], "fig4_s_paper.gp (exit 1): line 20: all points y value undefined!")) << r.failed[0];
+  EXPECT_EQ(r.drawn.size(), 6u);
+  std::size_t rendered = 0;
+  for (const DrawResult& d : r.drawn) rendered += d.rendered;
+  EXPECT_EQ(rendered, 5u);
+  EXPECT_FALSE(fs::exists(dir + "/figures/fig4_s_paper.png"));  // no stale PNG
+  ASSERT_NO_THROW(write_compare_report(dir));
+  const std::string md = read_file(dir + "/report.md");
+  EXPECT_TRUE(contains(md, "not drawn; run `gnuplot fig4_s_paper.gp` in `figures/`")) << md;
+  EXPECT_TRUE(contains(md, "](figures/fig2_theta_paper.png)")) << md;
+}
+
 TEST(PaperClaims, VerdictsFollowTheNumbers) {
   ClaimInput in;
   in.proposed = {{"settling_time", 1.0}, {"rms_e1_tail", 1e-5}, {"iae", 0.4}, {"u_energy", 100.0},
@@ -185,6 +278,11 @@ TEST(PaperClaims, VerdictsFollowTheNumbers) {
   EXPECT_TRUE(*v[4].reproduced);   // 0.05 / 0.5 = 0.1 <= 0.2
   in.proposed_status = "diverged";
   for (const ClaimVerdict& c : evaluate_paper_claims(in)) EXPECT_FALSE(c.reproduced.value_or(true)) << c.claim;
+  // Neither run finished: the comparisons are not decidable (estimation still fails).
+  in.baseline_status = "track_limit";
+  const std::vector<ClaimVerdict> both = evaluate_paper_claims(in);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_FALSE(both[i].reproduced.has_value()) << both[i].claim;
+  EXPECT_FALSE(both[4].reproduced.value_or(true));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/sim/atomic_file.h"
@@ -74,6 +75,17 @@ std::string status_note(const CompareRunEntry& r) {
   return r.status == "ok" ? std::string() : " (" + r.status + ")";
 }
 
+// Adds `f` unless a panel has nothing to plot (gnuplot refuses an empty
+// plot): e.g. Fig. 4 of a passive controller, which has no surface s, or a
+// run that stopped before its first sample.
+void add_figure(ComparePlan& plan, const CompareFigure& f) {
+  if (f.figure.panels.empty()) return;
+  for (const PlotPanel& p : f.figure.panels) {
+    if (p.series.empty()) return;
+  }
+  plan.figures.push_back(f);
+}
+
 PlotPanel time_panel(const std::string& ylabel, double duration) {
   PlotPanel p;
   p.xlabel = "time t [s]";
@@ -120,9 +132,11 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   CompareFigure theta = signal_figure(set, data, plant, "fig2_theta", "Fig. 2: pole angle θ(t)", "θ [rad]",
                                       Column::kTheta, "Fig. 2, pole angle θ(t) and the reference" + on, duration);
   const CompareRunEntry& first = *runs.front();
-  theta.figure.panels[0].series.push_back({data_path(first), data.using_time(first, Column::kThetaRef),
-                                           "reference θ_d (34)", "lines lw 1.5 dt 2 lc rgb '#000000'"});
-  plan.figures.push_back(theta);
+  if (data.has(first, Column::kThetaRef)) {
+    theta.figure.panels[0].series.push_back({data_path(first), data.using_time(first, Column::kThetaRef),
+                                             "reference θ_d (34)", "lines lw 1.5 dt 2 lc rgb '#000000'"});
+  }
+  add_figure(plan, theta);
 
   CompareFigure error;
   error.group = plant;
@@ -134,6 +148,7 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   ep.settings.push_back("set format y '10^{%T}'");
   std::size_t order = 0;
   for (const CompareRunEntry* r : runs) {
+    if (!data.has(*r, Column::kTheta) || !data.has(*r, Column::kThetaRef)) continue;
     const std::string file = r->trajectory_path();
     const std::string u = std::to_string(csv_column(file, Column::kT)) + ":(abs(column(" +
                           std::to_string(csv_column(file, Column::kTheta)) + ") - column(" +
@@ -149,15 +164,15 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
                           " rad' at graph 0.99, first " + format_number(*band * 1.6) + " right tc rgb '#555555'");
   }
   error.figure.panels.push_back(ep);
-  plan.figures.push_back(error);
+  add_figure(plan, error);
 
-  plan.figures.push_back(signal_figure(set, data, plant, "fig3_theta_dot", "Fig. 3: angular velocity dθ/dt",
+  add_figure(plan, signal_figure(set, data, plant, "fig3_theta_dot", "Fig. 3: angular velocity dθ/dt",
                                        "dθ/dt [rad/s]", Column::kThetaDot, "Fig. 3, angular velocity" + on, duration));
-  plan.figures.push_back(signal_figure(set, data, plant, "fig4_s", "Fig. 4: sliding surface s(t)", "s [rad/s]",
+  add_figure(plan, signal_figure(set, data, plant, "fig4_s", "Fig. 4: sliding surface s(t)", "s [rad/s]",
                                        Column::kS,
                                        "Fig. 4, sliding surface s(t): (17) for AFTSMC-DO, (3) for AFOTVSMC" + on,
                                        duration));
-  plan.figures.push_back(signal_figure(set, data, plant, "fig5_u", "Fig. 5: control law u(t)", "u [N]", Column::kU,
+  add_figure(plan, signal_figure(set, data, plant, "fig5_u", "Fig. 5: control law u(t)", "u [N]", Column::kU,
                                        "Fig. 5, control force u(t)" + on, duration));
 
   // Fig. 6: the estimate of each controller that has one, over the true Delta.
@@ -181,12 +196,10 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
                          "true Δ (33), " + controller_label(truth_run->controller) + " run",
                          "lines lw 0.6 lc rgb '#a0a0a0'"});
   }
-  for (PlotSeries& s : estimates) dp.series.push_back(s);
-  if (!estimates.empty()) {
-    delta.caption = "Fig. 6, disturbance estimate against the true Δ" + on;
-    delta.figure.panels.push_back(dp);
-    plan.figures.push_back(delta);
-  }
+  delta.caption = "Fig. 6, disturbance estimate against the true Δ" + on;
+  dp.series.insert(dp.series.end(), estimates.begin(), estimates.end());
+  delta.figure.panels.push_back(dp);
+  if (!estimates.empty()) add_figure(plan, delta);  // the true Δ alone is no Fig. 6
 }
 
 // theta of two runs aligned by sample, and their difference.
@@ -206,6 +219,7 @@ void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
     const CompareRunEntry* model = set.find(pair.controller, pair.reference_plant);
     const CompareRunEntry* engine = set.find(pair.controller, pair.engine_plant);
     if (model == nullptr || engine == nullptr || !model->has_trajectory || !engine->has_trajectory) continue;
+    if (!data.has(*model, Column::kTheta) || !data.has(*engine, Column::kTheta)) continue;
     const std::string name = "model_vs_engine_" + pair.controller + "_" + pair.reference_plant + "_" + pair.engine_plant;
     plan.data.push_back(difference_data(name, data.trajectory(*model), data.trajectory(*engine)));
     const double duration = duration_of(data, {model, engine});
@@ -230,7 +244,7 @@ void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
     bottom.title = "difference, engine minus model";
     bottom.series.push_back({name + ".csv", "1:4", "difference", style("#444444", 1.5)});
     f.figure.panels = {top, bottom};
-    plan.figures.push_back(f);
+    add_figure(plan, f);
   }
 }
 
@@ -252,7 +266,21 @@ CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
   fs::create_directories(result.folder);
   for (const DerivedData& d : plan.data) write_file_atomically(result.folder + "/" + d.name, d.content);
   const Gnuplot gnuplot;
-  for (const CompareFigure& f : plan.figures) result.drawn.push_back(gnuplot.draw(result.folder, f.figure));
+  for (const CompareFigure& f : plan.figures) {
+    try {
+      result.drawn.push_back(gnuplot.draw(result.folder, f.figure));
+    } catch (const std::runtime_error& e) {
+      // One figure gnuplot cannot draw costs that figure, not the report.
+      DrawResult failed;
+      failed.script = result.folder + "/" + f.figure.name + ".gp";
+      failed.png = result.folder + "/" + f.figure.name + ".png";
+      std::error_code ignored;
+      fs::remove(failed.png, ignored);  // no stale PNG of an earlier compare
+      result.drawn.push_back(failed);
+      result.failed.push_back(e.what());
+      std::fprintf(stderr, "warning: %s\n", e.what());
+    }
+  }
   result.gnuplot_missing = !gnuplot.available();
   if (result.gnuplot_missing) std::fprintf(stderr, "note: %s\n", Gnuplot::missing_message().c_str());
   return result;

@@ -35,7 +35,9 @@ ClaimVerdict lower(const ClaimInput& in, const char* claim, const char* measure,
   const auto b = value(in.baseline, in.baseline_status, key);
   v.evidence = std::string(measure) + ": AFTSMC-DO " + show(a, in.proposed_status, unit) + " vs AFOTVSMC " +
                show(b, in.baseline_status, unit);
-  if (a && b) v.reproduced = *a < *b;
+  // Neither run finished (diverged, track_limit): neither is better.
+  const bool both_stopped = in.proposed_status != "ok" && in.baseline_status != "ok";
+  if (a && b && !both_stopped) v.reproduced = *a < *b;
   return v;
 }
 

@@ -12,7 +12,9 @@
 // bullet when it is absent) whose two runs exist:
 //   model_vs_engine_<controller>_<model>_<engine>: theta on both plants,
 //   and their difference (from model_vs_engine_....csv beside the script).
-// Each figure is a .gp script and, when gnuplot is installed, a PNG.
+// Each figure is a .gp script and, when gnuplot is installed, a PNG. A figure
+// with nothing to plot (Fig. 4 of a controller without a surface, Fig. 6
+// without an estimate, any figure of runs without samples) is left out.
 
 #include <string>
 #include <vector>
@@ -48,11 +50,14 @@ struct CompareFiguresResult {
   std::string folder;                // COMPARE_DIR/figures
   std::vector<DrawResult> drawn;     // one per figure
   bool gnuplot_missing = false;      // scripts written, no PNG
+  std::vector<std::string> failed;   // one line per figure gnuplot failed on (its PNG is absent)
 };
 
 // Writes COMPARE_DIR/figures/. Without gnuplot it writes the scripts and
-// prints Gnuplot::missing_message() once on stderr. Throws InputError for a
-// missing or malformed compare folder, std::runtime_error if gnuplot fails.
+// prints Gnuplot::missing_message() once on stderr. A figure gnuplot fails
+// on is a one-line warning on stderr and a line in `failed`, and the other
+// figures are still drawn. Throws InputError for a missing or malformed
+// compare folder.
 CompareFiguresResult write_compare_figures(const std::string& compare_dir);
 
 }  // namespace cartpole::analysis

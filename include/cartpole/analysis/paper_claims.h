@@ -13,8 +13,9 @@
 // the quantity the observer (16) estimates) where the summary has it, else
 // delta_rms_error against the injected Delta of (33).
 //
-// A run that did not finish ("diverged") loses every comparison; a settling
-// time of null (never settled) counts as infinite. The estimation test also
+// A run that did not finish ("diverged", "track_limit") loses every
+// comparison (when both did not finish, the claim is not decidable); a
+// settling time of null (never settled) counts as infinite. The estimation test also
 // reports the floor no causal observer can beat when Delta contains the
 // held rand(1) term of (33): its standard deviation rand_scale / sqrt(12).
 
