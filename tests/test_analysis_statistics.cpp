@@ -10,6 +10,8 @@
 
 #include "cartpole/analysis/sample_stream.h"
 #include "cartpole/analysis/statistics.h"
+#include "cartpole/sim/disturbance.h"
+#include "cartpole/sim/sensor.h"
 
 namespace cartpole::analysis {
 namespace {
@@ -80,6 +82,15 @@ TEST(SampleStream, SameSeedAndIndexGiveTheSameDraws) {
   EXPECT_EQ(ua, ub);
   EXPECT_NE(ua, uc);
   EXPECT_EQ(a.normal(0, 1), b.normal(0, 1));
+}
+
+// The documented stream: mt19937_64 seeded splitmix64(seed + 0x9E3779B97F4A7C15 (k + 1)),
+// uniform01's top 53 bits, and the sensor noise's Box-Muller (one implementation).
+TEST(SampleStream, IsTheDocumentedEngineWithTheSensorsBoxMuller) {
+  SampleStream s(42, 2);
+  std::mt19937_64 e(splitmix64(42 + 0x9E3779B97F4A7C15ULL * 3));
+  EXPECT_EQ(s.uniform(2, 4), 2 + 2 * uniform01(e));
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(s.normal(1, 0.5), 1 + 0.5 * standard_normal(e));
 }
 
 TEST(SampleStream, MomentsAreRight) {

@@ -1,9 +1,7 @@
 #include "cartpole/analysis/sample_stream.h"
 
-#include <cmath>
-#include <numbers>
-
 #include "cartpole/sim/disturbance.h"
+#include "cartpole/sim/sensor.h"
 
 namespace cartpole::analysis {
 
@@ -19,10 +17,6 @@ SampleStream::SampleStream(std::uint64_t seed, std::uint64_t sample_index)
 
 double SampleStream::uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(engine_); }
 
-double SampleStream::normal(double mu, double sd) {
-  const double u1 = uniform01(engine_);
-  const double u2 = uniform01(engine_);
-  return mu + sd * std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
+double SampleStream::normal(double mu, double sd) { return mu + sd * standard_normal(engine_); }
 
 }  // namespace cartpole::analysis

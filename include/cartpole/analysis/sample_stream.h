@@ -23,8 +23,9 @@ class SampleStream {
   SampleStream(std::uint64_t seed, std::uint64_t sample_index);
   // Uniform on [lo, hi): lo + (hi - lo) U with U in [0, 1).
   [[nodiscard]] double uniform(double lo, double hi);
-  // Normal N(mu, sd^2) by Box-Muller from two uniforms U1, U2:
-  //   mu + sd sqrt(-2 ln(1 - U1)) cos(2 pi U2)   (1 - U1 in (0, 1], so ln is finite)
+  // Normal N(mu, sd^2) by Box-Muller from two uniforms U1, U2, the sensor
+  // noise's standard_normal (sensor.h):
+  //   mu + sd (sqrt(-2 ln(1 - U1)) cos(2 pi U2))   (1 - U1 in (0, 1], so ln is finite)
   [[nodiscard]] double normal(double mu, double sd);
 
  private:
