@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <string>
 
@@ -223,8 +224,11 @@ TEST(RenderScene, RenderersLiveSideBySide) {
   EXPECT_EQ(second->render(frame).rgb, expected.rgb);
 }
 
-// Not a check: writes a sample frame for a person to look at.
-TEST(RenderScene, WritesASampleFrameForInspection) {
+// A full-size two-run overlay frame with titles, as the render command draws
+// it: the solid pole and the cart are drawn, the titles put text pixels on the
+// frame, and the frame encodes to a PNG (written into a temporary folder
+// that is removed again).
+TEST(RenderScene, SampleFrameHasThePoleAndTheTitleText) {
   SceneSetup setup = test::one_run_setup(1280, 720, 0.5);
   setup.runs[0].x_min = 0.0;
   setup.runs[0].x_max = 1012.0;
@@ -243,15 +247,32 @@ TEST(RenderScene, WritesASampleFrameForInspection) {
   b = a;
   b.x = 41.15;
   b.theta = 0.80;
-  const auto renderer = make_osmesa_renderer(setup);
   FrameState frame;
   frame.t = 2.35;
   frame.frame_step = 1.0 / 60.0;
   frame.poses = {test::pose_of(a), test::pose_of(b)};
-  const std::string path =
-      ::testing::TempDir() + "cartpole_render_sample_" + std::to_string(::getpid()) + ".png";
-  write_file_atomically(path, encode_png(renderer->render(frame)));
-  std::printf("sample frame: %s\n", path.c_str());
+  const Image image = make_osmesa_renderer(setup)->render(frame);
+
+  const Blob pole = test::find_blob(image, test::is_pole_pixel, 0, 1280, 720 / 4, 720);
+  ASSERT_GT(pole.count, 100u);
+  EXPECT_GT(test::find_blob(image, test::is_cart_pixel).count, 100u);
+
+  SceneSetup untitled = setup;
+  for (RunStyle& r : untitled.runs) r.title = r.subtitle = "";
+  const Blob text = test::changed_pixels(image, make_osmesa_renderer(untitled)->render(frame));
+  std::printf("title text: %zu pixels in columns %d..%d, rows %d..%d\n", text.count, text.min_col, text.max_col,
+              text.min_row, text.max_row);
+  EXPECT_GT(text.count, 50u);
+
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("cartpole_render_sample_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string png = encode_png(image);
+  write_file_atomically((dir / "frame.png").string(), png);
+  EXPECT_EQ(png.substr(0, 4), "\x89PNG");
+  EXPECT_EQ(std::filesystem::file_size(dir / "frame.png"), png.size());
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
 }  // namespace
