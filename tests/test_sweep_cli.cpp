@@ -123,7 +123,7 @@ TEST(SweepCli, AnOutThatIsAFileIsRefusedBeforeAnyWork) {
     const auto r = run_cli(args);
     std::printf("%s", r.err.c_str());
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_EQ(r.err, "error: --out " + file + ": exists and is not a folder\n");
+    EXPECT_EQ(r.err, "error: --out " + file + ": exists and is not a directory\n");
     EXPECT_EQ(r.out, "");  // nothing ran
   }
   EXPECT_EQ(slurp(file), "keep me\n");

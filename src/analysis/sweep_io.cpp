@@ -62,14 +62,6 @@ std::string sweep_summary_text(const SweepTable& table) {
   return out;
 }
 
-void check_output_folder(const std::string& dir, const std::string& option) {
-  std::error_code ec;
-  const std::filesystem::file_status st = std::filesystem::status(dir, ec);
-  if (std::filesystem::exists(st) && !std::filesystem::is_directory(st)) {
-    throw InputError(option + " " + dir + ": exists and is not a folder");
-  }
-}
-
 void write_sweep_outputs(const std::string& dir, const SweepTable& table) {
   std::filesystem::create_directories(dir);
   write_file_atomically(dir + "/sweep.csv", sweep_csv_text(table));

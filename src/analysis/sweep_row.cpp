@@ -73,7 +73,7 @@ std::vector<std::string> metric_names() {
   const nlohmann::ordered_json summary = make_summary(Scenario{}, RolloutResult{}, Metrics{});
   std::vector<std::string> names;
   for (const auto& [key, value] : summary.at("metrics").items()) {
-    if (key != "settle_band") names.push_back(key);
+    if (key != "settle_band" && key != "horizon") names.push_back(key);  // settings, not outcomes
   }
   return names;
 }

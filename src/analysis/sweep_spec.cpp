@@ -52,19 +52,6 @@ void check_value(const Scenario& base, const std::string& key, double value, con
   }
 }
 
-// Whether `key` holds an integer (disturbance.seed, ...): apply_override then
-// refuses a fractional value as "must be an integer" (a real key accepts it
-// or refuses it with its range).
-bool is_integer_key(const Scenario& base, const std::string& key) {
-  Scenario copy = base;
-  try {
-    apply_override(copy, key + "=0.5");
-  } catch (const InputError& e) {
-    return std::string_view(e.what()).find("must be an integer") != std::string_view::npos;
-  }
-  return false;
-}
-
 std::string describe(const GridAxis& a) {
   return "--grid " + a.key + "=" + format_number(a.lo) + ":" + format_number(a.hi) + ":" +
          std::to_string(a.n);
@@ -223,7 +210,7 @@ void validate_sweep_spec(const SweepSpec& spec, const Scenario& base) {
   for (const GridAxis& a : spec.grid) {
     check_value(base, a.key, a.lo, describe(a));
     check_value(base, a.key, a.hi, describe(a));
-    if (!is_integer_key(base, a.key)) continue;
+    if (!is_integer_key(a.key)) continue;
     for (std::size_t i = 0; i < a.n; ++i) {
       const double v = a.value(i);
       if (v != std::floor(v)) {
@@ -233,7 +220,7 @@ void validate_sweep_spec(const SweepSpec& spec, const Scenario& base) {
     }
   }
   for (const RandomParam& r : spec.random) {
-    if (is_integer_key(base, r.key)) {
+    if (is_integer_key(r.key)) {
       throw InputError(describe(r) + ": " + r.key + " is an integer key: use --grid " + r.key + "=LO:HI:N");
     }
     if (r.distribution == Distribution::kUniform) {

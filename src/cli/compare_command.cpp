@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,14 +63,17 @@ int compare(const CompareOptions& o) {
   (void)analysis::write_compare_figures(spec.out_dir);
   analysis::write_compare_report(spec.out_dir);
   if (o.render.any()) render_compare(spec, o.render);
+  const auto number = [](const nlohmann::ordered_json& v) {
+    return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  };
   for (const auto& run : result.document["runs"]) {
-    std::printf("%-10s %-8s %-9s settling %-8s tail rms |e1| %-10.3g max |u| %.4g N\n",
+    const auto& m = run["metrics"];
+    std::printf("%-10s %-8s %-11s settling %-8s tail rms |e1| %-10.3g max |u| %.4g N\n",
                 run["controller"].get<std::string>().c_str(), run["plant"].get<std::string>().c_str(),
                 run["status"].get<std::string>().c_str(),
-                run["metrics"]["settling_time"].is_null()
-                    ? "never"
-                    : std::to_string(run["metrics"]["settling_time"].get<double>()).substr(0, 6).c_str(),
-                run["metrics"]["rms_e1_tail"].get<double>(), run["metrics"]["max_abs_u"].get<double>());
+                m["settling_time"].is_null() ? "never"
+                                             : std::to_string(m["settling_time"].get<double>()).substr(0, 6).c_str(),
+                number(m["rms_e1_tail"]), number(m["max_abs_u"]));
   }
   std::printf("-> %s/compare.md, %s/report.md, %s/figures/\n", spec.out_dir.c_str(), spec.out_dir.c_str(),
               spec.out_dir.c_str());

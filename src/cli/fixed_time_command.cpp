@@ -12,6 +12,7 @@
 #include "cartpole/analysis/plot.h"
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/sim/errors.h"
+#include "cartpole/sim/run_output.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -31,7 +32,7 @@ struct FixedTimeCliOptions {
 };
 
 int run(const FixedTimeCliOptions& c) {
-  if (!c.out.empty()) analysis::check_output_folder(c.out);
+  if (!c.out.empty()) check_output_dir(c.out, "--out");
   analysis::FixedTimeOptions o;
   o.scenario_path = c.scenario;
   o.overrides = c.overrides;
@@ -49,7 +50,7 @@ int run(const FixedTimeCliOptions& c) {
   const std::string out = !c.out.empty() ? c.out
                                          : "renders/" + std::filesystem::path(c.scenario).stem().string() +
                                                "/fixed-time-" + std::string(to_string(study.base.sim.plant));
-  if (c.out.empty()) analysis::check_output_folder(out);
+  if (c.out.empty()) check_output_dir(out, "--out");
   const bool drawn = analysis::write_fixed_time_outputs(out, study);
   if (!drawn) std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
   std::printf("bound: settle into |e1| < %g rad within %.4g s (sup T_s %.4g s + T_e %.4g s; standard %.4g s)\n",

@@ -7,6 +7,7 @@
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_summary.h"
+#include "cartpole/sim/run_output.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -26,7 +27,7 @@ struct MergeOptions {
 int run(const MergeOptions& o) {
   // Checked before anything is read or written.
   (void)analysis::metric_index(analysis::metric_names(), o.metric);
-  analysis::check_output_folder(o.out);
+  check_output_dir(o.out, "--out");
   const analysis::SweepTable table = analysis::merge_sweep_dirs(o.dirs);
   // The shards may come from another build: the metric must be one of theirs.
   (void)analysis::metric_index(table.metrics(), o.metric);

@@ -17,6 +17,7 @@
 #include "cartpole/analysis/sweep_plots.h"
 #include "cartpole/analysis/sweep_summary.h"
 #include "cartpole/sim/errors.h"
+#include "cartpole/sim/run_output.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -55,7 +56,7 @@ namespace {
 int run(const SweepOptions& o) {
   // Everything that needs no rollout is checked first: a bad option costs nothing.
   (void)analysis::metric_index(analysis::metric_names(), o.metric);
-  if (!o.out.empty()) analysis::check_output_folder(o.out);
+  if (!o.out.empty()) check_output_dir(o.out, "--out");
   if (o.samples < 1) throw InputError("--samples " + std::to_string(o.samples) + ": must be an integer >= 1");
   analysis::SweepSpec spec;
   for (const std::string& g : o.grid) spec.grid.push_back(analysis::parse_grid_axis(g));
@@ -73,7 +74,7 @@ int run(const SweepOptions& o) {
   if (out.empty()) {
     out = "renders/" + std::filesystem::path(o.scenario).stem().string() + "/sweep";
     if (shard) out += "-shard-" + std::to_string(shard->k) + "-of-" + std::to_string(shard->n);
-    analysis::check_output_folder(out);
+    check_output_dir(out, "--out");
   }
 
   analysis::SweepTable table;

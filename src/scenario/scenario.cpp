@@ -376,6 +376,25 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   }
 }
 
+bool is_integer_key(std::string_view key) {
+  class IntegerFinder final : public FieldVisitor {
+   public:
+    explicit IntegerFinder(std::string_view k) : key_(k) {}
+    bool found = false;
+    void real(const std::string&, double&, const Range&, std::string_view) override {}
+    void integer(const std::string& k, std::uint64_t&) override { found = found || k == key_; }
+    void choice(const std::string&, int&, std::initializer_list<std::string_view>) override {}
+    void text(const std::string&, std::string&) override {}
+
+   private:
+    std::string_view key_;
+  };
+  Scenario defaults;
+  IntegerFinder finder(key);
+  visit_scenario(defaults, finder);
+  return finder.found;
+}
+
 std::string to_toml(const Scenario& scenario) {
   Scenario copy = scenario;
   TomlWriter writer;

@@ -37,9 +37,6 @@ struct SweepTable {
 [[nodiscard]] std::string sweep_json_text(const SweepTable& table);
 // One line per controller: counts and settling-time median, p95, worst, CVaR.
 [[nodiscard]] std::string sweep_summary_text(const SweepTable& table);
-// Throws InputError "<option> <dir>: exists and is not a folder" when `dir`
-// exists but is not a folder: checked before any work (sweep, merge, fixed-time).
-void check_output_folder(const std::string& dir, const std::string& option = "--out");
 // Creates `dir` and writes sweep.csv and sweep.json. Throws std::runtime_error.
 void write_sweep_outputs(const std::string& dir, const SweepTable& table);
 // Reads a folder written by write_sweep_outputs. Throws InputError naming the file.

@@ -100,6 +100,8 @@ struct Scenario {
 void apply_override(Scenario& scenario, std::string_view assignment);
 // Cross-field checks (p > q, control period a multiple of dt, ...).
 void validate_scenario(const Scenario& scenario, const std::string& origin);
+// True when `key` is a schema key holding an integer (seeds, delay_periods).
+[[nodiscard]] bool is_integer_key(std::string_view key);
 // The scenario as TOML with every key, so that a run can be repeated exactly.
 [[nodiscard]] std::string to_toml(const Scenario& scenario);
 
