@@ -28,6 +28,23 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
+// The shipped paper scenario.
+inline const std::string kPaperScenario = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
+
+// An empty (removed) path under the temp folder, unique to this process.
+inline std::string fresh_dir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("cartpole_test_" + std::to_string(getpid()) + "_" + name);
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+inline int line_count(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
 inline CliResult run_cli(const std::vector<std::string>& args) {
   const std::string dir = std::filesystem::temp_directory_path() / ("cli_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);

@@ -13,21 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_cli;
+using testing::fresh_dir;
+using testing::line_count;
 using testing::slurp;
 
-const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
-
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cartpole_cli_" + name);
-  fs::remove_all(dir);
-  return dir.string();
-}
-
-int line_count(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
+const std::string& kPaper = testing::kPaperScenario;
 
 TEST(Cli, RunWritesTheThreeFiles) {
   const std::string out = fresh_dir("run");

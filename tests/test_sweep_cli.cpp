@@ -15,15 +15,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_cli;
+using testing::fresh_dir;
+using testing::line_count;
 using testing::slurp;
 
-const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
-
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cartpole_sweep_cli_" + name);
-  fs::remove_all(dir);
-  return dir.string();
-}
+const std::string& kPaper = testing::kPaperScenario;
 
 std::vector<std::string> sweep_args(const std::string& out) {
   return {"sweep", kPaper, "--set", "sim.duration=1", "--grid", "controller.aftsmc-do.k1=2:6:3", "--random",
