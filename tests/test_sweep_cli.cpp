@@ -1,6 +1,7 @@
 // The sweep, merge and fixed-time commands: --jobs and --shard give the same
 // bytes, bad specs give exit 2 and one line, outputs land where asked.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -24,6 +25,29 @@ const std::string& kPaper = testing::kPaperScenario;
 std::vector<std::string> sweep_args(const std::string& out) {
   return {"sweep", kPaper, "--set", "sim.duration=1", "--grid", "controller.aftsmc-do.k1=2:6:3", "--random",
           "initial.theta=uniform(0.1,0.5)", "--samples", "2", "--seed", "3", "--out", out, "--no-plots"};
+}
+
+// The sweep's results are on disk before its plots: a gnuplot that fails
+// costs the plots (one warning line), not the sweep.
+TEST(SweepCli, AFailingGnuplotIsAWarningAndTheResultsStay) {
+  const std::string out = fresh_dir("gnuplot_fails");
+  const fs::path bin = fs::path(fresh_dir("gnuplot_fails_bin"));
+  fs::create_directories(bin);
+  {
+    std::ofstream script(bin / "gnuplot");
+    script << "#!/bin/sh\necho 'gnuplot: cannot open display' >&2\nexit 1\n";
+  }
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const char* old_path = std::getenv("PATH");
+  const std::string saved = old_path != nullptr ? old_path : "";
+  setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
+  const auto r = run_cli({"sweep", kPaper, "--controllers", "aftsmc-do", "--set", "sim.duration=0.5", "--grid",
+                          "initial.theta=0.1:0.3:2", "--grid", "initial.theta_dot=0:1:2", "--out", out});
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: plots not drawn"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out + "/sweep.csv"));
+  EXPECT_TRUE(fs::exists(out + "/sweep.json"));
 }
 
 TEST(SweepCli, JobsAndShardsGiveTheSameBytes) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,8 +44,18 @@ struct SweepOptions {
 }  // namespace
 
 // Draws a sweep folder's plots and says where they are (sweep and merge).
+// sweep.csv and sweep.json are on disk by now: a gnuplot failure is a
+// warning, not a lost sweep.
 void draw_sweep_plots(const std::string& dir, const analysis::SweepTable& table, const std::string& metric) {
-  const analysis::SweepPlotsResult plots = analysis::write_sweep_plots(dir, table, metric);
+  analysis::SweepPlotsResult plots;
+  try {
+    plots = analysis::write_sweep_plots(dir, table, metric);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "warning: plots not drawn: %s\n", e.what());
+    return;
+  }
   if (plots.gnuplot_missing && !plots.drawn.empty()) {
     std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
   }
