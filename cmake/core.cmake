@@ -1,10 +1,16 @@
+# cartpole_base: errors, atomic files, number formatting. Below everything.
+add_library(cartpole_base STATIC
+  src/base/atomic_file.cpp
+  src/base/number_format.cpp
+)
+target_include_directories(cartpole_base PUBLIC ${PROJECT_SOURCE_DIR}/include)
+
 # cartpole_core: models, controllers, observers, references, disturbances,
 # scenarios, analytic plants and the rollout loop. No Bullet, no OSMesa.
 add_library(cartpole_core STATIC
   src/model/exact_model.cpp
   src/model/nominal_model.cpp
   src/plant/analytic_plants.cpp
-  src/sim/atomic_file.cpp
   src/sim/trajectory_csv.cpp
   src/sim/reference.cpp
   src/sim/disturbance.cpp
@@ -21,7 +27,7 @@ add_library(cartpole_core STATIC
   src/scenario/scenario_schema.cpp
 )
 target_include_directories(cartpole_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(cartpole_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(cartpole_core PUBLIC cartpole_base Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_definitions(cartpole_core PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 if(CARTPOLE_BUILD_TESTS)

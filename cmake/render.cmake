@@ -13,7 +13,6 @@ add_library(cartpole_render STATIC
   src/render/frame_sampler.cpp
   src/render/gl_shapes.cpp
   src/render/gl_text.cpp
-  src/render/number_format.cpp
   src/render/offscreen_target.cpp
   src/render/osmesa_context.cpp
   src/render/osmesa_renderer.cpp

@@ -14,8 +14,8 @@
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/app/run_scenario.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/run_output.h"
 #include "test_analysis_png.h"
 

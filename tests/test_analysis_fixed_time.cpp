@@ -9,8 +9,8 @@
 
 #include "cartpole/analysis/fixed_time_bound.h"
 #include "cartpole/analysis/fixed_time_study.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
 namespace {

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "cartpole/analysis/plot.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "test_analysis_png.h"
 
 namespace cartpole::analysis {

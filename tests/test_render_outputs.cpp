@@ -12,8 +12,8 @@
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/run_loader.h"
 #include "cartpole/render/subprocess.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "test_render_support.h"
 
 namespace cartpole {

@@ -14,7 +14,7 @@
 #include "cartpole/render/camera.h"
 #include "cartpole/render/png_sequence_writer.h"
 #include "cartpole/render/renderer.h"
-#include "cartpole/sim/atomic_file.h"
+#include "cartpole/base/atomic_file.h"
 #include "test_render_support.h"
 
 namespace cartpole {

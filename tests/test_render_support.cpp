@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "cartpole/sim/atomic_file.h"
+#include "cartpole/base/atomic_file.h"
 
 // Mesa's OSMesa keeps a few hundred bytes per destroyed context (seen with
 // LeakSanitizer: allocations inside libOSMesa and OSMesaMakeCurrent, one set

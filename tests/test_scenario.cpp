@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cartpole/scenario/scenario.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 namespace {

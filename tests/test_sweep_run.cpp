@@ -10,8 +10,8 @@
 #include "cartpole/analysis/sweep.h"
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/analysis/sweep_summary.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
 namespace {

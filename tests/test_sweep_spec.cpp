@@ -7,7 +7,8 @@
 
 #include "cartpole/analysis/sample_stream.h"
 #include "cartpole/analysis/sweep_spec.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 namespace {

@@ -11,7 +11,7 @@
 #include "cartpole/model/urdf_truth.h"
 #include "cartpole/plant/analytic_plants.h"
 #include "cartpole/plant/bullet_plant.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 namespace {

@@ -8,7 +8,8 @@
 #include <stdexcept>
 
 #include "cartpole/analysis/sweep_spec.h"
-#include "cartpole/sim/atomic_file.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 

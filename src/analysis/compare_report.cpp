@@ -12,9 +12,10 @@
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/analysis/sweep_spec.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 

@@ -4,8 +4,8 @@
 #include <cctype>
 #include <filesystem>
 
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
 

@@ -11,7 +11,8 @@
 #include "cartpole/analysis/plot.h"
 #include "cartpole/analysis/statistics.h"
 #include "cartpole/analysis/sweep_spec.h"
-#include "cartpole/sim/atomic_file.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 

@@ -7,7 +7,7 @@
 #include "cartpole/analysis/sweep.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
 

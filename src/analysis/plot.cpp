@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "cartpole/analysis/sweep_summary.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
 

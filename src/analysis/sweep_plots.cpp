@@ -7,7 +7,8 @@
 #include <map>
 
 #include "cartpole/analysis/compare_set.h"
-#include "cartpole/sim/atomic_file.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 

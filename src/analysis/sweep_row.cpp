@@ -4,9 +4,10 @@
 #include <charconv>
 
 #include "cartpole/analysis/sweep_spec.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/rollout.h"
 #include "cartpole/sim/run_output.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 

@@ -6,7 +6,8 @@
 #include <set>
 
 #include "cartpole/analysis/sample_stream.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 
@@ -248,14 +249,6 @@ Shard parse_shard(std::string_view text) {
   }
   if (!ok) throw InputError("--shard " + std::string(text) + ": expected K/N with 1 <= K <= N, e.g. 2/4");
   return Shard{static_cast<std::size_t>(k), static_cast<std::size_t>(n)};
-}
-
-std::string format_number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, r.ptr);
 }
 
 void apply_parameter(Scenario& scenario, const std::string& key, double value) {

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "cartpole/app/plants.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/run_output.h"
 
 namespace cartpole {

@@ -11,7 +11,7 @@
 #include "cartpole/analysis/fixed_time_study.h"
 #include "cartpole/analysis/plot.h"
 #include "cartpole/analysis/sweep_io.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/run_output.h"
 #include "commands.h"
 

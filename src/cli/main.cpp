@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 #include "commands.h"
 #include "render_command.h"
 

@@ -10,7 +10,7 @@
 #include "cartpole/render/render_options.h"
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/run_loader.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole::cli {
 

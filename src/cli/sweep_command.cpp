@@ -17,7 +17,7 @@
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/analysis/sweep_plots.h"
 #include "cartpole/analysis/sweep_summary.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/run_output.h"
 #include "commands.h"
 

@@ -6,8 +6,8 @@
 
 #include "cartpole/app/plants.h"
 #include "cartpole/app/validate.h"
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "commands.h"
 
 namespace cartpole::cli {

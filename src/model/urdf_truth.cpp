@@ -12,7 +12,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 

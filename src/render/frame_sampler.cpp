@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cartpole/sim/errors.h"
-#include "number_format.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole {
 

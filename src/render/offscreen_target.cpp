@@ -6,7 +6,7 @@
 #include <string>
 
 #include "gl_headers.h"
-#include "number_format.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "gl_headers.h"
-#include "number_format.h"
+#include "cartpole/base/number_format.h"
 #include "palette.h"
 
 namespace cartpole {

@@ -8,7 +8,7 @@
 
 #include <stb_image_write.h>
 
-#include "cartpole/sim/atomic_file.h"
+#include "cartpole/base/atomic_file.h"
 
 namespace cartpole {
 

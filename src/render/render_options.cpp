@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "number_format.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/number_format.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 

@@ -12,7 +12,7 @@
 #include "cartpole/render/png_sequence_writer.h"
 #include "cartpole/render/renderer.h"
 #include "cartpole/render/video_writer.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 

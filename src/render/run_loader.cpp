@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
-#include "number_format.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole {
 

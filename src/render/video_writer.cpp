@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "cartpole/sim/errors.h"
-#include "number_format.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole {
 

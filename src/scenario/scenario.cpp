@@ -8,8 +8,9 @@
 
 #include <toml++/toml.h>
 
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 #include "scenario_schema.h"
 
 namespace cartpole {
@@ -30,16 +31,6 @@ std::string join(std::initializer_list<std::string_view> names) {
 std::string table_of(const std::string& key) {
   const std::size_t dot = key.rfind('.');
   return dot == std::string::npos ? std::string{} : key.substr(0, dot);
-}
-
-std::string format_real(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  std::string text(buffer, result.ptr);
-  if (text.find_first_of(".en") == std::string::npos) text += ".0";
-  return text;
 }
 
 // All schema keys, for unknown-key messages.
@@ -93,7 +84,7 @@ class TomlReader final : public FieldVisitor {
     } else {
       fail(key, "must be " + range.describe() + ", got a " + type_name(*node));
     }
-    if (!range.contains(value)) fail(key, "= " + format_real(value) + ": must be " + range.describe());
+    if (!range.contains(value)) fail(key, "= " + format_toml_float(value) + ": must be " + range.describe());
   }
 
   void integer(const std::string& key, std::uint64_t& value) override {
@@ -229,7 +220,7 @@ class TomlWriter final : public FieldVisitor {
   std::ostringstream out;
 
   void real(const std::string& key, double& value, const Range&, std::string_view unit) override {
-    line(key, format_real(value), unit);
+    line(key, format_toml_float(value), unit);
   }
   void integer(const std::string& key, std::uint64_t& value) override {
     line(key, std::to_string(value), {});
@@ -341,20 +332,20 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   const auto fail = [&origin](const std::string& what) { throw InputError(origin + ": " + what); };
   const double ratio = s.sim.control_period / s.sim.dt;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
-    fail("sim.control_period = " + format_real(s.sim.control_period) +
-         " must be a whole multiple (>= 1) of sim.dt = " + format_real(s.sim.dt));
+    fail("sim.control_period = " + format_toml_float(s.sim.control_period) +
+         " must be a whole multiple (>= 1) of sim.dt = " + format_toml_float(s.sim.dt));
   }
   if (s.sim.duration < s.sim.control_period) {
-    fail("sim.duration = " + format_real(s.sim.duration) + " must be at least sim.control_period = " +
-         format_real(s.sim.control_period));
+    fail("sim.duration = " + format_toml_float(s.sim.duration) + " must be at least sim.control_period = " +
+         format_toml_float(s.sim.control_period));
   }
   const double periods = s.sim.duration / s.sim.control_period;
   if (std::abs(periods - std::round(periods)) > 1e-6 * periods) {
-    fail("sim.duration = " + format_real(s.sim.duration) + " must be a whole multiple of sim.control_period = " +
-         format_real(s.sim.control_period));
+    fail("sim.duration = " + format_toml_float(s.sim.duration) + " must be a whole multiple of sim.control_period = " +
+         format_toml_float(s.sim.control_period));
   }
   if (s.sim.duration / s.sim.dt > 1e8) {
-    fail("sim.duration / sim.dt = " + format_real(s.sim.duration / s.sim.dt) +
+    fail("sim.duration / sim.dt = " + format_toml_float(s.sim.duration / s.sim.dt) +
          " physics steps: at most 1e8 per rollout");
   }
   if (s.actuator.delay_periods > 100000) {
@@ -362,16 +353,16 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   }
   const AftsmcDoParams& a = s.aftsmc_do;
   if (!(a.p > a.q)) {
-    fail("controller.aftsmc-do.p = " + format_real(a.p) + " must exceed controller.aftsmc-do.q = " +
-         format_real(a.q) + " (17)");
+    fail("controller.aftsmc-do.p = " + format_toml_float(a.p) + " must exceed controller.aftsmc-do.q = " +
+         format_toml_float(a.q) + " (17)");
   }
   if (!(a.rho_hat0 < a.rho_max)) {
-    fail("controller.aftsmc-do.rho_hat0 = " + format_real(a.rho_hat0) +
-         " must be below controller.aftsmc-do.rho_max = " + format_real(a.rho_max) + " (23)");
+    fail("controller.aftsmc-do.rho_hat0 = " + format_toml_float(a.rho_hat0) +
+         " must be below controller.aftsmc-do.rho_max = " + format_toml_float(a.rho_max) + " (23)");
   }
   if (!(a.tau > 0.5 * s.sim.control_period)) {
-    fail("controller.aftsmc-do.tau = " + format_real(a.tau) +
-         " must exceed sim.control_period / 2 = " + format_real(0.5 * s.sim.control_period) +
+    fail("controller.aftsmc-do.tau = " + format_toml_float(a.tau) +
+         " must exceed sim.control_period / 2 = " + format_toml_float(0.5 * s.sim.control_period) +
          " for the discrete observer to be stable");
   }
 }

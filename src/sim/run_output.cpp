@@ -3,8 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <system_error>
 
-#include "cartpole/sim/atomic_file.h"
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory.h"
 
 namespace cartpole {

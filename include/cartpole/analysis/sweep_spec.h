@@ -86,8 +86,6 @@ struct Shard {
 // "K/N" with 1 <= K <= N. Throws InputError.
 [[nodiscard]] Shard parse_shard(std::string_view text);
 
-// Shortest decimal that parses back to the same double ("0.1", "3", "1e-05").
-[[nodiscard]] std::string format_number(double value);
 // Applies "key=format_number(value)" to the scenario (apply_override).
 void apply_parameter(Scenario& scenario, const std::string& key, double value);
 

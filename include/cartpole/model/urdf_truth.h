@@ -27,7 +27,7 @@
 
 namespace cartpole {
 
-// Throws InputError (cartpole/sim/errors.h) on any problem listed above.
+// Throws InputError (cartpole/base/errors.h) on any problem listed above.
 [[nodiscard]] CartPoleParams load_cartpole_urdf(const std::string& path);
 
 }  // namespace cartpole

@@ -1,4 +1,4 @@
-#include "number_format.h"
+#include "cartpole/base/number_format.h"
 
 #include <charconv>
 #include <cmath>
@@ -13,6 +13,12 @@ std::string format_number(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return {buffer, result.ptr};
+}
+
+std::string format_toml_float(double value) {
+  std::string text = format_number(value);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
 }
 
 std::string format_printf(const char* format, ...) {

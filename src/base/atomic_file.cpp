@@ -1,4 +1,4 @@
-#include "cartpole/sim/atomic_file.h"
+#include "cartpole/base/atomic_file.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cartpole/sim/errors.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 
