@@ -12,8 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_scenario.h"
 #include "cartpole/app/plants.h"
-#include "cartpole/control/controller_factory.h"
 #include "cartpole/plant/analytic_plants.h"
 #include "cartpole/sim/reference.h"
 #include "cartpole/sim/rollout.h"
@@ -22,15 +23,15 @@
 namespace cartpole {
 namespace {
 
-Scenario scenario_on(PlantKind plant) {
-  Scenario s;
-  s.sim.plant = plant;
+Scenario scenario_on(const std::string& plant) {
+  Scenario s = default_scenario();
+  s.select_plant(plant);
   s.sim.duration = 2.0;
   resolve_truth(s);
   return s;
 }
 
-void BM_Rollout(benchmark::State& state, PlantKind kind) {
+void BM_Rollout(benchmark::State& state, const std::string& kind) {
   const Scenario s = scenario_on(kind);
   auto plant = make_plant(s);
   auto controller = make_controller(s);
@@ -44,11 +45,12 @@ void BM_Rollout(benchmark::State& state, PlantKind kind) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_Bare(benchmark::State& state, PlantKind kind) {
+void BM_Bare(benchmark::State& state, const std::string& kind) {
   const Scenario s = scenario_on(kind);
   auto plant = make_plant(s);
   auto controller = make_controller(s);
   const auto periods = static_cast<std::size_t>(s.sim.duration / s.sim.control_period);
+  const std::unique_ptr<Reference> reference = s.reference_entry().make(s.selected_reference_params());
   std::size_t steps = 0;
   for (auto _ : state) {
     plant->reset(s.initial);
@@ -56,7 +58,7 @@ void BM_Bare(benchmark::State& state, PlantKind kind) {
       const double t = static_cast<double>(k) * s.sim.control_period;
       const CartPoleState x = plant->state();
       const Observation obs{t, x.x, x.x_dot, x.theta, x.theta_dot};
-      const ReferenceSample ref = evaluate_reference(s.reference, t);
+      const ReferenceSample ref = reference->evaluate(t);
       if (k == 0) controller->reset(obs, ref);
       const double u = controller->update(obs, ref, s.sim.control_period);
       plant->step({u, 0.5}, s.sim.dt);
@@ -78,7 +80,7 @@ void BM_Rk4Floor(benchmark::State& state) {
 }
 
 void BM_Csv(benchmark::State& state) {
-  const Scenario s = scenario_on(PlantKind::kExact);
+  const Scenario s = scenario_on("exact");
   auto plant = make_plant(s);
   auto controller = make_controller(s);
   const RolloutResult r = run_rollout(s, *plant, *controller);
@@ -93,10 +95,10 @@ void BM_Csv(benchmark::State& state) {
   state.counters["bytes_per_row"] = static_cast<double>(out.size()) / static_cast<double>(r.trajectory.rows());
 }
 
-BENCHMARK_CAPTURE(BM_Rollout, paper, PlantKind::kPaper)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Bare, paper, PlantKind::kPaper)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Rollout, bullet, PlantKind::kBullet)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Bare, bullet, PlantKind::kBullet)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Rollout, paper, "paper")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Bare, paper, "paper")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Rollout, bullet, "bullet")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Bare, bullet, "bullet")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rk4Floor);
 BENCHMARK(BM_Csv)->Unit(benchmark::kMillisecond);
 

@@ -7,11 +7,11 @@ find_package(urdfdom REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_library(cartpole_truth STATIC src/model/urdf_truth.cpp)
-target_link_libraries(cartpole_truth PUBLIC cartpole_core PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(cartpole_truth PUBLIC cartpole_model PRIVATE urdfdom::urdfdom_model)
 
 # Bullet stays out of the public header (pimpl), so it is a private dependency.
 add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp)
-target_link_libraries(cartpole_bullet PUBLIC cartpole_core PRIVATE PkgConfig::BULLET)
+target_link_libraries(cartpole_bullet PUBLIC cartpole_plant PRIVATE PkgConfig::BULLET)
 
 if(CARTPOLE_BUILD_TESTS)
   # The tests also drive raw btMultiBody objects to pin down Bullet's behaviour.

@@ -1,11 +1,8 @@
-# cartpole_app: what the commands share (plant factory, truth resolution);
+# cartpole_app: what the commands share (the built-in registry, truth
+# resolution, one run end to end, run folders, compare, validate);
 # cartpole: the command-line program.
-add_library(cartpole_app STATIC
-  src/app/plants.cpp
-  src/app/run_scenario.cpp
-  src/app/compare.cpp
-  src/app/validate.cpp
-)
+file(GLOB CARTPOLE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
+add_library(cartpole_app STATIC ${CARTPOLE_APP_SOURCES})
 target_link_libraries(cartpole_app PUBLIC cartpole_core cartpole_bullet cartpole_truth)
 
 add_executable(cartpole
@@ -22,7 +19,12 @@ target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_r
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(CARTPOLE_BUILD_TESTS)
-  add_executable(test_realism tests/test_realism.cpp tests/test_bullet_closed_loop.cpp)
+  add_executable(test_realism
+    tests/test_realism.cpp
+    tests/test_bullet_closed_loop.cpp
+    tests/test_closed_loop.cpp
+    tests/test_scenario.cpp
+  )
   target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
   gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)
 

@@ -1,34 +1,45 @@
-# cartpole_base: errors, atomic files, number formatting. Below everything.
-add_library(cartpole_base STATIC
-  src/base/atomic_file.cpp
-  src/base/number_format.cpp
-)
+# The core layers, one library each, in the order docs/architecture.md draws
+# them; a library links only the layers below it, and
+# cmake/check_layers.cmake fails the build when an include runs upward.
+#   cartpole_base      errors, atomic files, number formatting, parameter schemas
+#   cartpole_model     nominal and exact models, linearization
+#   cartpole_control   controllers and observers          (model)
+#   cartpole_plant     analytic plants                    (model)
+#   cartpole_sim       references, disturbances, sensor, actuator, the loop
+#   cartpole_scenario  registries and the scenario parser (sim)
+# No Bullet, no OSMesa in any of them. Each component is a .cpp of its
+# folder; the folders are globbed so a new component is only a new file.
+file(GLOB CARTPOLE_BASE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/base/*.cpp)
+add_library(cartpole_base STATIC ${CARTPOLE_BASE_SOURCES})
 target_include_directories(cartpole_base PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(cartpole_base PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
-# cartpole_core: models, controllers, observers, references, disturbances,
-# scenarios, analytic plants and the rollout loop. No Bullet, no OSMesa.
-add_library(cartpole_core STATIC
+add_library(cartpole_model STATIC
   src/model/exact_model.cpp
   src/model/nominal_model.cpp
-  src/plant/analytic_plants.cpp
-  src/sim/trajectory_csv.cpp
-  src/sim/reference.cpp
-  src/sim/disturbance.cpp
-  src/sim/rollout.cpp
-  src/sim/metrics.cpp
-  src/sim/run_output.cpp
-  src/sim/sensor.cpp
-  src/sim/actuator.cpp
-  src/control/aftsmc_do.cpp
-  src/control/afotvsmc.cpp
-  src/control/simple_controllers.cpp
-  src/control/controller_factory.cpp
+)
+target_link_libraries(cartpole_model PUBLIC cartpole_base Eigen3::Eigen)
+
+file(GLOB CARTPOLE_CONTROL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/control/*.cpp)
+add_library(cartpole_control STATIC ${CARTPOLE_CONTROL_SOURCES})
+target_link_libraries(cartpole_control PUBLIC cartpole_model)
+
+add_library(cartpole_plant STATIC src/plant/analytic_plants.cpp)
+target_link_libraries(cartpole_plant PUBLIC cartpole_model)
+
+file(GLOB CARTPOLE_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
+add_library(cartpole_sim STATIC ${CARTPOLE_SIM_SOURCES})
+target_link_libraries(cartpole_sim PUBLIC cartpole_control cartpole_plant)
+
+add_library(cartpole_scenario STATIC
   src/scenario/scenario.cpp
   src/scenario/scenario_schema.cpp
 )
-target_include_directories(cartpole_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(cartpole_core PUBLIC cartpole_base Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-target_compile_definitions(cartpole_core PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(cartpole_scenario PUBLIC cartpole_sim tomlplusplus::tomlplusplus)
+
+# Everything below the app layer, for the tests and benchmarks.
+add_library(cartpole_core INTERFACE)
+target_link_libraries(cartpole_core INTERFACE cartpole_scenario nlohmann_json::nlohmann_json)
 
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_core
@@ -37,8 +48,6 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_observer.cpp
     tests/test_aftsmc_do.cpp
     tests/test_afotvsmc.cpp
-    tests/test_closed_loop.cpp
-    tests/test_scenario.cpp
     tests/test_metrics.cpp
   )
   target_link_libraries(test_core PRIVATE cartpole_core GTest::gtest_main)

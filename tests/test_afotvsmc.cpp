@@ -1,4 +1,5 @@
 // AFOTVSMC: lambda(t) of (4) and the surface (3).
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -43,7 +44,10 @@ TEST(Afotvsmc, SurfaceStartsAtZero) {
   const ReferenceSample ref{1.75, 0.0, -3.0};
   c.reset(obs, ref);
   (void)c.update(obs, ref, 1e-3);
-  EXPECT_NEAR(c.telemetry().s, 0.0, 1e-14);  // no reaching phase
+  std::array<double, 3> tel{};
+  c.telemetry(tel);
+  ASSERT_EQ(c.signals()[0].name, "s");
+  EXPECT_NEAR(tel[0], 0.0, 1e-14);  // no reaching phase
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // AFTSMC-DO: the corrected law's closed loop, the printed law's, sigma and (25).
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -138,13 +139,18 @@ TEST(AftsmcDo, ControllerTelemetrySolvesTheSigmaRelation) {
   const ReferenceSample ref{1.75, 0.0, -3.0};
   controller.reset(obs, ref);
   const double u = controller.update(obs, ref, 1e-3);
-  const ControllerTelemetry tel = controller.telemetry();
-  EXPECT_EQ(tel.delta_hat, 0.0);
-  EXPECT_EQ(tel.rho_hat, p.rho_hat0);
+  // Telemetry in the declared order: s, sigma, rho_hat, delta_hat.
+  ASSERT_EQ(controller.signals().size(), 4u);
+  EXPECT_EQ(controller.signals()[0].name, "s");
+  EXPECT_EQ(controller.signals()[3].name, "delta_hat");
+  std::array<double, 4> tel{};
+  controller.telemetry(tel);
+  EXPECT_EQ(tel[3], 0.0);
+  EXPECT_EQ(tel[2], p.rho_hat0);
   const TrackingError e{0.3 - 1.75, -0.2};
-  EXPECT_NEAR(tel.s, aftsmc_surface(p, e), 1e-15);
+  EXPECT_NEAR(tel[0], aftsmc_surface(p, e), 1e-15);
   // Under the corrected law with Delta_tilde = 0, sigma = -rho sat(sigma/delta) => 0.
-  EXPECT_NEAR(tel.sigma, 0.0, 1e-12);
+  EXPECT_NEAR(tel[1], 0.0, 1e-12);
   EXPECT_NEAR(u, aftsmc_command(p, model.f(0.3, -0.2), model.b(0.3), e, ref, 0.0, p.rho_hat0, 0.0),
               1e-12);
 }

@@ -10,13 +10,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
 #include "test_analysis_png.h"
 
 namespace cartpole::analysis {
@@ -43,10 +44,10 @@ std::string build_compare_dir(const std::string& name, const std::vector<std::st
   for (const std::string& c : controllers) {
     std::vector<RunOutcome> runs;
     for (const std::string& p : plants) {
-      Scenario s = load_scenario(kPaper);
+      Scenario s = load_builtin_scenario(kPaper);
       for (const std::string& o : overrides) apply_override(s, o);
-      s.controller = parse_controller_kind(c);
-      s.sim.plant = parse_plant_kind(p);
+      s.select_controller(c);
+      s.select_plant(p);
       runs.push_back(run_scenario(s));
       write_run((dir / (c + "-" + p)).string(), runs.back().scenario, runs.back().result, runs.back().summary);
       doc["runs"].push_back({{"controller", c}, {"plant", p}, {"dir", c + "-" + p},
@@ -92,11 +93,11 @@ TEST(CompareFigures, PaperFiguresPerPlantAndModelVsEngine) {
   EXPECT_TRUE(contains(fig2, "'../afotvsmc-paper/trajectory.csv' " + theta)) << fig2;
   EXPECT_TRUE(contains(fig2, ref)) << fig2;
   const std::string fig6 = read_file(dir + "/figures/fig6_delta_paper.gp");
-  EXPECT_TRUE(contains(fig6, "using 1:" + std::to_string(csv_column(run, Column::kDeltaHat)))) << fig6;
+  EXPECT_TRUE(contains(fig6, "using 1:" + std::to_string(csv_column(run, "delta_hat")))) << fig6;
   EXPECT_TRUE(contains(fig6, "using 1:" + std::to_string(csv_column(run, Column::kDelta)))) << fig6;
   EXPECT_FALSE(contains(fig6, "afotvsmc-paper")) << "AFOTVSMC has no estimate to plot";
   const std::string fig4 = read_file(dir + "/figures/fig4_s_paper.gp");
-  EXPECT_TRUE(contains(fig4, "using 1:" + std::to_string(csv_column(run, Column::kS))));
+  EXPECT_TRUE(contains(fig4, "using 1:" + std::to_string(csv_column(run, "s"))));
   const std::string fig5 = read_file(dir + "/figures/fig5_u_paper.gp");
   EXPECT_TRUE(contains(fig5, "using 1:" + std::to_string(csv_column(run, Column::kU))));
   EXPECT_TRUE(fs::exists(dir + "/figures/model_vs_engine_aftsmc-do_paper_exact.csv"));

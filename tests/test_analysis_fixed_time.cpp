@@ -76,7 +76,7 @@ TEST(FixedTimeStudy, DoubleIntegratorSettlesWithinTheBoundFromSmallAndHugeBoxes)
   FixedTimeOptions o;
   o.scenario_path = kPaper;
   o.overrides = {"sim.duration=3", "nominal.model=double-integrator", "reference.kind=constant",
-                 "reference.value=0", "sim.max_abs_u=1e12"};
+                 "reference.constant.value=0", "sim.max_abs_u=1e12"};
   o.plant = "double-integrator";
   o.boxes = {{0.5, 0.5}, {50, 50}};
   o.points = 2;  // the corners

@@ -35,19 +35,19 @@ TEST(Plot, ColumnsComeFromTheHeaderNames) {
   EXPECT_EQ(csv_column(dir + "/old.csv", Column::kU), 3);
   EXPECT_EQ(csv_column(dir + "/old.csv", "theta_ref"), 4);
   try {
-    (void)csv_column(dir + "/old.csv", Column::kS);
+    (void)csv_column(dir + "/old.csv", "s");
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no column 's'"), std::string::npos) << e.what();
   }
   // This build's trajectory header: the column number is the Column index + 1.
   std::string header;
-  for (std::size_t i = 0; i < kColumnCount; ++i) {
+  for (std::size_t i = 0; i < kBaseColumnCount; ++i) {
     if (i > 0) header += ',';
-    header += kColumnNames[i];
+    header += kBaseColumnNames[i];
   }
   write_file_atomically(dir + "/new.csv", header + "\n");
-  for (Column c : {Column::kTheta, Column::kThetaDot, Column::kS, Column::kU, Column::kDeltaHat}) {
+  for (Column c : {Column::kTheta, Column::kThetaDot, Column::kU, Column::kThetaMeas, Column::kBRegularized}) {
     EXPECT_EQ(csv_column(dir + "/new.csv", c), static_cast<int>(c) + 1);
   }
 }

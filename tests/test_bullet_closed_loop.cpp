@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/compare.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/app/validate.h"
@@ -12,15 +13,15 @@
 namespace cartpole {
 namespace {
 
-Scenario bullet_scenario(ControllerKind controller) {
-  Scenario s;
-  s.sim.plant = PlantKind::kBullet;
-  s.controller = controller;
+Scenario bullet_scenario(const std::string& controller) {
+  Scenario s = default_scenario();
+  s.select_plant("bullet");
+  s.select_controller(controller);
   return s;
 }
 
 void expect_tracking_from_grid(double pole_mass_scale) {
-  for (ControllerKind kind : {ControllerKind::kAftsmcDo, ControllerKind::kAfotvsmc}) {
+  for (const std::string kind : {"aftsmc-do", "afotvsmc"}) {
     double worst_tail = 0.0, worst_settle = 0.0;
     for (double theta : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
       for (double theta_dot : {-2.0, 0.0, 2.0}) {
@@ -30,15 +31,15 @@ void expect_tracking_from_grid(double pole_mass_scale) {
         s.truth.params.pole_mass = 0.1 * pole_mass_scale;
         const RunOutcome o = run_scenario(s);
         ASSERT_EQ(o.result.status, RolloutStatus::kOk)
-            << to_string(kind) << " from " << theta << ", " << theta_dot << ": " << o.result.reason;
-        ASSERT_TRUE(o.metrics.settling_time.has_value()) << to_string(kind) << " " << theta << " " << theta_dot;
-        EXPECT_LT(o.metrics.max_abs_e1_tail, 1e-2) << to_string(kind) << " " << theta << " " << theta_dot;
+            << kind << " from " << theta << ", " << theta_dot << ": " << o.result.reason;
+        ASSERT_TRUE(o.metrics.settling_time.has_value()) << kind << " " << theta << " " << theta_dot;
+        EXPECT_LT(o.metrics.max_abs_e1_tail, 1e-2) << kind << " " << theta << " " << theta_dot;
         worst_tail = std::max(worst_tail, o.metrics.max_abs_e1_tail);
         worst_settle = std::max(worst_settle, *o.metrics.settling_time);
       }
     }
     std::printf("%s on bullet, pole mass x%.1f, 15 initial conditions: worst settling %.3f s, worst tail |e1| %.3e\n",
-                std::string(to_string(kind)).c_str(), pole_mass_scale, worst_settle, worst_tail);
+                kind.c_str(), pole_mass_scale, worst_settle, worst_tail);
   }
 }
 
@@ -50,9 +51,9 @@ TEST(BulletClosedLoop, TheObserverAbsorbsTheInputGainMismatch) {
   // On Bullet the observer faces the lumped uncertainty Delta + (b_true - b_paper) u:
   // it tracks that as well as it tracks Delta alone on the paper plant, and the
   // floor is the standard deviation of rand(1), 1/sqrt(12) = 0.289.
-  Scenario s = bullet_scenario(ControllerKind::kAftsmcDo);
+  Scenario s = bullet_scenario("aftsmc-do");
   const RunOutcome engine = run_scenario(s);
-  s.sim.plant = PlantKind::kPaper;
+  s.select_plant("paper");
   const RunOutcome model = run_scenario(s);
   std::printf("lumped Delta RMS error: bullet %.4f, paper %.4f; vs injected Delta: bullet %.4f\n",
               *engine.metrics.lumped_delta_rms_error, *model.metrics.lumped_delta_rms_error,
@@ -65,8 +66,8 @@ TEST(BulletClosedLoop, TheObserverAbsorbsTheInputGainMismatch) {
 TEST(BulletClosedLoop, ExactPlantAndBulletAgreeInClosedLoop) {
   CompareSpec spec;
   spec.scenario_path = "defaults";
-  spec.controllers = {ControllerKind::kAftsmcDo, ControllerKind::kAfotvsmc};
-  spec.plants = {PlantKind::kPaper, PlantKind::kExact, PlantKind::kBullet};
+  spec.controllers = {"aftsmc-do", "afotvsmc"};
+  spec.plants = {"paper", "exact", "bullet"};
   spec.out_dir = (std::filesystem::temp_directory_path() / "cartpole_compare_test").string();
   const CompareResult r = run_compare(spec);
   ASSERT_TRUE(r.all_ok);

@@ -24,8 +24,13 @@ TEST(Cli, RunWritesTheThreeFiles) {
   const auto r = run_cli({"run", kPaper, "--plant", "paper", "--controller", "aftsmc-do", "--set",
                           "sim.duration=2", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string header = slurp(out + "/trajectory.csv").substr(0, 100);
-  EXPECT_EQ(header.rfind("t,x,x_dot,theta,theta_dot,theta_ref,theta_ref_dot,u,delta,delta_hat,s,sigma,rho_hat", 0), 0u);
+  const std::string csv = slurp(out + "/trajectory.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  // The loop's columns, what the controller measured, then its declared
+  // signals under the names earlier runs used.
+  EXPECT_EQ(header,
+            "t,x,x_dot,theta,theta_dot,x_meas,x_dot_meas,theta_meas,theta_dot_meas,theta_ref,theta_ref_dot,"
+            "u,u_command,delta,delta_lumped,b_regularized,s,sigma,rho_hat,delta_hat");
   const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
   EXPECT_EQ(summary["status"], "ok");
   EXPECT_EQ(summary["controller"], "aftsmc-do");
@@ -120,9 +125,9 @@ TEST(Cli, CompareWritesEveryRunAndTheTables) {
   EXPECT_EQ(doc["divergence"][0]["reference_plant"], "paper");
   EXPECT_EQ(doc["divergence"][0]["engine_plant"], "bullet");
   EXPECT_NE(slurp(out + "/compare.md").find("## Model vs engine"), std::string::npos);
-  const auto bad = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,lqr", "--out", fresh_dir("compare_bad")});
+  const auto bad = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,mpc", "--out", fresh_dir("compare_bad")});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("--controller lqr: must be one of"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--controllers mpc: must be one of"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, ValidatePassesAndPrintsItsTable) {

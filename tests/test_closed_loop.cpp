@@ -4,19 +4,21 @@
 
 #include <gtest/gtest.h>
 
-#include "cartpole/control/controller_factory.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_scenario.h"
 #include "cartpole/plant/analytic_plants.h"
+#include "cartpole/control/aftsmc_do.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
 
 namespace cartpole {
 namespace {
 
-Scenario paper_scenario(ControllerKind controller) {
-  Scenario s;  // the defaults are Section IV of the paper
-  s.controller = controller;
+Scenario paper_scenario(const std::string& controller) {
+  Scenario s = default_scenario();  // the defaults are Section IV of the paper
+  s.select_controller(controller);
   s.truth.params = CartPoleParams{};
   return s;
 }
@@ -28,7 +30,7 @@ RolloutResult run_on_paper_plant(const Scenario& s) {
 }
 
 TEST(ClosedLoop, BothControllersTrackFromAGridOfInitialConditions) {
-  for (ControllerKind kind : {ControllerKind::kAftsmcDo, ControllerKind::kAfotvsmc}) {
+  for (const std::string kind : {"aftsmc-do", "afotvsmc"}) {
     double worst_settle = 0.0, worst_tail = 0.0;
     for (double theta : {-1.2, -0.6, 0.0, 0.6, 1.2}) {
       for (double theta_dot : {-2.0, -1.0, 0.0, 1.0, 2.0}) {
@@ -36,13 +38,13 @@ TEST(ClosedLoop, BothControllersTrackFromAGridOfInitialConditions) {
         s.initial.theta = theta;
         s.initial.theta_dot = theta_dot;
         const RolloutResult r = run_on_paper_plant(s);
-        ASSERT_EQ(r.status, RolloutStatus::kOk) << to_string(kind) << " from " << theta << ", "
+        ASSERT_EQ(r.status, RolloutStatus::kOk) << kind << " from " << theta << ", "
                                                 << theta_dot << ": " << r.reason;
         const Metrics m = compute_metrics(r.trajectory, s.sim.duration, s.metrics.settle_band);
-        ASSERT_TRUE(m.settling_time.has_value()) << to_string(kind) << " " << theta << " " << theta_dot;
+        ASSERT_TRUE(m.settling_time.has_value()) << kind << " " << theta << " " << theta_dot;
         worst_settle = std::max(worst_settle, *m.settling_time);
         worst_tail = std::max(worst_tail, m.max_abs_e1_tail);
-        if (kind == ControllerKind::kAftsmcDo) {
+        if (kind == "aftsmc-do") {
           EXPECT_LT(*m.settling_time, 2.0) << theta << ", " << theta_dot;
           EXPECT_LT(m.max_abs_e1_tail, 1e-3) << theta << ", " << theta_dot;
         } else {
@@ -51,7 +53,7 @@ TEST(ClosedLoop, BothControllersTrackFromAGridOfInitialConditions) {
       }
     }
     std::printf("%s on the paper plant, 25 initial conditions: worst settling %.3f s, worst tail |e1| %.3e rad\n",
-                std::string(to_string(kind)).c_str(), worst_settle, worst_tail);
+                kind.c_str(), worst_settle, worst_tail);
   }
 }
 
@@ -60,12 +62,12 @@ TEST(ClosedLoop, AftsmcDoDoesNotChatterSampleToSample) {
   // period would alternate u from sample to sample (gain rho_hat / delta > 1).
   // Measure the period-2 content: sum (u_k - 2u_{k-1} + u_{k-2})^2 over
   // sum (u_k - u_{k-1})^2 is 4 for a pure alternation and ~0 for a smooth u.
-  Scenario s = paper_scenario(ControllerKind::kAftsmcDo);
-  s.disturbance.rand_scale = 0.0;
+  Scenario s = paper_scenario("aftsmc-do");
+  s.disturbance_params("paper").get<PaperDisturbanceParams>().rand_scale = 0.0;
   const RolloutResult r = run_on_paper_plant(s);
   ASSERT_EQ(r.status, RolloutStatus::kOk);
   const auto& u = r.trajectory.column(Column::kU);
-  const auto& sigma = r.trajectory.column(Column::kSigma);
+  const auto& sigma = *r.trajectory.column_named("sigma");
   double second = 0.0, first = 0.0, max_step = 0.0, max_sigma = 0.0;
   for (std::size_t k = 2000; k < u.size(); ++k) {  // t >= 2 s
     second += std::pow(u[k] - 2 * u[k - 1] + u[k - 2], 2);
@@ -83,9 +85,9 @@ TEST(ClosedLoop, PrintedLawCostsFarMoreControlEffort) {
   // The printed (21)-(22) doubles x_d_ddot and the alpha terms instead of
   // cancelling them. It still converges here (near s = 0 the gamma1 < 1 term
   // has unbounded gain), but it fights its own feed-forward: measure the cost.
-  Scenario corrected = paper_scenario(ControllerKind::kAftsmcDo);
+  Scenario corrected = paper_scenario("aftsmc-do");
   Scenario printed = corrected;
-  printed.aftsmc_do.law = AftsmcLaw::kPrinted;
+  printed.controller_params("aftsmc-do").get<AftsmcDoParams>().law = AftsmcLaw::kPrinted;
   const RolloutResult rc = run_on_paper_plant(corrected);
   const RolloutResult rp = run_on_paper_plant(printed);
   ASSERT_EQ(rc.status, RolloutStatus::kOk);
@@ -98,12 +100,12 @@ TEST(ClosedLoop, PrintedLawCostsFarMoreControlEffort) {
 }
 
 TEST(ClosedLoop, SameSeedSameBytesOtherSeedOtherBytes) {
-  const auto csv_of = [](std::uint64_t seed, PlantKind plant) {
-    Scenario s = paper_scenario(ControllerKind::kAftsmcDo);
-    s.disturbance.seed = seed;
-    s.sim.plant = plant;
+  const auto csv_of = [](std::uint64_t seed, const std::string& plant) {
+    Scenario s = paper_scenario("aftsmc-do");
+    s.disturbance_seed = seed;
+    s.select_plant(plant);
     std::unique_ptr<Plant> p;
-    if (plant == PlantKind::kPaper) p = std::make_unique<PaperPlant>(s.truth.params);
+    if (plant == "paper") p = std::make_unique<PaperPlant>(s.truth.params);
     else p = std::make_unique<ExactPlant>(s.truth.params, s.truth.friction);
     auto controller = make_controller(s);
     const RolloutResult r = run_rollout(s, *p, *controller);
@@ -112,14 +114,14 @@ TEST(ClosedLoop, SameSeedSameBytesOtherSeedOtherBytes) {
     const Metrics m = compute_metrics(r.trajectory, s.sim.duration, s.metrics.settle_band);
     return csv + make_summary(s, r, m).dump();
   };
-  for (PlantKind plant : {PlantKind::kPaper, PlantKind::kExact}) {
+  for (const std::string plant : {"paper", "exact"}) {
     EXPECT_EQ(csv_of(5, plant), csv_of(5, plant));
     EXPECT_NE(csv_of(5, plant), csv_of(6, plant));
   }
 }
 
 TEST(ClosedLoop, DivergenceIsReportedWithTimeAndReason) {
-  Scenario s = paper_scenario(ControllerKind::kAftsmcDo);
+  Scenario s = paper_scenario("aftsmc-do");
   s.sim.max_abs_u = 30.0;  // the transient needs ~47 N
   const RolloutResult r = run_on_paper_plant(s);
   ASSERT_EQ(r.status, RolloutStatus::kDiverged);
@@ -142,16 +144,16 @@ TEST(ClosedLoop, DivergenceIsReportedWithTimeAndReason) {
 TEST(ClosedLoop, RegularisationIsRecordedWhenThePoleCrossesHorizontal) {
   // From below horizontal (1.7 rad) swinging up at 3 rad/s to a constant 1 rad:
   // the pole passes |theta| = pi/2, where b(x) = 0, with momentum.
-  for (ControllerKind kind : {ControllerKind::kAftsmcDo, ControllerKind::kAfotvsmc}) {
+  for (const std::string kind : {"aftsmc-do", "afotvsmc"}) {
     Scenario s = paper_scenario(kind);
-    s.reference.kind = ReferenceKind::kConstant;
-    s.reference.value = 1.0;
+    s.reference.name = "constant";
+    s.reference_params("constant").get<ConstantReferenceParams>().value = 1.0;
     s.initial.theta = 1.7;
     s.initial.theta_dot = -3.0;
     const RolloutResult r = run_on_paper_plant(s);
     ASSERT_EQ(r.status, RolloutStatus::kOk) << r.reason;
     ASSERT_TRUE(r.regularization.first_active_at.has_value());
-    std::printf("%s: regularised for %zu samples from %.3f s to %.3f s\n", std::string(to_string(kind)).c_str(),
+    std::printf("%s: regularised for %zu samples from %.3f s to %.3f s\n", kind.c_str(),
                 r.regularization.active_samples, *r.regularization.first_active_at,
                 *r.regularization.last_active_at);
     EXPECT_GT(r.regularization.active_samples, 5u);

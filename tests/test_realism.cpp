@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/sim/trajectory.h"
 
@@ -12,8 +13,8 @@ namespace cartpole {
 namespace {
 
 Scenario exact_scenario() {
-  Scenario s;
-  s.sim.plant = PlantKind::kExact;
+  Scenario s = default_scenario();
+  s.select_plant("exact");
   s.sim.duration = 5.0;
   return s;
 }
@@ -108,8 +109,8 @@ TEST(Realism, EncoderQuantisationLimitsTheSteadyStateError) {
 
 TEST(Realism, FrictionDampsAFreeSwing) {
   Scenario s = exact_scenario();
-  s.controller = ControllerKind::kPassive;
-  s.disturbance.kind = DisturbanceKind::kZero;
+  s.select_controller("passive");
+  s.disturbance.name = "zero";
   s.initial = {0.0, 0.0, 3.0, 0.0};  // near hanging: a pendulum swing
   const RunOutcome free_swing = run_scenario(s);
   s.truth.friction.pivot_viscous = 0.01;
@@ -143,9 +144,9 @@ TEST(Realism, FiniteTrackStopsTheRunWithItsTime) {
 
 TEST(Realism, CartForceChannelMatchesDeltaOnThetaButMovesTheCart) {
   Scenario s = exact_scenario();
-  s.controller = ControllerKind::kPassive;
-  s.disturbance.kind = DisturbanceKind::kConstant;
-  s.disturbance.value = 0.5;
+  s.select_controller("passive");
+  s.disturbance.name = "constant";
+  s.disturbance_params("constant").get<ConstantDisturbanceParams>().value = 0.5;
   s.sim.duration = 0.001;  // one step
   s.initial = {0.0, 0.0, 0.3, 0.0};
   const RunOutcome pole = run_scenario(s);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/control/aftsmc_do.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/base/errors.h"
 
@@ -12,7 +14,7 @@ namespace {
 // The InputError message for `toml`, or "" when it parses.
 std::string error_of(const std::string& toml) {
   try {
-    (void)parse_scenario(toml, "bad.toml");
+    (void)parse_scenario(toml, "bad.toml", builtin_registry());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -20,7 +22,7 @@ std::string error_of(const std::string& toml) {
 }
 
 std::string override_error(const std::string& assignment) {
-  Scenario s;
+  Scenario s = default_scenario();
   try {
     apply_override(s, assignment);
     validate_scenario(s, "--set");
@@ -31,26 +33,26 @@ std::string override_error(const std::string& assignment) {
 }
 
 TEST(Scenario, EmptyFileGivesThePaperDefaults) {
-  const Scenario s = parse_scenario("", "empty.toml");
+  const Scenario s = parse_scenario("", "empty.toml", builtin_registry());
   EXPECT_EQ(s.sim.duration, 10.0);
   EXPECT_EQ(s.initial.theta, 0.3);
   EXPECT_EQ(s.initial.theta_dot, -0.2);
-  EXPECT_EQ(s.aftsmc_do.gamma1, 0.8);
-  EXPECT_EQ(s.aftsmc_do.gamma2, 1.3);
-  EXPECT_EQ(s.controller, ControllerKind::kAftsmcDo);
-  EXPECT_EQ(s.reference.kind, ReferenceKind::kPaper);
-  EXPECT_EQ(s.disturbance.kind, DisturbanceKind::kPaper);
+  EXPECT_EQ(s.controller_params("aftsmc-do").get<AftsmcDoParams>().gamma1, 0.8);
+  EXPECT_EQ(s.controller_params("aftsmc-do").get<AftsmcDoParams>().gamma2, 1.3);
+  EXPECT_EQ(s.controller.name, "aftsmc-do");
+  EXPECT_EQ(s.reference.name, "paper");
+  EXPECT_EQ(s.disturbance.name, "paper");
 }
 
 TEST(Scenario, ReadsValuesAndIntegersAsReals) {
   const Scenario s = parse_scenario(
       "[sim]\nduration = 5\n[controller]\nname = \"afotvsmc\"\n[controller.aftsmc-do]\nk1 = 6.5\n"
       "[disturbance]\nseed = 17\n",
-      "x.toml");
+      "x.toml", builtin_registry());
   EXPECT_EQ(s.sim.duration, 5.0);
-  EXPECT_EQ(s.controller, ControllerKind::kAfotvsmc);
-  EXPECT_EQ(s.aftsmc_do.k1, 6.5);
-  EXPECT_EQ(s.disturbance.seed, 17u);
+  EXPECT_EQ(s.controller.name, "afotvsmc");
+  EXPECT_EQ(s.controller_params("aftsmc-do").get<AftsmcDoParams>().k1, 6.5);
+  EXPECT_EQ(s.disturbance_seed, 17u);
 }
 
 TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
@@ -77,8 +79,8 @@ TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
   EXPECT_EQ(error_of("[sim]\ndt = 0.001\ncontrol_period = 0.0015\n"),
             "bad.toml: sim.control_period = 0.0015 must be a whole multiple (>= 1) of sim.dt = 0.001");
   EXPECT_EQ(error_of("[simulation]\nduration = 1\n"),
-            "bad.toml: unknown key 'simulation.duration'; the tables are actuator, bullet, controller, "
-            "disturbance, initial, metrics, nominal, reference, sensor, sim, track, truth");
+            "bad.toml: unknown key 'simulation.duration'; the tables are actuator, controller, "
+            "disturbance, initial, metrics, nominal, plant, reference, sensor, sim, track, truth");
   EXPECT_EQ(error_of("[sim\n"), "bad.toml:1:5: TOML syntax error: Error while parsing table header: "
                                 "expected ']', saw '\\n'");
 }
@@ -112,18 +114,18 @@ TEST(Scenario, OverridesNameTheKeyAndTheRange) {
 }
 
 TEST(Scenario, ResolvedTomlRoundTripsEveryKey) {
-  Scenario s;
+  Scenario s = default_scenario();
   apply_override(s, "controller.aftsmc-do.k1=6.25");
   apply_override(s, "disturbance.seed=99");
   apply_override(s, "controller.aftsmc-do.law=printed");
   apply_override(s, "sim.dt=0.0005");
   s.truth.params = CartPoleParams{1.5, 0.12, 0.6, 9.81};
   const std::string text = to_toml(s);
-  const Scenario back = parse_scenario(text, "resolved.toml");
+  const Scenario back = parse_scenario(text, "resolved.toml", builtin_registry());
   EXPECT_EQ(to_toml(back), text);
-  EXPECT_EQ(back.aftsmc_do.k1, 6.25);
-  EXPECT_EQ(back.disturbance.seed, 99u);
-  EXPECT_EQ(back.aftsmc_do.law, AftsmcLaw::kPrinted);
+  EXPECT_EQ(back.controller_params("aftsmc-do").get<AftsmcDoParams>().k1, 6.25);
+  EXPECT_EQ(back.disturbance_seed, 99u);
+  EXPECT_EQ(back.controller_params("aftsmc-do").get<AftsmcDoParams>().law, AftsmcLaw::kPrinted);
   EXPECT_EQ(back.truth.params.pole_length, 0.6);
 }
 

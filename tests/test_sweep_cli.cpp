@@ -99,7 +99,7 @@ TEST(SweepCli, BadInputGivesExitTwoAndOneLine) {
       {{"sweep", kPaper, "--random", "initial.theta=beta(1,2)", "--out", out}, "unknown distribution 'beta'"},
       {{"sweep", kPaper, "--samples", "5", "--out", out}, "needs at least one --random"},
       {{"sweep", kPaper, "--shard", "3/2", "--out", out}, "--shard 3/2: expected K/N"},
-      {{"sweep", kPaper, "--controllers", "aftsmc-do,pid", "--out", out}, "--controller pid: must be one of"},
+      {{"sweep", kPaper, "--controllers", "aftsmc-do,mpc", "--out", out}, "--controllers mpc: must be one of"},
       {{"sweep", kPaper, "--metric", "speed", "--out", out}, "unknown metric 'speed'"},
       {{"sweep", kPaper, "--samples", "-1", "--out", out}, "--samples -1: must be an integer >= 1"},
       {{"sweep", kPaper, "--seed", "-1", "--out", out}, "--seed -1: must be an integer in [0, 18446744073709551615]"},
@@ -206,7 +206,7 @@ TEST(SweepCli, TrackLimitRowsAreCountedAndMergeByteIdentically) {
 
 TEST(SweepCli, FixedTimeWritesItsFiles) {
   const std::string out = fresh_dir("fixed_time");
-  const auto r = run_cli({"fixed-time", kPaper, "--set", "reference.kind=constant", "--set", "reference.value=0",
+  const auto r = run_cli({"fixed-time", kPaper, "--set", "reference.kind=constant", "--set", "reference.constant.value=0",
                           "--set", "sim.duration=2", "--box", "0.2,0.2", "--box", "0.6,1", "--points", "2",
                           "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;

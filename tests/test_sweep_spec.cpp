@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/analysis/sample_stream.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/errors.h"
@@ -124,7 +125,7 @@ TEST(SweepSpec, ParseErrorsAreOneClearLine) {
 }
 
 TEST(SweepSpec, KeysAreValidatedLikeSet) {
-  const Scenario base;
+  const Scenario base = default_scenario();
   const auto check = [&](SweepSpec spec) { return error_of([&] { validate_sweep_spec(spec, base); }); };
   SweepSpec unknown;
   unknown.grid = {parse_grid_axis("sim.durration=1:2:2")};
@@ -174,7 +175,7 @@ TEST(SweepSpec, KeysAreValidatedLikeSet) {
 }
 
 TEST(SweepSpec, SizeIsCheckedAndCapped) {
-  const Scenario base;
+  const Scenario base = default_scenario();
   const auto check = [&](SweepSpec spec) { return error_of([&] { validate_sweep_spec(spec, base); }); };
   SweepSpec overflow;  // 2^32 x 2^32 points overflow std::size_t
   overflow.grid = {GridAxis{"initial.theta", 0, 1, std::size_t{1} << 32},

@@ -35,15 +35,17 @@ class RunData {
     return it->second;
   }
   // Whether the column has at least one value.
-  bool has(const CompareRunEntry& run, Column c) {
-    for (double v : trajectory(run).column(c)) {
+  bool has(const CompareRunEntry& run, std::string_view name) {
+    const std::vector<double>* column = trajectory(run).column_named(name);
+    if (column == nullptr) return false;
+    for (double v : *column) {
       if (!std::isnan(v)) return true;
     }
     return false;
   }
-  std::string using_time(const CompareRunEntry& run, Column c) const {
+  std::string using_time(const CompareRunEntry& run, std::string_view name) const {
     return std::to_string(csv_column(run.trajectory_path(), Column::kT)) + ":" +
-           std::to_string(csv_column(run.trajectory_path(), c));
+           std::to_string(csv_column(run.trajectory_path(), name));
   }
 
  private:
@@ -97,7 +99,7 @@ PlotPanel time_panel(const std::string& ylabel, double duration) {
 
 // One figure with every controller's `column` against time.
 CompareFigure signal_figure(const CompareSet& set, RunData& data, const std::string& plant, const std::string& stem,
-                            const std::string& title, const std::string& ylabel, Column column,
+                            const std::string& title, const std::string& ylabel, std::string_view column,
                             const std::string& caption, double duration) {
   CompareFigure f;
   f.group = plant;
@@ -131,10 +133,10 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   const std::string on = " on the " + plant_label(plant);
 
   CompareFigure theta = signal_figure(set, data, plant, "fig2_theta", "Fig. 2: pole angle θ(t)", "θ [rad]",
-                                      Column::kTheta, "Fig. 2, pole angle θ(t) and the reference" + on, duration);
+                                      column_name(Column::kTheta), "Fig. 2, pole angle θ(t) and the reference" + on, duration);
   const CompareRunEntry& first = *runs.front();
-  if (data.has(first, Column::kThetaRef)) {
-    theta.figure.panels[0].series.push_back({data_path(first), data.using_time(first, Column::kThetaRef),
+  if (data.has(first, column_name(Column::kThetaRef))) {
+    theta.figure.panels[0].series.push_back({data_path(first), data.using_time(first, column_name(Column::kThetaRef)),
                                              "reference θ_d (34)", "lines lw 1.5 dt 2 lc rgb '#000000'"});
   }
   add_figure(plan, theta);
@@ -149,7 +151,7 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   ep.settings.push_back("set format y '10^{%T}'");
   std::size_t order = 0;
   for (const CompareRunEntry* r : runs) {
-    if (!data.has(*r, Column::kTheta) || !data.has(*r, Column::kThetaRef)) continue;
+    if (!data.has(*r, column_name(Column::kTheta)) || !data.has(*r, column_name(Column::kThetaRef))) continue;
     const std::string file = r->trajectory_path();
     const std::string u = std::to_string(csv_column(file, Column::kT)) + ":(abs(column(" +
                           std::to_string(csv_column(file, Column::kTheta)) + ") - column(" +
@@ -168,12 +170,12 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   add_figure(plan, error);
 
   add_figure(plan, signal_figure(set, data, plant, "fig3_theta_dot", "Fig. 3: angular velocity dθ/dt",
-                                       "dθ/dt [rad/s]", Column::kThetaDot, "Fig. 3, angular velocity" + on, duration));
+                                       "dθ/dt [rad/s]", column_name(Column::kThetaDot), "Fig. 3, angular velocity" + on, duration));
   add_figure(plan, signal_figure(set, data, plant, "fig4_s", "Fig. 4: sliding surface s(t)", "s [rad/s]",
-                                       Column::kS,
+                                       "s",
                                        "Fig. 4, sliding surface s(t): (17) for AFTSMC-DO, (3) for AFOTVSMC" + on,
                                        duration));
-  add_figure(plan, signal_figure(set, data, plant, "fig5_u", "Fig. 5: control law u(t)", "u [N]", Column::kU,
+  add_figure(plan, signal_figure(set, data, plant, "fig5_u", "Fig. 5: control law u(t)", "u [N]", column_name(Column::kU),
                                        "Fig. 5, control force u(t)" + on, duration));
 
   // Fig. 6: the estimate of each controller that has one, over the true Delta.
@@ -187,13 +189,13 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   std::vector<PlotSeries> estimates;
   for (const CompareRunEntry* r : runs) {
     const std::string colour = colour_of(r->controller, order++);
-    if (!data.has(*r, Column::kDeltaHat)) continue;
+    if (!data.has(*r, "delta_hat")) continue;
     if (truth_run == nullptr) truth_run = r;
-    estimates.push_back({data_path(*r), data.using_time(*r, Column::kDeltaHat),
+    estimates.push_back({data_path(*r), data.using_time(*r, "delta_hat"),
                          "estimate (16), " + controller_label(r->controller), style(colour, 2.0)});
   }
-  if (truth_run != nullptr && data.has(*truth_run, Column::kDelta)) {
-    dp.series.push_back({data_path(*truth_run), data.using_time(*truth_run, Column::kDelta),
+  if (truth_run != nullptr && data.has(*truth_run, column_name(Column::kDelta))) {
+    dp.series.push_back({data_path(*truth_run), data.using_time(*truth_run, column_name(Column::kDelta)),
                          "true Δ (33), " + controller_label(truth_run->controller) + " run",
                          "lines lw 0.6 lc rgb '#a0a0a0'"});
   }
@@ -220,7 +222,7 @@ void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
     const CompareRunEntry* model = set.find(pair.controller, pair.reference_plant);
     const CompareRunEntry* engine = set.find(pair.controller, pair.engine_plant);
     if (model == nullptr || engine == nullptr || !model->has_trajectory || !engine->has_trajectory) continue;
-    if (!data.has(*model, Column::kTheta) || !data.has(*engine, Column::kTheta)) continue;
+    if (!data.has(*model, column_name(Column::kTheta)) || !data.has(*engine, column_name(Column::kTheta))) continue;
     const std::string name = "model_vs_engine_" + pair.controller + "_" + pair.reference_plant + "_" + pair.engine_plant;
     plan.data.push_back(difference_data(name, data.trajectory(*model), data.trajectory(*engine)));
     const double duration = duration_of(data, {model, engine});
@@ -235,11 +237,11 @@ void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
     const std::string colour = colour_of(pair.controller, 0);
     PlotPanel top = time_panel("θ [rad]", duration);
     top.title = "pole angle on both plants";
-    top.series.push_back({data_path(*model), data.using_time(*model, Column::kTheta),
+    top.series.push_back({data_path(*model), data.using_time(*model, column_name(Column::kTheta)),
                           plant_label(pair.reference_plant) + status_note(*model), style(colour, 2.0)});
-    top.series.push_back({data_path(*engine), data.using_time(*engine, Column::kTheta),
+    top.series.push_back({data_path(*engine), data.using_time(*engine, column_name(Column::kTheta)),
                           plant_label(pair.engine_plant) + status_note(*engine), style("#ff7f0e", 2.0, 2)});
-    top.series.push_back({data_path(*model), data.using_time(*model, Column::kThetaRef), "reference θ_d",
+    top.series.push_back({data_path(*model), data.using_time(*model, column_name(Column::kThetaRef)), "reference θ_d",
                           "lines lw 1 dt 3 lc rgb '#000000'"});
     PlotPanel bottom = time_panel("θ_{" + pair.engine_plant + "} - θ_{" + pair.reference_plant + "} [rad]", duration);
     bottom.title = "difference, engine minus model";

@@ -82,7 +82,7 @@ std::string csv_text(const FixedTimeStudy& st) {
 }
 
 nlohmann::ordered_json bound_json(const FixedTimeStudy& st) {
-  const AftsmcDoParams& g = st.base.aftsmc_do;
+  const AftsmcDoParams& g = st.base.controller_params("aftsmc-do").get<AftsmcDoParams>();
   const FixedTimeBound& b = st.bound;
   return {{"gains", {{"alpha1", g.alpha1}, {"alpha2", g.alpha2}, {"p", g.p}, {"q", g.q}, {"k1", g.k1},
                      {"k2", g.k2}, {"gamma1", g.gamma1}, {"gamma2", g.gamma2}}},
@@ -105,7 +105,7 @@ nlohmann::ordered_json study_json(const FixedTimeStudy& st) {
   nlohmann::ordered_json j;
   j["scenario"] = st.options.scenario_path;
   j["overrides"] = st.options.overrides;
-  j["plant"] = std::string(to_string(st.base.sim.plant));
+  j["plant"] = st.base.plant.name;
   j["nominal_model"] = std::string(to_string(st.base.nominal.kind));
   j["controllers"] = st.controllers;
   j["points_per_axis"] = st.options.points;
@@ -155,7 +155,7 @@ Figure plot_figure(const FixedTimeStudy& st, std::string& data) {
   f.name = "fixed_time";
   f.width = 1200;
   f.title = "Worst settling time against the size of the initial-condition box, " +
-            plant_label(std::string(to_string(st.base.sim.plant)));
+            plant_label(st.base.plant.name);
   PlotPanel p;
   p.xlabel = "box of initial errors |e_1(0)| ≤ Θ, |e_2(0)| ≤ Ω";
   p.ylabel = "time [s]";
@@ -184,11 +184,11 @@ Figure plot_figure(const FixedTimeStudy& st, std::string& data) {
 }
 
 std::string markdown(const FixedTimeStudy& st, bool drawn) {
-  const AftsmcDoParams& g = st.base.aftsmc_do;
+  const AftsmcDoParams& g = st.base.controller_params("aftsmc-do").get<AftsmcDoParams>();
   const FixedTimeBound& b = st.bound;
   std::ostringstream md;
   md << "# Fixed-time check: " << st.options.scenario_path << " on the "
-     << plant_label(std::string(to_string(st.base.sim.plant))) << "\n\n";
+     << plant_label(st.base.plant.name) << "\n\n";
   md << "Nominal model `" << to_string(st.base.nominal.kind) << "`; overrides:";
   if (st.options.overrides.empty()) md << " none";
   for (const std::string& o : st.options.overrides) md << " `" << o << "`";

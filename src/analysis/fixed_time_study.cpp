@@ -5,6 +5,7 @@
 
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/sweep.h"
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
@@ -21,10 +22,11 @@ bool parse_positive(std::string_view text, double& out) {
 }
 
 // The first time after which |column| stays <= band; none if it ends outside.
-std::optional<double> time_inside(const Trajectory& tr, Column column, double band) {
+std::optional<double> time_inside(const Trajectory& tr, std::string_view column, double band) {
   const auto& t = tr.column(Column::kT);
-  const auto& v = tr.column(column);
-  if (t.empty()) return std::nullopt;
+  const std::vector<double>* values = tr.column_named(column);
+  if (t.empty() || values == nullptr) return std::nullopt;
+  const std::vector<double>& v = *values;
   std::optional<std::size_t> last_outside;
   for (std::size_t k = 0; k < v.size(); ++k) {
     if (!(std::abs(v[k]) <= band)) last_outside = k;
@@ -55,13 +57,13 @@ Box parse_box(std::string_view text) {
 FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& progress) {
   FixedTimeStudy study;
   study.options = o;
-  study.base = load_scenario(o.scenario_path);
+  study.base = load_builtin_scenario(o.scenario_path);
   for (const std::string& assignment : o.overrides) apply_override(study.base, assignment);
-  if (!o.plant.empty()) study.base.sim.plant = parse_plant_kind(o.plant);
+  if (!o.plant.empty()) study.base.select_plant(o.plant);
   validate_scenario(study.base, o.scenario_path);
   resolve_truth(study.base);  // once, not in every rollout
-  std::vector<ControllerKind> kinds = parse_controller_list(o.controllers);
-  for (ControllerKind k : kinds) study.controllers.emplace_back(to_string(k));
+  const std::vector<std::string> kinds = parse_controller_list(*study.base.registry, o.controllers);
+  study.controllers = kinds;
   if (o.points < 2) throw InputError("--points " + std::to_string(o.points) + ": must be an integer >= 2");
   const std::size_t boxes = o.boxes.empty() ? kDefaultBoxes.size() : o.boxes.size();
   if (o.points > kMaxRollouts || o.points * o.points > kMaxRollouts / (boxes * kinds.size())) {
@@ -71,13 +73,16 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
   }
   if (!(o.s_band > 0.0) || !std::isfinite(o.s_band)) throw InputError("--s-band: must be a finite number > 0 (rad/s)");
   study.boxes = o.boxes.empty() ? kDefaultBoxes : o.boxes;
-  study.bound = fixed_time_bound(study.base.aftsmc_do, study.base.metrics.settle_band);
+  // The study is of the paper's proposal: its bound comes from AFTSMC-DO's gains.
+  const AftsmcDoParams& gains = study.base.controller_params("aftsmc-do").get<AftsmcDoParams>();
+  study.bound = fixed_time_bound(gains, study.base.metrics.settle_band);
 
-  const ReferenceSample ref0 = evaluate_reference(study.base.reference, 0.0);
+  const ReferenceSample ref0 =
+      study.base.reference_entry().make(study.base.selected_reference_params())->evaluate(0.0);
   const std::size_t per_box = kinds.size() * o.points * o.points;
   const std::size_t count = study.boxes.size() * per_box;
   study.runs.resize(count);
-  const double ideal_band = reaching_time(study.base.aftsmc_do, o.s_band);
+  const double ideal_band = reaching_time(gains, o.s_band);
   run_parallel(
       count, o.jobs,
       [&](std::size_t i) {
@@ -91,17 +96,17 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
         run.e1_0 = grid_value(box.theta, cell / o.points, o.points);
         run.e2_0 = grid_value(box.theta_dot, cell % o.points, o.points);
         Scenario s = study.base;
-        s.controller = kinds[c];
+        s.select_controller(kinds[c]);
         s.initial.theta = ref0.value + run.e1_0;
         s.initial.theta_dot = ref0.rate + run.e2_0;
         const RunOutcome out = run_scenario(s);
         run.status = std::string(to_string(out.result.status));
         run.settling_time = out.result.status == RolloutStatus::kOk ? out.metrics.settling_time : std::nullopt;
-        run.s_time = out.result.status == RolloutStatus::kOk ? time_inside(out.result.trajectory, Column::kS, o.s_band)
+        run.s_time = out.result.status == RolloutStatus::kOk ? time_inside(out.result.trajectory, "s", o.s_band)
                                                             : std::nullopt;
-        if (kinds[c] == ControllerKind::kAftsmcDo) {
-          const double s0 = aftsmc_surface(s.aftsmc_do, TrackingError{run.e1_0, run.e2_0});
-          run.ideal_s_time = std::max(0.0, reaching_time(s.aftsmc_do, s0) - ideal_band);
+        if (kinds[c] == "aftsmc-do") {
+          const double s0 = aftsmc_surface(gains, TrackingError{run.e1_0, run.e2_0});
+          run.ideal_s_time = std::max(0.0, reaching_time(gains, s0) - ideal_band);
         }
         run.max_abs_u = out.metrics.max_abs_u;
         run.stopped_at = out.result.stopped_at;

@@ -170,7 +170,7 @@ int csv_column(const std::string& csv_path, std::string_view name) {
 }
 
 int csv_column(const std::string& csv_path, Column column) {
-  return csv_column(csv_path, kColumnNames[static_cast<std::size_t>(column)]);
+  return csv_column(csv_path, kBaseColumnNames[static_cast<std::size_t>(column)]);
 }
 
 Gnuplot::Gnuplot() : available_(on_path("gnuplot")) {}

@@ -1,21 +1,22 @@
 #include "cartpole/analysis/sweep.h"
 
 #include "cartpole/analysis/parallel.h"
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
 
-std::vector<ControllerKind> parse_controller_list(const std::string& text) {
-  std::vector<ControllerKind> kinds;
+std::vector<std::string> parse_controller_list(const Registry& registry, const std::string& text) {
+  std::vector<std::string> kinds;
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string name = text.substr(start, comma - start);
     if (name.empty()) throw InputError("--controllers " + text + ": expected NAME[,NAME...], e.g. aftsmc-do,afotvsmc");
-    const ControllerKind kind = parse_controller_kind(name);
-    for (ControllerKind k : kinds) {
+    const std::string& kind = registry.controllers.at(name, "--controllers").name;
+    for (const std::string& k : kinds) {
       if (k == kind) throw InputError("--controllers " + text + ": " + name + " is listed twice");
     }
     kinds.push_back(kind);
@@ -29,15 +30,15 @@ SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<st
   SweepPlan plan;
   plan.scenario_path = scenario_path;
   plan.overrides = overrides;
-  plan.base = load_scenario(scenario_path);
+  plan.base = load_builtin_scenario(scenario_path);
   for (const std::string& o : overrides) apply_override(plan.base, o);
-  plan.plant = plant.empty() ? plan.base.sim.plant : parse_plant_kind(plant);
   // The plant every rollout runs on, so that base_scenario in sweep.json says so.
-  plan.base.sim.plant = plan.plant;
+  if (!plant.empty()) plan.base.select_plant(plant);
+  plan.plant = plan.base.plant.name;
   validate_scenario(plan.base, scenario_path);
   // Once here rather than in every rollout (the URDF parse is serialised).
   resolve_truth(plan.base);
-  plan.controllers = parse_controller_list(controllers);
+  plan.controllers = parse_controller_list(*plan.base.registry, controllers);
   validate_sweep_spec(spec, plan.base);
   std::size_t rollouts = 0;
   if (__builtin_mul_overflow(plan.controllers.size(), spec.points(), &rollouts) || rollouts > kMaxRollouts) {
@@ -53,9 +54,8 @@ nlohmann::ordered_json describe_sweep(const SweepPlan& plan) {
   nlohmann::ordered_json j;
   j["scenario"] = plan.scenario_path;
   j["overrides"] = plan.overrides;
-  j["plant"] = std::string(to_string(plan.plant));
-  j["controllers"] = nlohmann::ordered_json::array();
-  for (ControllerKind c : plan.controllers) j["controllers"].push_back(std::string(to_string(c)));
+  j["plant"] = plan.plant;
+  j["controllers"] = plan.controllers;
   j["parameters"] = plan.spec.keys();
   j["metrics"] = metric_names();
   j["spec"] = to_json(plan.spec);
@@ -69,15 +69,15 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index) {
   const std::size_t points = plan.spec.points();
   SweepRow row;
   row.index = index;
-  const ControllerKind controller = plan.controllers.at(index / points);
-  row.controller = std::string(to_string(controller));
+  const std::string& controller = plan.controllers.at(index / points);
+  row.controller = controller;
   row.parameters = plan.spec.point(index % points);
   const std::vector<std::string> names = metric_names();
   row.metrics.assign(names.size(), std::nullopt);
 
   Scenario scenario = plan.base;
-  scenario.controller = controller;
-  scenario.sim.plant = plan.plant;
+  scenario.select_controller(controller);
+  scenario.select_plant(plan.plant);
   const std::vector<std::string> keys = plan.spec.keys();
   try {
     for (std::size_t k = 0; k < keys.size(); ++k) apply_parameter(scenario, keys[k], row.parameters[k]);

@@ -6,7 +6,8 @@
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/rollout.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_output.h"
 #include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
@@ -71,7 +72,7 @@ std::optional<double> parse_optional(const std::string& text, const std::string&
 }  // namespace
 
 std::vector<std::string> metric_names() {
-  const nlohmann::ordered_json summary = make_summary(Scenario{}, RolloutResult{}, Metrics{});
+  const nlohmann::ordered_json summary = make_summary(default_scenario(), RolloutResult{}, Metrics{});
   std::vector<std::string> names;
   for (const auto& [key, value] : summary.at("metrics").items()) {
     if (key != "settle_band" && key != "horizon") names.push_back(key);  // settings, not outcomes

@@ -211,7 +211,7 @@ void validate_sweep_spec(const SweepSpec& spec, const Scenario& base) {
   for (const GridAxis& a : spec.grid) {
     check_value(base, a.key, a.lo, describe(a));
     check_value(base, a.key, a.hi, describe(a));
-    if (!is_integer_key(a.key)) continue;
+    if (!is_integer_key(base, a.key)) continue;
     for (std::size_t i = 0; i < a.n; ++i) {
       const double v = a.value(i);
       if (v != std::floor(v)) {
@@ -221,7 +221,7 @@ void validate_sweep_spec(const SweepSpec& spec, const Scenario& base) {
     }
   }
   for (const RandomParam& r : spec.random) {
-    if (is_integer_key(r.key)) {
+    if (is_integer_key(base, r.key)) {
       throw InputError(describe(r) + ": " + r.key + " is an integer key: use --grid " + r.key + "=LO:HI:N");
     }
     if (r.distribution == Distribution::kUniform) {

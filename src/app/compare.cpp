@@ -8,7 +8,7 @@
 #include "cartpole/app/plants.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
 
 namespace cartpole {
 
@@ -20,7 +20,7 @@ constexpr const char* kMetricKeys[] = {"settling_time", "iae",        "ise",
                                        "delta_rms_error", "lumped_delta_rms_error"};
 
 std::string run_dir_name(const RunOutcome& r) {
-  return std::string(to_string(r.scenario.controller)) + "-" + std::string(to_string(r.scenario.sim.plant));
+  return r.scenario.controller.name + "-" + r.scenario.plant.name;
 }
 
 // max |a - b| of a column over the rows both runs have; null when either lacks it.
@@ -47,9 +47,9 @@ std::string format_value(const nlohmann::ordered_json& v) {
 
 nlohmann::ordered_json run_divergence(const RunOutcome& reference, const RunOutcome& engine) {
   nlohmann::ordered_json d;
-  d["controller"] = std::string(to_string(reference.scenario.controller));
-  d["reference_plant"] = std::string(to_string(reference.scenario.sim.plant));
-  d["engine_plant"] = std::string(to_string(engine.scenario.sim.plant));
+  d["controller"] = reference.scenario.controller.name;
+  d["reference_plant"] = reference.scenario.plant.name;
+  d["engine_plant"] = engine.scenario.plant.name;
   const Trajectory& a = reference.result.trajectory;
   const Trajectory& b = engine.result.trajectory;
   d["max_abs_theta_diff"] = max_abs_difference(a, b, Column::kTheta);
@@ -71,25 +71,25 @@ CompareResult run_compare(const CompareSpec& spec) {
   CompareResult out;
   nlohmann::ordered_json& doc = out.document;
   doc["scenario"] = spec.scenario_path;
-  doc["seed"] = spec.scenario.disturbance.seed;
+  doc["seed"] = spec.scenario.disturbance_seed;
   doc["controllers"] = nlohmann::ordered_json::array();
   doc["plants"] = nlohmann::ordered_json::array();
-  for (ControllerKind c : spec.controllers) doc["controllers"].push_back(std::string(to_string(c)));
-  for (PlantKind p : spec.plants) doc["plants"].push_back(std::string(to_string(p)));
+  for (const std::string& c : spec.controllers) doc["controllers"].push_back(c);
+  for (const std::string& p : spec.plants) doc["plants"].push_back(p);
   doc["runs"] = nlohmann::ordered_json::array();
   doc["divergence"] = nlohmann::ordered_json::array();
 
   for (std::size_t i = 0; i < spec.controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (spec.controllers[i] == spec.controllers[j]) {
-        throw InputError("--controllers: " + std::string(to_string(spec.controllers[i])) + " is listed twice");
+        throw InputError("--controllers: " + spec.controllers[i] + " is listed twice");
       }
     }
   }
   for (std::size_t i = 0; i < spec.plants.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (spec.plants[i] == spec.plants[j]) {
-        throw InputError("--plants: " + std::string(to_string(spec.plants[i])) + " is listed twice");
+        throw InputError("--plants: " + spec.plants[i] + " is listed twice");
       }
     }
   }
@@ -99,18 +99,26 @@ CompareResult run_compare(const CompareSpec& spec) {
   check_output_dir(spec.out_dir, "--out");
   Scenario resolved = spec.scenario;
   resolve_truth(resolved);  // a bad URDF fails here, before any folder exists
-  std::filesystem::create_directories(spec.out_dir);
-  for (ControllerKind c : spec.controllers) {
-    for (PlantKind p : spec.plants) {
+  for (const std::string& c : spec.controllers) {  // so does a bad name or gain, for every pair
+    for (const std::string& p : spec.plants) {
       Scenario s = resolved;
-      s.controller = c;
-      s.sim.plant = p;
+      s.select_controller(c, "--controllers");
+      s.select_plant(p, "--plants");
+      validate_scenario(s, spec.scenario_path);
+    }
+  }
+  std::filesystem::create_directories(spec.out_dir);
+  for (const std::string& c : spec.controllers) {
+    for (const std::string& p : spec.plants) {
+      Scenario s = resolved;
+      s.select_controller(c);
+      s.select_plant(p);
       RunOutcome run = run_scenario(s);
       const std::string dir = run_dir_name(run);
       write_run(spec.out_dir + "/" + dir, run.scenario, run.result, run.summary);
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
-      doc["runs"].push_back({{"controller", std::string(to_string(c))},
-                             {"plant", std::string(to_string(p))},
+      doc["runs"].push_back({{"controller", c},
+                             {"plant", p},
                              {"dir", dir},
                              {"status", run.summary["status"]},
                              {"stopped_at", run.result.stopped_at ? nlohmann::ordered_json(*run.result.stopped_at)
@@ -118,12 +126,12 @@ CompareResult run_compare(const CompareSpec& spec) {
                              {"metrics", run.summary["metrics"]}});
       out.runs.push_back(std::move(run));
     }
-    // Model vs engine: every other plant against the Bullet run when there
-    // is one, else against the last plant listed.
+    // Model vs engine: every other plant against the ground-truth plant
+    // (the registry marks it) when one is listed, else against the last.
     const std::size_t base = out.runs.size() - spec.plants.size();
     std::size_t engine = out.runs.size() - 1;
     for (std::size_t i = 0; i < spec.plants.size(); ++i) {
-      if (spec.plants[i] == PlantKind::kBullet) engine = base + i;
+      if (resolved.registry->plants.at(spec.plants[i], "--plants").ground_truth) engine = base + i;
     }
     for (std::size_t i = base; i < out.runs.size(); ++i) {
       if (i != engine) doc["divergence"].push_back(run_divergence(out.runs[i], out.runs[engine]));

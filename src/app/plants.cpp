@@ -4,8 +4,6 @@
 #include <mutex>
 
 #include "cartpole/model/urdf_truth.h"
-#include "cartpole/plant/analytic_plants.h"
-#include "cartpole/plant/bullet_plant.h"
 
 namespace cartpole {
 
@@ -32,13 +30,7 @@ void resolve_truth(Scenario& scenario) {
 }
 
 std::unique_ptr<Plant> make_plant(const Scenario& s) {
-  switch (s.sim.plant) {
-    case PlantKind::kPaper: return std::make_unique<PaperPlant>(s.truth.params);
-    case PlantKind::kExact: return std::make_unique<ExactPlant>(s.truth.params, s.truth.friction);
-    case PlantKind::kDoubleIntegrator: return std::make_unique<DoubleIntegratorPlant>();
-    case PlantKind::kBullet: break;
-  }
-  return std::make_unique<BulletPlant>(s.truth.params, s.truth.friction, s.bullet.integrator);
+  return s.plant_entry().make(s.selected_plant_params(), s.truth);
 }
 
 }  // namespace cartpole

@@ -9,6 +9,7 @@
 
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/compare.h"
 #include "commands.h"
 #include "render_after_run.h"
@@ -30,18 +31,17 @@ struct CompareOptions {
 // plant (Bullet when present, else the last plant listed), and for each
 // controller the engine run solid with its other-plant runs as ghosts.
 void render_compare(const CompareSpec& spec, const RenderRequest& request) {
-  const std::string engine(to_string(
-      std::find(spec.plants.begin(), spec.plants.end(), PlantKind::kBullet) != spec.plants.end()
-          ? PlantKind::kBullet
-          : spec.plants.back()));
+  std::string engine = spec.plants.back();
+  for (const std::string& p : spec.plants) {
+    if (spec.scenario.registry->plants.at(p, "--plants").ground_truth) engine = p;
+  }
   std::vector<std::string> side_by_side;
-  for (ControllerKind c : spec.controllers) {
-    const std::string controller(to_string(c));
+  for (const std::string& controller : spec.controllers) {
     side_by_side.push_back(spec.out_dir + "/" + controller + "-" + engine);
     if (spec.plants.size() < 2) continue;
     std::vector<std::string> model_vs_engine{side_by_side.back()};
-    for (PlantKind p : spec.plants) {
-      if (to_string(p) != engine) model_vs_engine.push_back(spec.out_dir + "/" + controller + "-" + std::string(to_string(p)));
+    for (const std::string& p : spec.plants) {
+      if (p != engine) model_vs_engine.push_back(spec.out_dir + "/" + controller + "-" + p);
     }
     render_run_dirs(model_vs_engine, Layout::kOverlay, request,
                     spec.out_dir + "/video-" + controller + "-model-vs-engine");
@@ -52,11 +52,13 @@ void render_compare(const CompareSpec& spec, const RenderRequest& request) {
 int compare(const CompareOptions& o) {
   CompareSpec spec;
   spec.scenario_path = o.scenario;
-  spec.scenario = load_scenario(o.scenario);
+  spec.scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(spec.scenario, assignment);
   validate_scenario(spec.scenario, o.scenario);
-  for (const std::string& c : o.controllers) spec.controllers.push_back(parse_controller_kind(c));
-  for (const std::string& p : o.plants) spec.plants.push_back(parse_plant_kind(p));
+  for (const std::string& c : o.controllers) {
+    spec.controllers.push_back(spec.scenario.registry->controllers.at(c, "--controllers").name);
+  }
+  for (const std::string& p : o.plants) spec.plants.push_back(spec.scenario.registry->plants.at(p, "--plants").name);
   spec.out_dir = !o.out.empty() ? o.out
                                 : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare";
   const CompareResult result = run_compare(spec);
@@ -87,10 +89,12 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "Run every controller on every plant with the same seed; write compare.json and compare.md");
   cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
-  cmd->add_option("--controllers", options->controllers, "Comma-separated controllers")
+  const std::shared_ptr<const Registry> registry = builtin_registry();
+  cmd->add_option("--controllers", options->controllers,
+                  "Comma-separated controllers: " + registry->controllers.alternatives())
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--plants", options->plants, "Comma-separated plants: paper, exact, bullet, double-integrator")
+  cmd->add_option("--plants", options->plants, "Comma-separated plants: " + registry->plants.alternatives())
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");

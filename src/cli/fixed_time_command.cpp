@@ -12,7 +12,8 @@
 #include "cartpole/analysis/plot.h"
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/base/errors.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
+#include "cartpole/app/builtin_registry.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -49,7 +50,7 @@ int run(const FixedTimeCliOptions& c) {
   const analysis::FixedTimeStudy study = analysis::run_fixed_time_study(o, progress);
   const std::string out = !c.out.empty() ? c.out
                                          : "renders/" + std::filesystem::path(c.scenario).stem().string() +
-                                               "/fixed-time-" + std::string(to_string(study.base.sim.plant));
+                                               "/fixed-time-" + study.base.plant.name;
   if (c.out.empty()) check_output_dir(out, "--out");
   const bool drawn = analysis::write_fixed_time_outputs(out, study);
   if (!drawn) std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
@@ -83,8 +84,8 @@ void add_fixed_time_command(CLI::App& app, int& exit_code) {
       "fixed-time", "Worst settling time over growing boxes of initial conditions, against the fixed-time bound");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("--box", o->boxes, "Box THETA,THETA_DOT: |e1(0)| <= THETA rad, |e2(0)| <= THETA_DOT rad/s (repeatable)");
-  cmd->add_option("--plant", o->plant, "paper | exact | bullet | double-integrator (default: the scenario's)");
-  cmd->add_option("--controllers", o->controllers, "Comma-separated controllers")->capture_default_str();
+  cmd->add_option("--plant", o->plant, builtin_registry()->plants.alternatives() + " (default: the scenario's)");
+  cmd->add_option("--controllers", o->controllers, "Comma-separated controllers: " + builtin_registry()->controllers.alternatives())->capture_default_str();
   cmd->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
   cmd->add_option("--points", o->points, "Initial conditions per axis and box (>= 2)")->capture_default_str();
   cmd->add_option("--s-band", o->s_band, "|s| band for the measured reaching time [rad/s]")->capture_default_str();

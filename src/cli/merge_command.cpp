@@ -7,7 +7,7 @@
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_summary.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
 #include "commands.h"
 
 namespace cartpole::cli {

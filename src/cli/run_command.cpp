@@ -5,11 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
 #include "commands.h"
 #include "render_after_run.h"
 
@@ -27,17 +28,17 @@ struct RunOptions {
 };
 
 int run(const RunOptions& o) {
-  Scenario scenario = load_scenario(o.scenario);
+  Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
-  if (!o.controller.empty()) scenario.controller = parse_controller_kind(o.controller);
-  if (!o.plant.empty()) scenario.sim.plant = parse_plant_kind(o.plant);
+  if (!o.controller.empty()) scenario.select_controller(o.controller);
+  if (!o.plant.empty()) scenario.select_plant(o.plant);
   validate_scenario(scenario, o.scenario);
 
   const std::string out =
       !o.out.empty() ? o.out
                      : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
-                           std::string(to_string(scenario.controller)) + "-" +
-                           std::string(to_string(scenario.sim.plant));
+                           scenario.controller.name + "-" +
+                           scenario.plant.name;
   check_output_dir(out, "--out");
   const RunOutcome outcome = run_scenario(scenario);
   const RolloutResult& result = outcome.result;
@@ -51,15 +52,15 @@ int run(const RunOptions& o) {
 
   if (result.status == RolloutStatus::kOk) {
     std::printf("%s on %s: ok, settling %s s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",
-                std::string(to_string(scenario.controller)).c_str(),
-                std::string(to_string(scenario.sim.plant)).c_str(),
+                scenario.controller.name.c_str(),
+                scenario.plant.name.c_str(),
                 metrics.settling_time ? std::to_string(*metrics.settling_time).c_str() : "never",
                 metrics.rms_e1_tail, metrics.max_abs_u, out.c_str());
     return 0;
   }
   std::printf("%s on %s: %s at t = %.4f s: %s -> %s\n",
-              std::string(to_string(scenario.controller)).c_str(),
-              std::string(to_string(scenario.sim.plant)).c_str(),
+              scenario.controller.name.c_str(),
+              scenario.plant.name.c_str(),
               std::string(to_string(result.status)).c_str(), *result.stopped_at,
               result.reason.c_str(), out.c_str());
   return 3;
@@ -71,8 +72,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one rollout and write trajectory.csv, summary.json, scenario.toml");
   cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
-  cmd->add_option("--controller", options->controller, "aftsmc-do | afotvsmc | passive | open-loop");
-  cmd->add_option("--plant", options->plant, "paper | exact | bullet");
+  const std::shared_ptr<const Registry> registry = builtin_registry();
+  cmd->add_option("--controller", options->controller, registry->controllers.alternatives());
+  cmd->add_option("--plant", options->plant, registry->plants.alternatives());
   cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
   cmd->add_option("--out", options->out, "Output folder (default renders/<scenario>/<controller>-<plant>)");
   add_render_flags(*cmd, options->render);

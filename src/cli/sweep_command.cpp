@@ -18,7 +18,8 @@
 #include "cartpole/analysis/sweep_plots.h"
 #include "cartpole/analysis/sweep_summary.h"
 #include "cartpole/base/errors.h"
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
+#include "cartpole/app/builtin_registry.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -113,8 +114,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Run a scenario over a grid and/or Monte Carlo samples of its keys; write sweep.csv and sweep.json");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
-  cmd->add_option("--controllers", o->controllers, "Comma-separated controllers")->capture_default_str();
-  cmd->add_option("--plant", o->plant, "paper | exact | bullet | double-integrator (default: the scenario's)");
+  cmd->add_option("--controllers", o->controllers, "Comma-separated controllers: " + builtin_registry()->controllers.alternatives())->capture_default_str();
+  cmd->add_option("--plant", o->plant, builtin_registry()->plants.alternatives() + " (default: the scenario's)");
   cmd->add_option("--set", o->overrides, "Override a scenario key for every rollout: KEY=VALUE (repeatable)");
   cmd->add_option("--grid", o->grid, "Grid axis KEY=LO:HI:N, N points from LO to HI inclusive (repeatable)");
   cmd->add_option("--random", o->random, "Random key KEY=uniform(LO,HI) or KEY=normal(MU,SD) (repeatable)");

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/validate.h"
 #include "cartpole/base/atomic_file.h"
@@ -24,7 +25,7 @@ struct ValidateOptions {
 int validate(const ValidateOptions& o) {
   if (!(o.dt > 0.0 && o.dt <= 0.01)) throw InputError("--dt must be in (0, 0.01] s");
   if (!(o.duration > 0.0 && o.duration <= 1000.0)) throw InputError("--duration must be in (0, 1000] s");
-  Scenario scenario;
+  Scenario scenario = default_scenario();
   scenario.truth.urdf = o.urdf;
   resolve_truth(scenario);
   const ValidationReport report = validate_bullet(scenario.truth.params, o.dt, o.duration);

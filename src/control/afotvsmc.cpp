@@ -1,6 +1,8 @@
 #include "cartpole/control/afotvsmc.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cartpole/control/sliding_math.h"
 
@@ -28,7 +30,8 @@ void AfotvsmcController::reset(const Observation& first, const ReferenceSample& 
   u_sw_ = 0.0;
   rho_hat_ = params_.rho_hat0;
   has_previous_ = false;
-  telemetry_ = {};
+  telemetry_.fill(std::numeric_limits<double>::quiet_NaN());
+  regularized_ = false;
 }
 
 double AfotvsmcController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
@@ -52,7 +55,8 @@ double AfotvsmcController::update(const Observation& obs, const ReferenceSample&
   const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized);
   const double u_eq =
       f + lambda.accel + params_.k * (e2 + lambda.rate) - ref.accel + reaching;  // (7)
-  telemetry_ = {s, sigma, rho_hat_, ControllerTelemetry::kNone, regularized};
+  telemetry_ = {s, sigma, rho_hat_};
+  regularized_ = regularized;
 
   u_sw_ += dt * (params_.a + rho_hat_) * sign(sigma);                  // (8)
   if (std::abs(sigma) > params_.nu) rho_hat_ += dt * std::abs(sigma) / params_.chi;  // (9)
@@ -60,6 +64,35 @@ double AfotvsmcController::update(const Observation& obs, const ReferenceSample&
   previous_theta_dot_ = obs.theta_dot;
   has_previous_ = true;
   return u;
+}
+
+void AfotvsmcController::telemetry(std::span<double> values) const {
+  std::copy(telemetry_.begin(), telemetry_.end(), values.begin());
+}
+
+void describe_params(AfotvsmcParams& p, ParamVisitor& v) {
+  v.real("k", p.k, kPositive, "1/s (3)");
+  v.real("c1", p.c1, kPositive, "(5)");
+  v.real("c2", p.c2, kPositive, "(5)");
+  v.real("eta", p.eta, kUnitOpen, "(5)");
+  v.real("a", p.a, kNonNegative, "(8)");
+  v.real("chi", p.chi, kPositive, "(9)");
+  v.real("nu", p.nu, kNonNegative, "(9)");
+  v.real("t_f", p.t_f, kPositive, "s (4)");
+  v.real("rho_hat0", p.rho_hat0, kNonNegative, "(9)");
+  v.real("b_floor", p.b_floor, kUnitOpen, "fraction of |b(0)|");
+}
+
+ControllerEntry afotvsmc_entry() {
+  ControllerEntry e;
+  e.name = "afotvsmc";
+  e.description = "the paper's baseline: adaptive full-order time-varying SMC (Section II, after [22])";
+  e.params = ParamSet(AfotvsmcParams{});
+  e.signals.assign(AfotvsmcController::kSignals.begin(), AfotvsmcController::kSignals.end());
+  e.make = [](const ParamSet& p, const ControllerContext& c) -> std::unique_ptr<Controller> {
+    return std::make_unique<AfotvsmcController>(p.get<AfotvsmcParams>(), c.model);
+  };
+  return e;
 }
 
 }  // namespace cartpole

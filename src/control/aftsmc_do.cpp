@@ -1,7 +1,10 @@
 #include "cartpole/control/aftsmc_do.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "cartpole/base/number_format.h"
 #include "cartpole/control/sliding_math.h"
 
 namespace cartpole {
@@ -59,7 +62,8 @@ void AftsmcDoController::reset(const Observation& first, const ReferenceSample&)
   rho_hat_ = params_.rho_hat0;
   previous_delta_hat_ = 0.0;
   has_previous_ = false;
-  telemetry_ = {};
+  telemetry_.fill(std::numeric_limits<double>::quiet_NaN());
+  regularized_ = false;
 }
 
 double AftsmcDoController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
@@ -87,12 +91,63 @@ double AftsmcDoController::update(const Observation& obs, const ReferenceSample&
   const double sigma = solve_sigma(a, rho_hat_, params_.delta);
   const double u = aftsmc_command(params_, f, b, e, ref, sigma, rho_hat_, delta_hat);
 
-  telemetry_ = {s, sigma, rho_hat_, delta_hat, regularized};
+  telemetry_ = {s, sigma, rho_hat_, delta_hat};
+  regularized_ = regularized;
   observer_.advance(f + b * u, delta_hat, dt);
   rho_hat_ = adapt_rho_hat(params_, rho_hat_, sigma, dt);  // (25)
   previous_delta_hat_ = delta_hat;
   has_previous_ = true;
   return u;
+}
+
+void AftsmcDoController::telemetry(std::span<double> values) const {
+  std::copy(telemetry_.begin(), telemetry_.end(), values.begin());
+}
+
+void describe_params(AftsmcDoParams& p, ParamVisitor& v) {
+  v.real("alpha1", p.alpha1, kPositive, "1/s (17)");
+  v.real("alpha2", p.alpha2, kPositive, "(17)");
+  v.real("p", p.p, kPositive, "(17), p > q");
+  v.real("q", p.q, kPositive, "(17), q < p");
+  v.real("k1", p.k1, kPositive, "(19)");
+  v.real("k2", p.k2, kPositive, "(19)");
+  v.real("gamma1", p.gamma1, kUnitOpen, "(19)");
+  v.real("gamma2", p.gamma2, kAboveOne, "(19)");
+  v.real("tau", p.tau, kPositive, "s (16)");
+  v.real("delta", p.delta, kPositive, "rad/s^2 (21)");
+  v.real("rho_max", p.rho_max, kPositive, "rad/s^2 (23)");
+  v.real("chi", p.chi, kPositive, "(25)");
+  v.real("rho_hat0", p.rho_hat0, kNonNegative, "rad/s^2, < rho_max");
+  v.real("b_floor", p.b_floor, kUnitOpen, "fraction of |b(0)|");
+  visit_choice(v, "law", p.law, {"corrected", "printed"});
+}
+
+ControllerEntry aftsmc_do_entry() {
+  ControllerEntry e;
+  e.name = "aftsmc-do";
+  e.description = "the paper's adaptive fixed-time terminal SMC with a disturbance observer (Section III)";
+  e.params = ParamSet(AftsmcDoParams{});
+  e.signals.assign(AftsmcDoController::kSignals.begin(), AftsmcDoController::kSignals.end());
+  e.make = [](const ParamSet& p, const ControllerContext& c) -> std::unique_ptr<Controller> {
+    return std::make_unique<AftsmcDoController>(p.get<AftsmcDoParams>(), c.model);
+  };
+  e.check = [](const ParamSet& params, const ControllerContext& c, const std::string& prefix) {
+    const AftsmcDoParams& a = params.get<AftsmcDoParams>();
+    if (!(a.p > a.q)) {
+      return prefix + "p = " + format_toml_float(a.p) + " must exceed " + prefix + "q = " +
+             format_toml_float(a.q) + " (17)";
+    }
+    if (!(a.rho_hat0 < a.rho_max)) {
+      return prefix + "rho_hat0 = " + format_toml_float(a.rho_hat0) + " must be below " + prefix +
+             "rho_max = " + format_toml_float(a.rho_max) + " (23)";
+    }
+    if (!(a.tau > 0.5 * c.control_period)) {
+      return prefix + "tau = " + format_toml_float(a.tau) + " must exceed sim.control_period / 2 = " +
+             format_toml_float(0.5 * c.control_period) + " for the discrete observer to be stable";
+    }
+    return std::string();
+  };
+  return e;
 }
 
 }  // namespace cartpole

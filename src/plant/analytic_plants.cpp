@@ -87,4 +87,36 @@ void ExactPlant::step(const PlantInput& input, double dt) {
   state_ = rk4_step(model_, state_, q, dt);
 }
 
+PlantEntry paper_plant_entry() {
+  PlantEntry e;
+  e.name = "paper";
+  e.description = "RK4 of the paper's eq. (32) with its b(x): the paper's own simulation, no cart";
+  e.has_cart = false;
+  e.make = [](const ParamSet&, const TruthSpec& truth) -> std::unique_ptr<Plant> {
+    return std::make_unique<PaperPlant>(truth.params);
+  };
+  return e;
+}
+
+PlantEntry exact_plant_entry() {
+  PlantEntry e;
+  e.name = "exact";
+  e.description = "RK4 of the exact rigid-body cart-pole equations, cart included";
+  e.make = [](const ParamSet&, const TruthSpec& truth) -> std::unique_ptr<Plant> {
+    return std::make_unique<ExactPlant>(truth.params, truth.friction);
+  };
+  return e;
+}
+
+PlantEntry double_integrator_plant_entry() {
+  PlantEntry e;
+  e.name = "double-integrator";
+  e.description = "theta_ddot = u + Delta (f = 0, b = 1), where the fixed-time theory applies; no cart";
+  e.has_cart = false;
+  e.make = [](const ParamSet&, const TruthSpec&) -> std::unique_ptr<Plant> {
+    return std::make_unique<DoubleIntegratorPlant>();
+  };
+  return e;
+}
+
 }  // namespace cartpole

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -17,7 +18,7 @@ namespace cartpole {
 
 namespace {
 
-std::string join(std::initializer_list<std::string_view> names) {
+std::string join(const std::vector<std::string_view>& names) {
   std::string out;
   for (std::string_view n : names) {
     if (!out.empty()) out += ", ";
@@ -34,33 +35,37 @@ std::string table_of(const std::string& key) {
 }
 
 // All schema keys, for unknown-key messages.
-class KeyCollector final : public FieldVisitor {
+class KeyCollector final : public ParamVisitor {
  public:
   std::vector<std::string> keys;
   void real(const std::string& k, double&, const Range&, std::string_view) override { keys.push_back(k); }
-  void integer(const std::string& k, std::uint64_t&) override { keys.push_back(k); }
-  void choice(const std::string& k, int&, std::initializer_list<std::string_view>) override {
+  void integer(const std::string& k, std::uint64_t&, std::uint64_t) override { keys.push_back(k); }
+  void choice(const std::string& k, int&, const std::vector<std::string_view>&) override {
     keys.push_back(k);
   }
   void text(const std::string& k, std::string&) override { keys.push_back(k); }
+  void boolean(const std::string& k, bool&) override { keys.push_back(k); }
 };
 
-std::vector<std::string> schema_keys() {
-  Scenario defaults;
+std::vector<std::string> schema_keys(const Scenario& scenario) {
+  Scenario copy = scenario;
   KeyCollector collector;
-  visit_scenario(defaults, collector);
+  visit_scenario(copy, collector);
   return collector.keys;
 }
 
-std::string unknown_key_message(const std::string& key) {
+std::string integer_range(std::uint64_t max) { return "an integer in [0, " + std::to_string(max) + "]"; }
+
+std::string unknown_key_message(const Scenario& scenario, const std::string& key) {
   const std::string table = table_of(key);
+  const std::vector<std::string> keys = schema_keys(scenario);
   std::string siblings;
-  for (const std::string& k : schema_keys()) {
+  for (const std::string& k : keys) {
     if (table_of(k) == table) siblings += (siblings.empty() ? "" : ", ") + k.substr(table.size() + 1);
   }
   if (siblings.empty()) {
     std::set<std::string> tables;
-    for (const std::string& k : schema_keys()) tables.insert(k.substr(0, k.find('.')));
+    for (const std::string& k : keys) tables.insert(k.substr(0, k.find('.')));
     for (const std::string& t : tables) siblings += (siblings.empty() ? "" : ", ") + t;
     return "unknown key '" + key + "'; the tables are " + siblings;
   }
@@ -68,7 +73,7 @@ std::string unknown_key_message(const std::string& key) {
 }
 
 // Reads each schema key from a parsed TOML table.
-class TomlReader final : public FieldVisitor {
+class TomlReader final : public ParamVisitor {
  public:
   TomlReader(const toml::table& root, const std::string& origin) : root_(root), origin_(origin) {}
 
@@ -87,18 +92,26 @@ class TomlReader final : public FieldVisitor {
     if (!range.contains(value)) fail(key, "= " + format_toml_float(value) + ": must be " + range.describe());
   }
 
-  void integer(const std::string& key, std::uint64_t& value) override {
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t max) override {
     const toml::node* node = find(key);
     if (node == nullptr) return;
     const auto* i = node->as_integer();
-    if (i == nullptr || i->get() < 0) {
-      fail(key, "must be an integer in [0, 9223372036854775807], got " +
+    if (i == nullptr || i->get() < 0 || static_cast<std::uint64_t>(i->get()) > max) {
+      fail(key, "must be " + integer_range(max) + ", got " +
                     (i ? std::to_string(i->get()) : std::string("a ") + type_name(*node)));
     }
     value = static_cast<std::uint64_t>(i->get());
   }
 
-  void choice(const std::string& key, int& index, std::initializer_list<std::string_view> names) override {
+  void boolean(const std::string& key, bool& value) override {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    const auto* b = node->as_boolean();
+    if (b == nullptr) fail(key, "must be true or false, got a " + type_name(*node));
+    value = b->get();
+  }
+
+  void choice(const std::string& key, int& index, const std::vector<std::string_view>& names) override {
     const toml::node* node = find(key);
     if (node == nullptr) return;
     const auto* s = node->as_string();
@@ -159,7 +172,7 @@ void collect_leaves(const toml::table& table, const std::string& prefix, std::ve
 }
 
 // Sets one key from the text of --set KEY=VALUE.
-class OverrideWriter final : public FieldVisitor {
+class OverrideWriter final : public ParamVisitor {
  public:
   OverrideWriter(const std::string& key, const std::string& value) : key_(key), value_(value) {}
   bool matched = false;
@@ -176,18 +189,25 @@ class OverrideWriter final : public FieldVisitor {
     if (!range.contains(parsed)) fail("must be " + range.describe());
     value = parsed;
   }
-  void integer(const std::string& key, std::uint64_t& value) override {
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t max) override {
     if (key != key_) return;
     matched = true;
     std::int64_t parsed = 0;
     const char* end = value_.data() + value_.size();
     const auto result = std::from_chars(value_.data(), end, parsed);
-    if (value_.empty() || result.ec != std::errc() || result.ptr != end || parsed < 0) {
-      fail("must be an integer in [0, 9223372036854775807]");  // TOML's integer range
+    if (value_.empty() || result.ec != std::errc() || result.ptr != end || parsed < 0 ||
+        static_cast<std::uint64_t>(parsed) > max) {
+      fail("must be " + integer_range(max));
     }
     value = static_cast<std::uint64_t>(parsed);
   }
-  void choice(const std::string& key, int& index, std::initializer_list<std::string_view> names) override {
+  void boolean(const std::string& key, bool& value) override {
+    if (key != key_) return;
+    matched = true;
+    if (value_ != "true" && value_ != "false") fail("must be true or false");
+    value = value_ == "true";
+  }
+  void choice(const std::string& key, int& index, const std::vector<std::string_view>& names) override {
     if (key != key_) return;
     matched = true;
     int i = 0;
@@ -215,19 +235,20 @@ class OverrideWriter final : public FieldVisitor {
 };
 
 // Writes every key as TOML, one [table] block per table in schema order.
-class TomlWriter final : public FieldVisitor {
+class TomlWriter final : public ParamVisitor {
  public:
   std::ostringstream out;
 
   void real(const std::string& key, double& value, const Range&, std::string_view unit) override {
     line(key, format_toml_float(value), unit);
   }
-  void integer(const std::string& key, std::uint64_t& value) override {
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t) override {
     line(key, std::to_string(value), {});
   }
-  void choice(const std::string& key, int& index, std::initializer_list<std::string_view> names) override {
+  void boolean(const std::string& key, bool& value) override { line(key, value ? "true" : "false", {}); }
+  void choice(const std::string& key, int& index, const std::vector<std::string_view>& names) override {
     std::string quoted(1, '"');
-    quoted.append(*(names.begin() + index));
+    quoted.append(names.at(static_cast<std::size_t>(index)));
     quoted.push_back('"');
     line(key, quoted, join(names));
   }
@@ -256,45 +277,8 @@ class TomlWriter final : public FieldVisitor {
 
 }  // namespace
 
-std::string_view to_string(PlantKind kind) {
-  switch (kind) {
-    case PlantKind::kPaper: return "paper";
-    case PlantKind::kExact: return "exact";
-    case PlantKind::kBullet: return "bullet";
-    case PlantKind::kDoubleIntegrator: return "double-integrator";
-  }
-  return "?";
-}
-
-std::string_view to_string(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::kAftsmcDo: return "aftsmc-do";
-    case ControllerKind::kAfotvsmc: return "afotvsmc";
-    case ControllerKind::kPassive: return "passive";
-    case ControllerKind::kOpenLoop: return "open-loop";
-  }
-  return "?";
-}
-
-PlantKind parse_plant_kind(std::string_view name) {
-  for (PlantKind k : {PlantKind::kPaper, PlantKind::kExact, PlantKind::kBullet,
-                     PlantKind::kDoubleIntegrator}) {
-    if (to_string(k) == name) return k;
-  }
-  throw InputError("--plant " + std::string(name) +
-                   ": must be one of \"paper\", \"exact\", \"bullet\", \"double-integrator\"");
-}
-
-ControllerKind parse_controller_kind(std::string_view name) {
-  for (ControllerKind k : {ControllerKind::kAftsmcDo, ControllerKind::kAfotvsmc,
-                           ControllerKind::kPassive, ControllerKind::kOpenLoop}) {
-    if (to_string(k) == name) return k;
-  }
-  throw InputError("--controller " + std::string(name) +
-                   ": must be one of \"aftsmc-do\", \"afotvsmc\", \"passive\", \"open-loop\"");
-}
-
-Scenario parse_scenario(std::string_view toml_text, const std::string& origin) {
+Scenario parse_scenario(std::string_view toml_text, const std::string& origin,
+                        std::shared_ptr<const Registry> registry) {
   toml::table root;
   try {
     root = toml::parse(toml_text, origin);
@@ -303,19 +287,21 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& origin) {
                      std::to_string(e.source().begin.column) + ": TOML syntax error: " +
                      std::string(e.description()));
   }
-  Scenario scenario;
+  Scenario scenario = make_scenario(std::move(registry));
   TomlReader reader(root, origin);
   visit_scenario(scenario, reader);
   std::vector<std::string> leaves;
   collect_leaves(root, "", leaves);
   for (const std::string& key : leaves) {
-    if (reader.seen.count(key) == 0) throw InputError(origin + ": " + unknown_key_message(key));
+    if (reader.seen.count(key) == 0) throw InputError(origin + ": " + unknown_key_message(scenario, key));
   }
   validate_scenario(scenario, origin);
   return scenario;
 }
 
-Scenario load_scenario(const std::string& path) { return parse_scenario(read_file(path), path); }
+Scenario load_scenario(const std::string& path, std::shared_ptr<const Registry> registry) {
+  return parse_scenario(read_file(path), path, std::move(registry));
+}
 
 void apply_override(Scenario& scenario, std::string_view assignment) {
   const std::size_t eq = assignment.find('=');
@@ -325,7 +311,9 @@ void apply_override(Scenario& scenario, std::string_view assignment) {
   const std::string key(assignment.substr(0, eq));
   OverrideWriter writer(key, std::string(assignment.substr(eq + 1)));
   visit_scenario(scenario, writer);
-  if (!writer.matched) throw InputError("--set " + std::string(assignment) + ": " + unknown_key_message(key));
+  if (!writer.matched) {
+    throw InputError("--set " + std::string(assignment) + ": " + unknown_key_message(scenario, key));
+  }
 }
 
 void validate_scenario(const Scenario& s, const std::string& origin) {
@@ -351,38 +339,30 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   if (s.actuator.delay_periods > 100000) {
     fail("actuator.delay_periods = " + std::to_string(s.actuator.delay_periods) + " must be at most 100000");
   }
-  const AftsmcDoParams& a = s.aftsmc_do;
-  if (!(a.p > a.q)) {
-    fail("controller.aftsmc-do.p = " + format_toml_float(a.p) + " must exceed controller.aftsmc-do.q = " +
-         format_toml_float(a.q) + " (17)");
-  }
-  if (!(a.rho_hat0 < a.rho_max)) {
-    fail("controller.aftsmc-do.rho_hat0 = " + format_toml_float(a.rho_hat0) +
-         " must be below controller.aftsmc-do.rho_max = " + format_toml_float(a.rho_max) + " (23)");
-  }
-  if (!(a.tau > 0.5 * s.sim.control_period)) {
-    fail("controller.aftsmc-do.tau = " + format_toml_float(a.tau) +
-         " must exceed sim.control_period / 2 = " + format_toml_float(0.5 * s.sim.control_period) +
-         " for the discrete observer to be stable");
-  }
+  const ControllerEntry& controller = s.controller_entry();
+  const ControllerContext context{NominalModel(s.nominal.kind, s.nominal.params), s.sim.control_period};
+  const std::string problem =
+      controller.check(s.selected_controller_params(), context, "controller." + controller.name + ".");
+  if (!problem.empty()) fail(problem);
 }
 
-bool is_integer_key(std::string_view key) {
-  class IntegerFinder final : public FieldVisitor {
+bool is_integer_key(const Scenario& scenario, std::string_view key) {
+  class IntegerFinder final : public ParamVisitor {
    public:
     explicit IntegerFinder(std::string_view k) : key_(k) {}
     bool found = false;
     void real(const std::string&, double&, const Range&, std::string_view) override {}
-    void integer(const std::string& k, std::uint64_t&) override { found = found || k == key_; }
-    void choice(const std::string&, int&, std::initializer_list<std::string_view>) override {}
+    void integer(const std::string& k, std::uint64_t&, std::uint64_t) override { found = found || k == key_; }
+    void choice(const std::string&, int&, const std::vector<std::string_view>&) override {}
     void text(const std::string&, std::string&) override {}
+    void boolean(const std::string&, bool&) override {}
 
    private:
     std::string_view key_;
   };
-  Scenario defaults;
+  Scenario copy = scenario;
   IntegerFinder finder(key);
-  visit_scenario(defaults, finder);
+  visit_scenario(copy, finder);
   return finder.found;
 }
 
@@ -392,6 +372,120 @@ std::string to_toml(const Scenario& scenario) {
   writer.out << "# Resolved cartpole-smc scenario: every key with its value. Units are SI.\n";
   visit_scenario(copy, writer);
   return writer.out.str();
+}
+
+namespace {
+
+template <class Entry>
+Selection default_selection(const ComponentList<Entry>& list) {
+  if (list.entries().empty()) throw std::logic_error("no " + list.kind() + " is registered");
+  Selection selection{list.entries().front().name, {}};
+  for (const Entry& e : list.entries()) selection.params.push_back(e.params);
+  return selection;
+}
+
+template <class Entry>
+std::size_t checked_index(const ComponentList<Entry>& list, std::string_view name) {
+  const std::size_t i = list.index_of(name);
+  if (i == ComponentList<Entry>::npos) {
+    throw std::logic_error(list.kind() + " '" + std::string(name) + "' is not registered");
+  }
+  return i;
+}
+
+// Lists every key a visitor sees, with its value as TOML text.
+class KeyDescriber final : public ParamVisitor {
+ public:
+  std::vector<KeyInfo> keys;
+  void real(const std::string& k, double& v, const Range& range, std::string_view unit) override {
+    keys.push_back({k, format_toml_float(v), std::string(unit), range.describe()});
+  }
+  void integer(const std::string& k, std::uint64_t& v, std::uint64_t max) override {
+    keys.push_back({k, std::to_string(v), {}, integer_range(max)});
+  }
+  void choice(const std::string& k, int& index, const std::vector<std::string_view>& names) override {
+    keys.push_back({k, "\"" + std::string(names.at(static_cast<std::size_t>(index))) + "\"", {},
+                    "one of " + join(names)});
+  }
+  void text(const std::string& k, std::string& v) override { keys.push_back({k, "\"" + v + "\"", {}, "a string"}); }
+  void boolean(const std::string& k, bool& v) override {
+    keys.push_back({k, v ? "true" : "false", {}, "true or false"});
+  }
+};
+
+}  // namespace
+
+ParamSet& Scenario::controller_params(std::string_view name) {
+  return controller.params.at(checked_index(registry->controllers, name));
+}
+const ParamSet& Scenario::controller_params(std::string_view name) const {
+  return controller.params.at(checked_index(registry->controllers, name));
+}
+ParamSet& Scenario::plant_params(std::string_view name) {
+  return plant.params.at(checked_index(registry->plants, name));
+}
+ParamSet& Scenario::reference_params(std::string_view name) {
+  return reference.params.at(checked_index(registry->references, name));
+}
+ParamSet& Scenario::disturbance_params(std::string_view name) {
+  return disturbance.params.at(checked_index(registry->disturbances, name));
+}
+
+const ControllerEntry& Scenario::controller_entry() const {
+  return registry->controllers.entries().at(checked_index(registry->controllers, controller.name));
+}
+const PlantEntry& Scenario::plant_entry() const {
+  return registry->plants.entries().at(checked_index(registry->plants, plant.name));
+}
+const ReferenceEntry& Scenario::reference_entry() const {
+  return registry->references.entries().at(checked_index(registry->references, reference.name));
+}
+const DisturbanceEntry& Scenario::disturbance_entry() const {
+  return registry->disturbances.entries().at(checked_index(registry->disturbances, disturbance.name));
+}
+const ParamSet& Scenario::selected_controller_params() const {
+  return controller.params.at(checked_index(registry->controllers, controller.name));
+}
+const ParamSet& Scenario::selected_plant_params() const {
+  return plant.params.at(checked_index(registry->plants, plant.name));
+}
+const ParamSet& Scenario::selected_reference_params() const {
+  return reference.params.at(checked_index(registry->references, reference.name));
+}
+const ParamSet& Scenario::selected_disturbance_params() const {
+  return disturbance.params.at(checked_index(registry->disturbances, disturbance.name));
+}
+
+void Scenario::select_controller(std::string_view name, const std::string& what) {
+  controller.name = registry->controllers.at(name, what).name;
+}
+void Scenario::select_plant(std::string_view name, const std::string& what) {
+  plant.name = registry->plants.at(name, what).name;
+}
+
+Scenario make_scenario(std::shared_ptr<const Registry> registry) {
+  if (registry == nullptr) throw std::logic_error("make_scenario: no registry");
+  Scenario s;
+  s.controller = default_selection(registry->controllers);
+  s.plant = default_selection(registry->plants);
+  s.reference = default_selection(registry->references);
+  s.disturbance = default_selection(registry->disturbances);
+  s.registry = std::move(registry);
+  return s;
+}
+
+std::vector<KeyInfo> describe_keys(const ParamSet& params) {
+  ParamSet copy = params;
+  KeyDescriber describer;
+  copy.visit(describer);
+  return describer.keys;
+}
+
+std::vector<KeyInfo> describe_keys(const Scenario& scenario) {
+  Scenario copy = scenario;
+  KeyDescriber describer;
+  visit_scenario(copy, describer);
+  return describer.keys;
 }
 
 }  // namespace cartpole

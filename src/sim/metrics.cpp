@@ -13,7 +13,8 @@ Metrics compute_metrics(const Trajectory& tr, double duration, double settle_ban
   const auto& ref = tr.column(Column::kThetaRef);
   const auto& u = tr.column(Column::kU);
   const auto& delta = tr.column(Column::kDelta);
-  const auto& delta_hat = tr.column(Column::kDeltaHat);
+  // The estimation metrics need a controller signal named "delta_hat".
+  const std::vector<double>* delta_hat_column = tr.column_named("delta_hat");
 
   double tail_sq = 0.0;
   std::size_t tail_n = 0;
@@ -39,12 +40,13 @@ Metrics compute_metrics(const Trajectory& tr, double duration, double settle_ban
       ++tail_n;
       m.max_abs_e1_tail = tail_n == 1 ? ae : std::max(m.max_abs_e1_tail, ae);
     }
-    if (t[k] >= 1.0 && !std::isnan(delta_hat[k])) {
-      const double err = delta[k] - delta_hat[k];
+    const double delta_hat = delta_hat_column != nullptr ? (*delta_hat_column)[k] : NAN;
+    if (t[k] >= 1.0 && !std::isnan(delta_hat)) {
+      const double err = delta[k] - delta_hat;
       delta_sq += err * err;
       ++delta_n;
       if (!std::isnan(lumped[k])) {
-        lumped_sq += (lumped[k] - delta_hat[k]) * (lumped[k] - delta_hat[k]);
+        lumped_sq += (lumped[k] - delta_hat) * (lumped[k] - delta_hat);
         ++lumped_n;
       }
     }

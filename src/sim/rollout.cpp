@@ -3,14 +3,17 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <span>
+#include <vector>
 
 #include "cartpole/control/sliding_math.h"
 #include "cartpole/model/nominal_model.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbance.h"
-#include "cartpole/sim/sensor.h"
 #include "cartpole/sim/reference.h"
+#include "cartpole/sim/sensor.h"
 
 namespace cartpole {
 
@@ -40,25 +43,14 @@ std::string describe_u(double u, double bound) {
   return text;
 }
 
-// d(theta_ddot)/dF of the truth, to turn Delta into a matched cart force.
-double truth_input_gain(const Scenario& s, double theta) {
-  switch (s.sim.plant) {
-    case PlantKind::kPaper: return NominalModel(NominalKind::kPaper, s.truth.params).b(theta);
-    case PlantKind::kDoubleIntegrator: return 1.0;
-    case PlantKind::kExact:
-    case PlantKind::kBullet: break;
-  }
-  return ExactModel(s.truth.params).input_gain(theta);
-}
-
 // The plant input for Delta [rad/s^2] through the chosen channel: exactly
 // Delta on theta_ddot, or the cart force F_d = Delta / b_true(theta) whose
 // gain is floored like the controllers' at 2% of |b_true(0)| near pi/2.
-PlantInput disturbed_input(const Scenario& s, double force, double delta, double theta,
-                           double gain_floor) {
-  if (s.disturbance_channel == DisturbanceChannel::kPole) return {force, delta};
+PlantInput disturbed_input(DisturbanceChannel channel, const Plant& plant, double force, double delta,
+                           double theta, double gain_floor) {
+  if (channel == DisturbanceChannel::kPole) return {force, delta};
   bool floored = false;
-  return {force + delta / regularized_gain(truth_input_gain(s, theta), gain_floor, floored), 0.0};
+  return {force + delta / regularized_gain(plant.input_gain(theta), gain_floor, floored), 0.0};
 }
 
 // After the run: the lumped uncertainty as the controller's observer sees it,
@@ -66,13 +58,14 @@ PlantInput disturbed_input(const Scenario& s, double force, double delta, double
 // controller's command and b its (regularised) nominal gain. On the paper
 // plant with the paper model it is eq. (33)'s Delta; on exact and bullet it
 // adds the model error (e.g. the 1.1x input gain), and with an actuator
-// model the actuator's effect. No cost in the loop.
-void log_lumped_disturbance(const Scenario& s, Trajectory& tr) {
-  const NominalModel model(s.nominal.kind, s.nominal.params);
-  const double fraction =
-      s.controller == ControllerKind::kAfotvsmc ? s.afotvsmc.b_floor : s.aftsmc_do.b_floor;
-  const double floor = fraction * std::abs(model.b(0.0));
-  const double period = s.sim.control_period;
+// model the actuator's effect. A controller without a nominal model is
+// measured against the scenario's [nominal] model (config.nominal), unfloored. No cost in the
+// loop.
+void log_lumped_disturbance(const RolloutConfig& config, const Controller& controller, Trajectory& tr) {
+  const NominalModel& model =
+      controller.nominal_model() != nullptr ? *controller.nominal_model() : config.nominal;
+  const double floor = controller.b_floor();
+  const double period = config.control_period;
   for (std::size_t k = 0; k + 1 < tr.rows(); ++k) {
     const double theta = tr.get(k, Column::kTheta);
     const double theta_dot = tr.get(k, Column::kThetaDot);
@@ -84,64 +77,76 @@ void log_lumped_disturbance(const Scenario& s, Trajectory& tr) {
   }
 }
 
-void log_row(Trajectory& tr, double t, const CartPoleState& s, const ReferenceSample& ref, double u,
-             double u_command, double delta, const ControllerTelemetry& tel) {
+// One row: the loop's columns, then the controller's signals.
+void log_row(Trajectory& tr, double t, const CartPoleState& s, const Observation& obs,
+             const ReferenceSample& ref, double u, double u_command, double delta, bool regularized,
+             std::span<const double> telemetry) {
   const std::size_t r = tr.add_row();
   tr.set(r, Column::kT, t);
   tr.set(r, Column::kX, s.x);
   tr.set(r, Column::kXDot, s.x_dot);
   tr.set(r, Column::kTheta, s.theta);
   tr.set(r, Column::kThetaDot, s.theta_dot);
+  tr.set(r, Column::kXMeas, obs.x);
+  tr.set(r, Column::kXDotMeas, obs.x_dot);
+  tr.set(r, Column::kThetaMeas, obs.theta);
+  tr.set(r, Column::kThetaDotMeas, obs.theta_dot);
   tr.set(r, Column::kThetaRef, ref.value);
   tr.set(r, Column::kThetaRefDot, ref.rate);
   tr.set(r, Column::kU, u);
   tr.set(r, Column::kUCommand, u_command);
   tr.set(r, Column::kDelta, delta);
-  tr.set(r, Column::kDeltaHat, tel.delta_hat);
-  tr.set(r, Column::kS, tel.s);
-  tr.set(r, Column::kSigma, tel.sigma);
-  tr.set(r, Column::kRhoHat, tel.rho_hat);
-  tr.set(r, Column::kBRegularized, tel.b_regularized ? 1.0 : 0.0);
+  tr.set(r, Column::kBRegularized, regularized ? 1.0 : 0.0);
+  for (std::size_t i = 0; i < telemetry.size(); ++i) tr.set(r, kBaseColumnCount + i, telemetry[i]);
+}
+
+std::vector<std::string> signal_names(const Controller& controller) {
+  std::vector<std::string> names;
+  for (const SignalSpec& signal : controller.signals()) names.emplace_back(signal.name);
+  return names;
 }
 
 }  // namespace
 
-RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller) {
-  const double period = scenario.sim.control_period;
-  const double dt = scenario.sim.dt;
-  const auto periods = static_cast<std::size_t>(std::llround(scenario.sim.duration / period));
+RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller& controller,
+                          const Reference& reference, Disturbance& disturbance) {
+  const double period = config.control_period;
+  const double dt = config.dt;
+  const auto periods = static_cast<std::size_t>(std::llround(config.duration / period));
   const auto substeps = static_cast<std::size_t>(std::llround(period / dt));
-  const double gain_floor = 0.02 * std::abs(truth_input_gain(scenario, 0.0));
-  const double track = plant.has_cart() ? scenario.track.half_length : 0.0;
+  const double gain_floor = 0.02 * std::abs(plant.input_gain(0.0));
+  const double track = plant.has_cart() ? config.track_half_length : 0.0;
+  const DisturbanceChannel channel = config.channel;
 
-  RolloutResult result;
+  RolloutResult result{Trajectory(signal_names(controller))};
   result.trajectory.reserve(periods + 1);
-  Disturbance disturbance(scenario.disturbance);
-  Sensor sensor(scenario.sensor);
-  Actuator actuator(scenario.actuator);
-  plant.reset(scenario.initial);
+  Sensor sensor(config.sensor);
+  Actuator actuator(config.actuator);
+  std::vector<double> telemetry(controller.signals().size());
+  plant.reset(config.initial);
   double applied = 0.0;  // actuator output at the period's start [N]
 
   for (std::size_t k = 0; k <= periods; ++k) {
     const double t = static_cast<double>(k) * period;
     const CartPoleState state = plant.state();
     const Observation obs = sensor.measure(t, state);
-    const ReferenceSample ref = evaluate_reference(scenario.reference, t);
+    const ReferenceSample ref = reference.evaluate(t);
     if (k == 0) controller.reset(obs, ref);
     const double u_command = controller.update(obs, ref, period);
-    const ControllerTelemetry telemetry = controller.telemetry();
+    controller.telemetry(telemetry);
+    const bool regularized = controller.b_regularized();
 
-    if (!std::isfinite(u_command) || std::abs(u_command) > scenario.sim.max_abs_u) {
+    if (!std::isfinite(u_command) || std::abs(u_command) > config.max_abs_u) {
       // The failing sample is logged with its state and command; no force
       // was applied (u empty), so nothing after it is simulated.
       result.status = RolloutStatus::kDiverged;
       result.stopped_at = t;
-      result.reason = describe_u(u_command, scenario.sim.max_abs_u);
-      log_row(result.trajectory, t, state, ref, std::numeric_limits<double>::quiet_NaN(), u_command,
-              disturbance.evaluate(state.theta, state.theta_dot, t), telemetry);
+      result.reason = describe_u(u_command, config.max_abs_u);
+      log_row(result.trajectory, t, state, obs, ref, std::numeric_limits<double>::quiet_NaN(), u_command,
+              disturbance.evaluate(state.theta, state.theta_dot, t), regularized, telemetry);
       break;
     }
-    if (telemetry.b_regularized) {
+    if (regularized) {
       ++result.regularization.active_samples;
       if (!result.regularization.first_active_at) result.regularization.first_active_at = t;
       result.regularization.last_active_at = t;
@@ -159,10 +164,10 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
       const double d = j == 0 ? delta
                               : disturbance.evaluate(s.theta, s.theta_dot, t + static_cast<double>(j) * dt);
       if (j == 0) applied = force;
-      plant.step(disturbed_input(scenario, force, d, s.theta, gain_floor), dt);
+      plant.step(disturbed_input(channel, plant, force, d, s.theta, gain_floor), dt);
     }
     if (k == periods) applied = actuator.apply(delayed, 0.0);  // the force at t_N, no time passes
-    log_row(result.trajectory, t, state, ref, applied, u_command, delta, telemetry);
+    log_row(result.trajectory, t, state, obs, ref, applied, u_command, delta, regularized, telemetry);
     if (k == periods) break;
 
     const CartPoleState next = plant.state();
@@ -183,7 +188,7 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
       break;
     }
   }
-  log_lumped_disturbance(scenario, result.trajectory);
+  log_lumped_disturbance(config, controller, result.trajectory);
   return result;
 }
 

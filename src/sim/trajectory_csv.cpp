@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,24 @@
 #include "cartpole/sim/trajectory.h"
 
 namespace cartpole {
+
+Trajectory::Trajectory(const std::vector<std::string>& signal_names) {
+  names_.assign(kBaseColumnNames.begin(), kBaseColumnNames.end());
+  names_.insert(names_.end(), signal_names.begin(), signal_names.end());
+  columns_.resize(names_.size());
+}
+
+std::optional<std::size_t> Trajectory::find(std::string_view name) const {
+  for (std::size_t c = 0; c < names_.size(); ++c) {
+    if (names_[c] == name) return c;
+  }
+  return std::nullopt;
+}
+
+const std::vector<double>* Trajectory::column_named(std::string_view name) const {
+  const std::optional<std::size_t> c = find(name);
+  return c ? &columns_[*c] : nullptr;
+}
 
 void Trajectory::reserve(std::size_t rows) {
   for (auto& c : columns_) c.reserve(rows);
@@ -22,17 +41,18 @@ std::size_t Trajectory::add_row() {
 void write_trajectory_csv(const Trajectory& trajectory, std::string& out) {
   out.clear();
   // ~16 bytes per field is typical for shortest round-trip doubles.
-  out.reserve((trajectory.rows() + 1) * kColumnCount * 16);
-  for (std::size_t c = 0; c < kColumnCount; ++c) {
+  const std::size_t columns = trajectory.column_count();
+  out.reserve((trajectory.rows() + 1) * columns * 16);
+  for (std::size_t c = 0; c < columns; ++c) {
     if (c > 0) out.push_back(',');
-    out.append(kColumnNames[c]);
+    out.append(trajectory.column_name(c));
   }
   out.push_back('\n');
   char buffer[32];
   for (std::size_t r = 0; r < trajectory.rows(); ++r) {
-    for (std::size_t c = 0; c < kColumnCount; ++c) {
+    for (std::size_t c = 0; c < columns; ++c) {
       if (c > 0) out.push_back(',');
-      const double v = trajectory.get(r, static_cast<Column>(c));
+      const double v = trajectory.column(c)[r];
       if (std::isnan(v)) continue;
       const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
       out.append(buffer, result.ptr);
@@ -65,21 +85,24 @@ Trajectory read_trajectory_csv(const std::string& path) {
 
   std::string_view header = next_line();
   if (header.empty()) throw InputError(path + ": empty file, expected a trajectory.csv header");
-  std::vector<int> mapping;  // file column -> Column index, or -1
-  bool has_time = false;
-  while (!header.empty() || !mapping.empty()) {
-    const std::string_view name = next_field(header);
-    int index = -1;
-    for (std::size_t c = 0; c < kColumnCount; ++c) {
-      if (kColumnNames[c] == name) index = static_cast<int>(c);
-    }
-    has_time = has_time || index == 0;
-    mapping.push_back(index);
+  std::vector<std::string> names;
+  while (true) {
+    names.emplace_back(next_field(header));
     if (header.empty()) break;
   }
-  if (!has_time) throw InputError(path + ": header has no 't' column");
+  std::vector<std::string> signals;
+  for (const std::string& name : names) {
+    bool base = false;
+    for (std::string_view b : kBaseColumnNames) base = base || b == name;
+    if (!base) signals.push_back(name);
+  }
+  Trajectory trajectory(signals);
+  std::vector<int> mapping;  // file column -> trajectory column
+  for (const std::string& name : names) mapping.push_back(static_cast<int>(*trajectory.find(name)));
+  if (std::find(names.begin(), names.end(), "t") == names.end()) {
+    throw InputError(path + ": header has no 't' column");
+  }
 
-  Trajectory trajectory;
   std::size_t line_number = 1;
   while (!rest.empty()) {
     std::string_view line = next_line();
@@ -88,14 +111,14 @@ Trajectory read_trajectory_csv(const std::string& path) {
     const std::size_t row = trajectory.add_row();
     for (std::size_t f = 0; f < mapping.size(); ++f) {
       const std::string_view field = next_field(line);
-      if (mapping[f] < 0 || field.empty()) continue;
+      if (field.empty()) continue;
       double value = 0.0;
       const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
       if (result.ec != std::errc() || result.ptr != field.data() + field.size()) {
         throw InputError(path + ":" + std::to_string(line_number) + ": field " +
                          std::to_string(f + 1) + " is not a number: '" + std::string(field) + "'");
       }
-      trajectory.set(row, static_cast<Column>(mapping[f]), value);
+      trajectory.set(row, static_cast<std::size_t>(mapping[f]), value);
     }
   }
   return trajectory;

@@ -23,15 +23,16 @@ struct SweepPlan {
   std::string scenario_path;           // as given on the command line
   std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the file first
   Scenario base;                       // the file with the overrides and the plant applied, truth resolved
-  std::vector<ControllerKind> controllers;
-  PlantKind plant = PlantKind::kPaper;
+  std::vector<std::string> controllers;  // registered names
+  std::string plant;                     // registered name
   SweepSpec spec;
 
   [[nodiscard]] std::size_t rollouts() const { return controllers.size() * spec.points(); }
 };
 
 // "aftsmc-do,afotvsmc" -> the controllers, each once. Throws InputError.
-[[nodiscard]] std::vector<ControllerKind> parse_controller_list(const std::string& text);
+[[nodiscard]] std::vector<std::string> parse_controller_list(const Registry& registry,
+                                                           const std::string& text);
 
 // Loads and checks everything before any rollout runs: the scenario file, the
 // overrides, controller and plant names (comma-separated list / one name),

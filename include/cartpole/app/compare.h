@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
 
@@ -17,9 +18,9 @@ namespace cartpole {
 
 struct CompareSpec {
   std::string scenario_path;                 // for the record
-  Scenario scenario;                         // overrides applied
-  std::vector<ControllerKind> controllers;
-  std::vector<PlantKind> plants;
+  Scenario scenario = default_scenario();    // overrides applied
+  std::vector<std::string> controllers;     // registered names
+  std::vector<std::string> plants;
   std::string out_dir;
 };
 

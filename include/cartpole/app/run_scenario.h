@@ -3,6 +3,8 @@
 // controller built, loop run, metrics and summary computed. The run, compare
 // and sweep commands all go through here.
 
+#include <memory>
+
 #include <nlohmann/json.hpp>
 
 #include "cartpole/scenario/scenario.h"
@@ -10,6 +12,14 @@
 #include "cartpole/sim/rollout.h"
 
 namespace cartpole {
+
+// The loop's configuration from a scenario.
+[[nodiscard]] RolloutConfig rollout_config(const Scenario& scenario);
+// The selected controller, built with the scenario's nominal model.
+[[nodiscard]] std::unique_ptr<Controller> make_controller(const Scenario& scenario);
+// The loop with the scenario's reference and disturbance on a given plant
+// and controller (neither owned).
+[[nodiscard]] RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller);
 
 struct RunOutcome {
   Scenario scenario;  // as run, truth resolved

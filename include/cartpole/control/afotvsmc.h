@@ -19,9 +19,11 @@
 // the derivative on Delta). sigma needs x2_dot: it is taken causally as the
 // backward difference of the measured theta_dot over the last control period.
 
+#include <array>
 #include <string_view>
 
 #include "cartpole/control/controller.h"
+#include "cartpole/control/controller_entry.h"
 #include "cartpole/model/nominal_model.h"
 
 namespace cartpole {
@@ -38,6 +40,8 @@ struct AfotvsmcParams {
   double rho_hat0 = 0.1;   // rho_hat(0) [rad/s^3]                       (not in paper)
   double b_floor = 0.02;   // |b| floor as a fraction of |b(0)| (regularisation)
 };
+
+void describe_params(AfotvsmcParams& p, ParamVisitor& v);
 
 // lambda(t) of (4) with its first two derivatives.
 struct Lambda {
@@ -56,7 +60,17 @@ class AfotvsmcController final : public Controller {
   void reset(const Observation& first, const ReferenceSample& reference) override;
   [[nodiscard]] double update(const Observation& obs, const ReferenceSample& reference,
                               double dt) override;
-  [[nodiscard]] ControllerTelemetry telemetry() const override { return telemetry_; }
+  // s (3), sigma (5), rho_hat (9).
+  static constexpr std::array<SignalSpec, 3> kSignals{{
+      {"s", "rad/s", "time-varying sliding surface (3)"},
+      {"sigma", "rad/s^2", "full-order sliding manifold (5)"},
+      {"rho_hat", "rad/s^3", "adaptive switching gain (9)"},
+  }};
+  [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
+  void telemetry(std::span<double> values) const override;
+  [[nodiscard]] const NominalModel* nominal_model() const override { return &model_; }
+  [[nodiscard]] double b_floor() const override { return b_floor_; }
+  [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
   AfotvsmcParams params_;
@@ -69,7 +83,11 @@ class AfotvsmcController final : public Controller {
   double rho_hat_ = 0.0;
   double previous_theta_dot_ = 0.0;
   bool has_previous_ = false;
-  ControllerTelemetry telemetry_;
+  std::array<double, kSignals.size()> telemetry_{};
+  bool regularized_ = false;
 };
+
+// Registry entry "afotvsmc".
+[[nodiscard]] ControllerEntry afotvsmc_entry();
 
 }  // namespace cartpole

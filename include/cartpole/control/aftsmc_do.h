@@ -26,9 +26,11 @@
 // sigma needs x2_dot. It is estimated causally from the observer (see
 // estimate_sigma below and docs/paper-notes.md, "sigma causally").
 
+#include <array>
 #include <string_view>
 
 #include "cartpole/control/controller.h"
+#include "cartpole/control/controller_entry.h"
 #include "cartpole/control/disturbance_observer.h"
 #include "cartpole/model/nominal_model.h"
 
@@ -53,6 +55,8 @@ struct AftsmcDoParams {
   double b_floor = 0.02;   // |b| floor as a fraction of |b(0)| (regularisation)
   AftsmcLaw law = AftsmcLaw::kCorrected;
 };
+
+void describe_params(AftsmcDoParams& p, ParamVisitor& v);
 
 // Tracking errors of (2).
 struct TrackingError {
@@ -87,7 +91,18 @@ class AftsmcDoController final : public Controller {
   void reset(const Observation& first, const ReferenceSample& reference) override;
   [[nodiscard]] double update(const Observation& obs, const ReferenceSample& reference,
                               double dt) override;
-  [[nodiscard]] ControllerTelemetry telemetry() const override { return telemetry_; }
+  // s (17), sigma (19), rho_hat (25), delta_hat (16).
+  static constexpr std::array<SignalSpec, 4> kSignals{{
+      {"s", "rad/s", "sliding surface (17)"},
+      {"sigma", "rad/s^2", "sliding manifold (19), evaluated under its own command"},
+      {"rho_hat", "rad/s^2", "adaptive switching gain used in this command (25)"},
+      {"delta_hat", "rad/s^2", "disturbance observer estimate (16)"},
+  }};
+  [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
+  void telemetry(std::span<double> values) const override;
+  [[nodiscard]] const NominalModel* nominal_model() const override { return &model_; }
+  [[nodiscard]] double b_floor() const override { return b_floor_; }
+  [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
   AftsmcDoParams params_;
@@ -97,7 +112,11 @@ class AftsmcDoController final : public Controller {
   double rho_hat_ = 0.0;
   double previous_delta_hat_ = 0.0;
   bool has_previous_ = false;
-  ControllerTelemetry telemetry_;
+  std::array<double, kSignals.size()> telemetry_{};
+  bool regularized_ = false;
 };
+
+// Registry entry "aftsmc-do".
+[[nodiscard]] ControllerEntry aftsmc_do_entry();
 
 }  // namespace cartpole

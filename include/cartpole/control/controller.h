@@ -3,31 +3,40 @@
 // measured state, the reference and the time. It never reads the truth. A
 // controller keeps its own nominal model and its own state; update() is
 // called once per control period by the rollout loop, which alone knows time.
+//
+// Telemetry: a controller declares the internal signals it exports (name,
+// unit, description) in signals(); after each update() telemetry() writes
+// their values in the same order. The loop logs them as trajectory columns
+// named after the signals, so the loop knows no controller.
 
-#include <limits>
+#include <span>
 #include <string_view>
 
-#include "cartpole/sim/reference.h"
-
 namespace cartpole {
+
+class NominalModel;
+
+// The reference x_d at one instant, with its first two time derivatives.
+struct ReferenceSample {
+  double value = 0.0;  // x_d [rad]
+  double rate = 0.0;   // x_d_dot [rad/s]
+  double accel = 0.0;  // x_d_ddot [rad/s^2]
+};
 
 // The measured state at one control instant.
 struct Observation {
   double t = 0.0;          // time [s]
   double x = 0.0;          // cart position [m] (NaN on plants without a cart)
-  double x_dot = 0.0;      // cart velocity [m/s]
+  double x_dot = 0.0;      // cart velocity [m/s] (NaN on plants without a cart)
   double theta = 0.0;      // pole angle [rad]
   double theta_dot = 0.0;  // pole rate [rad/s]
 };
 
-// Internal signals exposed for logging; NaN where a controller has none.
-struct ControllerTelemetry {
-  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
-  double s = kNone;          // sliding surface, (3) or (17)
-  double sigma = kNone;      // sliding manifold, (5) or (19)
-  double rho_hat = kNone;    // adaptive gain used in this command, (9) or (25)
-  double delta_hat = kNone;  // disturbance estimate, (16) [rad/s^2]
-  bool b_regularized = false;  // |b(x)| was below the floor and was raised to it
+// One exported signal.
+struct SignalSpec {
+  std::string_view name;         // trajectory.csv column, e.g. "sigma"
+  std::string_view unit;         // e.g. "rad/s^2"
+  std::string_view description;  // one line, with the paper's equation number
 };
 
 class Controller {
@@ -40,7 +49,20 @@ class Controller {
   // the control period.
   [[nodiscard]] virtual double update(const Observation& obs, const ReferenceSample& reference,
                                       double dt) = 0;
-  [[nodiscard]] virtual ControllerTelemetry telemetry() const { return {}; }
+
+  // The signals telemetry() writes, in order.
+  [[nodiscard]] virtual std::span<const SignalSpec> signals() const { return {}; }
+  // Writes the values of signals() after the last update(); `values` has
+  // signals().size() elements.
+  virtual void telemetry(std::span<double> /*values*/) const {}
+
+  // The nominal model the command is computed from, or nullptr when the
+  // controller has none; the loop uses it for the lumped-disturbance column.
+  [[nodiscard]] virtual const NominalModel* nominal_model() const { return nullptr; }
+  // The absolute floor on |b(x)| [rad/(s^2 N)] the controller applies, 0 if none.
+  [[nodiscard]] virtual double b_floor() const { return 0.0; }
+  // True when the last command used the floor instead of the model's b(x).
+  [[nodiscard]] virtual bool b_regularized() const { return false; }
 };
 
 }  // namespace cartpole

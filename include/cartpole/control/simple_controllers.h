@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "cartpole/control/controller.h"
+#include "cartpole/control/controller_entry.h"
 
 namespace cartpole {
 
@@ -23,6 +24,8 @@ struct OpenLoopParams {
   double omega = 2.0;      // [rad/s]
 };
 
+void describe_params(OpenLoopParams& p, ParamVisitor& v);
+
 class OpenLoopController final : public Controller {
  public:
   explicit OpenLoopController(const OpenLoopParams& params) : params_(params) {}
@@ -33,5 +36,9 @@ class OpenLoopController final : public Controller {
  private:
   OpenLoopParams params_;
 };
+
+// Registry entries "passive" and "open-loop".
+[[nodiscard]] ControllerEntry passive_entry();
+[[nodiscard]] ControllerEntry open_loop_entry();
 
 }  // namespace cartpole

@@ -10,6 +10,7 @@
 #include "cartpole/model/exact_model.h"
 #include "cartpole/model/nominal_model.h"
 #include "cartpole/plant/plant.h"
+#include "cartpole/plant/plant_entry.h"
 
 namespace cartpole {
 
@@ -21,6 +22,7 @@ class PaperPlant final : public Plant {
   void reset(const CartPoleState& initial) override;
   void step(const PlantInput& input, double dt) override;
   [[nodiscard]] CartPoleState state() const override;
+  [[nodiscard]] double input_gain(double theta) const override { return model_.b(theta); }
 
  private:
   NominalModel model_;
@@ -36,6 +38,7 @@ class ExactPlant final : public Plant {
   void reset(const CartPoleState& initial) override;
   void step(const PlantInput& input, double dt) override;
   [[nodiscard]] CartPoleState state() const override { return state_; }
+  [[nodiscard]] double input_gain(double theta) const override { return model_.input_gain(theta); }
   [[nodiscard]] const ExactModel& model() const { return model_; }
 
  private:
@@ -52,11 +55,17 @@ class DoubleIntegratorPlant final : public Plant {
   void reset(const CartPoleState& initial) override;
   void step(const PlantInput& input, double dt) override;
   [[nodiscard]] CartPoleState state() const override;
+  [[nodiscard]] double input_gain(double) const override { return 1.0; }
 
  private:
   double theta_ = 0.0;
   double theta_dot_ = 0.0;
 };
+
+// Registry entries: "paper", "exact", "double-integrator".
+[[nodiscard]] PlantEntry paper_plant_entry();
+[[nodiscard]] PlantEntry exact_plant_entry();
+[[nodiscard]] PlantEntry double_integrator_plant_entry();
 
 // One classical RK4 step of the exact model with the generalized force held.
 [[nodiscard]] CartPoleState rk4_step(const ExactModel& model, const CartPoleState& s,

@@ -43,6 +43,7 @@
 #include "cartpole/model/exact_model.h"
 #include "cartpole/plant/bullet_integrator.h"
 #include "cartpole/plant/plant.h"
+#include "cartpole/plant/plant_entry.h"
 
 namespace cartpole {
 
@@ -66,6 +67,7 @@ class BulletPlant final : public Plant {
   // which Bullet silently does nothing.
   void step(const PlantInput& input, double dt) override;
   [[nodiscard]] CartPoleState state() const override;
+  [[nodiscard]] double input_gain(double theta) const override { return model_.input_gain(theta); }
 
   // The same truth as exact equations, for energy and the disturbance torque.
   [[nodiscard]] const ExactModel& model() const { return model_; }
@@ -79,5 +81,14 @@ class BulletPlant final : public Plant {
   Friction friction_;
   std::unique_ptr<Engine> engine_;
 };
+
+// [plant.bullet]
+struct BulletParams {
+  BulletIntegrator integrator = BulletIntegrator::kRk4;
+};
+void describe_params(BulletParams& p, ParamVisitor& v);
+
+// Registry entry "bullet": the ground truth.
+[[nodiscard]] PlantEntry bullet_plant_entry();
 
 }  // namespace cartpole

@@ -20,7 +20,7 @@ class Plant {
  public:
   virtual ~Plant() = default;
 
-  // "paper", "exact" or "bullet".
+  // The plant's registered name, e.g. "bullet".
   [[nodiscard]] virtual std::string_view name() const = 0;
   // False when the plant has no cart coordinates (the paper's 2-state
   // model); x and x_dot of state() are then NaN.
@@ -29,6 +29,9 @@ class Plant {
   // Advances the state by dt [s] > 0 with `input` held constant.
   virtual void step(const PlantInput& input, double dt) = 0;
   [[nodiscard]] virtual CartPoleState state() const = 0;
+  // The true input gain d(theta_ddot)/dF at angle theta [rad/(s^2 N)], for
+  // turning a disturbance into a matched cart force.
+  [[nodiscard]] virtual double input_gain(double theta) const = 0;
 };
 
 }  // namespace cartpole

@@ -1,37 +1,30 @@
 #pragma once
 // Scenario: everything a rollout needs, one struct per TOML table. Every field
-// has a default and a unit; scenario_schema.cpp lists each key with its
-// allowed range, and that one list drives parsing, --set overrides,
+// has a default and a unit. The general tables are listed in
+// scenario_schema.cpp; each component's own table ([controller.<name>],
+// [plant.<name>], [reference.<name>], [disturbance.<name>]) comes from its
+// registry entry. That one schema drives parsing, --set overrides,
 // validation messages and the resolved scenario.toml a run writes.
+//
+// A scenario holds the parameters of every registered component, not only
+// the selected ones, so `compare` and sweeps can switch components and the
+// resolved scenario.toml repeats a run exactly.
 
 #include <cstdint>
-#include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
-#include "cartpole/control/afotvsmc.h"
-#include "cartpole/control/aftsmc_do.h"
-#include "cartpole/control/simple_controllers.h"
-#include "cartpole/model/cartpole_params.h"
 #include "cartpole/model/exact_model.h"
 #include "cartpole/model/nominal_model.h"
-#include "cartpole/plant/bullet_integrator.h"
+#include "cartpole/plant/truth.h"
+#include "cartpole/scenario/registry.h"
 #include "cartpole/sim/actuator.h"
-#include "cartpole/sim/disturbance.h"
-#include "cartpole/sim/reference.h"
+#include "cartpole/sim/rollout.h"
 #include "cartpole/sim/sensor.h"
 
 namespace cartpole {
-
-enum class PlantKind { kPaper, kExact, kBullet, kDoubleIntegrator };
-enum class ControllerKind { kAftsmcDo, kAfotvsmc, kPassive, kOpenLoop };
-enum class DisturbanceChannel { kPole, kCartForce };
-
-[[nodiscard]] std::string_view to_string(PlantKind kind);
-[[nodiscard]] std::string_view to_string(ControllerKind kind);
-// Throws InputError listing the allowed names.
-[[nodiscard]] PlantKind parse_plant_kind(std::string_view name);
-[[nodiscard]] ControllerKind parse_controller_kind(std::string_view name);
 
 // [sim]
 struct SimParams {
@@ -39,27 +32,12 @@ struct SimParams {
   double dt = 1e-3;              // physics step [s]
   double control_period = 1e-3;  // zero-order-hold period of the controller [s]
   double max_abs_u = 1e5;        // |u| beyond this stops the run as diverged [N]
-  PlantKind plant = PlantKind::kPaper;
 };
 
 // [nominal]: the controllers' own model.
 struct NominalSpec {
   NominalKind kind = NominalKind::kPaper;
   CartPoleParams params;
-};
-
-// [truth]: the plant's true parameters. NaN body values mean "from the URDF".
-struct TruthSpec {
-  std::string urdf;  // path; empty = the shipped assets/cartpole.urdf
-  // cart_mass, pole_mass, pole_length: NaN until resolved from the URDF.
-  CartPoleParams params{kFromUrdf, kFromUrdf, kFromUrdf, 9.81};
-  Friction friction;
-  static constexpr double kFromUrdf = std::numeric_limits<double>::quiet_NaN();
-};
-
-// [bullet]
-struct BulletSpec {
-  BulletIntegrator integrator = BulletIntegrator::kRk4;
 };
 
 // [track]
@@ -72,37 +50,86 @@ struct MetricsParams {
   double settle_band = 0.02;  // |e1| band for the settling time [rad]
 };
 
+// Which component of one kind a scenario selects, and the parameters of
+// every registered component of that kind (in registry order).
+struct Selection {
+  std::string name;
+  std::vector<ParamSet> params;
+};
+
 struct Scenario {
+  // The registry the scenario was made with; never null.
+  std::shared_ptr<const Registry> registry;
+
   SimParams sim;
   CartPoleState initial{0.0, 0.0, 0.3, -0.2};  // [initial]: x, x_dot, theta, theta_dot
-  ControllerKind controller = ControllerKind::kAftsmcDo;  // controller.name
-  AftsmcDoParams aftsmc_do;   // [controller.aftsmc-do]
-  AfotvsmcParams afotvsmc;    // [controller.afotvsmc]
-  OpenLoopParams open_loop;   // [controller.open-loop]
+  Selection controller;   // controller.name, [controller.<name>]
+  Selection plant;        // sim.plant, [plant.<name>]
+  Selection reference;    // reference.kind, [reference.<name>]
+  Selection disturbance;  // disturbance.kind, [disturbance.<name>]
+  std::uint64_t disturbance_seed = 0;  // disturbance.seed
+  DisturbanceChannel disturbance_channel = DisturbanceChannel::kPole;
   NominalSpec nominal;
   TruthSpec truth;
-  ReferenceParams reference;
-  DisturbanceParams disturbance;
-  DisturbanceChannel disturbance_channel = DisturbanceChannel::kPole;
-  BulletSpec bullet;
   ActuatorParams actuator;  // truth side: the controller does not know it
   SensorParams sensor;      // truth side
   TrackParams track;        // truth side; ignored on plants without a cart
   MetricsParams metrics;
+
+  // The parameters of a registered component; throws std::logic_error for a
+  // name the registry does not have.
+  [[nodiscard]] ParamSet& controller_params(std::string_view name);
+  [[nodiscard]] const ParamSet& controller_params(std::string_view name) const;
+  [[nodiscard]] ParamSet& plant_params(std::string_view name);
+  [[nodiscard]] ParamSet& reference_params(std::string_view name);
+  [[nodiscard]] ParamSet& disturbance_params(std::string_view name);
+
+  // The selected components' entries and parameters.
+  [[nodiscard]] const ControllerEntry& controller_entry() const;
+  [[nodiscard]] const PlantEntry& plant_entry() const;
+  [[nodiscard]] const ReferenceEntry& reference_entry() const;
+  [[nodiscard]] const DisturbanceEntry& disturbance_entry() const;
+  [[nodiscard]] const ParamSet& selected_controller_params() const;
+  [[nodiscard]] const ParamSet& selected_plant_params() const;
+  [[nodiscard]] const ParamSet& selected_reference_params() const;
+  [[nodiscard]] const ParamSet& selected_disturbance_params() const;
+
+  // Selects a component by name; throws InputError naming `what` (e.g.
+  // "--controller") and the registered names.
+  void select_controller(std::string_view name, const std::string& what = "--controller");
+  void select_plant(std::string_view name, const std::string& what = "--plant");
 };
+
+// The defaults: the first registered component of each kind selected, every
+// component's parameters at their defaults.
+[[nodiscard]] Scenario make_scenario(std::shared_ptr<const Registry> registry);
 
 // Reads and validates a scenario file. Throws InputError with one line
 // "<file>: <key> ...: <allowed>" on any problem.
-[[nodiscard]] Scenario load_scenario(const std::string& path);
+[[nodiscard]] Scenario load_scenario(const std::string& path, std::shared_ptr<const Registry> registry);
 // Parses TOML text; `origin` names it in messages.
-[[nodiscard]] Scenario parse_scenario(std::string_view toml_text, const std::string& origin);
+[[nodiscard]] Scenario parse_scenario(std::string_view toml_text, const std::string& origin,
+                                      std::shared_ptr<const Registry> registry);
 // Applies "KEY=VALUE" (the CLI's --set). Throws InputError naming the key.
 void apply_override(Scenario& scenario, std::string_view assignment);
-// Cross-field checks (p > q, control period a multiple of dt, ...).
+// Cross-field checks (control period a multiple of dt, the selected
+// controller's own check, ...).
 void validate_scenario(const Scenario& scenario, const std::string& origin);
 // True when `key` is a schema key holding an integer (seeds, delay_periods).
-[[nodiscard]] bool is_integer_key(std::string_view key);
+[[nodiscard]] bool is_integer_key(const Scenario& scenario, std::string_view key);
 // The scenario as TOML with every key, so that a run can be repeated exactly.
 [[nodiscard]] std::string to_toml(const Scenario& scenario);
+
+// One schema key: what `list`, --help and reports print.
+struct KeyInfo {
+  std::string key;
+  std::string value;    // the current value as TOML text
+  std::string unit;     // unit and equation, may be empty
+  std::string allowed;  // range or choices
+};
+// Every key of `params` (relative keys), with its value, unit and range.
+[[nodiscard]] std::vector<KeyInfo> describe_keys(const ParamSet& params);
+// Every key of the scenario, in schema order, with full dotted names.
+[[nodiscard]] std::vector<KeyInfo> describe_keys(const Scenario& scenario);
 
 }  // namespace cartpole

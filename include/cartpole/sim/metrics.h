@@ -6,7 +6,8 @@
 //   settling_time: the first time after which |e1| stays below settle_band
 //   tail = the last half of the run: rms_e1_tail, max_abs_e1_tail
 //   max_abs_u, u_energy = sum u^2 T, u_total_variation = sum |u_k - u_k-1|
-//   delta_rms_error: RMS of Delta - Delta_hat over t >= 1 s (observer only),
+//   delta_rms_error: RMS of Delta - Delta_hat over t >= 1 s, for controllers
+//   exporting a "delta_hat" signal (an observer's estimate),
 //   lumped_delta_rms_error: the same against delta_lumped, the uncertainty
 //   the observer actually faces (model error included)
 

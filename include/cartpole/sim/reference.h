@@ -1,35 +1,57 @@
 #pragma once
-// Reference signals x_d(t) with their first and second time derivatives.
+// Reference signals x_d(t) with their first and second time derivatives, as
+// registered components ([reference] kind = "<name>", parameters in
+// [reference.<name>]):
 //
 //   paper:    x_d = 1 + e^-t - 0.25 e^-4t                          (34)
 //   constant: x_d = value
-//   step:     x_d = before for t < time, after for t >= time
+//   step:     x_d = before for t < step_time, after for t >= step_time
 //   sine:     x_d = offset + amplitude sin(omega t)
 
+#include <functional>
 #include <memory>
+#include <string>
+
+#include "cartpole/base/params.h"
+#include "cartpole/control/controller.h"
 
 namespace cartpole {
 
-struct ReferenceSample {
+class Reference {
+ public:
+  virtual ~Reference() = default;
+  // x_d and its derivatives at time t [s].
+  [[nodiscard]] virtual ReferenceSample evaluate(double t) const = 0;
+};
+
+struct ReferenceEntry {
+  std::string name;         // e.g. "paper"
+  std::string description;  // one line
+  std::string label;        // for figure legends, e.g. "theta_d (34)"
+  ParamSet params;          // the defaults; describes every key of [reference.<name>]
+  std::function<std::unique_ptr<Reference>(const ParamSet&)> make;
+};
+
+struct ConstantReferenceParams {
   double value = 0.0;  // x_d [rad]
-  double rate = 0.0;   // x_d_dot [rad/s]
-  double accel = 0.0;  // x_d_ddot [rad/s^2]
 };
-
-enum class ReferenceKind { kPaper, kConstant, kStep, kSine };
-
-struct ReferenceParams {
-  ReferenceKind kind = ReferenceKind::kPaper;
-  double value = 0.0;       // constant: x_d [rad]
-  double before = 0.0;      // step: x_d for t < step_time [rad]
-  double after = 0.5;       // step: x_d for t >= step_time [rad]
-  double step_time = 1.0;   // step: switching time [s]
-  double offset = 0.0;      // sine: mean [rad]
-  double amplitude = 0.2;   // sine: amplitude [rad]
-  double omega = 1.0;       // sine: angular frequency [rad/s]
+struct StepReferenceParams {
+  double before = 0.0;     // x_d for t < step_time [rad]
+  double after = 0.5;      // x_d for t >= step_time [rad]
+  double step_time = 1.0;  // switching time [s]
 };
+struct SineReferenceParams {
+  double offset = 0.0;     // mean [rad]
+  double amplitude = 0.2;  // [rad]
+  double omega = 1.0;      // angular frequency [rad/s]
+};
+void describe_params(ConstantReferenceParams& p, ParamVisitor& v);
+void describe_params(StepReferenceParams& p, ParamVisitor& v);
+void describe_params(SineReferenceParams& p, ParamVisitor& v);
 
-// Evaluates the reference at time t [s].
-[[nodiscard]] ReferenceSample evaluate_reference(const ReferenceParams& params, double t);
+[[nodiscard]] ReferenceEntry paper_reference_entry();
+[[nodiscard]] ReferenceEntry constant_reference_entry();
+[[nodiscard]] ReferenceEntry step_reference_entry();
+[[nodiscard]] ReferenceEntry sine_reference_entry();
 
 }  // namespace cartpole

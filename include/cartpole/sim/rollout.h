@@ -15,13 +15,38 @@
 #include <string>
 
 #include "cartpole/control/controller.h"
+#include "cartpole/model/exact_model.h"
+#include "cartpole/model/nominal_model.h"
 #include "cartpole/plant/plant.h"
-#include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/actuator.h"
+#include "cartpole/sim/disturbance.h"
+#include "cartpole/sim/reference.h"
+#include "cartpole/sim/sensor.h"
 #include "cartpole/sim/trajectory.h"
 
 namespace cartpole {
 
 enum class RolloutStatus { kOk, kDiverged, kTrackLimit };
+
+// Where Delta enters the plant: exactly on theta_ddot, or as the matched
+// cart force Delta / b_true(theta).
+enum class DisturbanceChannel { kPole, kCartForce };
+
+// What the loop needs besides the plant, the controller, the reference and
+// the disturbance. The scenario layer fills it (app/run_scenario.cpp).
+struct RolloutConfig {
+  double duration = 10.0;        // [s]
+  double dt = 1e-3;              // physics step [s]
+  double control_period = 1e-3;  // [s], a whole multiple of dt
+  double max_abs_u = 1e5;        // |u| beyond this stops the run as diverged [N]
+  CartPoleState initial;
+  DisturbanceChannel channel = DisturbanceChannel::kPole;
+  ActuatorParams actuator;
+  SensorParams sensor;
+  double track_half_length = 0.0;  // [m]; 0 = endless, ignored without a cart
+  // For the lumped-disturbance column of controllers without a model.
+  NominalModel nominal{NominalKind::kPaper, CartPoleParams{}};
+};
 
 [[nodiscard]] std::string_view to_string(RolloutStatus status);
 
@@ -41,9 +66,11 @@ struct RolloutResult {
   std::optional<double> first_half_pi_crossing;  // first t with |theta| >= pi/2 [s]
 };
 
-// Runs `scenario` on `plant` with `controller`. Neither is owned; both are
-// reset first.
-[[nodiscard]] RolloutResult run_rollout(const Scenario& scenario, Plant& plant,
-                                        Controller& controller);
+// Runs the loop on `plant` with `controller`, `reference` and
+// `disturbance`. None is owned; the plant and the controller are reset first,
+// the disturbance must be fresh (its random stream starts at its seed).
+[[nodiscard]] RolloutResult run_rollout(const RolloutConfig& config, Plant& plant,
+                                        Controller& controller, const Reference& reference,
+                                        Disturbance& disturbance);
 
 }  // namespace cartpole

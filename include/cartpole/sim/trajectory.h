@@ -1,72 +1,90 @@
 #pragma once
-// Trajectory: one row per control period, columns as in trajectory.csv.
-// Stored column-wise and preallocated by the rollout, so logging a sample is
-// a store into reserved memory: no allocation and no formatting in the loop.
-// A value a plant or controller does not have is NaN in memory and an empty
-// field in the CSV.
+// Trajectory: one row per control period, columns as in trajectory.csv: the
+// loop's own columns (Column), then the controller's telemetry signals,
+// named as the controller declares them. Stored column-wise and
+// preallocated by the rollout, so logging a sample is a store into reserved
+// memory: no allocation and no formatting in the loop. A value a plant or
+// controller does not have is NaN in memory and an empty field in the CSV.
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace cartpole {
 
+// The loop's columns, first in every trajectory.
 enum class Column : std::size_t {
   kT,              // time [s]
   kX,              // cart position [m]
   kXDot,           // cart velocity [m/s]
   kTheta,          // pole angle from upright [rad]
   kThetaDot,       // pole angular velocity [rad/s]
+  kXMeas,          // cart position the controller saw [m]
+  kXDotMeas,       // cart velocity the controller saw [m/s]
+  kThetaMeas,      // pole angle the controller saw [rad]
+  kThetaDotMeas,   // pole rate the controller saw [rad/s]
   kThetaRef,       // reference x_d [rad]
   kThetaRefDot,    // reference rate [rad/s]
   kU,              // applied cart force [N]
-  kDelta,          // true disturbance Delta at the sample [rad/s^2]
-  kDeltaHat,       // controller's disturbance estimate [rad/s^2]
-  kS,              // sliding surface s
-  kSigma,          // sliding manifold sigma
-  kRhoHat,         // adaptive bound estimate
   kUCommand,       // controller output before the actuator [N]
-  kBRegularized,   // 1 when the nominal b(x) was regularised near |theta| = pi/2
-  kDeltaLumped,    // what the nominal model misses over the period:
+  kDelta,          // true disturbance Delta at the sample [rad/s^2]
+  kDeltaLumped,    // what the controller's nominal model misses over the period:
                    // (theta_dot_k+1 - theta_dot_k)/T - f(x_k) - b(x_k) u_k [rad/s^2]
+  kBRegularized,   // 1 when the nominal b(x) was regularised near |theta| = pi/2
   kCount
 };
 
-inline constexpr std::size_t kColumnCount = static_cast<std::size_t>(Column::kCount);
+inline constexpr std::size_t kBaseColumnCount = static_cast<std::size_t>(Column::kCount);
 
-// CSV header names, in Column order.
-inline constexpr std::array<std::string_view, kColumnCount> kColumnNames = {
-    "t",     "x",     "x_dot", "theta",   "theta_dot", "theta_ref",  "theta_ref_dot",
-    "u",     "delta", "delta_hat", "s",   "sigma",     "rho_hat",    "u_command",
-    "b_regularized", "delta_lumped"};
+// CSV header names of the loop's columns, in Column order.
+inline constexpr std::array<std::string_view, kBaseColumnCount> kBaseColumnNames = {
+    "t",          "x",          "x_dot",      "theta",     "theta_dot", "x_meas",
+    "x_dot_meas", "theta_meas", "theta_dot_meas", "theta_ref", "theta_ref_dot", "u",
+    "u_command",  "delta",      "delta_lumped",   "b_regularized"};
+
+// The CSV name of a loop column.
+[[nodiscard]] constexpr std::string_view column_name(Column c) {
+  return kBaseColumnNames[static_cast<std::size_t>(c)];
+}
 
 class Trajectory {
  public:
+  // The loop's columns followed by one column per signal name.
+  explicit Trajectory(const std::vector<std::string>& signal_names = {});
+
   // Reserves room for `rows` samples.
   void reserve(std::size_t rows);
   // Appends a row of NaN values and returns its index.
   std::size_t add_row();
   void set(std::size_t row, Column c, double value) { column(c)[row] = value; }
+  void set(std::size_t row, std::size_t column_index, double value) { columns_[column_index][row] = value; }
   [[nodiscard]] double get(std::size_t row, Column c) const { return column(c)[row]; }
   [[nodiscard]] std::size_t rows() const { return columns_[0].size(); }
+  [[nodiscard]] std::size_t column_count() const { return columns_.size(); }
+  [[nodiscard]] const std::string& column_name(std::size_t index) const { return names_[index]; }
   [[nodiscard]] const std::vector<double>& column(Column c) const {
     return columns_[static_cast<std::size_t>(c)];
   }
-  [[nodiscard]] std::vector<double>& column(Column c) {
-    return columns_[static_cast<std::size_t>(c)];
-  }
+  [[nodiscard]] std::vector<double>& column(Column c) { return columns_[static_cast<std::size_t>(c)]; }
+  [[nodiscard]] const std::vector<double>& column(std::size_t index) const { return columns_[index]; }
+  // The index of the column named `name`, if there is one.
+  [[nodiscard]] std::optional<std::size_t> find(std::string_view name) const;
+  // The column named `name` (a loop column or a signal), or nullptr.
+  [[nodiscard]] const std::vector<double>* column_named(std::string_view name) const;
 
  private:
-  std::array<std::vector<double>, kColumnCount> columns_;
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> columns_;
 };
 
 // Writes the trajectory as CSV (header, then one line per row; shortest
 // round-trip decimal for each value, empty for NaN).
 void write_trajectory_csv(const Trajectory& trajectory, std::string& out);
-// Parses a trajectory.csv. Columns are matched by header name; columns this
-// build does not know are ignored, missing ones stay NaN.
+// Parses a trajectory.csv. The loop's columns are matched by header name
+// (missing ones stay NaN); every other column is kept as a signal.
 // Throws InputError naming the file and line on malformed input.
 [[nodiscard]] Trajectory read_trajectory_csv(const std::string& path);
 

@@ -1,4 +1,4 @@
-#include "cartpole/sim/run_output.h"
+#include "cartpole/app/run_output.h"
 
 #include <cmath>
 #include <filesystem>
@@ -20,6 +20,17 @@ nlohmann::ordered_json number_or_null(double v) {
 
 }  // namespace
 
+nlohmann::ordered_json gains_json(const ParamSet& params) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const KeyInfo& key : describe_keys(params)) {
+    // A TOML value is valid JSON for numbers, booleans and quoted strings,
+    // except nan and inf, which JSON has no spelling for.
+    const nlohmann::ordered_json value = nlohmann::ordered_json::parse(key.value, nullptr, false);
+    j[key.key] = value.is_discarded() ? nlohmann::ordered_json(key.value) : value;
+  }
+  return j;
+}
+
 nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, const Metrics& m) {
   nlohmann::ordered_json j;
   j["status"] = std::string(to_string(r.status));
@@ -27,13 +38,11 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
   j["diverged_at"] = diverged ? optional_number(r.stopped_at) : nlohmann::ordered_json(nullptr);
   if (r.status == RolloutStatus::kTrackLimit) j["track_limit_at"] = optional_number(r.stopped_at);
   j["reason"] = r.reason.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.reason);
-  j["controller"] = std::string(to_string(s.controller));
-  if (s.controller == ControllerKind::kAftsmcDo) {
-    j["law"] = s.aftsmc_do.law == AftsmcLaw::kCorrected ? "corrected" : "printed";
-  }
+  j["controller"] = s.controller.name;
+  j["gains"] = gains_json(s.selected_controller_params());
   j["nominal_model"] = std::string(to_string(s.nominal.kind));
-  j["plant"] = std::string(to_string(s.sim.plant));
-  j["seed"] = s.disturbance.seed;
+  j["plant"] = s.plant.name;
+  j["seed"] = s.disturbance_seed;
   j["duration"] = s.sim.duration;
   j["samples"] = r.trajectory.rows();
   j["metrics"] = {

@@ -1,7 +1,7 @@
 #pragma once
 // The files of one run folder:
 //   trajectory.csv  one row per control period (trajectory.h)
-//   summary.json    status, diverged_at, reason, controller, plant, seed, metrics...
+//   summary.json    status, diverged_at, reason, controller, gains, plant, seed, metrics...
 //   scenario.toml   the resolved scenario, every key, to repeat the run
 // Each is written to a temporary name and renamed, so a reader never sees a
 // half-written file.
@@ -16,6 +16,8 @@
 
 namespace cartpole {
 
+// A component's parameters as a JSON object, key -> value.
+[[nodiscard]] nlohmann::ordered_json gains_json(const ParamSet& params);
 // The summary.json document of a finished rollout.
 [[nodiscard]] nlohmann::ordered_json make_summary(const Scenario& scenario,
                                                   const RolloutResult& result,
