@@ -17,6 +17,7 @@ target_compile_definitions(cartpole_base PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SO
 add_library(cartpole_model STATIC
   src/model/exact_model.cpp
   src/model/nominal_model.cpp
+  src/model/linearization.cpp
 )
 target_link_libraries(cartpole_model PUBLIC cartpole_base Eigen3::Eigen)
 
@@ -49,6 +50,12 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_aftsmc_do.cpp
     tests/test_afotvsmc.cpp
     tests/test_metrics.cpp
+    tests/test_linearization.cpp
+    tests/test_riccati.cpp
+    tests/test_lqr.cpp
+    tests/test_pid.cpp
+    tests/test_smc.cpp
+    tests/test_super_twisting.cpp
   )
   target_link_libraries(test_core PRIVATE cartpole_core GTest::gtest_main)
   gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)

@@ -71,9 +71,9 @@ TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
   EXPECT_EQ(error_of("[truth]\ncart_mass = -1\n"),
             "bad.toml: truth.cart_mass = -1.0: must be a finite number in (0, inf), or nan to take it "
             "from the URDF");
-  EXPECT_EQ(error_of("[controller]\nname = \"pid\"\n"),
-            "bad.toml: controller.name = \"pid\": must be one of \"aftsmc-do\", \"afotvsmc\", "
-            "\"passive\", \"open-loop\"");
+  EXPECT_EQ(error_of("[controller]\nname = \"mpc\"\n"),
+            "bad.toml: controller.name = \"mpc\": must be one of \"aftsmc-do\", \"afotvsmc\", "
+            "\"passive\", \"open-loop\", \"lqr\", \"pid\", \"smc\", \"super-twisting\"");
   EXPECT_EQ(error_of("[controller.aftsmc-do]\np = 1\nq = 2\n"),
             "bad.toml: controller.aftsmc-do.p = 1.0 must exceed controller.aftsmc-do.q = 2.0 (17)");
   EXPECT_EQ(error_of("[sim]\ndt = 0.001\ncontrol_period = 0.0015\n"),

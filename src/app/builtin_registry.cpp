@@ -2,7 +2,11 @@
 
 #include "cartpole/control/afotvsmc.h"
 #include "cartpole/control/aftsmc_do.h"
+#include "cartpole/control/lqr.h"
+#include "cartpole/control/pid.h"
 #include "cartpole/control/simple_controllers.h"
+#include "cartpole/control/smc.h"
+#include "cartpole/control/super_twisting.h"
 #include "cartpole/plant/analytic_plants.h"
 #include "cartpole/plant/bullet_plant.h"
 #include "cartpole/sim/disturbance.h"
@@ -20,6 +24,10 @@ Registry make_builtin_registry() {
   r.controllers.add(afotvsmc_entry());
   r.controllers.add(passive_entry());
   r.controllers.add(open_loop_entry());
+  r.controllers.add(lqr_entry());
+  r.controllers.add(pid_entry());
+  r.controllers.add(smc_entry());
+  r.controllers.add(super_twisting_entry());
 
   r.plants.add(paper_plant_entry());
   r.plants.add(exact_plant_entry());
