@@ -44,3 +44,15 @@ include(cmake/render.cmake)
 include(cmake/bullet.cmake)
 include(cmake/analysis.cmake)
 include(cmake/cli.cmake)
+
+if(CARTPOLE_BUILD_TESTS)
+  # The layers of docs/architecture.md: no include may run upward; the
+  # fixture, which has one that does, must be refused.
+  add_test(NAME Layers.NoIncludeRunsUpward
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+  add_test(NAME Layers.AnUpwardIncludeIsRefused
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/layering_fixture
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+  set_tests_properties(Layers.AnUpwardIncludeIsRefused PROPERTIES
+                       PASS_REGULAR_EXPRESSION "model/upward.h \\(model, layer 1\\) includes sim")
+endif()

@@ -1,0 +1,144 @@
+// The registries: every registered component parses, round-trips through
+// scenario.toml and runs; a controller defined only in this file, added to a
+// copy of the built-in registry, runs through run_scenario with its
+// telemetry as trajectory columns, without touching any other source file.
+#include <array>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole {
+namespace {
+
+// u = -gain theta_dot: a damper on the pole, with one signal.
+struct DamperParams {
+  double gain = 2.0;  // [N s/rad]
+};
+void describe_params(DamperParams& p, ParamVisitor& v) { v.real("gain", p.gain, kNonNegative, "N s/rad"); }
+
+class DamperController final : public Controller {
+ public:
+  explicit DamperController(const DamperParams& p) : p_(p) {}
+  static constexpr std::array<SignalSpec, 1> kSignals{{{"damping_force", "N", "-gain theta_dot"}}};
+  [[nodiscard]] std::string_view name() const override { return "test-damper"; }
+  void reset(const Observation&, const ReferenceSample&) override { last_ = 0.0; }
+  [[nodiscard]] double update(const Observation& obs, const ReferenceSample&, double) override {
+    last_ = -p_.gain * obs.theta_dot;
+    return last_;
+  }
+  [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
+  void telemetry(std::span<double> values) const override { values[0] = last_; }
+
+ private:
+  DamperParams p_;
+  double last_ = 0.0;
+};
+
+ControllerEntry damper_entry() {
+  ControllerEntry e;
+  e.name = "test-damper";
+  e.description = "a pole damper defined in a test";
+  e.params = ParamSet(DamperParams{});
+  e.signals.assign(DamperController::kSignals.begin(), DamperController::kSignals.end());
+  e.make = [](const ParamSet& p, const ControllerContext&) -> std::unique_ptr<Controller> {
+    return std::make_unique<DamperController>(p.get<DamperParams>());
+  };
+  return e;
+}
+
+std::shared_ptr<const Registry> registry_with_damper() {
+  Registry r = copy_builtin_registry();
+  r.controllers.add(damper_entry());
+  return std::make_shared<const Registry>(std::move(r));
+}
+
+TEST(Registry, ATestControllerRunsThroughRunScenarioWithItsSignalsAsColumns) {
+  Scenario s = parse_scenario(
+      "[sim]\nduration = 0.5\nplant = \"exact\"\n[controller]\nname = \"test-damper\"\n"
+      "[controller.test-damper]\ngain = 3.0\n",
+      "damper.toml", registry_with_damper());
+  const RunOutcome o = run_scenario(s);
+  ASSERT_EQ(o.result.status, RolloutStatus::kOk) << o.result.reason;
+  const std::vector<double>* force = o.result.trajectory.column_named("damping_force");
+  ASSERT_NE(force, nullptr);
+  const std::vector<double>& theta_dot = o.result.trajectory.column(Column::kThetaDotMeas);
+  for (std::size_t k = 0; k < force->size(); k += 50) EXPECT_DOUBLE_EQ((*force)[k], -3.0 * theta_dot[k]);
+  EXPECT_EQ(o.summary["controller"], "test-damper");
+  EXPECT_EQ(o.summary["gains"]["gain"], 3.0);
+  // The new table is part of the resolved scenario, and reads back.
+  const std::string toml = to_toml(o.scenario);
+  EXPECT_NE(toml.find("[controller.test-damper]\ngain = 3.0"), std::string::npos) << toml;
+  EXPECT_EQ(to_toml(parse_scenario(toml, "resolved.toml", registry_with_damper())), toml);
+}
+
+TEST(Registry, TheBuiltInRegistryDoesNotKnowTheTestController) {
+  try {
+    (void)parse_scenario("[controller]\nname = \"test-damper\"\n", "x.toml", builtin_registry());
+    FAIL() << "parsed an unregistered controller";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("x.toml: controller.name = \"test-damper\": must be one of \"aftsmc-do\"", 0),
+              0u)
+        << e.what();
+  }
+}
+
+// Every registered name selects, round-trips through scenario.toml and runs
+// a short rollout on the exact plant.
+template <class Entry, class Select>
+void expect_each_selectable(const ComponentList<Entry>& list, const std::string& key, Select select) {
+  for (const Entry& entry : list.entries()) {
+    Scenario s = default_scenario();
+    apply_override(s, key + "=" + entry.name);
+    EXPECT_EQ(select(s), entry.name);
+    const Scenario back = parse_scenario(to_toml(s), "resolved.toml", builtin_registry());
+    EXPECT_EQ(select(back), entry.name) << key;
+    apply_override(s, "sim.duration=0.05");
+    const RunOutcome o = run_scenario(s);
+    EXPECT_EQ(o.result.trajectory.rows(), 51u) << key << " = " << entry.name << ": " << o.result.reason;
+  }
+}
+
+TEST(Registry, EveryRegisteredNameParsesRoundTripsAndRuns) {
+  const Registry& r = *builtin_registry();
+  EXPECT_EQ(r.controllers.entries().size(), 8u);
+  expect_each_selectable(r.controllers, "controller.name", [](const Scenario& s) { return s.controller.name; });
+  expect_each_selectable(r.plants, "sim.plant", [](const Scenario& s) { return s.plant.name; });
+  expect_each_selectable(r.references, "reference.kind", [](const Scenario& s) { return s.reference.name; });
+  expect_each_selectable(r.disturbances, "disturbance.kind", [](const Scenario& s) { return s.disturbance.name; });
+}
+
+TEST(Registry, AnUnknownNameOrKeyListsTheRegisteredOnes) {
+  Scenario s = default_scenario();
+  try {
+    s.select_controller("mpc");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--controller mpc: must be one of \"aftsmc-do\", \"afotvsmc\", \"passive\", \"open-loop\", "
+              "\"lqr\", \"pid\", \"smc\", \"super-twisting\"");
+  }
+  try {
+    apply_override(s, "controller.smc.lamda=3");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set controller.smc.lamda=3: unknown key 'controller.smc.lamda'; "
+                                          "keys of [controller.smc] are ",
+                                          0),
+              0u)
+        << e.what();
+  }
+}
+
+TEST(Registry, ADuplicateNameIsRefused) {
+  Registry r = copy_builtin_registry();
+  EXPECT_THROW(r.controllers.add(r.controllers.entries().front()), std::logic_error);
+}
+
+}  // namespace
+}  // namespace cartpole
