@@ -13,6 +13,8 @@ add_executable(cartpole
   src/cli/fixed_time_command.cpp
   src/cli/compare_command.cpp
   src/cli/validate_command.cpp
+  src/cli/linearize_command.cpp
+  src/cli/list_command.cpp
   src/cli/render_after_run.cpp
 )
 target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_render_cli CLI11::CLI11)
@@ -22,14 +24,16 @@ if(CARTPOLE_BUILD_TESTS)
   add_executable(test_realism
     tests/test_realism.cpp
     tests/test_bullet_closed_loop.cpp
+    tests/test_baselines_bullet.cpp
     tests/test_closed_loop.cpp
     tests/test_scenario.cpp
+    tests/test_registry.cpp
   )
   target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
   gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)
 
-  add_executable(test_cli tests/test_cli.cpp)
-  target_link_libraries(test_cli PRIVATE cartpole_core GTest::gtest_main)
+  add_executable(test_cli tests/test_cli.cpp tests/test_linearize_cli.cpp tests/test_registry_cli.cpp)
+  target_link_libraries(test_cli PRIVATE cartpole_app GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE CARTPOLE_CLI_PATH="$<TARGET_FILE:cartpole>")
   add_dependencies(test_cli cartpole)
   gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)

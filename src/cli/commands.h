@@ -13,5 +13,7 @@ void add_merge_command(CLI::App& app, int& exit_code);
 void add_fixed_time_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
+void add_linearize_command(CLI::App& app, int& exit_code);
+void add_list_command(CLI::App& app, int& exit_code);
 
 }  // namespace cartpole::cli

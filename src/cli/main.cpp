@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   cartpole::cli::add_fixed_time_command(app, exit_code);
   cartpole::cli::add_compare_command(app, exit_code);
   cartpole::cli::add_validate_command(app, exit_code);
+  cartpole::cli::add_linearize_command(app, exit_code);
+  cartpole::cli::add_list_command(app, exit_code);
   cartpole::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
