@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cartpole/base/atomic_file.h"
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
@@ -74,8 +75,18 @@ CompareSet read_compare_set(const std::string& compare_dir) {
                                         d.at("engine_plant").get<std::string>(), d});
       }
     } else {
-      for (const std::string& c : set.controllers) {
-        if (set.find(c, "paper") && set.find(c, "bullet")) set.pairs.push_back(ComparePair{c, "paper", "bullet", nullptr});
+      // A compare.json without divergence: every model plant against the
+      // ground truth the registry names.
+      const Registry& registry = *builtin_registry();
+      for (const PlantEntry& engine : registry.plants.entries()) {
+        if (!engine.ground_truth) continue;
+        for (const std::string& c : set.controllers) {
+          for (const std::string& p : set.plants) {
+            if (p != engine.name && set.find(c, p) && set.find(c, engine.name)) {
+              set.pairs.push_back(ComparePair{c, p, engine.name, nullptr});
+            }
+          }
+        }
       }
     }
   } catch (const nlohmann::json::exception& e) {
@@ -91,18 +102,19 @@ std::string controller_label(const std::string& controller) {
 }
 
 std::string controller_colour(const std::string& controller, std::size_t order) {
-  if (controller == "aftsmc-do") return "#1f77b4";
-  if (controller == "afotvsmc") return "#d62728";
-  static constexpr const char* kOthers[] = {"#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
-  return kOthers[order % 5];
+  // A registered controller keeps its colour in every figure: the palette
+  // entry of its place in the registry; others take theirs in plot order.
+  static constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b",
+                                             "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#ff7f0e"};
+  constexpr std::size_t n = sizeof kPalette / sizeof kPalette[0];
+  const std::size_t index = builtin_registry()->controllers.index_of(controller);
+  return kPalette[(index != ComponentList<ControllerEntry>::npos ? index : order) % n];
 }
 
 std::string plant_label(const std::string& plant) {
-  if (plant == "paper") return "paper model (32)";
-  if (plant == "exact") return "exact rigid-body model";
-  if (plant == "bullet") return "Bullet engine";
-  if (plant == "double-integrator") return "double integrator";
-  return plant;
+  const Registry& registry = *builtin_registry();
+  const std::size_t index = registry.plants.index_of(plant);
+  return index != ComponentList<PlantEntry>::npos ? registry.plants.entries()[index].label : plant;
 }
 
 }  // namespace cartpole::analysis

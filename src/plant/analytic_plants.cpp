@@ -91,6 +91,7 @@ PlantEntry paper_plant_entry() {
   PlantEntry e;
   e.name = "paper";
   e.description = "RK4 of the paper's eq. (32) with its b(x): the paper's own simulation, no cart";
+  e.label = "paper model (32)";
   e.has_cart = false;
   e.make = [](const ParamSet&, const TruthSpec& truth) -> std::unique_ptr<Plant> {
     return std::make_unique<PaperPlant>(truth.params);
@@ -102,6 +103,7 @@ PlantEntry exact_plant_entry() {
   PlantEntry e;
   e.name = "exact";
   e.description = "RK4 of the exact rigid-body cart-pole equations, cart included";
+  e.label = "exact rigid-body model";
   e.make = [](const ParamSet&, const TruthSpec& truth) -> std::unique_ptr<Plant> {
     return std::make_unique<ExactPlant>(truth.params, truth.friction);
   };
@@ -112,6 +114,7 @@ PlantEntry double_integrator_plant_entry() {
   PlantEntry e;
   e.name = "double-integrator";
   e.description = "theta_ddot = u + Delta (f = 0, b = 1), where the fixed-time theory applies; no cart";
+  e.label = "double integrator";
   e.has_cart = false;
   e.make = [](const ParamSet&, const TruthSpec&) -> std::unique_ptr<Plant> {
     return std::make_unique<DoubleIntegratorPlant>();

@@ -154,6 +154,7 @@ PlantEntry bullet_plant_entry() {
   PlantEntry e;
   e.name = "bullet";
   e.description = "Bullet btMultiBody (prismatic cart, revolute pole), double precision: the ground truth";
+  e.label = "Bullet engine";
   e.params = ParamSet(BulletParams{});
   e.ground_truth = true;
   e.make = [](const ParamSet& params, const TruthSpec& truth) -> std::unique_ptr<Plant> {

@@ -17,6 +17,7 @@ namespace cartpole {
 struct PlantEntry {
   std::string name;         // e.g. "bullet"
   std::string description;  // one line
+  std::string label;        // for figure legends and reports, e.g. "Bullet engine"
   ParamSet params;          // the defaults; describes every key of [plant.<name>]
   bool has_cart = true;     // false for the 2-state plants (x, x_dot are NaN)
   bool ground_truth = false;  // the engine that model plants are compared against
