@@ -39,6 +39,7 @@ target_link_libraries(cartpole_render_cli PUBLIC cartpole_render CLI11::CLI11)
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_render
     tests/test_render_cli.cpp
+    tests/test_render_golden.cpp
     tests/test_render_options.cpp
     tests/test_render_osmesa.cpp
     tests/test_render_outputs.cpp
@@ -55,7 +56,8 @@ if(CARTPOLE_BUILD_TESTS)
   target_link_libraries(test_render_link_probe PRIVATE -lGL cartpole_render PkgConfig::OSMESA)
   add_dependencies(test_render test_render_link_probe)
   target_compile_definitions(test_render PRIVATE
-    CARTPOLE_RENDER_LINK_PROBE="$<TARGET_FILE:test_render_link_probe>")
+    CARTPOLE_RENDER_LINK_PROBE="$<TARGET_FILE:test_render_link_probe>"
+    CARTPOLE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
   gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 endif()
 
