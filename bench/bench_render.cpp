@@ -1,24 +1,37 @@
-// Frame rates of the render pipeline at 640x480 and 1280x720:
-//   RenderOnly      draw + read back (llvmpipe, 4x MSAA)
-//   RenderPngEncode draw + PNG encode on this thread (the raw encode cost)
-//   RenderPngFiles  draw + PngSequenceWriter (encode and write on worker threads)
-//   RenderVideo     draw + pipe to ffmpeg/libx264 (skipped without ffmpeg)
-// "fps" is frames per wall-clock second.
+// Frame rates of the render pipeline, each export against a floor timed in
+// the same run: ffmpeg encoding its own generated source (testsrc2) of the
+// same size with the same encoder settings.
+//   RenderOnly/W/H    draw + read back (llvmpipe)
+//   EncodePng/W/H     PNG encoding alone, on this thread, of one rendered frame
+//   PngExport/W/H     draw + PngSequenceWriter (encode and write on worker threads)
+//                     vs ffmpeg -c:v png at the same zlib level and filter
+//   VideoExport/W/H   draw + VideoWriter (ffmpeg/libx264 over a pipe)
+//                     vs ffmpeg -c:v libx264 with VideoWriter's encoder arguments
+// Counters: fps (frames per wall-clock second), floor_fps (ffmpeg's) and
+// ratio_vs_ffmpeg = fps / floor_fps.
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cartpole/render/png_sequence_writer.h"
 #include "cartpole/render/renderer.h"
+#include "cartpole/render/subprocess.h"
 #include "cartpole/render/video_writer.h"
-#include "cartpole/base/errors.h"
 
 namespace cartpole {
 namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kExportFrames = 240;  // frames per export run, ours and ffmpeg's
+constexpr double kFps = 60.0;
 
 SceneSetup setup_for(const benchmark::State& state) {
   SceneSetup setup;
@@ -38,8 +51,8 @@ SceneSetup setup_for(const benchmark::State& state) {
 // A moving, swinging cart-pole at frame k.
 FrameState frame_at(std::size_t k) {
   FrameState f;
-  f.t = static_cast<double>(k) / 60.0;
-  f.frame_step = 1.0 / 60.0;
+  f.t = static_cast<double>(k) / kFps;
+  f.frame_step = 1.0 / kFps;
   RunPose p;
   p.x = 0.5 * f.t * f.t;
   p.x_dot = f.t;
@@ -50,76 +63,127 @@ FrameState frame_at(std::size_t k) {
   return f;
 }
 
-std::string scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cartpole_bench_render_" + name);
-  std::filesystem::create_directories(dir);
-  return dir.string();
+// A fresh, empty folder under the temp dir, removed by the destructor.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(fs::temp_directory_path() / ("cartpole_bench_render_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  [[nodiscard]] std::string path() const { return path_.string(); }
+  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void set_rate(benchmark::State& state) {
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+std::string size_text(const benchmark::State& state) {
+  return std::to_string(state.range(0)) + "x" + std::to_string(state.range(1));
+}
+
+// Frames per second of ffmpeg encoding kExportFrames of testsrc2 with the
+// given output arguments; 0 if ffmpeg failed.
+double ffmpeg_floor_fps(const benchmark::State& state, const std::vector<std::string>& output) {
+  std::vector<std::string> argv = {
+      "ffmpeg", "-hide_banner", "-nostats", "-loglevel", "error", "-y", "-f", "lavfi", "-i",
+      "testsrc2=size=" + size_text(state) + ":rate=" + std::to_string(static_cast<int>(kFps)),
+      "-frames:v", std::to_string(kExportFrames)};
+  argv.insert(argv.end(), output.begin(), output.end());
+  const Clock::time_point start = Clock::now();
+  Subprocess ffmpeg(argv, SpawnOptions{});
+  if (ffmpeg.wait() != 0) return 0.0;
+  return kExportFrames / seconds_since(start);
+}
+
+void report(benchmark::State& state, double fps, double floor_fps) {
+  state.counters["fps"] = fps;
+  state.counters["floor_fps"] = floor_fps;
+  state.counters["ratio_vs_ffmpeg"] = floor_fps > 0.0 ? fps / floor_fps : 0.0;
 }
 
 void RenderOnly(benchmark::State& state) {
   const auto renderer = make_osmesa_renderer(setup_for(state));
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer->render(frame_at(k++)).rgb.data());
-  set_rate(state);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void RenderPngEncode(benchmark::State& state) {
-  const auto renderer = make_osmesa_renderer(setup_for(state));
-  std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(encode_png(renderer->render(frame_at(k++))).size());
-  set_rate(state);
+void EncodePng(benchmark::State& state) {
+  const Image frame = make_osmesa_renderer(setup_for(state))->render(frame_at(90));
+  std::size_t bytes = 0;
+  for (auto _ : state) bytes = encode_png(frame).size();
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["kB"] = static_cast<double>(bytes) / 1000.0;
 }
 
-void RenderPngFiles(benchmark::State& state) {
-  const auto renderer = make_osmesa_renderer(setup_for(state));
-  const std::string dir = scratch_dir("png");
+void PngExport(benchmark::State& state) {
   const int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  std::size_t k = 0;
-  {
-    PngSequenceWriter writer(dir, threads);
-    for (auto _ : state) {
-      writer.push(k + 1, renderer->render(frame_at(k)));
-      ++k;
+  const char* pred[] = {"none", "sub", "up", "avg", "paeth", "mixed"};
+  for (auto _ : state) {
+    double floor_fps = 0.0;
+    {
+      const ScratchDir dir("png_floor");
+      floor_fps = ffmpeg_floor_fps(
+          state, {"-c:v", "png", "-compression_level", std::to_string(kPngZlibLevel), "-pred",
+                  pred[kPngFilter < 0 ? 5 : kPngFilter], "-f", "image2",
+                  dir.file("frame_%06d.png")});
+    }
+    const ScratchDir dir("png");
+    const Clock::time_point start = Clock::now();
+    const auto renderer = make_osmesa_renderer(setup_for(state));
+    PngSequenceWriter writer(dir.path(), threads);
+    for (int k = 0; k < kExportFrames; ++k) {
+      writer.push(static_cast<std::size_t>(k) + 1, renderer->render(frame_at(static_cast<std::size_t>(k))));
     }
     writer.finish();  // inside the timing: the last frames are on disk
+    const double elapsed = seconds_since(start);
+    state.SetIterationTime(elapsed);
+    report(state, kExportFrames / elapsed, floor_fps);
   }
-  std::filesystem::remove_all(dir);
-  set_rate(state);
   state.counters["threads"] = threads;
 }
 
-void RenderVideo(benchmark::State& state) {
-  const auto renderer = make_osmesa_renderer(setup_for(state));
-  const std::string dir = scratch_dir("video");
+void VideoExport(benchmark::State& state) {
   VideoSettings settings;
   settings.width = static_cast<int>(state.range(0));
   settings.height = static_cast<int>(state.range(1));
-  std::unique_ptr<VideoWriter> video;
-  try {
-    video = std::make_unique<VideoWriter>(settings, dir + "/bench.mp4");
-  } catch (const InputError& e) {
-    state.SkipWithError(e.what());
-    for (auto _ : state) {
+  settings.fps = kFps;
+  for (auto _ : state) {
+    double floor_fps = 0.0;
+    {
+      const ScratchDir dir("video_floor");
+      floor_fps = ffmpeg_floor_fps(state, mp4_encoder_arguments(settings, dir.file("floor.mp4")));
     }
-    return;
+    const ScratchDir dir("video");
+    const Clock::time_point start = Clock::now();
+    const auto renderer = make_osmesa_renderer(setup_for(state));
+    VideoWriter video(settings, dir.file("bench.mp4"));
+    for (int k = 0; k < kExportFrames; ++k) video.write(renderer->render(frame_at(static_cast<std::size_t>(k))));
+    video.finish();
+    const double elapsed = seconds_since(start);
+    state.SetIterationTime(elapsed);
+    report(state, kExportFrames / elapsed, floor_fps);
   }
-  std::size_t k = 0;
-  for (auto _ : state) video->write(renderer->render(frame_at(k++)));
-  video->finish();
-  std::filesystem::remove_all(dir);
-  set_rate(state);
 }
 
-#define CARTPOLE_SIZES ->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime()
-BENCHMARK(RenderOnly) CARTPOLE_SIZES;
-BENCHMARK(RenderPngEncode) CARTPOLE_SIZES;
-BENCHMARK(RenderPngFiles) CARTPOLE_SIZES;
-BENCHMARK(RenderVideo) CARTPOLE_SIZES;
+#define CARTPOLE_SIZES ->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)
+BENCHMARK(RenderOnly) CARTPOLE_SIZES->UseRealTime();
+BENCHMARK(EncodePng) CARTPOLE_SIZES->UseRealTime();
+BENCHMARK(PngExport) CARTPOLE_SIZES->UseManualTime()->Iterations(1);
+BENCHMARK(VideoExport) CARTPOLE_SIZES->UseManualTime()->Iterations(1);
 
 }  // namespace
 }  // namespace cartpole

@@ -28,39 +28,33 @@ std::string log_tail(const std::string& path) {
 }
 
 std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const std::string& output) {
-  return {s.ffmpeg_program,
-          "-hide_banner",
-          "-nostats",
-          "-loglevel",
-          "error",
-          "-y",
-          "-f",
-          "rawvideo",
-          "-pixel_format",
-          "rgb24",
-          "-video_size",
-          std::to_string(s.width) + "x" + std::to_string(s.height),
-          "-framerate",
-          format_number(s.fps),
-          "-i",
-          "pipe:0",
-          "-an",
-          "-c:v",
-          "libx264",
-          "-preset",
-          "veryfast",
-          "-crf",
-          std::to_string(s.crf),
-          "-pix_fmt",
-          "yuv420p",
-          "-movflags",
-          "+faststart",
-          "-f",
-          "mp4",
-          output};
+  std::vector<std::string> argv = {s.ffmpeg_program,
+                                   "-hide_banner",
+                                   "-nostats",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pixel_format",
+                                   "rgb24",
+                                   "-video_size",
+                                   std::to_string(s.width) + "x" + std::to_string(s.height),
+                                   "-framerate",
+                                   format_number(s.fps),
+                                   "-i",
+                                   "pipe:0"};
+  const std::vector<std::string> encoder = mp4_encoder_arguments(s, output);
+  argv.insert(argv.end(), encoder.begin(), encoder.end());
+  return argv;
 }
 
 }  // namespace
+
+std::vector<std::string> mp4_encoder_arguments(const VideoSettings& s, const std::string& output) {
+  return {"-an",     "-c:v",    "libx264", "-preset",    "veryfast",   "-crf", std::to_string(s.crf),
+          "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",  output};
+}
 
 VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
     : settings_(settings),

@@ -20,6 +20,12 @@
 
 namespace cartpole {
 
+// How encode_png compresses, for a like-for-like comparison (the
+// benchmark's ffmpeg floor): the zlib level, and the PNG row filter (0 none,
+// 1 sub, 2 up, 3 average, 4 Paeth; -1 chosen per row, ffmpeg's "mixed").
+inline constexpr int kPngZlibLevel = 8;  // stb_image_write's default
+inline constexpr int kPngFilter = -1;    // stb_image_write's default
+
 // PNG file bytes of an RGB image.
 [[nodiscard]] std::string encode_png(const Image& image);
 // "frame_000042.png" for index 42 (1-based, as ffmpeg's image2 muxer expects).

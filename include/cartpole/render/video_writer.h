@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cartpole/render/image.h"
 #include "cartpole/render/subprocess.h"
@@ -24,6 +25,11 @@ struct VideoSettings {
   int crf = 18;       // x264 quality, 0..51 (lower is better)
   std::string ffmpeg_program = "ffmpeg";
 };
+
+// ffmpeg's output arguments for `settings`, from "-an" to `output`: the
+// encoder part of the command above, also used by the benchmark's floor.
+[[nodiscard]] std::vector<std::string> mp4_encoder_arguments(const VideoSettings& settings,
+                                                             const std::string& output);
 
 class VideoWriter {
  public:
