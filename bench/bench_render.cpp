@@ -2,7 +2,12 @@
 // the same run: ffmpeg encoding its own generated source (testsrc2) of the
 // same size with the same encoder settings.
 //   RenderOnly/W/H    draw + read back (llvmpipe)
-//   EncodePng/W/H     PNG encoding alone, on this thread, of one rendered frame
+//   EncodePng/W/H     encode_png alone (libpng, kPngZlibLevel, kPngFilter), on
+//                     this thread, of one rendered frame; beside it the same
+//                     frame through Debian's precompiled stb_image_write:
+//   EncodePngStbDefault/W/H      its defaults (own deflate at level 8, filter per row)
+//   EncodePngStbFixedFilter/W/H  kPngFilter forced (its deflate's fastest level is 5;
+//                     a zlib compressor needs STBIW_ZLIB_COMPRESS at compile time)
 //   PngExport/W/H     draw + PngSequenceWriter (encode and write on worker threads)
 //                     vs ffmpeg -c:v png at the same zlib level and filter
 //   VideoExport/W/H   draw + VideoWriter (ffmpeg/libx264 over a pipe)
@@ -19,6 +24,9 @@
 #include <thread>
 #include <vector>
 
+#include <stb_image_write.h>
+
+#include "cartpole/render/png_encode.h"
 #include "cartpole/render/png_sequence_writer.h"
 #include "cartpole/render/renderer.h"
 #include "cartpole/render/subprocess.h"
@@ -129,16 +137,47 @@ void EncodePng(benchmark::State& state) {
   state.counters["kB"] = static_cast<double>(bytes) / 1000.0;
 }
 
+void append_bytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                             static_cast<std::size_t>(size));
+}
+
+std::size_t encode_png_stb(const Image& image) {
+  std::string out;
+  stbi_write_png_to_func(append_bytes, &out, image.width, image.height, 3, image.rgb.data(),
+                         image.width * 3);
+  return out.size();
+}
+
+void EncodePngStb(benchmark::State& state, int filter, int level) {
+  const Image frame = make_osmesa_renderer(setup_for(state))->render(frame_at(90));
+  // libstb's settings are its globals: set for this benchmark, then restored.
+  const int saved_filter = stbi_write_force_png_filter;
+  const int saved_level = stbi_write_png_compression_level;
+  stbi_write_force_png_filter = filter;
+  stbi_write_png_compression_level = level;
+  std::size_t bytes = 0;
+  for (auto _ : state) bytes = encode_png_stb(frame);
+  stbi_write_force_png_filter = saved_filter;
+  stbi_write_png_compression_level = saved_level;
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["kB"] = static_cast<double>(bytes) / 1000.0;
+}
+
+void EncodePngStbDefault(benchmark::State& state) { EncodePngStb(state, -1, 8); }
+void EncodePngStbFixedFilter(benchmark::State& state) { EncodePngStb(state, kPngFilter, 5); }
+
 void PngExport(benchmark::State& state) {
   const int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  const char* pred[] = {"none", "sub", "up", "avg", "paeth", "mixed"};
+  const char* pred[] = {"none", "sub", "up", "avg", "paeth"};
   for (auto _ : state) {
     double floor_fps = 0.0;
     {
       const ScratchDir dir("png_floor");
       floor_fps = ffmpeg_floor_fps(
           state, {"-c:v", "png", "-compression_level", std::to_string(kPngZlibLevel), "-pred",
-                  pred[kPngFilter < 0 ? 5 : kPngFilter], "-f", "image2",
+                  pred[kPngFilter], "-f", "image2",
                   dir.file("frame_%06d.png")});
     }
     const ScratchDir dir("png");
@@ -182,6 +221,8 @@ void VideoExport(benchmark::State& state) {
 #define CARTPOLE_SIZES ->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)
 BENCHMARK(RenderOnly) CARTPOLE_SIZES->UseRealTime();
 BENCHMARK(EncodePng) CARTPOLE_SIZES->UseRealTime();
+BENCHMARK(EncodePngStbDefault) CARTPOLE_SIZES->UseRealTime();
+BENCHMARK(EncodePngStbFixedFilter) CARTPOLE_SIZES->UseRealTime();
 BENCHMARK(PngExport) CARTPOLE_SIZES->UseManualTime()->Iterations(1);
 BENCHMARK(VideoExport) CARTPOLE_SIZES->UseManualTime()->Iterations(1);
 

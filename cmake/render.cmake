@@ -1,5 +1,5 @@
 # cartpole_render: offscreen rendering of saved rollouts (OSMesa llvmpipe),
-# PNG frames (stb_image_write) and MP4 video (the ffmpeg program).
+# PNG frames (libpng) and MP4 video (the ffmpeg program).
 #
 # Link OSMesa only. libGL must not come before it on the link line: gl*
 # symbols would then bind to libGL's dispatcher, which has no context, and
@@ -7,6 +7,7 @@
 # keeps a probe program linked that way to prove the runtime check catches it).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
 
 add_library(cartpole_render STATIC
   src/render/camera.cpp
@@ -17,6 +18,7 @@ add_library(cartpole_render STATIC
   src/render/osmesa_context.cpp
   src/render/osmesa_renderer.cpp
   src/render/overlay_painter.cpp
+  src/render/png_encode.cpp
   src/render/png_sequence_writer.cpp
   src/render/render_options.cpp
   src/render/render_runs.cpp
@@ -28,7 +30,7 @@ add_library(cartpole_render STATIC
 )
 target_link_libraries(cartpole_render
   PUBLIC cartpole_core
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB Threads::Threads)
+  PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG Threads::Threads)
 
 # `cartpole render ...`: the CLI11 subcommand, kept apart so the library
 # does not depend on CLI11.
@@ -63,5 +65,5 @@ endif()
 
 if(CARTPOLE_BUILD_BENCH)
   add_executable(bench_render bench/bench_render.cpp)
-  target_link_libraries(bench_render PRIVATE cartpole_render benchmark::benchmark)
+  target_link_libraries(bench_render PRIVATE cartpole_render PkgConfig::STB benchmark::benchmark)
 endif()

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   libbullet-dev liburdfdom-dev
-  libosmesa6-dev libstb-dev
+  libosmesa6-dev libstb-dev libpng-dev
   ffmpeg gnuplot-nox
 )
 

@@ -6,31 +6,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include <stb_image_write.h>
-
 #include "cartpole/base/atomic_file.h"
 
 namespace cartpole {
-
-namespace {
-
-void append_bytes(void* context, void* data, int size) {
-  static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                             static_cast<std::size_t>(size));
-}
-
-}  // namespace
-
-std::string encode_png(const Image& image) {
-  std::string out;
-  out.reserve(image.rgb.size() / 4);
-  if (stbi_write_png_to_func(append_bytes, &out, image.width, image.height, 3, image.rgb.data(),
-                             image.width * 3) == 0) {
-    throw std::runtime_error("PNG encoding failed for a " + std::to_string(image.width) + "x" +
-                             std::to_string(image.height) + " image");
-  }
-  return out;
-}
 
 std::string frame_file_name(std::size_t index) {
   char name[32];

@@ -1,6 +1,5 @@
 #pragma once
-// PNG output. encode_png() is a pure function of the image (stb_image_write),
-// so the bytes of a frame never depend on threads or timing.
+// PNG frame sequences (the frames' bytes come from encode_png, png_encode.h).
 //
 // PngSequenceWriter: In: frames pushed in increasing index order from one
 // thread. Out: <dir>/frame_000001.png ... encoded on worker threads; each
@@ -17,17 +16,10 @@
 #include <vector>
 
 #include "cartpole/render/image.h"
+#include "cartpole/render/png_encode.h"
 
 namespace cartpole {
 
-// How encode_png compresses, for a like-for-like comparison (the
-// benchmark's ffmpeg floor): the zlib level, and the PNG row filter (0 none,
-// 1 sub, 2 up, 3 average, 4 Paeth; -1 chosen per row, ffmpeg's "mixed").
-inline constexpr int kPngZlibLevel = 8;  // stb_image_write's default
-inline constexpr int kPngFilter = -1;    // stb_image_write's default
-
-// PNG file bytes of an RGB image.
-[[nodiscard]] std::string encode_png(const Image& image);
 // "frame_000042.png" for index 42 (1-based, as ffmpeg's image2 muxer expects).
 [[nodiscard]] std::string frame_file_name(std::size_t index);
 
