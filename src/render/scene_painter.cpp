@@ -19,6 +19,8 @@ constexpr double kGroundBand = 5.0;      // band width [m]; bands alternate, per
 constexpr double kGroundExtent = 300.0;  // ground drawn to +-300 m around the camera
 constexpr double kGroundFar = 200.0;     // and 200 m behind the rail [m]
 constexpr double kRailTickSpacing = 0.5; // [m]
+constexpr int kBandTexels = 256;         // band texture width: one dark and one light band
+constexpr float kBandAlpha = 0.07F;      // darkening of the dark bands, before blur
 
 void colour(const Rgb& c, float alpha = 1.0F) { glColor4f(c.r, c.g, c.b, alpha); }
 
@@ -79,9 +81,33 @@ ScenePainter::ScenePainter(const SceneGeometry& geometry, const ShapeLibrary& sh
   // 640x480 frame ~20x slower (measured: 3.5 ms -> 70 ms); trilinear plus
   // the distance fog is enough for a ground seen at a grazing angle.
   glBindTexture(GL_TEXTURE_2D, 0);
+
+  glGenTextures(1, &band_texture_);
+  glBindTexture(GL_TEXTURE_1D, band_texture_);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  set_band_shade(kBandAlpha);
+  glBindTexture(GL_TEXTURE_1D, 0);
 }
 
-ScenePainter::~ScenePainter() { glDeleteTextures(1, &ground_texture_); }
+ScenePainter::~ScenePainter() {
+  glDeleteTextures(1, &band_texture_);
+  glDeleteTextures(1, &ground_texture_);
+}
+
+// (Re)fills the bound band texture when the bands' alpha changed.
+void ScenePainter::set_band_shade(float alpha) {
+  if (alpha == band_shade_) return;
+  band_shade_ = alpha;
+  const auto dark = static_cast<std::uint8_t>(std::lround((1.0F - alpha) * 255.0F));
+  std::vector<std::uint8_t> texels(kBandTexels, 255);
+  std::fill(texels.begin(), texels.begin() + kBandTexels / 2, dark);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE8, kBandTexels, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
+               texels.data());
+  glGenerateMipmap(GL_TEXTURE_1D);
+}
 
 void ScenePainter::begin(const View& view) {
   sky();
@@ -142,12 +168,10 @@ void ScenePainter::sky() {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
   glDisable(GL_FOG);
+  // Only the upper half: the level camera puts the horizon at mid-height,
+  // and below it the frame is cleared to the horizon colour.
   glBegin(GL_QUADS);
   colour(palette::kHorizon);
-  glVertex2f(0.0F, 0.0F);
-  glVertex2f(1.0F, 0.0F);
-  glVertex2f(1.0F, 0.5F);  // the level camera puts the horizon at mid-height
-  glVertex2f(0.0F, 0.5F);
   glVertex2f(0.0F, 0.5F);
   glVertex2f(1.0F, 0.5F);
   colour(palette::kSkyTop);
@@ -168,12 +192,37 @@ void ScenePainter::ground(const View& view) {
   // s = world x / tile, reduced by an integer to keep float precision.
   const double s_offset = view.camera_x / kGroundTile - std::floor(view.camera_x / kGroundTile);
 
+  // Unit 0: tile texture mixed with its mean colour, the weight of the
+  // texture (constant alpha) 1 - tile blur.
+  const float tile_blur = 1.0F - pattern_contrast(view.ground_blur, kGroundTile);
+  const GLfloat mean_colour[4] = {ground_mean_[0], ground_mean_[1], ground_mean_[2],
+                                  1.0F - tile_blur};
+  glActiveTexture(GL_TEXTURE0);
   glEnable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, ground_texture_);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_RGB, GL_TEXTURE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_RGB, GL_CONSTANT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_RGB, GL_CONSTANT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, mean_colour);
+  // Unit 1: bands, every other 5 m darker, fading with their 10 m period.
+  glActiveTexture(GL_TEXTURE1);
+  glEnable(GL_TEXTURE_1D);
+  glBindTexture(GL_TEXTURE_1D, band_texture_);
+  set_band_shade(kBandAlpha * pattern_contrast(view.ground_blur, 2.0 * kGroundBand));
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+
+  // s1 = world x / band period, reduced by an integer like s0.
+  const double period = 2.0 * kGroundBand;
+  const double band_offset = view.camera_x / period - std::floor(view.camera_x / period);
   glBegin(GL_QUADS);
   const auto vertex = [&](double x, double z) {
-    glTexCoord2d(x / kGroundTile + s_offset, z / kGroundTile);
+    glMultiTexCoord2d(GL_TEXTURE0, x / kGroundTile + s_offset, z / kGroundTile);
+    glMultiTexCoord1d(GL_TEXTURE1, x / period + band_offset);
     glVertex3d(x, 0.0, z);
   };
   vertex(x0, z1);
@@ -181,40 +230,13 @@ void ScenePainter::ground(const View& view) {
   vertex(x1, z0);
   vertex(x0, z0);
   glEnd();
+  glBindTexture(GL_TEXTURE_1D, 0);
+  glDisable(GL_TEXTURE_1D);
+  glActiveTexture(GL_TEXTURE0);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glBindTexture(GL_TEXTURE_2D, 0);
   glDisable(GL_TEXTURE_2D);
 
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  // Motion blur of the tile pattern: cover it with its own mean colour.
-  const float tile_blur = 1.0F - pattern_contrast(view.ground_blur, kGroundTile);
-  if (tile_blur > 0.0F) {
-    glColor4f(ground_mean_[0], ground_mean_[1], ground_mean_[2], tile_blur);
-    glBegin(GL_QUADS);
-    glVertex3d(x0, 0.0, z1);
-    glVertex3d(x1, 0.0, z1);
-    glVertex3d(x1, 0.0, z0);
-    glVertex3d(x0, 0.0, z0);
-    glEnd();
-  }
-  // Bands: every other 5 m slightly darker, fading with a 10 m period.
-  const float band_alpha = 0.07F * pattern_contrast(view.ground_blur, 2.0 * kGroundBand);
-  if (band_alpha > 0.0F) {
-    glColor4f(0.0F, 0.0F, 0.0F, band_alpha);
-    glBegin(GL_QUADS);
-    const double first = std::floor((view.camera_x + x0) / (2.0 * kGroundBand));
-    const double last = std::ceil((view.camera_x + x1) / (2.0 * kGroundBand));
-    for (double k = first; k <= last; k += 1.0) {
-      const double a = std::max(x0, k * 2.0 * kGroundBand - view.camera_x);
-      const double b = std::min(x1, k * 2.0 * kGroundBand + kGroundBand - view.camera_x);
-      if (b <= a) continue;
-      glVertex3d(a, 0.0, z1);
-      glVertex3d(b, 0.0, z1);
-      glVertex3d(b, 0.0, z0);
-      glVertex3d(a, 0.0, z0);
-    }
-    glEnd();
-  }
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);
