@@ -1,7 +1,6 @@
 #include "cartpole/render/offscreen_target.h"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -47,21 +46,16 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
          height);
   check_complete(samples_ > 0 ? "multisampled draw" : "draw");
 
-  if (samples_ > 0) {
-    glGenFramebuffers(1, &resolve_fbo_);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-    attach(renderbuffers_[2], GL_COLOR_ATTACHMENT0, GL_RGBA8, 0, width, height);
-    check_complete("resolve");
-  } else {
-    resolve_fbo_ = draw_fbo_;
-  }
-  scratch_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+  glGenFramebuffers(1, &resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  attach(renderbuffers_[2], GL_COLOR_ATTACHMENT0, GL_RGBA8, 0, width, height);
+  check_complete("resolve");
   bind();
 }
 
 OffscreenTarget::~OffscreenTarget() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (resolve_fbo_ != draw_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteFramebuffers(1, &resolve_fbo_);
   glDeleteFramebuffers(1, &draw_fbo_);
   glDeleteRenderbuffers(3, renderbuffers_);
 }
@@ -72,28 +66,22 @@ void OffscreenTarget::bind() {
 }
 
 void OffscreenTarget::read_rgb(Image& out) {
-  if (samples_ > 0) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-  }
+  // One blit resolves the samples and turns the picture upside down, so
+  // that glReadPixels, which writes GL's bottom row first, hands out the
+  // rows top-down straight into the image.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, height_, width_, 0, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, scratch_.data());
-  const GLenum error = glGetError();
-  if (error != GL_NO_ERROR) {
-    throw std::runtime_error(format_printf("glReadPixels failed (GL error 0x%04x)", error));
-  }
-
   out.width = width_;
   out.height = height_;
-  out.rgb.resize(scratch_.size());
-  const std::size_t row_bytes = static_cast<std::size_t>(width_) * 3;
-  for (int row = 0; row < height_; ++row) {  // GL row 0 is the bottom
-    std::memcpy(out.rgb.data() + static_cast<std::size_t>(row) * row_bytes,
-                scratch_.data() + static_cast<std::size_t>(height_ - 1 - row) * row_bytes,
-                row_bytes);
+  out.rgb.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data());
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    throw std::runtime_error(format_printf("read-back failed (GL error 0x%04x)", error));
   }
   bind();
 }

@@ -3,15 +3,12 @@
 // In: size [px] and MSAA samples (0 = none); needs a current GL context.
 // Out: read_rgb() fills an Image, rows top-down.
 //
-// With samples > 0 drawing goes to a multisampled FBO, which read_rgb()
-// resolves (glBlitFramebuffer) into a single-sample FBO and reads from
-// there. Verified traps (tests/test_render_osmesa.cpp): glReadPixels on a
-// multisampled FBO is GL_INVALID_OPERATION and returns nothing, and a blit
-// into OSMesa's own buffer silently yields black for an RGB buffer, so the
-// resolve target is always an FBO of ours.
-
-#include <cstdint>
-#include <vector>
+// Drawing goes to an FBO (multisampled when samples > 0), which read_rgb()
+// blits, resolving and flipping it in one go, into a single-sample FBO and
+// reads from there. Verified traps (tests/test_render_osmesa.cpp):
+// glReadPixels on a multisampled FBO is GL_INVALID_OPERATION and returns
+// nothing, and a blit into OSMesa's own buffer silently yields black for an
+// RGB buffer, so the resolve target is always an FBO of ours.
 
 #include "cartpole/render/image.h"
 
@@ -28,7 +25,7 @@ class OffscreenTarget {
 
   // Binds the draw framebuffer and sets the viewport to the whole target.
   void bind();
-  // Resolves (if multisampled), reads the pixels and flips them top-down.
+  // Resolves (if multisampled) and flips in one blit, then reads the pixels.
   void read_rgb(Image& out);
   [[nodiscard]] int samples() const { return samples_; }
 
@@ -37,9 +34,8 @@ class OffscreenTarget {
   int height_ = 0;
   int samples_ = 0;
   unsigned draw_fbo_ = 0;       // multisampled when samples_ > 0
-  unsigned resolve_fbo_ = 0;    // single-sample; equals draw_fbo_ when samples_ == 0
+  unsigned resolve_fbo_ = 0;    // single-sample, holds the picture upside down
   unsigned renderbuffers_[3] = {0, 0, 0};  // draw colour, draw depth, resolve colour
-  std::vector<std::uint8_t> scratch_;      // bottom-up rows from glReadPixels
 };
 
 }  // namespace cartpole
