@@ -10,6 +10,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(PNG REQUIRED)
 
 add_library(cartpole_render STATIC
+  src/render/async_stdin_writer.cpp
   src/render/camera.cpp
   src/render/frame_sampler.cpp
   src/render/gl_shapes.cpp

@@ -7,12 +7,17 @@
 #include <stdexcept>
 #include <utility>
 
+#include "async_stdin_writer.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
 
 namespace cartpole {
 
 namespace {
+
+// Frames handed to the sender thread and not yet written (one being
+// written, one waiting): how far rendering may run ahead of ffmpeg.
+constexpr std::size_t kFramesInFlight = 2;
 
 // The last few lines of ffmpeg's log, for an error message.
 std::string log_tail(const std::string& path) {
@@ -70,6 +75,7 @@ VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
   options.stderr_path = log_path_;
   try {
     ffmpeg_ = std::make_unique<Subprocess>(ffmpeg_arguments(settings_, tmp_path_), options);
+    sender_ = std::make_unique<AsyncStdinWriter>(*ffmpeg_, kFramesInFlight);
   } catch (const SpawnError& e) {
     std::remove(log_path_.c_str());
     if (e.code() == ENOENT) {
@@ -86,6 +92,7 @@ VideoWriter::~VideoWriter() {
 }
 
 void VideoWriter::discard() {
+  sender_.reset();
   if (ffmpeg_) {
     ffmpeg_->close_stdin();
     ffmpeg_->wait();
@@ -107,7 +114,8 @@ void VideoWriter::write(const Image& frame) {
   if (frame.width != settings_.width || frame.height != settings_.height) {
     throw std::logic_error("VideoWriter: frame size changed");
   }
-  if (!ffmpeg_->write_stdin(frame.rgb.data(), frame.rgb.size())) {
+  if (!sender_->push(frame.rgb.data(), frame.rgb.size())) {
+    sender_.reset();
     const int code = ffmpeg_->wait();
     fail("ffmpeg stopped reading frames after " + std::to_string(frames_) + " (exit code " +
          std::to_string(code) + ")");
@@ -117,7 +125,10 @@ void VideoWriter::write(const Image& frame) {
 
 void VideoWriter::finish() {
   if (finished_) return;
+  const bool sent = sender_->drain();
+  sender_.reset();
   const int code = ffmpeg_->wait();
+  if (!sent) fail("ffmpeg stopped reading frames (exit code " + std::to_string(code) + ")");
   if (code != 0) fail("ffmpeg failed with exit code " + std::to_string(code));
   ffmpeg_.reset();
   if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {

@@ -18,6 +18,8 @@
 
 namespace cartpole {
 
+class AsyncStdinWriter;
+
 struct VideoSettings {
   int width = 0;      // [px], even
   int height = 0;     // [px], even
@@ -41,8 +43,9 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Sends one frame. Throws std::runtime_error (with ffmpeg's log) if
-  // ffmpeg has stopped reading.
+  // Queues one frame (copied) for a thread that writes it to ffmpeg, so
+  // the caller can render the next one meanwhile. Throws
+  // std::runtime_error (with ffmpeg's log) if ffmpeg has stopped reading.
   void write(const Image& frame);
   // Ends the stream, waits for ffmpeg and renames the file into place.
   // Throws std::runtime_error with ffmpeg's log if it failed.
@@ -58,6 +61,7 @@ class VideoWriter {
   std::string tmp_path_;
   std::string log_path_;
   std::unique_ptr<Subprocess> ffmpeg_;
+  std::unique_ptr<AsyncStdinWriter> sender_;  // feeds ffmpeg_ from its own thread
   std::size_t frames_ = 0;
   bool finished_ = false;
 };

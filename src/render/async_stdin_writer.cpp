@@ -1,0 +1,75 @@
+#include "async_stdin_writer.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace cartpole {
+
+AsyncStdinWriter::AsyncStdinWriter(Subprocess& child, std::size_t depth)
+    : child_(child), depth_(std::max<std::size_t>(1, depth)), thread_([this] { work(); }) {}
+
+AsyncStdinWriter::~AsyncStdinWriter() {
+  {
+    std::lock_guard lock(mutex_);
+    queue_.clear();
+  }
+  join();
+}
+
+void AsyncStdinWriter::join() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+bool AsyncStdinWriter::push(const std::uint8_t* data, std::size_t size) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() + (in_flight_ ? 1 : 0) < depth_ || failed_; });
+  if (failed_ || stopping_) return false;
+  std::vector<std::uint8_t> buffer;
+  if (!spare_.empty()) {
+    buffer = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  lock.unlock();
+  buffer.assign(data, data + size);  // the copy runs outside the lock
+  lock.lock();
+  queue_.push_back(std::move(buffer));
+  lock.unlock();
+  changed_.notify_all();
+  return true;
+}
+
+bool AsyncStdinWriter::drain() {
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return (queue_.empty() && !in_flight_) || failed_; });
+  }
+  join();
+  std::lock_guard lock(mutex_);
+  return !failed_;
+}
+
+void AsyncStdinWriter::work() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return !queue_.empty() || stopping_; });
+    if (queue_.empty()) return;  // stopping, nothing left to write
+    std::vector<std::uint8_t> buffer = std::move(queue_.front());
+    queue_.pop_front();
+    in_flight_ = true;
+    lock.unlock();
+    const bool ok = child_.write_stdin(buffer.data(), buffer.size());
+    lock.lock();
+    in_flight_ = false;
+    failed_ = !ok;
+    if (ok && spare_.size() < depth_) spare_.push_back(std::move(buffer));
+    changed_.notify_all();
+    if (failed_) return;
+  }
+}
+
+}  // namespace cartpole

@@ -1,0 +1,55 @@
+#pragma once
+// AsyncStdinWriter: feeds a child's stdin from a thread of its own, so the
+// caller can render the next frame while the child (ffmpeg) takes the
+// previous one. In: byte buffers, in order; out: the same bytes, in order,
+// on the child's stdin. At most `depth` buffers are queued or being
+// written; push() blocks beyond.
+//
+// A write that fails (the child closed its stdin) stops the thread; push()
+// and drain() then return false, and the caller reads the child's log.
+
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "cartpole/render/subprocess.h"
+
+namespace cartpole {
+
+class AsyncStdinWriter {
+ public:
+  // `child` must outlive this object.
+  AsyncStdinWriter(Subprocess& child, std::size_t depth);
+  // Stops the thread; buffers still waiting are dropped (one being
+  // written is finished).
+  ~AsyncStdinWriter();
+  AsyncStdinWriter(const AsyncStdinWriter&) = delete;
+  AsyncStdinWriter& operator=(const AsyncStdinWriter&) = delete;
+
+  // Queues a copy of `size` bytes. False if an earlier write failed.
+  [[nodiscard]] bool push(const std::uint8_t* data, std::size_t size);
+  // Waits until everything queued is written and stops the thread. False
+  // if a write failed.
+  [[nodiscard]] bool drain();
+
+ private:
+  void work();
+  void join();
+
+  Subprocess& child_;
+  std::size_t depth_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::vector<std::uint8_t>> queue_;  // waiting to be written
+  std::vector<std::vector<std::uint8_t>> spare_;  // written buffers, reused by push()
+  bool in_flight_ = false;  // the thread is writing a buffer taken from queue_
+  bool failed_ = false;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace cartpole
