@@ -104,10 +104,12 @@ class OsmesaRenderer final : public Renderer {
   // Draws run `primary` (and, if `overlay_all`, every other run as a ghost).
   void draw_viewport(const Viewport& vp, const FrameState& frame, std::size_t primary,
                      bool overlay_all) {
+    // No depth clear here: render() cleared the whole target, and tiles do
+    // not overlap. (A depth-only clear of the depth-stencil buffer had to
+    // keep the stencil, a masked pass over every sample.)
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glScissor(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
-    glClear(GL_DEPTH_BUFFER_BIT);
 
     const RunPose& pose = frame.poses[primary];
     View view;
