@@ -28,6 +28,7 @@ add_library(cartpole_render STATIC
   src/render/scene_painter.cpp
   src/render/subprocess.cpp
   src/render/video_writer.cpp
+  src/render/yuv420.cpp
 )
 target_link_libraries(cartpole_render
   PUBLIC cartpole_core
@@ -49,6 +50,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_render_scene.cpp
     tests/test_render_support.cpp
     tests/test_render_text.cpp
+    tests/test_render_yuv.cpp
   )
   target_link_libraries(test_render PRIVATE cartpole_render_cli PkgConfig::OSMESA PkgConfig::STB
                                             GTest::gtest_main)

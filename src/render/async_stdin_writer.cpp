@@ -25,7 +25,7 @@ void AsyncStdinWriter::join() {
   if (thread_.joinable()) thread_.join();
 }
 
-bool AsyncStdinWriter::push(const std::uint8_t* data, std::size_t size) {
+bool AsyncStdinWriter::push(std::size_t size, const std::function<void(std::uint8_t*)>& fill) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() + (in_flight_ ? 1 : 0) < depth_ || failed_; });
   if (failed_ || stopping_) return false;
@@ -35,7 +35,8 @@ bool AsyncStdinWriter::push(const std::uint8_t* data, std::size_t size) {
     spare_.pop_back();
   }
   lock.unlock();
-  buffer.assign(data, data + size);  // the copy runs outside the lock
+  buffer.resize(size);
+  fill(buffer.data());  // outside the lock
   lock.lock();
   queue_.push_back(std::move(buffer));
   lock.unlock();

@@ -1,8 +1,8 @@
 #pragma once
 // AsyncStdinWriter: feeds a child's stdin from a thread of its own, so the
 // caller can render the next frame while the child (ffmpeg) takes the
-// previous one. In: byte buffers, in order; out: the same bytes, in order,
-// on the child's stdin. At most `depth` buffers are queued or being
+// previous one. In: byte buffers, filled by the caller, in order; out: the
+// same bytes, in order, on the child's stdin. At most `depth` buffers are queued or being
 // written; push() blocks beyond.
 //
 // A write that fails (the child closed its stdin) stops the thread; push()
@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -30,8 +31,10 @@ class AsyncStdinWriter {
   AsyncStdinWriter(const AsyncStdinWriter&) = delete;
   AsyncStdinWriter& operator=(const AsyncStdinWriter&) = delete;
 
-  // Queues a copy of `size` bytes. False if an earlier write failed.
-  [[nodiscard]] bool push(const std::uint8_t* data, std::size_t size);
+  // Queues `size` bytes that `fill` writes into the buffer it is given
+  // (a reused one, so no allocation per frame). False if an earlier write
+  // failed.
+  [[nodiscard]] bool push(std::size_t size, const std::function<void(std::uint8_t*)>& fill);
   // Waits until everything queued is written and stops the thread. False
   // if a write failed.
   [[nodiscard]] bool drain();

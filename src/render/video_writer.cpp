@@ -10,6 +10,7 @@
 #include "async_stdin_writer.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
+#include "yuv420.h"
 
 namespace cartpole {
 
@@ -42,7 +43,7 @@ std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const std::str
                                    "-f",
                                    "rawvideo",
                                    "-pixel_format",
-                                   "rgb24",
+                                   "yuv420p",
                                    "-video_size",
                                    std::to_string(s.width) + "x" + std::to_string(s.height),
                                    "-framerate",
@@ -114,7 +115,9 @@ void VideoWriter::write(const Image& frame) {
   if (frame.width != settings_.width || frame.height != settings_.height) {
     throw std::logic_error("VideoWriter: frame size changed");
   }
-  if (!sender_->push(frame.rgb.data(), frame.rgb.size())) {
+  const bool queued = sender_->push(yuv420_size(frame.width, frame.height),
+                                    [&](std::uint8_t* out) { rgb_to_yuv420(frame, out); });
+  if (!queued) {
     sender_.reset();
     const int code = ffmpeg_->wait();
     fail("ffmpeg stopped reading frames after " + std::to_string(frames_) + " (exit code " +

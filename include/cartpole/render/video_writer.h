@@ -5,7 +5,7 @@
 // failure the .tmp is removed and nothing appears at `path`.
 //
 // ffmpeg is started with an argument vector (posix_spawnp, no shell) as
-//   ffmpeg -f rawvideo -pixel_format rgb24 -video_size WxH -framerate F -i pipe:0
+//   ffmpeg -f rawvideo -pixel_format yuv420p -video_size WxH -framerate F -i pipe:0
 //          -c:v libx264 -preset veryfast -crf C -pix_fmt yuv420p -f mp4 <path>.tmp
 // and its stderr goes to "<path>.log", quoted in the error if it fails.
 
@@ -43,8 +43,9 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Queues one frame (copied) for a thread that writes it to ffmpeg, so
-  // the caller can render the next one meanwhile. Throws
+  // Converts one frame to yuv420p (BT.601, limited range, as ffmpeg would)
+  // and queues it for a thread that writes it to ffmpeg, so the caller can
+  // render the next one meanwhile. Throws
   // std::runtime_error (with ffmpeg's log) if ffmpeg has stopped reading.
   void write(const Image& frame);
   // Ends the stream, waits for ffmpeg and renames the file into place.
