@@ -19,7 +19,6 @@ constexpr double kGroundBand = 5.0;      // band width [m]; bands alternate, per
 constexpr double kGroundExtent = 300.0;  // ground drawn to +-300 m around the camera
 constexpr double kGroundFar = 200.0;     // and 200 m behind the rail [m]
 constexpr double kRailTickSpacing = 0.5; // [m]
-constexpr int kBandTexels = 256;         // band texture width: one dark and one light band
 constexpr float kBandAlpha = 0.07F;      // darkening of the dark bands, before blur
 
 void colour(const Rgb& c, float alpha = 1.0F) { glColor4f(c.r, c.g, c.b, alpha); }
@@ -81,33 +80,9 @@ ScenePainter::ScenePainter(const SceneGeometry& geometry, const ShapeLibrary& sh
   // 640x480 frame ~20x slower (measured: 3.5 ms -> 70 ms); trilinear plus
   // the distance fog is enough for a ground seen at a grazing angle.
   glBindTexture(GL_TEXTURE_2D, 0);
-
-  glGenTextures(1, &band_texture_);
-  glBindTexture(GL_TEXTURE_1D, band_texture_);
-  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  set_band_shade(kBandAlpha);
-  glBindTexture(GL_TEXTURE_1D, 0);
 }
 
-ScenePainter::~ScenePainter() {
-  glDeleteTextures(1, &band_texture_);
-  glDeleteTextures(1, &ground_texture_);
-}
-
-// (Re)fills the bound band texture when the bands' alpha changed.
-void ScenePainter::set_band_shade(float alpha) {
-  if (alpha == band_shade_) return;
-  band_shade_ = alpha;
-  const auto dark = static_cast<std::uint8_t>(std::lround((1.0F - alpha) * 255.0F));
-  std::vector<std::uint8_t> texels(kBandTexels, 255);
-  std::fill(texels.begin(), texels.begin() + kBandTexels / 2, dark);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE8, kBandTexels, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
-               texels.data());
-  glGenerateMipmap(GL_TEXTURE_1D);
-}
+ScenePainter::~ScenePainter() { glDeleteTextures(1, &ground_texture_); }
 
 void ScenePainter::begin(const View& view) {
   sky();
@@ -192,12 +167,13 @@ void ScenePainter::ground(const View& view) {
   // s = world x / tile, reduced by an integer to keep float precision.
   const double s_offset = view.camera_x / kGroundTile - std::floor(view.camera_x / kGroundTile);
 
-  // Unit 0: tile texture mixed with its mean colour, the weight of the
-  // texture (constant alpha) 1 - tile blur.
-  const float tile_blur = 1.0F - pattern_contrast(view.ground_blur, kGroundTile);
-  const GLfloat mean_colour[4] = {ground_mean_[0], ground_mean_[1], ground_mean_[2],
-                                  1.0F - tile_blur};
-  glActiveTexture(GL_TEXTURE0);
+  // out = shade * (w * texture + (1 - w) * mean), w = 1 - tile blur, shade
+  // = 1 on light bands and 1 - band alpha on dark ones, as one
+  // GL_INTERPOLATE per band kind: texture * P + K * (1 - P) with the
+  // primary colour P = shade * w and the constant K = shade * (1 - w) *
+  // mean / (1 - P).
+  const double w = pattern_contrast(view.ground_blur, kGroundTile);
+  const double band_alpha = kBandAlpha * pattern_contrast(view.ground_blur, 2.0 * kGroundBand);
   glEnable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, ground_texture_);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
@@ -206,33 +182,38 @@ void ScenePainter::ground(const View& view) {
   glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
   glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_RGB, GL_CONSTANT);
   glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
-  glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_RGB, GL_CONSTANT);
-  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
-  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, mean_colour);
-  // Unit 1: bands, every other 5 m darker, fading with their 10 m period.
-  glActiveTexture(GL_TEXTURE1);
-  glEnable(GL_TEXTURE_1D);
-  glBindTexture(GL_TEXTURE_1D, band_texture_);
-  set_band_shade(kBandAlpha * pattern_contrast(view.ground_blur, 2.0 * kGroundBand));
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-
-  // s1 = world x / band period, reduced by an integer like s0.
-  const double period = 2.0 * kGroundBand;
-  const double band_offset = view.camera_x / period - std::floor(view.camera_x / period);
-  glBegin(GL_QUADS);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_RGB, GL_PRIMARY_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_COLOR);
   const auto vertex = [&](double x, double z) {
-    glMultiTexCoord2d(GL_TEXTURE0, x / kGroundTile + s_offset, z / kGroundTile);
-    glMultiTexCoord1d(GL_TEXTURE1, x / period + band_offset);
+    glTexCoord2d(x / kGroundTile + s_offset, z / kGroundTile);
     glVertex3d(x, 0.0, z);
   };
-  vertex(x0, z1);
-  vertex(x1, z1);
-  vertex(x1, z0);
-  vertex(x0, z0);
-  glEnd();
-  glBindTexture(GL_TEXTURE_1D, 0);
-  glDisable(GL_TEXTURE_1D);
-  glActiveTexture(GL_TEXTURE0);
+  // Bands of kGroundBand [m] in world x; even ones are dark.
+  const double first = std::floor((view.camera_x + x0) / kGroundBand);
+  const double last = std::ceil((view.camera_x + x1) / kGroundBand);
+  for (const bool dark : {false, true}) {
+    const double shade = dark ? 1.0 - band_alpha : 1.0;
+    const double p = shade * w;
+    const double k = p < 1.0 ? shade * (1.0 - w) / (1.0 - p) : 0.0;
+    const GLfloat constant[4] = {static_cast<GLfloat>(k * ground_mean_[0]),
+                                 static_cast<GLfloat>(k * ground_mean_[1]),
+                                 static_cast<GLfloat>(k * ground_mean_[2]), 1.0F};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
+    const auto grey = static_cast<GLfloat>(p);
+    glColor4f(grey, grey, grey, 1.0F);
+    glBegin(GL_QUADS);
+    for (double band = first; band < last; band += 1.0) {
+      if ((std::fmod(std::fabs(band), 2.0) < 0.5) != dark) continue;
+      const double a = std::max(x0, band * kGroundBand - view.camera_x);
+      const double b = std::min(x1, (band + 1.0) * kGroundBand - view.camera_x);
+      if (b <= a) continue;
+      vertex(a, z1);
+      vertex(b, z1);
+      vertex(b, z0);
+      vertex(a, z0);
+    }
+    glEnd();
+  }
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glBindTexture(GL_TEXTURE_2D, 0);
   glDisable(GL_TEXTURE_2D);

@@ -13,10 +13,11 @@
 // each pattern fades by its exposure blur, as a box filter over the
 // exposure would: contrast * clamp(1 - blur / period, 0, 1).
 //
-// The ground is one textured pass (on llvmpipe, with 4x MSAA, every pass
-// over half the frame costs ~1 ms at 640x480): unit 0 mixes the tile
-// texture with its mean colour by the tile blur, unit 1 multiplies by the
-// band texture. That equals the former three passes (texture, mean colour
+// The ground is one pass with one texture (on llvmpipe every pass over half
+// the frame, and every texture sampled there, costs ~1 ms at 640x480): the
+// texture environment mixes the tile texture with its mean colour by the
+// tile blur and darkens the dark bands, drawn as strips with their own
+// constants. That equals the former three passes (texture, mean colour
 // blended over it, black bands blended over that), fog included, since
 // the fog is linear in the colour.
 
@@ -70,12 +71,8 @@ class ScenePainter {
 
   SceneGeometry g_;
   const ShapeLibrary& shapes_;
-  void set_band_shade(float alpha);
-
   unsigned ground_texture_ = 0;
   float ground_mean_[3] = {0.0F, 0.0F, 0.0F};  // average colour of the ground texture
-  unsigned band_texture_ = 0;  // 1-D, one band period: 1 - alpha in the dark half, 1 in the other
-  float band_shade_ = -1.0F;   // the alpha band_texture_ holds (-1: not uploaded yet)
   double blur_ = 0.0;  // distance the current cart rolls during one exposure [m]
 };
 
