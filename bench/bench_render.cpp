@@ -13,7 +13,8 @@
 //   VideoExport/W/H   draw + VideoWriter (ffmpeg/libx264 over a pipe)
 //                     vs ffmpeg -c:v libx264 with VideoWriter's encoder arguments
 // Counters: fps (frames per wall-clock second), floor_fps (ffmpeg's) and
-// ratio_vs_ffmpeg = fps / floor_fps.
+// ratio_vs_ffmpeg = fps / floor_fps. Without ffmpeg on PATH the exports are
+// skipped.
 
 #include <benchmark/benchmark.h>
 
@@ -173,12 +174,14 @@ void PngExport(benchmark::State& state) {
   const char* pred[] = {"none", "sub", "up", "avg", "paeth"};
   for (auto _ : state) {
     double floor_fps = 0.0;
-    {
+    try {
       const ScratchDir dir("png_floor");
       floor_fps = ffmpeg_floor_fps(
           state, {"-c:v", "png", "-compression_level", std::to_string(kPngZlibLevel), "-pred",
-                  pred[kPngFilter], "-f", "image2",
-                  dir.file("frame_%06d.png")});
+                  pred[kPngFilter], "-f", "image2", dir.file("frame_%06d.png")});
+    } catch (const SpawnError& e) {
+      state.SkipWithError(e.what());
+      break;
     }
     const ScratchDir dir("png");
     const Clock::time_point start = Clock::now();
@@ -202,9 +205,12 @@ void VideoExport(benchmark::State& state) {
   settings.fps = kFps;
   for (auto _ : state) {
     double floor_fps = 0.0;
-    {
+    try {
       const ScratchDir dir("video_floor");
       floor_fps = ffmpeg_floor_fps(state, mp4_encoder_arguments(settings, dir.file("floor.mp4")));
+    } catch (const SpawnError& e) {
+      state.SkipWithError(e.what());
+      break;
     }
     const ScratchDir dir("video");
     const Clock::time_point start = Clock::now();
