@@ -1,5 +1,5 @@
 # cartpole_render: offscreen rendering of saved rollouts (OSMesa llvmpipe),
-# PNG frames (stb_image_write) and MP4 video (the ffmpeg program).
+# PNG frames (libpng) and MP4 video (the ffmpeg program).
 #
 # Link OSMesa only. libGL must not come before it on the link line: gl*
 # symbols would then bind to libGL's dispatcher, which has no context, and
@@ -7,8 +7,10 @@
 # keeps a probe program linked that way to prove the runtime check catches it).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
 
 add_library(cartpole_render STATIC
+  src/render/async_stdin_writer.cpp
   src/render/camera.cpp
   src/render/frame_sampler.cpp
   src/render/gl_shapes.cpp
@@ -17,6 +19,7 @@ add_library(cartpole_render STATIC
   src/render/osmesa_context.cpp
   src/render/osmesa_renderer.cpp
   src/render/overlay_painter.cpp
+  src/render/png_encode.cpp
   src/render/png_sequence_writer.cpp
   src/render/render_options.cpp
   src/render/render_runs.cpp
@@ -25,10 +28,11 @@ add_library(cartpole_render STATIC
   src/render/scene_painter.cpp
   src/render/subprocess.cpp
   src/render/video_writer.cpp
+  src/render/yuv420.cpp
 )
 target_link_libraries(cartpole_render
   PUBLIC cartpole_core
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB Threads::Threads)
+  PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG Threads::Threads)
 
 # `cartpole render ...`: the CLI11 subcommand, kept apart so the library
 # does not depend on CLI11.
@@ -39,12 +43,14 @@ target_link_libraries(cartpole_render_cli PUBLIC cartpole_render CLI11::CLI11)
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_render
     tests/test_render_cli.cpp
+    tests/test_render_golden.cpp
     tests/test_render_options.cpp
     tests/test_render_osmesa.cpp
     tests/test_render_outputs.cpp
     tests/test_render_scene.cpp
     tests/test_render_support.cpp
     tests/test_render_text.cpp
+    tests/test_render_yuv.cpp
   )
   target_link_libraries(test_render PRIVATE cartpole_render_cli PkgConfig::OSMESA PkgConfig::STB
                                             GTest::gtest_main)
@@ -55,11 +61,12 @@ if(CARTPOLE_BUILD_TESTS)
   target_link_libraries(test_render_link_probe PRIVATE -lGL cartpole_render PkgConfig::OSMESA)
   add_dependencies(test_render test_render_link_probe)
   target_compile_definitions(test_render PRIVATE
-    CARTPOLE_RENDER_LINK_PROBE="$<TARGET_FILE:test_render_link_probe>")
+    CARTPOLE_RENDER_LINK_PROBE="$<TARGET_FILE:test_render_link_probe>"
+    CARTPOLE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
   gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 endif()
 
 if(CARTPOLE_BUILD_BENCH)
   add_executable(bench_render bench/bench_render.cpp)
-  target_link_libraries(bench_render PRIVATE cartpole_render benchmark::benchmark)
+  target_link_libraries(bench_render PRIVATE cartpole_render PkgConfig::STB benchmark::benchmark)
 endif()

@@ -19,6 +19,7 @@ constexpr double kGroundBand = 5.0;      // band width [m]; bands alternate, per
 constexpr double kGroundExtent = 300.0;  // ground drawn to +-300 m around the camera
 constexpr double kGroundFar = 200.0;     // and 200 m behind the rail [m]
 constexpr double kRailTickSpacing = 0.5; // [m]
+constexpr float kBandAlpha = 0.07F;      // darkening of the dark bands, before blur
 
 void colour(const Rgb& c, float alpha = 1.0F) { glColor4f(c.r, c.g, c.b, alpha); }
 
@@ -142,12 +143,10 @@ void ScenePainter::sky() {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
   glDisable(GL_FOG);
+  // Only the upper half: the level camera puts the horizon at mid-height,
+  // and below it the frame is cleared to the horizon colour.
   glBegin(GL_QUADS);
   colour(palette::kHorizon);
-  glVertex2f(0.0F, 0.0F);
-  glVertex2f(1.0F, 0.0F);
-  glVertex2f(1.0F, 0.5F);  // the level camera puts the horizon at mid-height
-  glVertex2f(0.0F, 0.5F);
   glVertex2f(0.0F, 0.5F);
   glVertex2f(1.0F, 0.5F);
   colour(palette::kSkyTop);
@@ -168,53 +167,57 @@ void ScenePainter::ground(const View& view) {
   // s = world x / tile, reduced by an integer to keep float precision.
   const double s_offset = view.camera_x / kGroundTile - std::floor(view.camera_x / kGroundTile);
 
+  // out = shade * (w * texture + (1 - w) * mean), w = 1 - tile blur, shade
+  // = 1 on light bands and 1 - band alpha on dark ones, as one
+  // GL_INTERPOLATE per band kind: texture * P + K * (1 - P) with the
+  // primary colour P = shade * w and the constant K = shade * (1 - w) *
+  // mean / (1 - P).
+  const double w = pattern_contrast(view.ground_blur, kGroundTile);
+  const double band_alpha = kBandAlpha * pattern_contrast(view.ground_blur, 2.0 * kGroundBand);
   glEnable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, ground_texture_);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  glBegin(GL_QUADS);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_RGB, GL_TEXTURE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_RGB, GL_CONSTANT);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_RGB, GL_PRIMARY_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_COLOR);
   const auto vertex = [&](double x, double z) {
     glTexCoord2d(x / kGroundTile + s_offset, z / kGroundTile);
     glVertex3d(x, 0.0, z);
   };
-  vertex(x0, z1);
-  vertex(x1, z1);
-  vertex(x1, z0);
-  vertex(x0, z0);
-  glEnd();
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glDisable(GL_TEXTURE_2D);
-
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  // Motion blur of the tile pattern: cover it with its own mean colour.
-  const float tile_blur = 1.0F - pattern_contrast(view.ground_blur, kGroundTile);
-  if (tile_blur > 0.0F) {
-    glColor4f(ground_mean_[0], ground_mean_[1], ground_mean_[2], tile_blur);
+  // Bands of kGroundBand [m] in world x; even ones are dark.
+  const double first = std::floor((view.camera_x + x0) / kGroundBand);
+  const double last = std::ceil((view.camera_x + x1) / kGroundBand);
+  for (const bool dark : {false, true}) {
+    const double shade = dark ? 1.0 - band_alpha : 1.0;
+    const double p = shade * w;
+    const double k = p < 1.0 ? shade * (1.0 - w) / (1.0 - p) : 0.0;
+    const GLfloat constant[4] = {static_cast<GLfloat>(k * ground_mean_[0]),
+                                 static_cast<GLfloat>(k * ground_mean_[1]),
+                                 static_cast<GLfloat>(k * ground_mean_[2]), 1.0F};
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
+    const auto grey = static_cast<GLfloat>(p);
+    glColor4f(grey, grey, grey, 1.0F);
     glBegin(GL_QUADS);
-    glVertex3d(x0, 0.0, z1);
-    glVertex3d(x1, 0.0, z1);
-    glVertex3d(x1, 0.0, z0);
-    glVertex3d(x0, 0.0, z0);
-    glEnd();
-  }
-  // Bands: every other 5 m slightly darker, fading with a 10 m period.
-  const float band_alpha = 0.07F * pattern_contrast(view.ground_blur, 2.0 * kGroundBand);
-  if (band_alpha > 0.0F) {
-    glColor4f(0.0F, 0.0F, 0.0F, band_alpha);
-    glBegin(GL_QUADS);
-    const double first = std::floor((view.camera_x + x0) / (2.0 * kGroundBand));
-    const double last = std::ceil((view.camera_x + x1) / (2.0 * kGroundBand));
-    for (double k = first; k <= last; k += 1.0) {
-      const double a = std::max(x0, k * 2.0 * kGroundBand - view.camera_x);
-      const double b = std::min(x1, k * 2.0 * kGroundBand + kGroundBand - view.camera_x);
+    for (double band = first; band < last; band += 1.0) {
+      if ((std::fmod(std::fabs(band), 2.0) < 0.5) != dark) continue;
+      const double a = std::max(x0, band * kGroundBand - view.camera_x);
+      const double b = std::min(x1, (band + 1.0) * kGroundBand - view.camera_x);
       if (b <= a) continue;
-      glVertex3d(a, 0.0, z1);
-      glVertex3d(b, 0.0, z1);
-      glVertex3d(b, 0.0, z0);
-      glVertex3d(a, 0.0, z0);
+      vertex(a, z1);
+      vertex(b, z1);
+      vertex(b, z0);
+      vertex(a, z0);
     }
     glEnd();
   }
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glDisable(GL_TEXTURE_2D);
+
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);

@@ -12,6 +12,14 @@
 // frame of the pattern would alias (it can even seem to move backwards), so
 // each pattern fades by its exposure blur, as a box filter over the
 // exposure would: contrast * clamp(1 - blur / period, 0, 1).
+//
+// The ground is one pass with one texture (on llvmpipe every pass over half
+// the frame, and every texture sampled there, costs ~1 ms at 640x480): the
+// texture environment mixes the tile texture with its mean colour by the
+// tile blur and darkens the dark bands, drawn as strips with their own
+// constants. That equals the former three passes (texture, mean colour
+// blended over it, black bands blended over that), fog included, since
+// the fog is linear in the colour.
 
 #include "cartpole/render/camera.h"
 #include "cartpole/render/frame_sampler.h"

@@ -7,12 +7,18 @@
 #include <stdexcept>
 #include <utility>
 
+#include "async_stdin_writer.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
+#include "yuv420.h"
 
 namespace cartpole {
 
 namespace {
+
+// Frames handed to the sender thread and not yet written (one being
+// written, one waiting): how far rendering may run ahead of ffmpeg.
+constexpr std::size_t kFramesInFlight = 2;
 
 // The last few lines of ffmpeg's log, for an error message.
 std::string log_tail(const std::string& path) {
@@ -28,39 +34,33 @@ std::string log_tail(const std::string& path) {
 }
 
 std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const std::string& output) {
-  return {s.ffmpeg_program,
-          "-hide_banner",
-          "-nostats",
-          "-loglevel",
-          "error",
-          "-y",
-          "-f",
-          "rawvideo",
-          "-pixel_format",
-          "rgb24",
-          "-video_size",
-          std::to_string(s.width) + "x" + std::to_string(s.height),
-          "-framerate",
-          format_number(s.fps),
-          "-i",
-          "pipe:0",
-          "-an",
-          "-c:v",
-          "libx264",
-          "-preset",
-          "veryfast",
-          "-crf",
-          std::to_string(s.crf),
-          "-pix_fmt",
-          "yuv420p",
-          "-movflags",
-          "+faststart",
-          "-f",
-          "mp4",
-          output};
+  std::vector<std::string> argv = {s.ffmpeg_program,
+                                   "-hide_banner",
+                                   "-nostats",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pixel_format",
+                                   "yuv420p",
+                                   "-video_size",
+                                   std::to_string(s.width) + "x" + std::to_string(s.height),
+                                   "-framerate",
+                                   format_number(s.fps),
+                                   "-i",
+                                   "pipe:0"};
+  const std::vector<std::string> encoder = mp4_encoder_arguments(s, output);
+  argv.insert(argv.end(), encoder.begin(), encoder.end());
+  return argv;
 }
 
 }  // namespace
+
+std::vector<std::string> mp4_encoder_arguments(const VideoSettings& s, const std::string& output) {
+  return {"-an",     "-c:v",    "libx264", "-preset",    "veryfast",   "-crf", std::to_string(s.crf),
+          "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",  output};
+}
 
 VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
     : settings_(settings),
@@ -76,6 +76,7 @@ VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
   options.stderr_path = log_path_;
   try {
     ffmpeg_ = std::make_unique<Subprocess>(ffmpeg_arguments(settings_, tmp_path_), options);
+    sender_ = std::make_unique<AsyncStdinWriter>(*ffmpeg_, kFramesInFlight);
   } catch (const SpawnError& e) {
     std::remove(log_path_.c_str());
     if (e.code() == ENOENT) {
@@ -92,6 +93,7 @@ VideoWriter::~VideoWriter() {
 }
 
 void VideoWriter::discard() {
+  sender_.reset();
   if (ffmpeg_) {
     ffmpeg_->close_stdin();
     ffmpeg_->wait();
@@ -113,7 +115,10 @@ void VideoWriter::write(const Image& frame) {
   if (frame.width != settings_.width || frame.height != settings_.height) {
     throw std::logic_error("VideoWriter: frame size changed");
   }
-  if (!ffmpeg_->write_stdin(frame.rgb.data(), frame.rgb.size())) {
+  const bool queued = sender_->push(yuv420_size(frame.width, frame.height),
+                                    [&](std::uint8_t* out) { rgb_to_yuv420(frame, out); });
+  if (!queued) {
+    sender_.reset();
     const int code = ffmpeg_->wait();
     fail("ffmpeg stopped reading frames after " + std::to_string(frames_) + " (exit code " +
          std::to_string(code) + ")");
@@ -123,7 +128,10 @@ void VideoWriter::write(const Image& frame) {
 
 void VideoWriter::finish() {
   if (finished_) return;
+  const bool sent = sender_->drain();
+  sender_.reset();
   const int code = ffmpeg_->wait();
+  if (!sent) fail("ffmpeg stopped reading frames (exit code " + std::to_string(code) + ")");
   if (code != 0) fail("ffmpeg failed with exit code " + std::to_string(code));
   ffmpeg_.reset();
   if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {

@@ -1,6 +1,5 @@
 #pragma once
-// PNG output. encode_png() is a pure function of the image (stb_image_write),
-// so the bytes of a frame never depend on threads or timing.
+// PNG frame sequences (the frames' bytes come from encode_png, png_encode.h).
 //
 // PngSequenceWriter: In: frames pushed in increasing index order from one
 // thread. Out: <dir>/frame_000001.png ... encoded on worker threads; each
@@ -17,11 +16,10 @@
 #include <vector>
 
 #include "cartpole/render/image.h"
+#include "cartpole/render/png_encode.h"
 
 namespace cartpole {
 
-// PNG file bytes of an RGB image.
-[[nodiscard]] std::string encode_png(const Image& image);
 // "frame_000042.png" for index 42 (1-based, as ffmpeg's image2 muxer expects).
 [[nodiscard]] std::string frame_file_name(std::size_t index);
 

@@ -5,17 +5,20 @@
 // failure the .tmp is removed and nothing appears at `path`.
 //
 // ffmpeg is started with an argument vector (posix_spawnp, no shell) as
-//   ffmpeg -f rawvideo -pixel_format rgb24 -video_size WxH -framerate F -i pipe:0
+//   ffmpeg -f rawvideo -pixel_format yuv420p -video_size WxH -framerate F -i pipe:0
 //          -c:v libx264 -preset veryfast -crf C -pix_fmt yuv420p -f mp4 <path>.tmp
 // and its stderr goes to "<path>.log", quoted in the error if it fails.
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cartpole/render/image.h"
 #include "cartpole/render/subprocess.h"
 
 namespace cartpole {
+
+class AsyncStdinWriter;
 
 struct VideoSettings {
   int width = 0;      // [px], even
@@ -24,6 +27,11 @@ struct VideoSettings {
   int crf = 18;       // x264 quality, 0..51 (lower is better)
   std::string ffmpeg_program = "ffmpeg";
 };
+
+// ffmpeg's output arguments for `settings`, from "-an" to `output`: the
+// encoder part of the command above, also used by the benchmark's floor.
+[[nodiscard]] std::vector<std::string> mp4_encoder_arguments(const VideoSettings& settings,
+                                                             const std::string& output);
 
 class VideoWriter {
  public:
@@ -35,8 +43,10 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Sends one frame. Throws std::runtime_error (with ffmpeg's log) if
-  // ffmpeg has stopped reading.
+  // Converts one frame to yuv420p (BT.601, limited range, as ffmpeg would)
+  // and queues it for a thread that writes it to ffmpeg, so the caller can
+  // render the next one meanwhile. Throws
+  // std::runtime_error (with ffmpeg's log) if ffmpeg has stopped reading.
   void write(const Image& frame);
   // Ends the stream, waits for ffmpeg and renames the file into place.
   // Throws std::runtime_error with ffmpeg's log if it failed.
@@ -52,6 +62,7 @@ class VideoWriter {
   std::string tmp_path_;
   std::string log_path_;
   std::unique_ptr<Subprocess> ffmpeg_;
+  std::unique_ptr<AsyncStdinWriter> sender_;  // feeds ffmpeg_ from its own thread
   std::size_t frames_ = 0;
   bool finished_ = false;
 };
