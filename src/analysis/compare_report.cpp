@@ -13,6 +13,7 @@
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
+#include "cartpole/base/toml_nesting.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory.h"
 #include "cartpole/base/number_format.h"
@@ -223,7 +224,9 @@ std::string compare_report_markdown(const std::string& compare_dir) {
     source = r->dir + "/scenario.toml";
     const std::string path = r->run_dir + "/scenario.toml";
     try {
-      scenario = toml::parse(read_file(path), path);
+      const std::string text = read_file(path);
+      check_toml_nesting(text, path);
+      scenario = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
       throw InputError(path + ": TOML syntax error: " + std::string(e.description()));
     }

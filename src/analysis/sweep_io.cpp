@@ -86,7 +86,7 @@ SweepTable read_sweep_dir(const std::string& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(json_path + ": not a sweep.json: " + e.what());
   }
-  const std::string text = read_file(csv_path);
+  const std::string text = read_file(csv_path, kMaxDataInputBytes);
   std::size_t line_no = 0;
   std::size_t start = 0;
   SweepColumns columns;

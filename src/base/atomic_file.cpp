@@ -1,45 +1,120 @@
 #include "cartpole/base/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
+#include <algorithm>
+#include <string>
 
 #include "cartpole/base/errors.h"
+#include "cartpole/base/io_error.h"
 
 namespace cartpole {
 
-void write_file_atomically(const std::string& path, std::string_view content) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (file == nullptr) {
-    throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-  }
-  const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+namespace {
+
+// Opens a fresh "<path>.tmp.<pid>.<n>" for writing; O_EXCL makes the name
+// this call's own.
+int open_unique_temp(const std::string& path, std::string& name) {
+  const std::string stem = path + ".tmp." + std::to_string(::getpid()) + ".";
+  for (unsigned n = 0;; ++n) {
+    name = stem + std::to_string(n);
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd >= 0) return fd;
+    if (errno != EEXIST || n > 100000) throw_io_error("cannot write " + path, errno);
   }
 }
 
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path + ": cannot open file");
+bool write_all(int fd, std::string_view content) {
+  while (!content.empty()) {
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    content.remove_prefix(static_cast<std::size_t>(n));
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return true;
+}
+
+}  // namespace
+
+std::string make_unique_temp(const std::string& path) {
+  std::string name;
+  ::close(open_unique_temp(path, name));
+  return name;
+}
+
+bool is_temp_name(std::string_view name) {
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string_view::npos) return false;
+  std::string_view rest = name.substr(at + 5);
+  const std::size_t dot = rest.find('.');
+  if (dot == std::string_view::npos || dot == 0 || dot + 1 == rest.size()) return false;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    if (i != dot && (rest[i] < '0' || rest[i] > '9')) return false;
+  }
+  return true;
+}
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+  std::string tmp;
+  const int fd = open_unique_temp(path, tmp);
+  const bool written = write_all(fd, content) && ::fsync(fd) == 0;
+  const int write_errno = errno;
+  const bool closed = ::close(fd) == 0;
+  if (!written || !closed) {
+    const int err = !written ? write_errno : errno;
+    ::unlink(tmp.c_str());
+    throw_io_error("cannot write " + path, err);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw_io_error("cannot rename " + tmp + " to " + path, err);
+  }
+}
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT) throw InputError(path + ": cannot open file (no such file)");
+    throw InputError(path + ": cannot open file (" + std::string(std::strerror(errno)) + ")");
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const bool dir = S_ISDIR(st.st_mode);
+    ::close(fd);
+    throw InputError(path + (dir ? ": is a directory, expected a file" : ": not a regular file (a FIFO, device or socket)"));
+  }
+  if (static_cast<std::size_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    throw InputError(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+                     std::to_string(max_bytes >> 20) + " MiB allowed for this input");
+  }
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  for (;;) {
+    if (got == text.size()) {
+      if (text.size() >= max_bytes) break;   // grew while read: stop at the cap
+      text.resize(std::min(max_bytes, text.size() + 65536));
+    }
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw InputError(path + ": cannot read file (" + std::string(std::strerror(err)) + ")");
+    }
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text.resize(got);
+  return text;
 }
 
 }  // namespace cartpole

@@ -1,5 +1,7 @@
 #include "cartpole/model/urdf_truth.h"
 
+#include "cartpole/base/atomic_file.h"
+
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -65,12 +67,7 @@ std::string read_text(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail(path, "URDF file not found");
   if (!std::filesystem::is_regular_file(path, ec)) fail(path, "not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail(path, "cannot read the URDF file");
-  return text.str();
+  return read_file(path);  // regular files only, at most kMaxTextInputBytes
 }
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& path, const std::string& xml) {
@@ -210,10 +207,11 @@ CartPoleParams extract(const urdf::ModelInterface& model, const std::string& pat
 
 }  // namespace
 
-CartPoleParams load_cartpole_urdf(const std::string& path) {
-  const std::string xml = read_text(path);
-  const urdf::ModelInterfaceSharedPtr model = parse(path, xml);
-  return extract(*model, path);
+CartPoleParams load_cartpole_urdf(const std::string& path) { return parse_cartpole_urdf(read_text(path), path); }
+
+CartPoleParams parse_cartpole_urdf(const std::string& xml, const std::string& origin) {
+  const urdf::ModelInterfaceSharedPtr model = parse(origin, xml);
+  return extract(*model, origin);
 }
 
 }  // namespace cartpole

@@ -89,10 +89,11 @@ void PngSequenceWriter::work() {
     changed_.notify_all();  // room in the queue
 
     const std::string path = dir_ + "/" + frame_file_name(job.index);
-    const std::string tmp = path + ".tmp";
+    std::string tmp;
     try {
       const std::string png = encode_png(job.image);
       job.image = Image{};
+      tmp = make_unique_temp(path);
       std::FILE* file = std::fopen(tmp.c_str(), "wb");
       if (file == nullptr) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
       const bool written = std::fwrite(png.data(), 1, png.size(), file) == png.size();

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "cartpole/render/render_options.h"
 
 #include <cmath>
@@ -26,9 +27,21 @@ void check_positive(const char* option, double value, double max, const char* un
 
 }  // namespace
 
+double frame_buffer_bytes(const RenderOptions& options) {
+  const double pixels = static_cast<double>(options.width) * static_cast<double>(options.height);
+  return pixels * (11.0 + 8.0 * std::max(0, options.msaa_samples));
+}
+
 void validate_render_options(const RenderOptions& options) {
   check_side("--width", options.width);
   check_side("--height", options.height);
+  const double frame_bytes = frame_buffer_bytes(options);
+  if (frame_bytes > static_cast<double>(kFrameMemoryBudget)) {
+    throw InputError("--width/--height " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                     " with " + std::to_string(options.msaa_samples) + "x multisampling needs " +
+                     std::to_string(static_cast<long long>(frame_bytes / (1 << 20))) +
+                     " MiB of frame buffers; at most " + std::to_string(kFrameMemoryBudget >> 20) + " MiB are allowed");
+  }
   check_positive("--fps", options.fps, 1000.0, " frames/s");
   check_positive("--speed", options.speed, 1000.0, " (trajectory seconds per video second)");
   for (const auto& [name, value] : {std::pair{"--t0", options.t0}, std::pair{"--t1", options.t1}}) {

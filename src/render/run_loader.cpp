@@ -11,6 +11,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
+#include "cartpole/base/toml_nesting.h"
 
 namespace cartpole {
 
@@ -52,7 +53,9 @@ void read_pole_length(const fs::path& path, RunToRender& run) {
   if (!fs::exists(path)) return;
   toml::table table;
   try {
-    table = toml::parse_file(path.string());
+    const std::string text = read_file(path.string());
+    check_toml_nesting(text, path.string());
+    table = toml::parse(text, path.string());
   } catch (const toml::parse_error& e) {
     throw InputError(path.string() + ": not valid TOML (" + std::string(e.description()) + ")");
   }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
 
@@ -65,9 +66,10 @@ std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const std::str
 VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
     : settings_(settings),
       path_(std::move(path)),
-      tmp_path_(path_ + ".tmp"),
-      log_path_(path_ + ".log") {
+      tmp_path_(make_unique_temp(path_)),
+      log_path_(tmp_path_ + ".log") {
   if (settings_.width % 2 != 0 || settings_.height % 2 != 0) {
+    std::remove(tmp_path_.c_str());
     throw InputError("--video needs an even --width and --height (H.264 yuv420p), got " +
                      std::to_string(settings_.width) + "x" + std::to_string(settings_.height));
   }
@@ -78,6 +80,7 @@ VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
     ffmpeg_ = std::make_unique<Subprocess>(ffmpeg_arguments(settings_, tmp_path_), options);
   } catch (const SpawnError& e) {
     std::remove(log_path_.c_str());
+    std::remove(tmp_path_.c_str());
     if (e.code() == ENOENT) {
       throw InputError("--video needs the program '" + settings_.ffmpeg_program +
                        "', which is not on PATH: install it (Debian/Ubuntu: apt-get install "

@@ -11,6 +11,7 @@
 
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/toml_nesting.h"
 #include "cartpole/base/number_format.h"
 #include "scenario_schema.h"
 
@@ -280,6 +281,7 @@ class TomlWriter final : public ParamVisitor {
 Scenario parse_scenario(std::string_view toml_text, const std::string& origin,
                         std::shared_ptr<const Registry> registry) {
   toml::table root;
+  check_toml_nesting(toml_text, origin);
   try {
     root = toml::parse(toml_text, origin);
   } catch (const toml::parse_error& e) {

@@ -73,10 +73,15 @@ std::string_view next_field(std::string_view& line) {
 }  // namespace
 
 Trajectory read_trajectory_csv(const std::string& path) {
-  const std::string text = read_file(path);
+  return parse_trajectory_csv(read_file(path, kMaxDataInputBytes), path);
+}
+
+Trajectory parse_trajectory_csv(std::string_view text, const std::string& path) {
   std::string_view rest(text);
-  const auto next_line = [&rest]() {
+  bool terminated = true;  // whether the line just read ended with '\n'
+  const auto next_line = [&rest, &terminated]() {
     const std::size_t nl = rest.find('\n');
+    terminated = nl != std::string_view::npos;
     std::string_view line = rest.substr(0, nl);
     rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -106,8 +111,14 @@ Trajectory read_trajectory_csv(const std::string& path) {
   std::size_t line_number = 1;
   while (!rest.empty()) {
     std::string_view line = next_line();
-    ++line_number;
-    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(++line_number);
+    if (!terminated) throw InputError(where + ": truncated last line (no newline at its end)");
+    // Every row has the header's cells: a short or long row is a damaged file.
+    const std::size_t cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    if (cells != mapping.size()) {
+      throw InputError(where + ": " + std::to_string(cells) + " cells, the header has " +
+                       std::to_string(mapping.size()));
+    }
     const std::size_t row = trajectory.add_row();
     for (std::size_t f = 0; f < mapping.size(); ++f) {
       const std::string_view field = next_field(line);
@@ -115,8 +126,8 @@ Trajectory read_trajectory_csv(const std::string& path) {
       double value = 0.0;
       const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
       if (result.ec != std::errc() || result.ptr != field.data() + field.size()) {
-        throw InputError(path + ":" + std::to_string(line_number) + ": field " +
-                         std::to_string(f + 1) + " is not a number: '" + std::string(field) + "'");
+        throw InputError(where + ": field " + std::to_string(f + 1) + " is not a number: '" +
+                         std::string(field) + "'");
       }
       trajectory.set(row, static_cast<std::size_t>(mapping[f]), value);
     }

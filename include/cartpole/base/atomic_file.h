@@ -1,16 +1,37 @@
 #pragma once
-// Atomic file output: content is written to "<path>.tmp" and renamed over
-// <path>, so a reader never sees a half-written file and a crash leaves at
-// most a stray .tmp beside it.
+// Atomic file output: content is written to a temporary name unique to the
+// process and the call ("<path>.tmp.<pid>.<n>", created with O_EXCL, so two
+// threads or processes never share one), flushed to disk (fsync) and renamed
+// over <path>. A reader never sees a half-written file; a crash leaves at
+// most a stray temporary beside it.
+//
+// Input files: only regular files are read (a FIFO, a device or a folder is
+// refused without blocking), and at most `max_bytes` of them.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
 namespace cartpole {
 
-// Throws std::runtime_error naming the path when writing or renaming fails.
+// Caps of read_file: configuration-like inputs (scenario TOML, summary.json,
+// sweep.json, URDF) and data files (trajectory.csv, sweep.csv, results).
+inline constexpr std::size_t kMaxTextInputBytes = std::size_t{16} << 20;   // 16 MiB
+inline constexpr std::size_t kMaxDataInputBytes = std::size_t{1} << 30;    // 1 GiB
+
+// Creates an empty file "<path>.tmp.<pid>.<n>" with the first n that is
+// free and returns its name. Throws like write_file_atomically.
+[[nodiscard]] std::string make_unique_temp(const std::string& path);
+// True when `name` (a file name, no folder) is one make_unique_temp gives.
+[[nodiscard]] bool is_temp_name(std::string_view name);
+
+// Throws InputError naming the path for what the user can fix (no space, no
+// permission, read-only, a file in the way; base/io_error.h), else
+// std::runtime_error.
 void write_file_atomically(const std::string& path, std::string_view content);
-// Reads a whole file; throws InputError naming the path if it cannot be read.
-[[nodiscard]] std::string read_file(const std::string& path);
+// Reads a whole regular file of at most `max_bytes`; throws InputError
+// naming the path if it is not one or cannot be read.
+[[nodiscard]] std::string read_file(const std::string& path,
+                                    std::size_t max_bytes = kMaxTextInputBytes);
 
 }  // namespace cartpole

@@ -29,5 +29,7 @@ namespace cartpole {
 
 // Throws InputError (cartpole/base/errors.h) on any problem listed above.
 [[nodiscard]] CartPoleParams load_cartpole_urdf(const std::string& path);
+// The same checks on URDF text; `origin` names it in messages.
+[[nodiscard]] CartPoleParams parse_cartpole_urdf(const std::string& xml, const std::string& origin);
 
 }  // namespace cartpole

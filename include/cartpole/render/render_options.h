@@ -3,6 +3,8 @@
 // field. validate_render_options() checks them once and throws InputError
 // with one line naming the option, the value and the allowed range.
 
+#include <atomic>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -34,12 +36,21 @@ struct RenderOptions {
   int png_threads = 0;          // PNG encoder threads, 0 = one per hardware thread, max 64
   int video_crf = 18;           // x264 constant rate factor, 0 (lossless) .. 51
   std::string ffmpeg_program = "ffmpeg";  // looked up on PATH (posix_spawnp)
+  const std::atomic<bool>* stop = nullptr;  // set: stop after the current frame (stop_signal.h)
 };
 
 // Largest accepted --width/--height [px].
 inline constexpr int kMaxImageSide = 8192;
 // Most frames one render may produce (guards against a tiny --speed).
 inline constexpr double kMaxFrames = 1.0e6;
+
+// Memory budget of one frame's buffers: width x height x (11 + 8 x msaa)
+// bytes (RGBA colour and depth, multisample colour and depth, the RGB
+// image) at most 1 GiB; the PNG queue adds at most two RGB frames per
+// encoder thread. E.g. 4096x4096 with 4x MSAA (688 MiB) is allowed,
+// 8192x8192 with 4x MSAA (2752 MiB) is not.
+inline constexpr std::size_t kFrameMemoryBudget = std::size_t{1} << 30;
+[[nodiscard]] double frame_buffer_bytes(const RenderOptions& options);
 
 // Throws InputError naming the first bad option.
 void validate_render_options(const RenderOptions& options);

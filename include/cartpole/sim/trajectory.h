@@ -85,7 +85,11 @@ class Trajectory {
 void write_trajectory_csv(const Trajectory& trajectory, std::string& out);
 // Parses a trajectory.csv. The loop's columns are matched by header name
 // (missing ones stay NaN); every other column is kept as a signal.
-// Throws InputError naming the file and line on malformed input.
+// Throws InputError naming the file and line on malformed input: a row with
+// more or fewer cells than the header, a last line without its newline (a
+// truncated file), a cell that is not a number. At most 1 GiB is read.
 [[nodiscard]] Trajectory read_trajectory_csv(const std::string& path);
+// The same, from text; `path` names it in messages.
+[[nodiscard]] Trajectory parse_trajectory_csv(std::string_view text, const std::string& path);
 
 }  // namespace cartpole

@@ -1,0 +1,17 @@
+#pragma once
+// A pre-scan of TOML text before it reaches the TOML library: brackets and
+// braces outside strings and comments may nest at most kMaxTomlNesting deep,
+// so that no input can exhaust the parser's stack.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace cartpole {
+
+inline constexpr std::size_t kMaxTomlNesting = 32;
+
+// Throws InputError "<origin>:<line>: ... nested deeper than 32" on deeper input.
+void check_toml_nesting(std::string_view text, const std::string& origin);
+
+}  // namespace cartpole

@@ -1,0 +1,90 @@
+// Input files the user can get wrong: only regular files, a size cap, a
+// TOML nesting cap, and saved trajectories checked line by line.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli_runner.h"
+
+namespace cartpole {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::fresh_dir;
+using testing::line_count;
+using testing::run_cli;
+using testing::slurp;
+
+const std::string& kPaper = testing::kPaperScenario;
+
+void expect_error(const testing::CliResult& r, const std::string& needle) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+TEST(CliInputs, AFifoAsScenarioIsRefusedWithoutBlocking) {
+  const std::string fifo = fresh_dir("fifo") + ".toml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  expect_error(run_cli({"run", fifo, "--out", fresh_dir("fifo_out")}), fifo + ": not a regular file");
+  fs::remove(fifo);
+}
+
+TEST(CliInputs, AnOversizedScenarioIsRefused) {
+  const std::string big = fresh_dir("big") + ".toml";
+  std::ofstream(big).close();
+  fs::resize_file(big, (std::size_t{16} << 20) + 1);  // sparse: costs no disk
+  expect_error(run_cli({"run", big, "--out", fresh_dir("big_out")}), "more than the 16 MiB allowed");
+  fs::remove(big);
+}
+
+TEST(CliInputs, DeeplyNestedTomlIsRefusedBeforeParsing) {
+  const std::string deep = fresh_dir("deep") + ".toml";
+  std::ofstream(deep) << "x = " << std::string(100000, '[') << std::string(100000, ']') << "\n";
+  expect_error(run_cli({"run", deep, "--out", fresh_dir("deep_out")}), deep + ":1: arrays and tables nested deeper than 32");
+  // Brackets inside strings and comments do not count.
+  const std::string quoted = fresh_dir("quoted") + ".toml";
+  std::ofstream(quoted) << "# " << std::string(100, '[') << "\n[sim]\nplant = \"paper\"\n[controller]\nname = \"aftsmc-do\"\n";
+  EXPECT_EQ(run_cli({"run", quoted, "--set", "sim.duration=1", "--out", fresh_dir("quoted_out")}).exit_code, 0);
+}
+
+class MalformedTrajectory : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    run_ = fresh_dir("malformed");
+    ASSERT_EQ(run_cli({"run", kPaper, "--plant", "paper", "--set", "sim.duration=0.5", "--out", run_}).exit_code, 0);
+    csv_ = slurp(run_ + "/trajectory.csv");
+  }
+  void write(const std::string& text) { std::ofstream(run_ + "/trajectory.csv", std::ios::binary) << text; }
+  testing::CliResult render() { return run_cli({"render", run_, "--frames", "--width", "64", "--height", "48"}); }
+  std::string run_;
+  std::string csv_;
+};
+
+TEST_F(MalformedTrajectory, ATruncatedLastLineIsRefusedWithItsNumber) {
+  const int lines = line_count(csv_);
+  write(csv_.substr(0, csv_.size() - 7));  // the last row loses its end and newline
+  expect_error(render(), "trajectory.csv:" + std::to_string(lines) + ": truncated last line");
+}
+
+TEST_F(MalformedTrajectory, AShortRowIsRefusedWithItsNumber) {
+  const std::size_t third = csv_.find('\n', csv_.find('\n', csv_.find('\n') + 1) + 1);  // end of line 3
+  const std::size_t cut = csv_.rfind(',', third);
+  write(csv_.substr(0, cut) + csv_.substr(third));
+  expect_error(render(), "trajectory.csv:3: 15 cells, the header has 16");
+}
+
+TEST_F(MalformedTrajectory, ExtraCellsAreRefusedWithTheirLineNumber) {
+  const std::size_t second = csv_.find('\n', csv_.find('\n') + 1);  // end of line 2
+  write(csv_.substr(0, second) + ",1" + csv_.substr(second));
+  expect_error(render(), "trajectory.csv:2: 17 cells, the header has 16");
+}
+
+}  // namespace
+}  // namespace cartpole
