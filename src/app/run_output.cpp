@@ -5,6 +5,8 @@
 
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 
 namespace cartpole {
 
@@ -37,6 +39,7 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
   const bool diverged = r.status == RolloutStatus::kDiverged;
   j["diverged_at"] = diverged ? optional_number(r.stopped_at) : nlohmann::ordered_json(nullptr);
   if (r.status == RolloutStatus::kTrackLimit) j["track_limit_at"] = optional_number(r.stopped_at);
+  if (r.status == RolloutStatus::kInterrupted) j["interrupted_at"] = optional_number(r.stopped_at);
   j["reason"] = r.reason.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.reason);
   j["controller"] = s.controller.name;
   j["gains"] = gains_json(s.selected_controller_params());
@@ -80,7 +83,14 @@ void check_output_dir(const std::string& dir, const std::string& option) {
 
 void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
                const nlohmann::ordered_json& summary) {
-  std::filesystem::create_directories(dir);
+  StagedDir staged(dir, "--out");
+  write_run_files(staged.path(), scenario, result, summary);
+  staged.publish();
+}
+
+void write_run_files(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
+                     const nlohmann::ordered_json& summary) {
+  write_output_marker(dir, "run");
   std::string csv;
   write_trajectory_csv(result.trajectory, csv);
   write_file_atomically(dir + "/trajectory.csv", csv);

@@ -1,5 +1,6 @@
 // cartpole merge DIR... --out DIR [--metric NAME] [--no-plots]
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,6 +9,10 @@
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_summary.h"
 #include "cartpole/app/run_output.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -16,6 +21,27 @@ namespace cartpole::cli {
 void draw_sweep_plots(const std::string& dir, const analysis::SweepTable& table, const std::string& metric);
 
 namespace {
+
+// Writing the merge over a shard (one of its inputs or any other) would lose
+// that shard's rows.
+void refuse_shard_output(const std::string& out, const std::vector<std::string>& dirs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const std::string& d : dirs) {
+    if (fs::exists(out, ec) && fs::equivalent(out, d, ec)) {
+      throw InputError("--out " + out + ": is one of the shard folders being merged; choose a new folder");
+    }
+  }
+  const std::string json = out + "/sweep.json";
+  if (!fs::is_regular_file(json, ec)) return;
+  try {
+    if (!nlohmann::json::parse(read_file(json)).at("shard").is_null()) {
+      throw InputError("--out " + out + ": is a shard folder (sweep.json has a \"shard\"); choose a new folder");
+    }
+  } catch (const nlohmann::json::exception&) {
+    // Not a sweep.json this build reads: the kind check decides.
+  }
+}
 
 struct MergeOptions {
   std::vector<std::string> dirs;
@@ -27,14 +53,19 @@ struct MergeOptions {
 int run(const MergeOptions& o) {
   // Checked before anything is read or written.
   (void)analysis::metric_index(analysis::metric_names(), o.metric);
-  check_output_dir(o.out, "--out");
+  check_output_path(o.out, "--out");
+  refuse_shard_output(o.out, o.dirs);
+  const OutputFolder folder = claim_output_folder({o.out, "", "sweep"});
   const analysis::SweepTable table = analysis::merge_sweep_dirs(o.dirs);
   // The shards may come from another build: the metric must be one of theirs.
   (void)analysis::metric_index(table.metrics(), o.metric);
-  analysis::write_sweep_outputs(o.out, table);
+  StagedDir staged(o.out, "--out");  // the merged folder appears whole
+  write_output_marker(staged.path(), "sweep");
+  analysis::write_sweep_outputs(staged.path(), table);
   std::fputs(analysis::sweep_summary_text(table).c_str(), stdout);
+  if (!o.no_plots) draw_sweep_plots(staged.path(), table, o.metric);
+  staged.publish();
   std::printf("merged %zu folders, %zu rollouts -> %s\n", o.dirs.size(), table.rows.size(), o.out.c_str());
-  if (!o.no_plots) draw_sweep_plots(o.out, table, o.metric);
   return 0;
 }
 

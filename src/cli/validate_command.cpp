@@ -9,6 +9,8 @@
 #include "cartpole/app/validate.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -32,9 +34,12 @@ int validate(const ValidateOptions& o) {
   std::printf("Bullet plant vs exact equations (dt = %g s, %g s each)\n\n%s\n%s\n", o.dt, o.duration,
               report.table().c_str(), report.passed() ? "all checks passed" : "SOME CHECKS FAILED");
   if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out);
-    write_file_atomically(o.out + "/validate.json", report.json().dump(2) + "\n");
-    write_file_atomically(o.out + "/validate.md", report.table());
+    const OutputFolder folder = claim_output_folder({o.out, "", "validate"});
+    StagedDir staged(o.out, "--out");
+    write_output_marker(staged.path(), "validate");
+    write_file_atomically(staged.path() + "/validate.json", report.json().dump(2) + "\n");
+    write_file_atomically(staged.path() + "/validate.md", report.table());
+    staged.publish();
   }
   return report.passed() ? 0 : 1;
 }

@@ -3,6 +3,7 @@
 //   trajectory.csv  one row per control period (trajectory.h)
 //   summary.json    status, diverged_at, reason, controller, gains, plant, seed, metrics...
 //   scenario.toml   the resolved scenario, every key, to repeat the run
+//   .cartpole-output  the folder's kind, "run" (base/output_folder.h)
 // Each is written to a temporary name and renamed, so a reader never sees a
 // half-written file.
 
@@ -25,8 +26,14 @@ namespace cartpole {
 // Throws InputError unless `dir` is absent or a directory: checked before a
 // run so that a bad --out costs nothing.
 void check_output_dir(const std::string& dir, const std::string& option);
-// Creates `dir` if needed and writes the three files. Throws std::runtime_error.
+// Writes the three files (and the .cartpole-output marker) into a staging
+// folder and publishes it as `dir` (base/staged_dir.h): `dir` never holds a
+// mix of two runs. Throws InputError (environment) or std::runtime_error.
 void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
                const nlohmann::ordered_json& summary);
+// The same files written straight into an existing folder `dir` (a staging
+// folder the caller publishes).
+void write_run_files(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
+                     const nlohmann::ordered_json& summary);
 
 }  // namespace cartpole
