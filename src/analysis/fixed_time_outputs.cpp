@@ -103,6 +103,7 @@ nlohmann::ordered_json bound_json(const FixedTimeStudy& st) {
 
 nlohmann::ordered_json study_json(const FixedTimeStudy& st) {
   nlohmann::ordered_json j;
+  if (st.interrupted) j["status"] = "interrupted";
   j["scenario"] = st.options.scenario_path;
   j["overrides"] = st.options.overrides;
   j["plant"] = st.base.plant.name;

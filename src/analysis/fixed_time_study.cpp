@@ -99,7 +99,9 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
         s.select_controller(kinds[c]);
         s.initial.theta = ref0.value + run.e1_0;
         s.initial.theta_dot = ref0.rate + run.e2_0;
-        const RunOutcome out = run_scenario(s);
+        if (o.stop != nullptr && o.stop->load()) return;
+        const RunOutcome out = run_scenario(s, o.stop);
+        if (out.result.status == RolloutStatus::kInterrupted) return;
         run.status = std::string(to_string(out.result.status));
         run.settling_time = out.result.status == RolloutStatus::kOk ? out.metrics.settling_time : std::nullopt;
         run.s_time = out.result.status == RolloutStatus::kOk ? time_inside(out.result.trajectory, "s", o.s_band)
@@ -112,6 +114,10 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
         run.stopped_at = out.result.stopped_at;
       },
       progress);
+  if (o.stop != nullptr && o.stop->load()) {
+    study.interrupted = true;
+    std::erase_if(study.runs, [](const FixedTimeRun& r) { return r.status.empty(); });
+  }
   return study;
 }
 

@@ -9,6 +9,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
+#include "cartpole/base/output_folder.h"
 
 namespace cartpole {
 
@@ -96,7 +97,6 @@ CompareResult run_compare(const CompareSpec& spec) {
   if (spec.controllers.empty() || spec.plants.empty()) {
     throw InputError("--controllers and --plants need at least one name each");
   }
-  check_output_dir(spec.out_dir, "--out");
   Scenario resolved = spec.scenario;
   resolve_truth(resolved);  // a bad URDF fails here, before any folder exists
   for (const std::string& c : spec.controllers) {  // so does a bad name or gain, for every pair
@@ -108,12 +108,19 @@ CompareResult run_compare(const CompareSpec& spec) {
     }
   }
   std::filesystem::create_directories(spec.out_dir);
+  write_output_marker(spec.out_dir, "compare");
   for (const std::string& c : spec.controllers) {
+    if (out.interrupted) break;
     for (const std::string& p : spec.plants) {
       Scenario s = resolved;
       s.select_controller(c);
       s.select_plant(p);
-      RunOutcome run = run_scenario(s);
+      if (spec.stop != nullptr && spec.stop->load()) {
+        out.interrupted = true;
+        break;
+      }
+      RunOutcome run = run_scenario(s, spec.stop);
+      out.interrupted = run.result.status == RolloutStatus::kInterrupted;
       const std::string dir = run_dir_name(run);
       write_run(spec.out_dir + "/" + dir, run.scenario, run.result, run.summary);
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
@@ -125,7 +132,9 @@ CompareResult run_compare(const CompareSpec& spec) {
                                                                   : nlohmann::ordered_json(nullptr)},
                              {"metrics", run.summary["metrics"]}});
       out.runs.push_back(std::move(run));
+      if (out.interrupted) break;
     }
+    if (out.interrupted) break;
     // Model vs engine: every other plant against the ground-truth plant
     // (the registry marks it) when one is listed, else against the last.
     const std::size_t base = out.runs.size() - spec.plants.size();
@@ -137,6 +146,7 @@ CompareResult run_compare(const CompareSpec& spec) {
       if (i != engine) doc["divergence"].push_back(run_divergence(out.runs[i], out.runs[engine]));
     }
   }
+  if (out.interrupted) doc["status"] = "interrupted";
   write_file_atomically(spec.out_dir + "/compare.json", doc.dump(2) + "\n");
   write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(doc));
   return out;

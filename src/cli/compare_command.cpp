@@ -11,6 +11,7 @@
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/compare.h"
+#include "cartpole/base/output_folder.h"
 #include "commands.h"
 #include "render_after_run.h"
 
@@ -30,7 +31,7 @@ struct CompareOptions {
 // The videos of a comparison: the controllers side by side on the engine
 // plant (Bullet when present, else the last plant listed), and for each
 // controller the engine run solid with its other-plant runs as ghosts.
-void render_compare(const CompareSpec& spec, const RenderRequest& request) {
+void render_compare(const CompareSpec& spec, const RenderRequest& request, const std::atomic<bool>* stop) {
   std::string engine = spec.plants.back();
   for (const std::string& p : spec.plants) {
     if (spec.scenario.registry->plants.at(p, "--plants").ground_truth) engine = p;
@@ -44,12 +45,12 @@ void render_compare(const CompareSpec& spec, const RenderRequest& request) {
       if (p != engine) model_vs_engine.push_back(spec.out_dir + "/" + controller + "-" + p);
     }
     render_run_dirs(model_vs_engine, Layout::kOverlay, request,
-                    spec.out_dir + "/video-" + controller + "-model-vs-engine");
+                    spec.out_dir + "/video-" + controller + "-model-vs-engine", stop);
   }
-  render_run_dirs(side_by_side, Layout::kTiles, request, spec.out_dir + "/video-controllers-" + engine);
+  render_run_dirs(side_by_side, Layout::kTiles, request, spec.out_dir + "/video-controllers-" + engine, stop);
 }
 
-int compare(const CompareOptions& o) {
+int compare(const CompareOptions& o, const std::atomic<bool>* stop) {
   CompareSpec spec;
   spec.scenario_path = o.scenario;
   spec.scenario = load_builtin_scenario(o.scenario);
@@ -59,12 +60,19 @@ int compare(const CompareOptions& o) {
     spec.controllers.push_back(spec.scenario.registry->controllers.at(c, "--controllers").name);
   }
   for (const std::string& p : o.plants) spec.plants.push_back(spec.scenario.registry->plants.at(p, "--plants").name);
-  spec.out_dir = !o.out.empty() ? o.out
-                                : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare";
+  const OutputFolder folder = claim_output_folder(
+      {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare", "compare"});
+  spec.out_dir = folder.path;
+  spec.stop = stop;
   const CompareResult result = run_compare(spec);
+  if (result.interrupted) {
+    std::printf("interrupted: the finished runs and the partial one (status \"interrupted\") are in %s; "
+                "compare.json says \"status\": \"interrupted\"\n", spec.out_dir.c_str());
+    return 0;
+  }
   (void)analysis::write_compare_figures(spec.out_dir);
   analysis::write_compare_report(spec.out_dir);
-  if (o.render.any()) render_compare(spec, o.render);
+  if (o.render.any()) render_compare(spec, o.render, stop);
   const auto number = [](const nlohmann::ordered_json& v) {
     return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
   };
@@ -84,7 +92,7 @@ int compare(const CompareOptions& o) {
 
 }  // namespace
 
-void add_compare_command(CLI::App& app, int& exit_code) {
+void add_compare_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "Run every controller on every plant with the same seed; write compare.json and compare.md");
@@ -98,9 +106,9 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  cmd->add_option("--out", options->out, "Output folder (default renders/<scenario>/compare)");
+  cmd->add_option("--out", options->out, "Output folder (default: a new renders/<scenario>/compare[-N])");
   add_render_flags(*cmd, options->render);
-  cmd->callback([options, &exit_code]() { exit_code = compare(*options); });
+  cmd->callback([options, &exit_code, stop]() { exit_code = compare(*options, stop); });
 }
 
 }  // namespace cartpole::cli

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -14,6 +15,8 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -32,8 +35,9 @@ struct FixedTimeCliOptions {
   std::string out;
 };
 
-int run(const FixedTimeCliOptions& c) {
-  if (!c.out.empty()) check_output_dir(c.out, "--out");
+int run(const FixedTimeCliOptions& c, const std::atomic<bool>* stop) {
+  std::optional<OutputFolder> folder;  // --out: claimed (locked) before any rollout
+  if (!c.out.empty()) folder = claim_output_folder({c.out, "", "fixed-time"});
   analysis::FixedTimeOptions o;
   o.scenario_path = c.scenario;
   o.overrides = c.overrides;
@@ -44,15 +48,30 @@ int run(const FixedTimeCliOptions& c) {
   o.points = static_cast<std::size_t>(c.points);
   o.s_band = c.s_band;
   o.jobs = c.jobs > 0 ? c.jobs : std::max(1u, std::thread::hardware_concurrency());
+  o.stop = stop;
   const std::size_t boxes = o.boxes.empty() ? analysis::kDefaultBoxes.size() : o.boxes.size();
   std::size_t controllers = 1 + static_cast<std::size_t>(std::count(c.controllers.begin(), c.controllers.end(), ','));
   analysis::ProgressLine progress("fixed-time", boxes * controllers * o.points * o.points);
   const analysis::FixedTimeStudy study = analysis::run_fixed_time_study(o, progress);
-  const std::string out = !c.out.empty() ? c.out
-                                         : "renders/" + std::filesystem::path(c.scenario).stem().string() +
-                                               "/fixed-time-" + study.base.plant.name;
-  if (c.out.empty()) check_output_dir(out, "--out");
-  const bool drawn = analysis::write_fixed_time_outputs(out, study);
+  if (!folder) {
+    folder = claim_output_folder({"",
+                                  "renders/" + std::filesystem::path(c.scenario).stem().string() + "/fixed-time-" +
+                                      study.base.plant.name,
+                                  "fixed-time"});
+  }
+  const std::string out = folder->path;
+  bool drawn = false;
+  {
+    StagedDir staged(out, "--out");
+    write_output_marker(staged.path(), "fixed-time");
+    drawn = analysis::write_fixed_time_outputs(staged.path(), study);
+    staged.publish();
+  }
+  if (study.interrupted) {
+    std::printf("interrupted: %zu finished rollouts kept in %s (fixed_time.json \"status\": \"interrupted\")\n",
+                study.runs.size(), out.c_str());
+    return 0;
+  }
   if (!drawn) std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
   std::printf("bound: settle into |e1| < %g rad within %.4g s (sup T_s %.4g s + T_e %.4g s; standard %.4g s)\n",
               study.bound.band, study.bound.total_sup, study.bound.reach_sup, study.bound.band_time,
@@ -78,7 +97,7 @@ int run(const FixedTimeCliOptions& c) {
 
 }  // namespace
 
-void add_fixed_time_command(CLI::App& app, int& exit_code) {
+void add_fixed_time_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
   auto o = std::make_shared<FixedTimeCliOptions>();
   CLI::App* cmd = app.add_subcommand(
       "fixed-time", "Worst settling time over growing boxes of initial conditions, against the fixed-time bound");
@@ -91,7 +110,7 @@ void add_fixed_time_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--s-band", o->s_band, "|s| band for the measured reaching time [rad/s]")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
   cmd->add_option("--out", o->out, "Output folder (default renders/<scenario>/fixed-time-<plant>)");
-  cmd->callback([o, &exit_code]() { exit_code = run(*o); });
+  cmd->callback([o, &exit_code, stop]() { exit_code = run(*o, stop); });
 }
 
 }  // namespace cartpole::cli

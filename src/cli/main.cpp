@@ -1,6 +1,8 @@
 // cartpole: sliding-mode control of a cart-pole on analytic and Bullet plants.
-// Exit codes: 0 completed, 2 bad input, 3 a rollout stopped early (diverged,
-// track_limit), 1 an internal error or a failed `validate` check.
+// Exit codes: 0 completed, 2 bad input or environment (a file, folder or
+// disk the user can fix), 3 a rollout stopped early (diverged, track_limit),
+// 4 `replay` found a difference, 130/143 interrupted by SIGINT/SIGTERM
+// (what finished is kept), 1 an internal error or a failed `validate` check.
 #include <cstdio>
 #include <exception>
 
@@ -9,22 +11,33 @@
 #include "cartpole/base/errors.h"
 #include "commands.h"
 #include "render_command.h"
+#include "stop_signal.h"
 
 // LeakSanitizer hook (CARTPOLE_SANITIZE builds): Mesa keeps a few hundred
 // bytes per destroyed OSMesa context, which is not this program's leak.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
 
-int main(int argc, char** argv) {
+namespace {
+
+// An interrupted command exits 128 + the signal, whatever it returned.
+int finish(int code) {
+  const int sig = cartpole::cli::stop_signal();
+  return sig != 0 ? 128 + sig : code;
+}
+
+int run(int argc, char** argv) {
+  const std::atomic<bool>* stop = cartpole::cli::install_stop_handlers();
   CLI::App app{"cartpole: sliding-mode controllers on a cart-pole, analytic and Bullet plants"};
   app.require_subcommand(1);
   int exit_code = 0;
-  cartpole::cli::add_run_command(app, exit_code);
-  cartpole::cli::add_sweep_command(app, exit_code);
+  cartpole::cli::add_run_command(app, exit_code, stop);
+  cartpole::cli::add_sweep_command(app, exit_code, stop);
   cartpole::cli::add_merge_command(app, exit_code);
-  cartpole::cli::add_fixed_time_command(app, exit_code);
-  cartpole::cli::add_compare_command(app, exit_code);
+  cartpole::cli::add_fixed_time_command(app, exit_code, stop);
+  cartpole::cli::add_compare_command(app, exit_code, stop);
   cartpole::cli::add_validate_command(app, exit_code);
-  cartpole::cli::add_render_command(app);
+  cartpole::cli::add_replay_command(app, exit_code);
+  cartpole::cli::add_render_command(app, stop);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -45,3 +58,7 @@ int main(int argc, char** argv) {
   }
   return exit_code;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return finish(run(argc, argv)); }

@@ -13,15 +13,17 @@ void add_render_flags(CLI::App& cmd, RenderRequest& request) {
 }
 
 void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,
-                     const RenderRequest& request, const std::string& out_dir) {
+                     const RenderRequest& request, const std::string& out_dir,
+                     const std::atomic<bool>* stop) {
   RenderOptions options;
   options.write_video = request.video;
   options.write_frames = request.frames;
   options.layout = layout;
+  options.stop = stop;
   std::vector<RunToRender> runs;
   for (const std::string& dir : run_dirs) runs.push_back(load_run(dir));
   const RenderReport report = render_runs(runs, options, out_dir);
-  std::printf("rendered %zu frames", report.frames);
+  std::printf("rendered %zu frames%s", report.frames, report.interrupted ? " (interrupted)" : "");
   if (!report.video_path.empty()) std::printf(" -> %s", report.video_path.c_str());
   if (!report.frames_dir.empty()) std::printf(" -> %s/", report.frames_dir.c_str());
   std::printf("\n");

@@ -2,6 +2,7 @@
 // `run --video/--render` and `compare --video/--render`: render the run
 // folders just written, with the render command's default options.
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,9 @@ struct RenderRequest {
 // Adds --video and --render to a command.
 void add_render_flags(CLI::App& cmd, RenderRequest& request);
 // Renders `run_dirs` into `out_dir` and prints where the outputs went.
+// `stop` (may be null) ends the render early, keeping finished frames.
 void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,
-                     const RenderRequest& request, const std::string& out_dir);
+                     const RenderRequest& request, const std::string& out_dir,
+                     const std::atomic<bool>* stop = nullptr);
 
 }  // namespace cartpole::cli

@@ -11,6 +11,7 @@
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/run_loader.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/output_folder.h"
 
 namespace cartpole::cli {
 
@@ -49,7 +50,7 @@ std::string default_out(const std::vector<std::string>& run_dirs) {
   return (std::filesystem::weakly_canonical(first).parent_path() / "compare").string();
 }
 
-void run(RenderCommandOptions& o) {
+void run(RenderCommandOptions& o, const std::atomic<bool>* stop) {
   RenderOptions options = o.render;
   // Neither flag: a video. Either flag: exactly what was asked.
   options.write_video = o.video || !o.frames;
@@ -58,11 +59,22 @@ void run(RenderCommandOptions& o) {
   if (o.t1_option->count() > 0) options.t1 = o.t1;
   options.layout = parse_layout(o.layout);
   options.camera = parse_camera(o.camera);
+  options.stop = stop;
   validate_render_options(options);
 
   std::vector<RunToRender> runs;
   for (const std::string& dir : o.run_dirs) runs.push_back(load_run(dir));
   const std::string out = o.out.empty() ? default_out(o.run_dirs) : o.out;
+  check_output_path(out, "--out");
+  const DirLock lock(out, "--out");  // no other cartpole writes it meanwhile
+  if (const auto kind = read_output_marker(out); kind && *kind != "run" && *kind != "render") {
+    throw InputError("--out " + out + ": is the output of `" + *kind + "`, not of `render`: choose another folder");
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(out, ec)) {
+    std::filesystem::create_directories(out, ec);
+    if (!ec) write_output_marker(out, "render");
+  }
   const RenderReport report = render_runs(runs, options, out);
 
   std::printf("rendered %zu frames of t = [%.3f, %.3f] s at %dx%d, %g frames/s, speed %g",
@@ -71,11 +83,12 @@ void run(RenderCommandOptions& o) {
   if (!report.video_path.empty()) std::printf(" -> %s", report.video_path.c_str());
   if (!report.frames_dir.empty()) std::printf(" -> %s/", report.frames_dir.c_str());
   std::printf("\n");
+  if (report.interrupted) std::printf("interrupted: kept %zu finished frames, no video\n", report.frames);
 }
 
 }  // namespace
 
-void add_render_command(CLI::App& app) {
+void add_render_command(CLI::App& app, const std::atomic<bool>* stop) {
   auto o = std::make_shared<RenderCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Render saved runs (trajectory.csv) to an MP4 video and/or PNG frames");
@@ -104,9 +117,9 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", o->out,
                   "Output folder (default: the run folder; several runs: <parent>/compare)");
-  cmd->callback([o] {
+  cmd->callback([o, stop] {
     try {
-      run(*o);
+      run(*o, stop);
     } catch (const InputError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       throw CLI::RuntimeError(2);

@@ -6,10 +6,13 @@
 // "error: <message>" to stderr and ends parsing with CLI::RuntimeError(2),
 // which CLI::App::exit() turns into exit code 2 without printing more.
 
+#include <atomic>
+
 #include <CLI/CLI.hpp>
 
 namespace cartpole::cli {
 
-void add_render_command(CLI::App& app);
+// `stop`: the stop token (stop_signal.h); finished frames are kept.
+void add_render_command(CLI::App& app, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace cartpole::cli

@@ -7,6 +7,8 @@
 
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
+#include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
@@ -27,28 +29,31 @@ struct RunOptions {
   RenderRequest render;
 };
 
-int run(const RunOptions& o) {
+int run(const RunOptions& o, const std::atomic<bool>* stop) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.controller.empty()) scenario.select_controller(o.controller);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
   validate_scenario(scenario, o.scenario);
 
-  const std::string out =
-      !o.out.empty() ? o.out
-                     : "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
+  const std::string base = "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
                            scenario.controller.name + "-" +
                            scenario.plant.name;
-  check_output_dir(out, "--out");
-  const RunOutcome outcome = run_scenario(scenario);
+  // Locked for the whole command; written in a staging folder, then published whole.
+  const OutputFolder folder = claim_output_folder({o.out, base, "run"});
+  const std::string& out = folder.path;
+  StagedDir staged(out, "--out");
+  const RunOutcome outcome = run_scenario(scenario, stop);
   const RolloutResult& result = outcome.result;
   const Metrics& metrics = outcome.metrics;
-  write_run(out, outcome.scenario, result, outcome.summary);
-  if (o.render.any() && result.trajectory.rows() >= 2) {
-    render_run_dirs({out}, Layout::kOverlay, o.render, out);
-  } else if (o.render.any()) {
+  write_run_files(staged.path(), outcome.scenario, result, outcome.summary);
+  const bool interrupted = result.status == RolloutStatus::kInterrupted;
+  if (o.render.any() && result.trajectory.rows() >= 2 && !interrupted) {
+    render_run_dirs({staged.path()}, Layout::kOverlay, o.render, staged.path(), stop);
+  } else if (o.render.any() && !interrupted) {
     std::printf("nothing to render: the run stopped at its first sample\n");
   }
+  staged.publish();
 
   if (result.status == RolloutStatus::kOk) {
     std::printf("%s on %s: ok, settling %s s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",
@@ -63,12 +68,12 @@ int run(const RunOptions& o) {
               scenario.plant.name.c_str(),
               std::string(to_string(result.status)).c_str(), *result.stopped_at,
               result.reason.c_str(), out.c_str());
-  return 3;
+  return interrupted ? 0 : 3;  // interrupted: main exits 128 + the signal
 }
 
 }  // namespace
 
-void add_run_command(CLI::App& app, int& exit_code) {
+void add_run_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one rollout and write trajectory.csv, summary.json, scenario.toml");
   cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
@@ -76,9 +81,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--controller", options->controller, registry->controllers.alternatives());
   cmd->add_option("--plant", options->plant, registry->plants.alternatives());
   cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  cmd->add_option("--out", options->out, "Output folder (default renders/<scenario>/<controller>-<plant>)");
+  cmd->add_option("--out", options->out,
+                  "Output folder, replaced as a whole (default: a new renders/<scenario>/<controller>-<plant>[-N])");
   add_render_flags(*cmd, options->render);
-  cmd->callback([options, &exit_code]() { exit_code = run(*options); });
+  cmd->callback([options, &exit_code, stop]() { exit_code = run(*options, stop); });
 }
 
 }  // namespace cartpole::cli

@@ -31,7 +31,7 @@ void make_output_directory(const fs::path& dir) {
 // frame_NNNNNN.png left from an earlier, longer render would make the
 // sequence look longer than it is.
 void remove_stale_frames(const fs::path& dir, std::size_t count) {
-  const std::regex pattern(R"(frame_(\d{6,})\.png(\.tmp)?)");
+  const std::regex pattern(R"(frame_(\d{6,})\.png(\.tmp(\.\d+\.\d+)?)?)");
   std::error_code ec;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
     std::smatch match;
@@ -135,7 +135,12 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
   FrameState frame;
   frame.frame_step = clock.step;
   frame.poses.resize(runs.size());
-  for (std::size_t k = 0; k < clock.count; ++k) {
+  std::size_t rendered = 0;
+  for (std::size_t k = 0; k < clock.count; ++k, ++rendered) {
+    if (options.stop != nullptr && options.stop->load()) {
+      report.interrupted = true;
+      break;
+    }
     frame.t = clock.time(k);
     for (std::size_t i = 0; i < runs.size(); ++i) {
       frame.poses[i] = sample_pose(runs[i].trajectory, frame.t);
@@ -150,10 +155,12 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
   }
   if (frames) {
     frames->finish();
-    remove_stale_frames(report.frames_dir, clock.count);
+    remove_stale_frames(report.frames_dir, rendered);
   }
-  if (video) video->finish();
-  report.frames = clock.count;
+  if (video && !report.interrupted) video->finish();
+  if (report.interrupted) report.video_path.clear();
+  video.reset();  // an unfinished video is discarded with its temporaries
+  report.frames = rendered;
   return report;
 }
 

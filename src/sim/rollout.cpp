@@ -22,6 +22,7 @@ std::string_view to_string(RolloutStatus status) {
     case RolloutStatus::kOk: return "ok";
     case RolloutStatus::kDiverged: return "diverged";
     case RolloutStatus::kTrackLimit: return "track_limit";
+    case RolloutStatus::kInterrupted: return "interrupted";
   }
   return "?";
 }
@@ -109,7 +110,7 @@ std::vector<std::string> signal_names(const Controller& controller) {
 }  // namespace
 
 RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller& controller,
-                          const Reference& reference, Disturbance& disturbance) {
+                          const Reference& reference, Disturbance& disturbance, const RolloutOptions& options) {
   const double period = config.control_period;
   const double dt = config.dt;
   const auto periods = static_cast<std::size_t>(std::llround(config.duration / period));
@@ -128,6 +129,12 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
 
   for (std::size_t k = 0; k <= periods; ++k) {
     const double t = static_cast<double>(k) * period;
+    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      result.status = RolloutStatus::kInterrupted;
+      result.stopped_at = t;
+      result.reason = "interrupted by a signal";
+      break;
+    }
     const CartPoleState state = plant.state();
     const Observation obs = sensor.measure(t, state);
     const ReferenceSample ref = reference.evaluate(t);

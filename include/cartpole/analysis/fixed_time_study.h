@@ -12,6 +12,7 @@
 // Per box and controller it keeps the worst settling time and where it
 // happened, to set against the bound for AFTSMC-DO's gains.
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -41,6 +42,7 @@ struct FixedTimeOptions {
   std::size_t points = 5;              // per axis, >= 2
   double s_band = 0.01;                // |s| band for the reaching time [rad/s]
   unsigned jobs = 1;
+  const std::atomic<bool>* stop = nullptr;  // stop token: unfinished rollouts are left out
 };
 
 inline const std::vector<Box> kDefaultBoxes = {{0.1, 0.2}, {0.3, 0.5}, {0.6, 1.0}, {1.0, 2.0}};
@@ -65,6 +67,7 @@ struct FixedTimeStudy {
   std::vector<Box> boxes;
   FixedTimeBound bound;           // for base.aftsmc_do and base.metrics.settle_band
   std::vector<FixedTimeRun> runs; // box-major, then controller, then initial condition
+  bool interrupted = false;       // stopped: `runs` holds only the finished rollouts
 };
 
 // Checks the options (throws InputError) and runs every rollout on

@@ -5,6 +5,7 @@
 // model-vs-engine divergence (max |theta_a - theta_b|, max |x_a - x_b| where
 // both plants have a cart, and the metric deltas b - a).
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -22,12 +23,14 @@ struct CompareSpec {
   std::vector<std::string> controllers;     // registered names
   std::vector<std::string> plants;
   std::string out_dir;
+  const std::atomic<bool>* stop = nullptr;  // stop token (may be null)
 };
 
 struct CompareResult {
   std::vector<RunOutcome> runs;  // controller-major, in spec order
   nlohmann::ordered_json document;  // compare.json
   bool all_ok = true;
+  bool interrupted = false;  // stopped: compare.json has "status": "interrupted"
 };
 
 // Divergence between two runs of the same controller on different plants.

@@ -22,6 +22,7 @@ struct RenderReport {
   std::string video_path;   // empty unless a video was written
   double t0 = 0.0;          // window shown [s]
   double t1 = 0.0;
+  bool interrupted = false;  // options.stop was set: frames 1..frames kept, no video
 };
 
 // Throws InputError for bad options or runs, std::runtime_error for GL,

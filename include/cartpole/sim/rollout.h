@@ -11,6 +11,7 @@
 //     check    state finite, else "diverged"; |x| on the track, else
 //              "track_limit"
 
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -26,7 +27,9 @@
 
 namespace cartpole {
 
-enum class RolloutStatus { kOk, kDiverged, kTrackLimit };
+// kInterrupted: the stop token was set (SIGINT/SIGTERM); the trajectory ends
+// at the last control period run.
+enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted };
 
 // Where Delta enters the plant: exactly on theta_ddot, or as the matched
 // cart force Delta / b_true(theta).
@@ -66,11 +69,15 @@ struct RolloutResult {
   std::optional<double> first_half_pi_crossing;  // first t with |theta| >= pi/2 [s]
 };
 
+struct RolloutOptions {
+  const std::atomic<bool>* stop = nullptr;  // polled once per control period
+};
+
 // Runs the loop on `plant` with `controller`, `reference` and
 // `disturbance`. None is owned; the plant and the controller are reset first,
 // the disturbance must be fresh (its random stream starts at its seed).
 [[nodiscard]] RolloutResult run_rollout(const RolloutConfig& config, Plant& plant,
                                         Controller& controller, const Reference& reference,
-                                        Disturbance& disturbance);
+                                        Disturbance& disturbance, const RolloutOptions& options = {});
 
 }  // namespace cartpole

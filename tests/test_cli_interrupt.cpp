@@ -1,0 +1,117 @@
+// SIGINT and SIGTERM: stop within a second, keep what is finished, mark what
+// is partial, leave no temporaries, exit 130 / 143.
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace cartpole {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using testing::fresh_dir;
+using testing::line_count;
+using testing::run_cli;
+using testing::slurp;
+
+// No staging folder or temporary anywhere under `root`.
+void expect_no_temporaries(const std::string& root) {
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".staging."), std::string::npos) << e.path();
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << e.path();
+  }
+}
+
+template <typename Ready>
+void wait_until(Ready ready) {
+  for (int i = 0; i < 3000 && !ready(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+// Signals the process, returns its result and how long it took to stop.
+std::pair<testing::CliResult, double> stop_with(const testing::RunningCli& running, int sig) {
+  const auto sent = Clock::now();
+  kill(running.pid, sig);
+  const testing::CliResult r = testing::wait_cli(running);
+  return {r, std::chrono::duration<double>(Clock::now() - sent).count()};
+}
+
+class Interrupt : public ::testing::TestWithParam<int> {
+ protected:
+  int expected_exit() const { return 128 + GetParam(); }
+};
+
+TEST_P(Interrupt, ALongRunStopsWithAPartialSummary) {
+  const std::string root = fresh_dir("interrupt_run_" + std::to_string(GetParam()));
+  const std::string out = root + "/run";
+  const auto running = testing::start_cli(
+      {"run", testing::kPaperScenario, "--plant", "bullet", "--set", "sim.duration=2000", "--out", out}, "int_run");
+  wait_until([&] { return fs::exists(root + "/.run.lock") && !slurp(root + "/.run.lock").empty(); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto [r, seconds] = stop_with(running, GetParam());
+  EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
+  EXPECT_LT(seconds, 1.0);
+  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_TRUE(summary["interrupted_at"].is_number());
+  EXPECT_LT(summary["interrupted_at"].get<double>(), 2000.0);
+  EXPECT_EQ(static_cast<int>(summary["samples"].get<std::size_t>()) + 1, line_count(slurp(out + "/trajectory.csv")));
+  expect_no_temporaries(root);
+}
+
+TEST_P(Interrupt, ASweepStopsAndResumes) {
+  const std::string out = fresh_dir("interrupt_sweep_" + std::to_string(GetParam()));
+  const std::vector<std::string> args = {"sweep", testing::kPaperScenario, "--plant", "bullet", "--controllers",
+                                         "aftsmc-do", "--grid", "initial.theta=-0.5:0.5:400", "--set",
+                                         "sim.duration=2", "--no-plots", "--jobs", "2", "--out", out};
+  const auto running = testing::start_cli(args, "int_sweep");
+  wait_until([&] { return line_count(slurp(out + "/rollouts.csv")) > 5; });
+  const auto [r, seconds] = stop_with(running, GetParam());
+  EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
+  EXPECT_LT(seconds, 1.0);
+  EXPECT_NE(r.out.find("interrupted:"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out + "/sweep.pending.json"));
+  EXPECT_FALSE(fs::exists(out + "/sweep.csv"));
+  expect_no_temporaries(out);
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+  const auto resumed = run_cli(resume);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(line_count(slurp(out + "/sweep.csv")), 401);
+}
+
+TEST_P(Interrupt, ARenderKeepsItsFinishedFrames) {
+  const std::string root = fresh_dir("interrupt_render_" + std::to_string(GetParam()));
+  const std::string run = root + "/run";
+  ASSERT_EQ(run_cli({"run", testing::kPaperScenario, "--plant", "paper", "--set", "sim.duration=60", "--out", run})
+                .exit_code, 0);
+  const auto running = testing::start_cli({"render", run, "--frames", "--width", "64", "--height", "48", "--fps",
+                                           "1000"}, "int_render");
+  wait_until([&] { return fs::exists(run + "/frames/frame_000010.png"); });
+  const auto [r, seconds] = stop_with(running, GetParam());
+  EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
+  EXPECT_LT(seconds, 1.0);
+  std::size_t frames = 0;
+  for (const auto& e : fs::directory_iterator(run + "/frames")) frames += e.path().extension() == ".png";
+  EXPECT_GE(frames, 10u);
+  EXPECT_LT(frames, 60001u);
+  for (std::size_t k = 1; k <= frames; ++k) {  // 1..k, no gap
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%06zu.png", k);
+    EXPECT_TRUE(fs::exists(run + "/frames" + name)) << name;
+  }
+  expect_no_temporaries(root);
+}
+
+INSTANTIATE_TEST_SUITE_P(IntAndTerm, Interrupt, ::testing::Values(SIGINT, SIGTERM));
+
+}  // namespace
+}  // namespace cartpole
