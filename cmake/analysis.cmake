@@ -10,6 +10,7 @@ add_library(cartpole_analysis STATIC
   src/analysis/parallel.cpp
   src/analysis/sweep.cpp
   src/analysis/sweep_io.cpp
+  src/analysis/sweep_journal.cpp
   src/analysis/plot.cpp
   src/analysis/compare_set.cpp
   src/analysis/compare_figures.cpp

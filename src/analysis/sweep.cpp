@@ -65,7 +65,7 @@ nlohmann::ordered_json describe_sweep(const SweepPlan& plan) {
   return j;
 }
 
-SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index) {
+SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::atomic<bool>* stop) {
   const std::size_t points = plan.spec.points();
   SweepRow row;
   row.index = index;
@@ -88,7 +88,7 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index) {
     row.reason = e.what();
     return row;
   }
-  const RunOutcome outcome = run_scenario(scenario);
+  const RunOutcome outcome = run_scenario(scenario, stop);
   row.status = std::string(to_string(outcome.result.status));
   row.metrics = metric_values(outcome.summary.at("metrics"), names);
   row.stopped_at = outcome.result.stopped_at;

@@ -1,6 +1,8 @@
 // cartpole sweep SCENARIO [--controllers A,B] [--plant P] [--set KEY=VALUE]...
 //   [--grid KEY=LO:HI:N]... [--random KEY=uniform(LO,HI)|normal(MU,SD)]... [--samples N] [--seed S]
 //   [--jobs J] [--shard K/N] [--metric NAME] [--no-plots] [--out DIR]
+#include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -14,12 +16,16 @@
 #include "cartpole/analysis/plot.h"
 #include "cartpole/analysis/progress.h"
 #include "cartpole/analysis/sweep.h"
+#include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/sweep_io.h"
+#include "cartpole/analysis/sweep_journal.h"
 #include "cartpole/analysis/sweep_plots.h"
 #include "cartpole/analysis/sweep_summary.h"
+#include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/base/output_folder.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -40,6 +46,7 @@ struct SweepOptions {
   std::string metric = "settling_time";
   bool no_plots = false;
   std::string out;
+  bool resume = false;
 };
 
 }  // namespace
@@ -65,10 +72,35 @@ void draw_sweep_plots(const std::string& dir, const analysis::SweepTable& table,
 
 namespace {
 
-int run(const SweepOptions& o) {
+std::string describe_shard(const std::optional<analysis::Shard>& shard) {
+  return shard ? std::to_string(shard->k) + "/" + std::to_string(shard->n) : std::string("none");
+}
+
+// What a pending sweep must match on --resume: everything that decides the
+// rows (not --jobs, --metric or --no-plots).
+nlohmann::ordered_json sweep_identity(const analysis::SweepPlan& plan, const std::optional<analysis::Shard>& shard) {
+  return {{"sweep", analysis::describe_sweep(plan)}, {"shard", describe_shard(shard)}};
+}
+
+// The first top-level key of "sweep" whose value differs, for the message.
+std::string first_difference(const nlohmann::ordered_json& saved, const nlohmann::ordered_json& now) {
+  if (saved.value("shard", "") != now.value("shard", "")) return "--shard";
+  if (!saved.contains("sweep") || !saved["sweep"].is_object()) return "sweep";
+  for (const auto& [key, value] : now["sweep"].items()) {
+    if (!saved["sweep"].contains(key) || saved["sweep"][key] != value) return key;
+  }
+  return "sweep";
+}
+
+void remove_file(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);
+}
+
+int run(const SweepOptions& o, const std::atomic<bool>* stop) {
   // Everything that needs no rollout is checked first: a bad option costs nothing.
   (void)analysis::metric_index(analysis::metric_names(), o.metric);
-  if (!o.out.empty()) check_output_dir(o.out, "--out");
+  if (!o.out.empty()) check_output_path(o.out, "--out");
   if (o.samples < 1) throw InputError("--samples " + std::to_string(o.samples) + ": must be an integer >= 1");
   analysis::SweepSpec spec;
   for (const std::string& g : o.grid) spec.grid.push_back(analysis::parse_grid_axis(g));
@@ -82,26 +114,95 @@ int run(const SweepOptions& o) {
   const std::optional<analysis::Shard> shard =
       o.shard.empty() ? std::nullopt : std::optional<analysis::Shard>(analysis::parse_shard(o.shard));
   const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::string out = o.out;
-  if (out.empty()) {
-    out = "renders/" + std::filesystem::path(o.scenario).stem().string() + "/sweep";
-    if (shard) out += "-shard-" + std::to_string(shard->k) + "-of-" + std::to_string(shard->n);
-    check_output_dir(out, "--out");
-  }
+  std::string base = "renders/" + std::filesystem::path(o.scenario).stem().string() + "/sweep";
+  if (shard) base += "-shard-" + std::to_string(shard->k) + "-of-" + std::to_string(shard->n);
+  OutputFolder folder = claim_output_folder({o.out, base, "sweep", "--out", o.resume});
+  const std::string& out = folder.path;
+  std::filesystem::create_directories(out);
 
   analysis::SweepTable table;
   table.sweep = analysis::describe_sweep(plan);
   table.shard = shard;
+  const nlohmann::ordered_json identity = sweep_identity(plan, shard);
+  const std::string pending = out + "/" + analysis::kSweepPendingFile;
+  const bool has_pending = std::filesystem::exists(pending);
+  if (o.resume) {
+    if (!has_pending) {
+      if (std::filesystem::exists(out + "/sweep.json") &&
+          analysis::read_sweep_dir(out).sweep == table.sweep) {
+        std::printf("nothing to resume: the sweep in %s is complete\n", out.c_str());
+        return 0;
+      }
+      throw InputError("--resume: " + out + " holds no interrupted sweep (no " + analysis::kSweepPendingFile + ")");
+    }
+    nlohmann::ordered_json saved;
+    try {
+      saved = nlohmann::ordered_json::parse(read_file(pending));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(pending + ": not valid JSON (" + e.what() + ")");
+    }
+    if (saved != identity) {
+      throw InputError("--resume: the arguments differ from those of the interrupted sweep in " + out + " (" +
+                       first_difference(saved, identity) + "); give the same arguments, or drop --resume and choose another --out");
+    }
+  } else if (has_pending) {
+    throw InputError("--out " + out + " holds an interrupted sweep: add --resume (same arguments) to finish it, or choose another folder");
+  } else {
+    // A fresh sweep: nothing of an earlier one may stay beside it.
+    for (const char* f : {"sweep.csv", "sweep.json", analysis::kSweepJournalFile}) remove_file(out + "/" + f);
+    write_output_marker(out, "sweep");
+    write_file_atomically(pending, identity.dump(2) + "\n");  // also proves the folder writable
+  }
+
+  analysis::JournalContents done = analysis::read_sweep_journal(out, table.columns());
+  if (done.dropped_torn_line) std::fprintf(stderr, "note: dropped a torn last line of %s/%s\n", out.c_str(), analysis::kSweepJournalFile);
   const analysis::Shard slice = shard.value_or(analysis::Shard{});
-  analysis::ProgressLine progress("sweep", analysis::shard_indices(plan.rollouts(), slice).size());
+  std::vector<std::size_t> todo;
+  {
+    std::size_t d = 0;
+    for (std::size_t i : analysis::shard_indices(plan.rollouts(), slice)) {
+      while (d < done.rows.size() && done.rows[d].index < i) ++d;
+      if (d < done.rows.size() && done.rows[d].index == i) continue;
+      todo.push_back(i);
+    }
+  }
+  if (o.resume) std::printf("resuming: %zu rollouts done, %zu to run\n", done.rows.size(), todo.size());
+
+  analysis::SweepJournal journal(out, table.columns());
+  std::vector<analysis::SweepRow> fresh(todo.size());
+  std::vector<char> finished(todo.size(), 0);
+  analysis::ProgressLine progress("sweep", todo.size());
   const auto start = std::chrono::steady_clock::now();
-  table.rows = analysis::run_sweep(plan, slice, jobs, progress);
+  analysis::run_parallel(
+      todo.size(), jobs,
+      [&](std::size_t slot) {
+        if (stop != nullptr && stop->load()) return;
+        analysis::SweepRow row = analysis::run_sweep_rollout(plan, todo[slot], stop);
+        if (row.status == "interrupted") return;
+        journal.append(row);
+        fresh[slot] = std::move(row);
+        finished[slot] = 1;
+      },
+      progress);
+  journal.sync();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (stop != nullptr && stop->load()) {
+    const std::size_t count = done.rows.size() + static_cast<std::size_t>(std::count(finished.begin(), finished.end(), 1));
+    std::printf("interrupted: %zu of %zu rollouts finished, kept in %s/%s; resume with the same arguments and --resume\n",
+                count, done.rows.size() + todo.size(), out.c_str(), analysis::kSweepJournalFile);
+    return 0;
+  }
+  table.rows = std::move(done.rows);
+  for (analysis::SweepRow& row : fresh) table.rows.push_back(std::move(row));
+  std::sort(table.rows.begin(), table.rows.end(),
+            [](const analysis::SweepRow& a, const analysis::SweepRow& b) { return a.index < b.index; });
   analysis::write_sweep_outputs(out, table);
+  remove_file(out + "/" + analysis::kSweepJournalFile);
+  remove_file(pending);
 
   std::fputs(analysis::sweep_summary_text(table).c_str(), stdout);
-  std::printf("%zu rollouts in %.2f s (%.1f rollouts/s, %u jobs)%s -> %s\n", table.rows.size(), seconds,
-              seconds > 0 ? static_cast<double>(table.rows.size()) / seconds : 0.0, jobs,
+  std::printf("%zu rollouts in %.2f s (%.1f rollouts/s, %u jobs)%s -> %s\n", todo.size(), seconds,
+              seconds > 0 ? static_cast<double>(todo.size()) / seconds : 0.0, jobs,
               shard ? (" shard " + o.shard).c_str() : "", out.c_str());
   if (!o.no_plots && !shard) draw_sweep_plots(out, table, o.metric);
   return 0;
@@ -109,7 +210,7 @@ int run(const SweepOptions& o) {
 
 }  // namespace
 
-void add_sweep_command(CLI::App& app, int& exit_code) {
+void add_sweep_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
   auto o = std::make_shared<SweepOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Run a scenario over a grid and/or Monte Carlo samples of its keys; write sweep.csv and sweep.json");
@@ -125,8 +226,10 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", o->shard, "Run only slice K of N (rollouts with index % N == K - 1); merge them later");
   cmd->add_option("--metric", o->metric, "Metric of the Monte Carlo histogram/CDF plots")->capture_default_str();
   cmd->add_flag("--no-plots", o->no_plots, "Do not draw the robustness plots");
-  cmd->add_option("--out", o->out, "Output folder (default renders/<scenario>/sweep)");
-  cmd->callback([o, &exit_code]() { exit_code = run(*o); });
+  cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/sweep[-N])");
+  cmd->add_flag("--resume", o->resume,
+                "Finish an interrupted sweep in --out (default: the newest default folder); same arguments");
+  cmd->callback([o, &exit_code, stop]() { exit_code = run(*o, stop); });
 }
 
 }  // namespace cartpole::cli

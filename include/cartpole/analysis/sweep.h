@@ -6,6 +6,7 @@
 //   with apply_override.
 // so results do not depend on the number of threads or on sharding.
 
+#include <atomic>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -50,8 +51,10 @@ struct SweepPlan {
 
 // Rollout `index` < plan.rollouts(). Values the schema rejects give an
 // "invalid" row; errors of the set-up itself (e.g. a plant this build lacks)
-// are thrown.
-[[nodiscard]] SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index);
+// are thrown. With `stop` set during the rollout the row's status is
+// "interrupted" (not a result: it is not written).
+[[nodiscard]] SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index,
+                                         const std::atomic<bool>* stop = nullptr);
 
 // The rollouts of `shard`, in index order, on `jobs` threads.
 [[nodiscard]] std::vector<SweepRow> run_sweep(const SweepPlan& plan, const Shard& shard, unsigned jobs,

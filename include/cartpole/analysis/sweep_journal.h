@@ -1,0 +1,61 @@
+#pragma once
+// A sweep in progress, append-only, so that an interrupted or killed sweep
+// loses nothing it finished and resumes where it stopped:
+//
+//   sweep.pending.json  {"sweep": describe_sweep(plan), "shard": ...}: what is
+//                       being run, written before the first rollout; resume
+//                       refuses different arguments
+//   rollouts.csv        the sweep.csv header, then one line per finished
+//                       rollout in the order they finish, each appended with
+//                       one write() and flushed to disk (fdatasync) at most
+//                       once a second and at the end
+//
+// Reading it back, a last line without its newline (torn by a crash) is
+// dropped; any other malformed line is an error. When every rollout is
+// done, sweep.csv and sweep.json are written from the rows in index order
+// (the same bytes as an uninterrupted sweep) and both journal files go.
+
+#include <chrono>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "cartpole/analysis/sweep_row.h"
+
+namespace cartpole::analysis {
+
+inline constexpr const char* kSweepPendingFile = "sweep.pending.json";
+inline constexpr const char* kSweepJournalFile = "rollouts.csv";
+
+class SweepJournal {
+ public:
+  // Opens `dir`/rollouts.csv for appending, writing the header when it is
+  // new. Throws InputError naming the file when it cannot be written.
+  SweepJournal(const std::string& dir, const SweepColumns& columns);
+  ~SweepJournal();
+  SweepJournal(const SweepJournal&) = delete;
+  SweepJournal& operator=(const SweepJournal&) = delete;
+
+  // Thread-safe. Throws InputError (e.g. the disk is full).
+  void append(const SweepRow& row);
+  // Flushes to disk now.
+  void sync();
+
+ private:
+  void write_line(const std::string& line);
+  std::string path_;
+  int fd_ = -1;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_sync_;
+};
+
+struct JournalContents {
+  std::vector<SweepRow> rows;  // ascending index, each index once
+  bool dropped_torn_line = false;
+};
+
+// Reads `dir`/rollouts.csv (absent: no rows). Throws InputError naming the
+// file and line when a complete line is malformed or the header differs.
+[[nodiscard]] JournalContents read_sweep_journal(const std::string& dir, const SweepColumns& columns);
+
+}  // namespace cartpole::analysis
