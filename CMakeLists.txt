@@ -39,6 +39,7 @@ if(CARTPOLE_BUILD_BENCH)
 endif()
 
 # One file per module; each defines its library and its tests.
+include(cmake/provenance.cmake)
 include(cmake/core.cmake)
 include(cmake/render.cmake)
 include(cmake/bullet.cmake)

@@ -10,7 +10,7 @@ add_library(cartpole_truth STATIC src/model/urdf_truth.cpp)
 target_link_libraries(cartpole_truth PUBLIC cartpole_model PRIVATE urdfdom::urdfdom_model)
 
 # Bullet stays out of the public header (pimpl), so it is a private dependency.
-add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp)
+add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp src/plant/bullet_version.cpp)
 target_link_libraries(cartpole_bullet PUBLIC cartpole_plant PRIVATE PkgConfig::BULLET)
 
 if(CARTPOLE_BUILD_TESTS)

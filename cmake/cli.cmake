@@ -4,6 +4,7 @@
 file(GLOB CARTPOLE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 add_library(cartpole_app STATIC ${CARTPOLE_APP_SOURCES})
 target_link_libraries(cartpole_app PUBLIC cartpole_core cartpole_bullet cartpole_truth)
+target_include_directories(cartpole_app PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 add_executable(cartpole
   src/cli/main.cpp
@@ -14,6 +15,8 @@ add_executable(cartpole
   src/cli/compare_command.cpp
   src/cli/validate_command.cpp
   src/cli/render_after_run.cpp
+  src/cli/stop_signal.cpp
+  src/cli/replay_command.cpp
 )
 target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_render_cli CLI11::CLI11)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -28,7 +31,8 @@ if(CARTPOLE_BUILD_TESTS)
   target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
   gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)
 
-  add_executable(test_cli tests/test_cli.cpp)
+  add_executable(test_cli tests/test_cli.cpp tests/test_cli_output_folders.cpp tests/test_cli_inputs.cpp
+    tests/test_cli_interrupt.cpp tests/test_cli_replay.cpp tests/test_sweep_resume.cpp)
   target_link_libraries(test_cli PRIVATE cartpole_core GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE CARTPOLE_CLI_PATH="$<TARGET_FILE:cartpole>")
   add_dependencies(test_cli cartpole)

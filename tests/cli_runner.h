@@ -72,3 +72,53 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
 }
 
 }  // namespace cartpole::testing
+
+namespace cartpole::testing {
+
+// A cartpole process started in the background (to signal or race it).
+struct RunningCli {
+  pid_t pid = -1;
+  std::string out_path;
+  std::string err_path;
+};
+
+// Starts the program like run_cli, without waiting; `cwd` (if not empty) is
+// its working directory. `tag` keeps the output files of parallel starts apart.
+inline RunningCli start_cli(const std::vector<std::string>& args, const std::string& tag,
+                            const std::string& cwd = "") {
+  const std::string dir = std::filesystem::temp_directory_path() / ("cli_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  RunningCli running{-1, dir + "/stdout_" + tag, dir + "/stderr_" + tag};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  posix_spawn_file_actions_addopen(&actions, 1, running.out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, running.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> full{CARTPOLE_CLI_PATH};
+  full.insert(full.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : full) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (posix_spawn(&running.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) running.pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return running;
+}
+
+// Waits for it; exit code, or 128 + the signal that killed it.
+inline CliResult wait_cli(const RunningCli& running) {
+  CliResult result;
+  int status = 0;
+  if (running.pid > 0 && waitpid(running.pid, &status, 0) == running.pid) {
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  result.out = slurp(running.out_path);
+  result.err = slurp(running.err_path);
+  return result;
+}
+
+// Runs in `cwd`.
+inline CliResult run_cli_in(const std::string& cwd, const std::vector<std::string>& args) {
+  return wait_cli(start_cli(args, "in", cwd));
+}
+
+}  // namespace cartpole::testing

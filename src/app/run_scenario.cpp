@@ -1,7 +1,11 @@
 #include "cartpole/app/run_scenario.h"
 
+#include <stdexcept>
+
 #include "cartpole/app/plants.h"
+#include "cartpole/app/provenance.h"
 #include "cartpole/app/run_output.h"
+#include "cartpole/base/errors.h"
 
 namespace cartpole {
 
@@ -25,23 +29,31 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   return s.controller_entry().make(s.selected_controller_params(), context);
 }
 
-RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller) {
+RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller,
+                          const RolloutOptions& options) {
   const std::unique_ptr<Reference> reference =
       scenario.reference_entry().make(scenario.selected_reference_params());
   const std::unique_ptr<Disturbance> disturbance =
       scenario.disturbance_entry().make(scenario.selected_disturbance_params(), scenario.disturbance_seed);
-  return run_rollout(rollout_config(scenario), plant, controller, *reference, *disturbance);
+  return run_rollout(rollout_config(scenario), plant, controller, *reference, *disturbance, options);
 }
 
-RunOutcome run_scenario(Scenario scenario) {
+RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop) {
   validate_scenario(scenario, "scenario");
   resolve_truth(scenario);
-  const std::unique_ptr<Plant> plant = make_plant(scenario);
-  const std::unique_ptr<Controller> controller = make_controller(scenario);
-  RunOutcome outcome{scenario, run_rollout(scenario, *plant, *controller), {}, {}};
+  RunOutcome outcome{scenario, {}, {}, {}};
+  try {
+    const std::unique_ptr<Plant> plant = make_plant(scenario);
+    const std::unique_ptr<Controller> controller = make_controller(scenario);
+    outcome.result = run_rollout(scenario, *plant, *controller, RolloutOptions{stop});
+  } catch (const std::invalid_argument& e) {
+    // The plants refuse what they cannot simulate (a step, a mass) this way.
+    throw InputError(scenario.plant.name + " plant: " + e.what());
+  }
   outcome.metrics = compute_metrics(outcome.result.trajectory, scenario.sim.duration,
                                     scenario.metrics.settle_band);
   outcome.summary = make_summary(scenario, outcome.result, outcome.metrics);
+  outcome.summary["provenance"] = provenance(scenario);
   return outcome;
 }
 

@@ -3,6 +3,7 @@
 // controller built, loop run, metrics and summary computed. The run, compare
 // and sweep commands all go through here.
 
+#include <atomic>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -19,7 +20,8 @@ namespace cartpole {
 [[nodiscard]] std::unique_ptr<Controller> make_controller(const Scenario& scenario);
 // The loop with the scenario's reference and disturbance on a given plant
 // and controller (neither owned).
-[[nodiscard]] RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller);
+[[nodiscard]] RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller,
+                                        const RolloutOptions& options = {});
 
 struct RunOutcome {
   Scenario scenario;  // as run, truth resolved
@@ -28,7 +30,10 @@ struct RunOutcome {
   nlohmann::ordered_json summary;
 };
 
-// Validates, resolves the truth from the URDF and runs. Throws InputError.
-[[nodiscard]] RunOutcome run_scenario(Scenario scenario);
+// Validates, resolves the truth from the URDF and runs; `stop` (may be null)
+// interrupts the loop (status "interrupted"). summary carries "provenance"
+// (provenance.h). Throws InputError, also when the plant refuses a step
+// (e.g. a step Bullet cannot take).
+[[nodiscard]] RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace cartpole
