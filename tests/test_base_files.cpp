@@ -1,0 +1,120 @@
+// base/: unique temporaries, a full disk as an input error, regular files
+// only, the TOML nesting pre-scan, staged folders and folder locks.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/dir_lock.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/staged_dir.h"
+#include "cartpole/base/toml_nesting.h"
+
+namespace cartpole {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cartpole_base_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+TEST(AtomicFile, TemporariesAreUniquePerProcessAndCall) {
+  const std::string dir = scratch("temps");
+  const std::string a = make_unique_temp(dir + "/f");
+  const std::string b = make_unique_temp(dir + "/f");
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a, dir + "/f.tmp." + std::to_string(getpid()) + ".0");
+  EXPECT_TRUE(is_temp_name(fs::path(b).filename().string()));
+  EXPECT_FALSE(is_temp_name("f.tmp"));
+  write_file_atomically(dir + "/f", "x");
+  EXPECT_EQ(read_file(dir + "/f"), "x");
+}
+
+// In a child: 2 when writing past the file size limit is an InputError naming the file.
+void write_past_the_size_limit(const std::string& dir) {
+  std::signal(SIGXFSZ, SIG_IGN);
+  rlimit limit{};
+  limit.rlim_cur = limit.rlim_max = 4096;
+  setrlimit(RLIMIT_FSIZE, &limit);
+  try {
+    write_file_atomically(dir + "/big", std::string(100000, 'x'));
+  } catch (const InputError& e) {
+    const bool named = std::string(e.what()).find(dir + "/big") != std::string::npos;
+    std::_Exit(named && !fs::exists(dir + "/big") ? 2 : 3);
+  }
+  std::_Exit(1);
+}
+
+// A full disk (here: the file size limit, EFBIG) is the user's to fix: exit 2.
+TEST(AtomicFile, AFullDiskIsAnInputError) {
+  const std::string dir = scratch("full");
+  EXPECT_EXIT(write_past_the_size_limit(dir), ::testing::ExitedWithCode(2), "");
+}
+
+TEST(AtomicFile, OnlyRegularFilesAreRead) {
+  EXPECT_THROW((void)read_file("/dev/null"), InputError);
+  EXPECT_THROW((void)read_file(fs::temp_directory_path().string()), InputError);
+  const std::string dir = scratch("cap");
+  std::ofstream(dir + "/f") << std::string(100, 'x');
+  EXPECT_THROW((void)read_file(dir + "/f", 99), InputError);
+  EXPECT_EQ(read_file(dir + "/f", 100).size(), 100u);
+}
+
+TEST(TomlNesting, CountsBracketsOutsideStringsAndComments) {
+  EXPECT_NO_THROW(check_toml_nesting("a = [[1], {b = [2]}]\n[t]\n[[u]]\n", "x"));
+  EXPECT_NO_THROW(check_toml_nesting("s = \"" + std::string(1000, '[') + "\"\n# " + std::string(1000, '{'), "x"));
+  EXPECT_NO_THROW(check_toml_nesting("s = '''\n" + std::string(1000, '[') + "'''\n", "x"));
+  EXPECT_THROW(check_toml_nesting("\na = " + std::string(33, '['), "x"), InputError);
+  try {
+    check_toml_nesting("\n\na = " + std::string(40, '{'), "f.toml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("f.toml:3:", 0), 0u) << e.what();
+  }
+}
+
+TEST(StagedDir, PublishReplacesTheWholeFolderAndAnAbandonedOneLeavesNothing) {
+  const std::string root = scratch("staged");
+  fs::create_directories(root + "/out");
+  std::ofstream(root + "/out/old.txt") << "old";
+  {
+    StagedDir staged(root + "/out", "--out");
+    std::ofstream(staged.path() + "/new.txt") << "new";
+    EXPECT_TRUE(fs::exists(root + "/out/old.txt"));  // untouched until published
+    staged.publish();
+  }
+  EXPECT_FALSE(fs::exists(root + "/out/old.txt"));
+  EXPECT_TRUE(fs::exists(root + "/out/new.txt"));
+  { StagedDir abandoned(root + "/out", "--out"); }
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(root)) entries += e.path().filename() != "out";
+  EXPECT_EQ(entries, 0u);
+}
+
+// In a child: 2 when the parent's lock refuses it, naming the parent's pid.
+void lock_again(const std::string& dir) {
+  try {
+    const DirLock second(dir, "--out");
+  } catch (const InputError& e) {
+    std::_Exit(std::string(e.what()).find("pid " + std::to_string(getppid())) != std::string::npos ? 2 : 3);
+  }
+  std::_Exit(1);
+}
+
+TEST(DirLock, ASecondHolderInAnotherProcessIsRefusedWithThePid) {
+  const std::string root = scratch("lock");
+  const DirLock held(root + "/out", "--out");
+  EXPECT_EXIT(lock_again(root + "/out"), ::testing::ExitedWithCode(2), "");
+}
+
+}  // namespace
+}  // namespace cartpole
