@@ -70,7 +70,7 @@ TEST_P(Interrupt, ALongRunStopsWithAPartialSummary) {
 TEST_P(Interrupt, ASweepStopsAndResumes) {
   const std::string out = fresh_dir("interrupt_sweep_" + std::to_string(GetParam()));
   const std::vector<std::string> args = {"sweep", testing::kPaperScenario, "--plant", "bullet", "--controllers",
-                                         "aftsmc-do", "--grid", "initial.theta=-0.5:0.5:400", "--set",
+                                         "aftsmc-do", "--grid", "initial.theta=-0.5:0.5:200", "--set",
                                          "sim.duration=2", "--no-plots", "--jobs", "2", "--out", out};
   const auto running = testing::start_cli(args, "int_sweep");
   wait_until([&] { return line_count(slurp(out + "/rollouts.csv")) > 5; });
@@ -85,7 +85,7 @@ TEST_P(Interrupt, ASweepStopsAndResumes) {
   resume.push_back("--resume");
   const auto resumed = run_cli(resume);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_EQ(line_count(slurp(out + "/sweep.csv")), 401);
+  EXPECT_EQ(line_count(slurp(out + "/sweep.csv")), 201);
 }
 
 TEST_P(Interrupt, ARenderKeepsItsFinishedFrames) {

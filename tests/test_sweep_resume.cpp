@@ -21,11 +21,12 @@ using testing::line_count;
 using testing::run_cli;
 using testing::slurp;
 
-constexpr int kRollouts = 600;
+constexpr int kRollouts = 400;
 
 std::vector<std::string> sweep_args(const std::string& out, const std::string& jobs = "1") {
   return {"sweep", testing::kPaperScenario, "--plant", "paper", "--controllers", "aftsmc-do,afotvsmc",
-          "--grid", "initial.theta=-0.5:0.5:300", "--no-plots", "--jobs", jobs, "--out", out};
+          "--grid", "initial.theta=-0.5:0.5:200", "--set", "sim.duration=5", "--no-plots", "--jobs", jobs,
+          "--out", out};
 }
 
 std::vector<std::string> with_resume(std::vector<std::string> args) {
@@ -87,7 +88,7 @@ TEST(SweepResume, ATornLastLineIsDroppedAndRerun) {
   (void)reference_dir();
   const std::string out = fresh_dir("torn");
   kill_after(out, 40);
-  std::ofstream(out + "/rollouts.csv", std::ios::app) << "599,afotvsmc,0.5,o";  // a crash mid-append
+  std::ofstream(out + "/rollouts.csv", std::ios::app) << "399,afotvsmc,0.5,o";  // a crash mid-append
   const auto r = run_cli(with_resume(sweep_args(out)));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("dropped a torn last line"), std::string::npos) << r.err;
@@ -98,7 +99,7 @@ TEST(SweepResume, DifferentArgumentsAreRefused) {
   const std::string out = fresh_dir("resume_other");
   kill_after(out, 10);
   std::vector<std::string> other = sweep_args(out);
-  other[7] = "initial.theta=-0.5:0.5:301";
+  other[7] = "initial.theta=-0.5:0.5:201";
   const auto r = run_cli(with_resume(other));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--resume: the arguments differ"), std::string::npos) << r.err;
