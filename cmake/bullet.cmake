@@ -6,8 +6,8 @@
 find_package(urdfdom REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
-add_library(cartpole_truth STATIC src/model/urdf_truth.cpp)
-target_link_libraries(cartpole_truth PUBLIC cartpole_model PRIVATE urdfdom::urdfdom_model)
+add_library(cartpole_truth STATIC src/model/urdf_truth.cpp src/model/urdf_prescan.cpp)
+target_link_libraries(cartpole_truth PUBLIC cartpole_model PRIVATE urdfdom::urdfdom_model tinyxml)
 
 # Bullet stays out of the public header (pimpl), so it is a private dependency.
 add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp src/plant/bullet_version.cpp)

@@ -15,6 +15,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "cartpole/base/errors.h"
+#include "urdf_prescan.h"
 
 namespace cartpole {
 
@@ -210,6 +211,7 @@ CartPoleParams extract(const urdf::ModelInterface& model, const std::string& pat
 CartPoleParams load_cartpole_urdf(const std::string& path) { return parse_cartpole_urdf(read_text(path), path); }
 
 CartPoleParams parse_cartpole_urdf(const std::string& xml, const std::string& origin) {
+  prescan_urdf_joints(xml, origin);
   const urdf::ModelInterfaceSharedPtr model = parse(origin, xml);
   return extract(*model, origin);
 }
