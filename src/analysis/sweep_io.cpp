@@ -52,10 +52,11 @@ std::string sweep_summary_text(const SweepTable& table) {
     const auto& st = s["metrics"]["settling_time"];
     char line[512];
     std::snprintf(line, sizeof line,
-                  "%-10s %zu rollouts, %zu ok, %zu diverged, %zu track_limit, %zu invalid; settling median %s s, p95 %s s, "
-                  "worst %s s, CVaR0.9 %s s\n",
+                  "%-10s %zu rollouts, %zu ok, %zu diverged, %zu track_limit, %zu invalid; completed %s, settled %s; "
+                  "settling median %s s, p95 %s s, worst %s s, CVaR0.9 %s s\n",
                   controller.c_str(), s["count"].get<std::size_t>(), s["ok"].get<std::size_t>(),
-                  s["diverged"].get<std::size_t>(), s["track_limit"].get<std::size_t>(), s["invalid"].get<std::size_t>(), stat(st, "median").c_str(),
+                  s["diverged"].get<std::size_t>(), s["track_limit"].get<std::size_t>(), s["invalid"].get<std::size_t>(),
+                  stat(s, "completed_rate").c_str(), stat(s, "settled_rate").c_str(), stat(st, "median").c_str(),
                   stat(st, "p95").c_str(), stat(st, "worst").c_str(), stat(s, "settling_time_cvar_0.9").c_str());
     out += line;
   }

@@ -50,8 +50,13 @@ nlohmann::ordered_json summarize_controller(const std::vector<SweepRow>& rows, c
   j["diverged"] = diverged;
   j["track_limit"] = track_limit;
   j["invalid"] = invalid;
-  j["success_rate"] = count == 0 ? nlohmann::ordered_json(nullptr)
-                                 : nlohmann::ordered_json(static_cast<double>(ok) / static_cast<double>(count));
+  const auto rate = [count](std::size_t n) {
+    return count == 0 ? nlohmann::ordered_json(nullptr)
+                      : nlohmann::ordered_json(static_cast<double>(n) / static_cast<double>(count));
+  };
+  j["completed_rate"] = rate(ok);
+  j["settled_rate"] = rate(ok - never_settled);
+  j["success_rate"] = rate(ok);  // the old name of completed_rate, kept for one release
   j["never_settled"] = never_settled;
   j["settling_time_cvar_0.9"] = values[settling].empty() ? nlohmann::ordered_json(nullptr)
                                                           : nlohmann::ordered_json(cvar_upper(values[settling], 0.9));
@@ -77,7 +82,9 @@ nlohmann::ordered_json sweep_definitions() {
       {"status", "ok; diverged (the rollout stopped: state not finite or |u| too large, see stopped_at); "
                  "track_limit (the rollout stopped: the cart left the track, see stopped_at); "
                  "invalid (values rejected by the schema)"},
-      {"success_rate", "ok / count"},
+      {"completed_rate", "ok / count: the rollout ran its whole duration"},
+      {"settled_rate", "(ok rows whose |e1| entered the settle band for good) / count"},
+      {"success_rate", "deprecated alias of completed_rate (ok / count), removed in the next release"},
       {"median", "type-7 percentile at 0.5 (linear interpolation between closest ranks)"},
       {"p95", "type-7 percentile at 0.95"},
       {"worst", "maximum (every metric is lower-is-better)"},

@@ -51,11 +51,15 @@ int run(const RunOptions& o) {
   }
 
   if (result.status == RolloutStatus::kOk) {
-    std::printf("%s on %s: ok, settling %s s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",
-                scenario.controller.name.c_str(),
-                scenario.plant.name.c_str(),
-                metrics.settling_time ? std::to_string(*metrics.settling_time).c_str() : "never",
-                metrics.rms_e1_tail, metrics.max_abs_u, out.c_str());
+    char settled[96];
+    if (metrics.settling_time) {
+      std::snprintf(settled, sizeof settled, "settled at %.4g s", *metrics.settling_time);
+    } else {
+      std::snprintf(settled, sizeof settled, "never settled (band %.3g rad)", scenario.metrics.settle_band);
+    }
+    std::printf("%s on %s: ok, %s, tail rms |e1| %.3g rad, max |u| %.3g N -> %s\n",
+                scenario.controller.name.c_str(), scenario.plant.name.c_str(), settled, metrics.rms_e1_tail,
+                metrics.max_abs_u, out.c_str());
     return 0;
   }
   std::printf("%s on %s: %s at t = %.4f s: %s -> %s\n",

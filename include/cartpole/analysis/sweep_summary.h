@@ -2,7 +2,9 @@
 // Statistics of a sweep per controller: the "controllers" object of sweep.json.
 //
 // For each controller: count, ok, diverged, track_limit, invalid,
-// success_rate = ok / count (a stopped run, diverged or track_limit, fails),
+// completed_rate = ok / count (a stopped run, diverged or track_limit, fails;
+// success_rate is its old name, kept for one release), settled_rate = ok rows
+// that settled / count,
 // never_settled (ok rows that never entered the settle band), and for each
 // metric {n, median, p95, worst} (statistics.h: p95 is the type-7 95th
 // percentile, worst the maximum, all metrics being "lower is better"):

@@ -1,0 +1,60 @@
+// Settled is part of the outcome: summary.json "settled", run's result line,
+// and a sweep's settled_rate beside completed_rate.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace cartpole::analysis {
+namespace {
+
+using cartpole::testing::fresh_dir;
+using cartpole::testing::run_cli;
+using cartpole::testing::slurp;
+
+const std::string& kPaper = cartpole::testing::kPaperScenario;
+
+TEST(ReportOutcome, ARunThatNeverSettlesSaysSo) {
+  const std::string out = fresh_dir("never_settles");
+  // 0.4 s is too short to bring e1 from 0.3 rad into the 0.02 rad band.
+  const auto r = run_cli({"run", kPaper, "--set", "sim.duration=0.4", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("never settled"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("settling never"), std::string::npos) << r.out;
+  const auto s = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_EQ(s["settled"], false);
+  EXPECT_TRUE(s["metrics"]["settling_time"].is_null());
+}
+
+TEST(ReportOutcome, ARunThatSettlesSaysWhen) {
+  const std::string out = fresh_dir("settles");
+  const auto r = run_cli({"run", kPaper, "--set", "sim.duration=3", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(": ok, settled at "), std::string::npos) << r.out;
+  const auto s = nlohmann::json::parse(slurp(out + "/summary.json"));
+  EXPECT_EQ(s["settled"], true);
+  EXPECT_TRUE(s["metrics"]["settling_time"].is_number());
+}
+
+TEST(ReportOutcome, ASweepReportsSettledRateBesideCompletedRate) {
+  const std::string out = fresh_dir("settled_rate");
+  // passive applies no force: the pole falls and swings, the run completes, e1 never settles.
+  const auto r = run_cli({"sweep", kPaper, "--controllers", "aftsmc-do,passive", "--plant", "paper", "--set",
+                          "sim.duration=3", "--grid", "initial.theta=0.1:0.3:2", "--out", out, "--no-plots"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out + "/sweep.json"));
+  const auto& a = j["controllers"]["aftsmc-do"];
+  const auto& p = j["controllers"]["passive"];
+  EXPECT_EQ(a["completed_rate"], 1.0);
+  EXPECT_EQ(a["settled_rate"], 1.0);
+  EXPECT_EQ(p["completed_rate"], 1.0) << p.dump();
+  EXPECT_EQ(p["settled_rate"], 0.0) << p.dump();
+  EXPECT_EQ(p["success_rate"], p["completed_rate"]);  // the old name, one more release
+  EXPECT_NE(r.out.find("settled 0"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace cartpole::analysis
