@@ -1,5 +1,6 @@
 #include "cartpole/analysis/paper_claims.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -37,52 +38,112 @@ ClaimVerdict lower(const ClaimInput& in, const char* claim, const char* measure,
                show(b, in.baseline_status, unit);
   // Neither run finished (diverged, track_limit): neither is better.
   const bool both_stopped = in.proposed_status != "ok" && in.baseline_status != "ok";
-  if (a && b && !both_stopped) v.reproduced = *a < *b;
+  if (!a || !b || both_stopped) return v;
+  // One run stopped: it loses, whatever the other's value.
+  if (in.proposed_status != "ok" || in.baseline_status != "ok") {
+    v.reproduced = in.proposed_status == "ok";
+    return v;
+  }
+  if (is_tie(*a, *b)) {
+    v.tie = true;
+    v.evidence += std::isinf(*a) ? " (neither settled: a tie)" : " (within " + tolerance_text() + ": a tie)";
+    return v;
+  }
+  v.reproduced = *a < *b;
   return v;
 }
 
+// Lower effort: no measure worse beyond the tolerance and at least one better.
+ClaimVerdict effort(const ClaimInput& in) {
+  const ClaimVerdict parts[] = {lower(in, "", "u energy", "u_energy", "N^2 s"),
+                                lower(in, "", "u total variation", "u_total_variation", "N"),
+                                lower(in, "", "max |u|", "max_abs_u", "N")};
+  ClaimVerdict v{"lower control effort", "u energy, total variation and max |u|", std::nullopt, ""};
+  bool decidable = true, worse = false, better = false;
+  for (const ClaimVerdict& p : parts) {
+    v.evidence += (v.evidence.empty() ? "" : "; ") + p.evidence;
+    if (p.tie) continue;
+    if (!p.reproduced) decidable = false;
+    else if (*p.reproduced) better = true;
+    else worse = true;
+  }
+  if (worse) {
+    v.reproduced = false;
+  } else if (!decidable) {
+    v.reproduced.reset();
+  } else if (better) {
+    v.reproduced = true;
+  } else {
+    v.tie = true;
+  }
+  v.evidence += worse ? " (higher on at least one)" : better ? " (lower on at least one, higher on none)" : "";
+  return v;
+}
+
+ClaimVerdict estimation(const ClaimInput& in) {
+  const bool lumped = in.estimation_key == "lumped_delta_rms_error";
+  const char* what = lumped ? "lumped Delta" : "Delta";
+  ClaimVerdict est{"accurate disturbance estimation", in.estimation_key + " / RMS(" + what + ")", std::nullopt, ""};
+  const auto err = in.proposed_status == "ok" ? value(in.proposed, "ok", in.estimation_key.c_str())
+                                              : std::optional<double>(kInf);
+  if (in.proposed_status != "ok") {
+    est.evidence = "the AFTSMC-DO run " + in.proposed_status;
+    est.reproduced = false;
+    return est;
+  }
+  if (!err || !in.disturbance_rms || *in.disturbance_rms <= 0.0) {
+    est.evidence = "no disturbance estimate or no disturbance in this run";
+    return est;
+  }
+  char text[400];
+  const double ratio = *err / *in.disturbance_rms;
+  std::snprintf(text, sizeof text, "RMS(%s - estimate) %.4g rad/s^2 = %.3g x RMS(%s) %.4g rad/s^2", what, *err,
+                ratio, what, *in.disturbance_rms);
+  est.evidence = text;
+  if (in.estimation_floor && *in.estimation_floor > 0.0) {
+    const double to_floor = *err / *in.estimation_floor;
+    std::snprintf(text, sizeof text,
+                  "; the held rand(1) term of (33), which no causal observer can predict, sets a floor of "
+                  "%.4g rad/s^2 (its std, rand_scale/sqrt(12)): error = %.3g x floor, criterion <= %.2g x floor "
+                  "and below RMS(%s)",
+                  *in.estimation_floor, to_floor, kFloorFactor, what);
+    est.evidence += text;
+    est.reproduced = to_floor <= kFloorFactor && ratio < 1.0;
+  } else {
+    std::snprintf(text, sizeof text, ", criterion <= %.2g (no unpredictable term in Delta)", kEstimationRatio);
+    est.evidence += text;
+    est.reproduced = ratio <= kEstimationRatio;
+  }
+  return est;
+}
+
 }  // namespace
+
+bool is_tie(double a, double b) {
+  if (std::isinf(a) && std::isinf(b)) return true;
+  if (std::isinf(a) || std::isinf(b)) return false;
+  return std::abs(a - b) <= kTieTolerance * std::max(std::abs(a), std::abs(b)) + kTieAbsolute;
+}
+
+std::string tolerance_text() {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g %%", 100.0 * kTieTolerance);
+  return text;
+}
+
+std::string verdict_word(const ClaimVerdict& v) {
+  if (v.tie) return "tie";
+  if (!v.reproduced) return "not decidable";
+  return *v.reproduced ? "reproduced" : "not reproduced";
+}
 
 std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& in) {
   std::vector<ClaimVerdict> out;
   out.push_back(lower(in, "faster convergence", "settling time", "settling_time", "s"));
   out.push_back(lower(in, "lower steady-state error", "tail RMS of e1", "rms_e1_tail", "rad"));
   out.push_back(lower(in, "better tracking under disturbance", "IAE", "iae", "rad s"));
-
-  const ClaimVerdict energy = lower(in, "", "u energy", "u_energy", "N^2 s");
-  const ClaimVerdict peak = lower(in, "", "max |u|", "max_abs_u", "N");
-  ClaimVerdict effort{"lower control effort", "u energy and max |u|", std::nullopt,
-                      energy.evidence + "; " + peak.evidence};
-  if (energy.reproduced && peak.reproduced) effort.reproduced = *energy.reproduced && *peak.reproduced;
-  out.push_back(effort);
-
-  const bool lumped = in.estimation_key == "lumped_delta_rms_error";
-  const char* what = lumped ? "lumped Delta" : "Delta";
-  ClaimVerdict est{"accurate disturbance estimation", in.estimation_key + " / RMS(" + what + ")", std::nullopt, ""};
-  const auto err = in.proposed_status == "ok" ? value(in.proposed, "ok", in.estimation_key.c_str())
-                                              : std::optional<double>(kInf);
-  char text[320];
-  if (err && in.disturbance_rms && *in.disturbance_rms > 0.0) {
-    const double ratio = *err / *in.disturbance_rms;
-    std::snprintf(text, sizeof text,
-                  "RMS(%s - estimate) %.4g rad/s^2 = %.3g x RMS(%s) %.4g rad/s^2, criterion <= %.2g", what, *err,
-                  ratio, what, *in.disturbance_rms, kEstimationRatio);
-    est.evidence = text;
-    est.reproduced = ratio <= kEstimationRatio;
-    if (in.estimation_floor && std::isfinite(*err)) {
-      std::snprintf(text, sizeof text,
-                    "; the held rand(1) term of (33), which no causal observer can predict, sets a floor of "
-                    "%.4g rad/s^2 (error = %.3g x floor)",
-                    *in.estimation_floor, *err / *in.estimation_floor);
-      est.evidence += text;
-    }
-  } else if (in.proposed_status != "ok") {
-    est.evidence = "the AFTSMC-DO run " + in.proposed_status;
-    est.reproduced = false;
-  } else {
-    est.evidence = "no disturbance estimate or no disturbance in this run";
-  }
-  out.push_back(est);
+  out.push_back(effort(in));
+  out.push_back(estimation(in));
   return out;
 }
 

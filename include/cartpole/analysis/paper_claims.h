@@ -5,19 +5,27 @@
 //   faster convergence            settling_time   proposed < baseline
 //   lower steady-state error      rms_e1_tail     proposed < baseline
 //   better tracking under Delta   iae             proposed < baseline
-//   lower control effort          u_energy and max_abs_u both lower
-//   accurate Delta estimation     RMS(Delta - Delta_hat) <= kEstimationRatio * RMS(Delta)
+//   lower control effort          u_energy, u_total_variation and max_abs_u:
+//                                 none higher, at least one lower
+//   accurate Delta estimation     RMS(Delta - Delta_hat) <= kFloorFactor * floor
+//                                 where Delta holds the rand(1) term of (33),
+//                                 else <= kEstimationRatio * RMS(Delta)
+//
+// Two values within kTieTolerance (relative) of each other are a tie, not a
+// win: the verdict is "tie". Two runs that never settled tie on the settling
+// time.
 //
 // The estimation test uses the lumped uncertainty (lumped_delta_rms_error,
 // against delta_lumped: what the nominal model misses, model error included,
 // the quantity the observer (16) estimates) where the summary has it, else
-// delta_rms_error against the injected Delta of (33).
+// delta_rms_error against the injected Delta of (33). The floor is the
+// standard deviation of the held rand(1) term, rand_scale / sqrt(12): no
+// causal observer can predict it, so an error near the floor is as accurate
+// as estimation gets; the evidence prints error / floor.
 //
 // A run that did not finish ("diverged", "track_limit") loses every
 // comparison (when both did not finish, the claim is not decidable); a
-// settling time of null (never settled) counts as infinite. The estimation test also
-// reports the floor no causal observer can beat when Delta contains the
-// held rand(1) term of (33): its standard deviation rand_scale / sqrt(12).
+// settling time of null (never settled) counts as infinite.
 
 #include <optional>
 #include <string>
@@ -30,6 +38,12 @@ namespace cartpole::analysis {
 // delta_rms_error at most this fraction of RMS(Delta): at least 96 % of the
 // disturbance's mean-square removed by the estimate.
 inline constexpr double kEstimationRatio = 0.2;
+// Accurate estimation where Delta has an unpredictable part: the error at
+// most this multiple of that part's standard deviation.
+inline constexpr double kFloorFactor = 1.5;
+// |a - b| <= kTieTolerance max(|a|, |b|) + kTieAbsolute: a tie.
+inline constexpr double kTieTolerance = 0.05;
+inline constexpr double kTieAbsolute = 1e-12;
 
 struct ClaimInput {
   nlohmann::ordered_json proposed;  // AFTSMC-DO summary metrics
@@ -44,10 +58,18 @@ struct ClaimInput {
 struct ClaimVerdict {
   std::string claim;                // "faster convergence"
   std::string measure;              // "settling time"
-  std::optional<bool> reproduced;   // empty: not decidable from these runs
+  std::optional<bool> reproduced;   // empty: a tie or not decidable from these runs
   std::string evidence;             // the numbers
+  bool tie = false;                 // the two runs are equal within kTieTolerance
 };
 
 [[nodiscard]] std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& input);
+
+// Equal within the tolerance (both infinite: equal).
+[[nodiscard]] bool is_tie(double a, double b);
+// The relative tolerance as text, "5 %".
+[[nodiscard]] std::string tolerance_text();
+// "reproduced", "not reproduced", "tie" or "not decidable".
+[[nodiscard]] std::string verdict_word(const ClaimVerdict& verdict);
 
 }  // namespace cartpole::analysis
