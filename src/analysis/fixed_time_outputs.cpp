@@ -220,7 +220,7 @@ std::string markdown(const FixedTimeStudy& st, bool drawn) {
         "|theta| = pi/2, so measured times may exceed the ideal bound.\n\n";
 
   md << "## Measured\n\n| box Θ [rad] | Ω [rad/s] | controller | runs | ok | settled | worst settling [s] | at (e1, e2) "
-        "| median [s] | worst |s| time [s] | ideal |s| time (max) [s] | max |u| [N] |\n"
+        "| median [s] | worst \\|s\\| time [s] | ideal \\|s\\| time (max) [s] | max \\|u\\| [N] |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < st.boxes.size(); ++i) {
     for (const std::string& c : st.controllers) {
