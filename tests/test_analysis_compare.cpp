@@ -77,11 +77,11 @@ TEST(CompareFigures, PaperFiguresPerPlantAndModelVsEngine) {
   const std::vector<std::string> expected = {
       "fig2_theta_paper", "fig2e_error_paper", "fig3_theta_dot_paper", "fig4_s_paper", "fig5_u_paper",
       "fig6_delta_paper", "fig2_theta_exact",  "fig6_delta_exact",     "model_vs_engine_aftsmc-do_paper_exact",
-      "model_vs_engine_afotvsmc_paper_exact"};
+      "model_vs_engine_afotvsmc_paper_exact", "fig_x_exact", "fig_x_dot_exact"};
   for (const std::string& name : expected) {
     EXPECT_TRUE(fs::exists(dir + "/figures/" + name + ".gp")) << name;
   }
-  EXPECT_EQ(r.drawn.size(), 14u);  // 6 per plant + 2 pairs
+  EXPECT_EQ(r.drawn.size(), 16u);  // 6 per plant + the cart's x, x_dot on exact + 2 pairs
 
   // The scripts read the runs' trajectory.csv at the header's column numbers.
   const std::string run = dir + "/aftsmc-do-paper/trajectory.csv";
@@ -127,7 +127,7 @@ TEST(CompareReport, SetUpMetricsFiguresDivergenceAndVerdicts) {
   const std::string md = read_file(dir + "/report.md");
   std::printf("%s\n", md.substr(md.find("## The paper's claims")).c_str());
   EXPECT_TRUE(contains(md, "| sim.duration | 1.5 |"));
-  EXPECT_TRUE(contains(md, "| sim.dt | 0.001 |"));
+  EXPECT_FALSE(contains(md, "| sim.dt |"));  // the default: not part of the difference
   EXPECT_TRUE(contains(md, "Gains of AFTSMC-DO (`[controller.aftsmc-do]`): alpha1 = 3"));
   EXPECT_TRUE(contains(md, "k1 = 5"));
   EXPECT_TRUE(contains(md, "| settling_time [s] |"));
@@ -141,7 +141,7 @@ TEST(CompareReport, SetUpMetricsFiguresDivergenceAndVerdicts) {
     for (std::size_t at = md.find(claim); at != std::string::npos; at = md.find(claim, at + 1)) {
       ++count;
       const std::string line = md.substr(at, md.find('\n', at) - at);
-      EXPECT_TRUE(contains(line, "**reproduced**") || contains(line, "**not reproduced**")) << line;
+      EXPECT_TRUE(contains(line, "**reproduced**") || contains(line, "**not reproduced**") || contains(line, "**tie**")) << line;
       EXPECT_TRUE(contains(line, "AFTSMC-DO") || contains(line, "RMS(")) << line;
     }
     EXPECT_EQ(count, 2u) << claim;  // one per plant

@@ -78,6 +78,15 @@ std::string status_note(const CompareRunEntry& r) {
   return r.status == "ok" ? std::string() : " (" + r.status + ")";
 }
 
+// Two dashed lines at +-limit across the panel, drawn as series (so the
+// y range includes them), one legend entry.
+void add_limits(PlotPanel& panel, const CompareRunEntry& run, double limit, const std::string& title) {
+  const std::string t = std::to_string(csv_column(run.trajectory_path(), Column::kT));
+  const std::string style = "lines lw 1.2 dt 4 lc rgb '#aa0000'";
+  panel.series.push_back({data_path(run), t + ":(" + format_number(limit) + ")", title, style});
+  panel.series.push_back({data_path(run), t + ":(" + format_number(-limit) + ")", "", style});
+}
+
 // Adds `f` unless a panel has nothing to plot (gnuplot refuses an empty
 // plot): e.g. Fig. 4 of a passive controller, which has no surface s, or a
 // run that stopped before its first sample.
@@ -137,7 +146,8 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   const CompareRunEntry& first = *runs.front();
   if (data.has(first, column_name(Column::kThetaRef))) {
     theta.figure.panels[0].series.push_back({data_path(first), data.using_time(first, column_name(Column::kThetaRef)),
-                                             "reference θ_d (34)", "lines lw 1.5 dt 2 lc rgb '#000000'"});
+                                             "reference " + first.info.reference_label,
+                                             "lines lw 1.5 dt 2 lc rgb '#000000'"});
   }
   add_figure(plan, theta);
 
@@ -175,8 +185,27 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
                                        "s",
                                        "Fig. 4, sliding surface s(t): (17) for AFTSMC-DO, (3) for AFOTVSMC" + on,
                                        duration));
-  add_figure(plan, signal_figure(set, data, plant, "fig5_u", "Fig. 5: control law u(t)", "u [N]", column_name(Column::kU),
-                                       "Fig. 5, control force u(t)" + on, duration));
+  CompareFigure u = signal_figure(set, data, plant, "fig5_u", "Fig. 5: control law u(t)", "u [N]",
+                                  column_name(Column::kU), "Fig. 5, control force u(t)" + on, duration);
+  if (first.info.u_max > 0.0 && !u.figure.panels[0].series.empty()) {
+    add_limits(u.figure.panels[0], first, first.info.u_max, "saturation ±" + format_number(first.info.u_max) + " N");
+    u.caption += ", with the saturation limit ±" + format_number(first.info.u_max) + " N (actuator.u_max)";
+  }
+  add_figure(plan, u);
+
+  // The cart, on plants that have one: x(t) with the track limits, x_dot(t).
+  if (first.info.has_cart && data.has(first, column_name(Column::kX))) {
+    CompareFigure x = signal_figure(set, data, plant, "fig_x", "Cart position x(t)", "x [m]", column_name(Column::kX),
+                                    "Cart position x(t)" + on, duration);
+    const double half = first.info.track_half_length;
+    if (half > 0.0 && !x.figure.panels[0].series.empty()) {
+      add_limits(x.figure.panels[0], first, half, "track limits ±" + format_number(half) + " m");
+      x.caption += ", with the track limits ±" + format_number(half) + " m (track.half_length)";
+    }
+    add_figure(plan, x);
+    add_figure(plan, signal_figure(set, data, plant, "fig_x_dot", "Cart velocity dx/dt", "dx/dt [m/s]",
+                                   column_name(Column::kXDot), "Cart velocity dx/dt" + on, duration));
+  }
 
   // Fig. 6: the estimate of each controller that has one, over the true Delta.
   CompareFigure delta;
@@ -196,7 +225,7 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   }
   if (truth_run != nullptr && data.has(*truth_run, column_name(Column::kDelta))) {
     dp.series.push_back({data_path(*truth_run), data.using_time(*truth_run, column_name(Column::kDelta)),
-                         "true Δ (33), " + controller_label(truth_run->controller) + " run",
+                         std::string(truth_run->info.disturbance_kind == "paper" ? "true Δ (33), " : "true Δ, ") + controller_label(truth_run->controller) + " run",
                          "lines lw 0.6 lc rgb '#a0a0a0'"});
   }
   delta.caption = "Fig. 6, disturbance estimate against the true Δ" + on;
@@ -241,7 +270,8 @@ void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
                           plant_label(pair.reference_plant) + status_note(*model), style(colour, 2.0)});
     top.series.push_back({data_path(*engine), data.using_time(*engine, column_name(Column::kTheta)),
                           plant_label(pair.engine_plant) + status_note(*engine), style("#ff7f0e", 2.0, 2)});
-    top.series.push_back({data_path(*model), data.using_time(*model, column_name(Column::kThetaRef)), "reference θ_d",
+    top.series.push_back({data_path(*model), data.using_time(*model, column_name(Column::kThetaRef)),
+                          "reference " + model->info.reference_label,
                           "lines lw 1 dt 3 lc rgb '#000000'"});
     PlotPanel bottom = time_panel("θ_{" + pair.engine_plant + "} - θ_{" + pair.reference_plant + "} [rad]", duration);
     bottom.title = "difference, engine minus model";

@@ -10,6 +10,10 @@
 
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_set.h"
+#include "cartpole/analysis/markdown.h"
+#include "cartpole/analysis/scenario_diff.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/plants.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
@@ -57,36 +61,66 @@ const CompareRunEntry* setup_run(const CompareSet& set) {
   return nullptr;
 }
 
+// The gains of `controller` as summary.json records them (the first run of
+// that controller with a summary), else its table in the scenario.
+std::string gains_text(const CompareSet& set, const std::string& controller, const toml::table* scenario) {
+  for (const CompareRunEntry& r : set.runs) {
+    if (r.controller != controller || !fs::is_regular_file(r.run_dir + "/summary.json")) continue;
+    const auto summary = nlohmann::ordered_json::parse(read_file(r.run_dir + "/summary.json"), nullptr, false);
+    if (summary.is_discarded() || !summary.contains("gains") || !summary["gains"].is_object()) continue;
+    std::string text;
+    for (const auto& [name, value] : summary["gains"].items()) {
+      text += (text.empty() ? "" : ", ") + name + " = " + (value.is_string() ? value.get<std::string>() : number(value));
+    }
+    return text.empty() ? "none" : text;
+  }
+  const toml::node* node = scenario != nullptr ? scenario->at_path("controller." + controller).node() : nullptr;
+  const toml::table* gains = node != nullptr ? node->as_table() : nullptr;
+  if (gains == nullptr) return {};
+  std::string text;
+  for (const auto& [name, value] : *gains) text += (text.empty() ? "" : ", ") + std::string(name.str()) + " = " + toml_value(value);
+  return text;
+}
+
 void write_setup(std::ostringstream& md, const CompareSet& set, const toml::table* scenario,
-                 const std::string& source) {
+                 const std::optional<Scenario>& parsed, const std::string& source) {
   md << "## Set-up\n\n";
   if (scenario == nullptr) {
     md << "No run folder has a scenario.toml.\n\n";
     return;
   }
-  md << "From `" << source << "` (every run uses the same scenario, only the controller and the plant differ).\n\n";
-  md << "| key | value |\n|---|---|\n";
-  static constexpr const char* kKeys[] = {
-      "sim.duration",       "sim.dt",           "sim.control_period", "initial.theta", "initial.theta_dot",
-      "reference.kind",     "reference.value",  "disturbance.kind",   "disturbance.seed", "disturbance.rand_scale",
-      "nominal.model",      "nominal.cart_mass", "nominal.pole_mass", "nominal.pole_length",
-      "truth.cart_mass",    "truth.pole_mass",  "truth.pole_length",  "metrics.settle_band"};
-  for (const char* key : kKeys) {
-    const toml::node* node = scenario->at_path(key).node();
-    if (node != nullptr) md << "| " << key << " | " << toml_value(*node) << " |\n";
-  }
-  md << "\n";
-  for (const std::string& controller : set.controllers) {
-    const toml::node* node = scenario->at_path("controller." + controller).node();
-    const toml::table* gains = node != nullptr ? node->as_table() : nullptr;
-    if (gains == nullptr) continue;
-    md << "Gains of " << controller_label(controller) << " (`[controller." << controller << "]`): ";
-    bool first = true;
-    for (const auto& [name, value] : *gains) {
-      md << (first ? "" : ", ") << name.str() << " = " << toml_value(value);
-      first = false;
+  md << "From `" << source << "` (every run uses the same scenario, only the controller and the plant differ). ";
+  if (parsed) {
+    // The run's scenario.toml holds the truth resolved from the URDF: so must the defaults.
+    Scenario defaults = default_scenario();
+    resolve_truth(defaults);
+    const std::vector<KeyDifference> diff = scenario_difference(*parsed, defaults);
+    md << "The keys that differ from the defaults (`build/cartpole list` and any run's scenario.toml give every key):\n\n";
+    if (diff.empty()) {
+      md << "None: the defaults.\n\n";
+    } else {
+      md << "| key | value | default | unit |\n|---|---|---|---|\n";
+      for (const KeyDifference& d : diff) {
+        md << "| " << md_cell(d.key) << " | " << md_cell(d.value) << " | " << md_cell(d.default_value) << " | "
+           << md_cell(d.unit) << " |\n";
+      }
+      md << "\n";
     }
-    md << ".\n\n";
+  } else {
+    md << "It does not parse against the built-in registry, so the set-up lists a few of its keys:\n\n";
+    md << "| key | value |\n|---|---|\n";
+    static constexpr const char* kKeys[] = {"sim.duration", "sim.dt", "initial.theta", "initial.theta_dot",
+                                            "reference.kind", "disturbance.kind", "nominal.model"};
+    for (const char* key : kKeys) {
+      const toml::node* node = scenario->at_path(key).node();
+      if (node != nullptr) md << "| " << key << " | " << md_cell(toml_value(*node)) << " |\n";
+    }
+    md << "\n";
+  }
+  for (const std::string& controller : set.controllers) {
+    const std::string gains = gains_text(set, controller, scenario);
+    if (gains.empty()) continue;
+    md << "Gains of " << controller_label(controller) << " (`[controller." << controller << "]`): " << gains << ".\n\n";
   }
 }
 
@@ -98,6 +132,12 @@ void write_metrics(std::ostringstream& md, const CompareSet& set) {
   for (std::size_t i = 0; i < set.runs.size(); ++i) md << "---|";
   md << "\n| status |";
   for (const CompareRunEntry& r : set.runs) md << ' ' << r.status << " |";
+  md << "\n| settled |";
+  for (const CompareRunEntry& r : set.runs) {
+    const bool settled = r.status == "ok" && r.metrics.is_object() && r.metrics.contains("settling_time") &&
+                         r.metrics["settling_time"].is_number();
+    md << ' ' << (settled ? "yes" : "**never**") << " |";
+  }
   md << '\n';
   std::vector<std::string> keys;
   for (const CompareRunEntry& r : set.runs) {
@@ -175,17 +215,22 @@ std::optional<double> disturbance_rms(const CompareRunEntry& run, Column column)
 std::optional<double> estimation_floor(const toml::table* scenario) {
   if (scenario == nullptr) return std::nullopt;
   const auto kind = scenario->at_path("disturbance.kind").value<std::string>();
-  const auto scale = scenario->at_path("disturbance.rand_scale").value<double>();
+  auto scale = scenario->at_path("disturbance.paper.rand_scale").value<double>();  // [disturbance.paper]
+  if (!scale) scale = scenario->at_path("disturbance.rand_scale").value<double>();  // before the registries
   if (!kind || *kind != "paper" || !scale) return std::nullopt;
   return std::abs(*scale) / std::sqrt(12.0);
 }
 
 void write_claims(std::ostringstream& md, const CompareSet& set, const toml::table* scenario) {
   md << "## The paper's claims\n\n"
-        "AFTSMC-DO against AFOTVSMC on each plant (paper_claims.h): a claim is reproduced when AFTSMC-DO is strictly "
-        "better on its measure; a run that diverged loses; accurate estimation means RMS(Δ - estimate) <= "
-     << kEstimationRatio << " RMS(Δ) over t >= 1 s, with Δ the lumped uncertainty the observer (16) estimates "
-        "(model error included) where the summary has lumped_delta_rms_error.\n\n";
+        "AFTSMC-DO against AFOTVSMC on each plant (paper_claims.h): a claim is reproduced when AFTSMC-DO is "
+        "better on its measure by more than "
+     << tolerance_text() << " (closer is a tie); a run that diverged loses; lower effort means no higher u energy, "
+        "u total variation or max |u| and at least one lower; accurate estimation means RMS(Δ - estimate) <= "
+     << kFloorFactor << " x the noise floor (the std of the held rand(1) term of (33), rand_scale/sqrt(12), which no "
+        "causal observer predicts) where Δ has that term, else <= " << kEstimationRatio
+     << " RMS(Δ), over t >= 1 s, with Δ the lumped uncertainty the observer (16) estimates (model error included) "
+        "where the summary has lumped_delta_rms_error.\n\n";
   bool any = false;
   for (const std::string& plant : set.plants) {
     const CompareRunEntry* a = set.find("aftsmc-do", plant);
@@ -204,8 +249,7 @@ void write_claims(std::ostringstream& md, const CompareSet& set, const toml::tab
     in.estimation_floor = estimation_floor(scenario);
     md << "### On the " << plant_label(plant) << "\n\n";
     for (const ClaimVerdict& v : evaluate_paper_claims(in)) {
-      const std::string verdict = !v.reproduced ? "not decidable" : (*v.reproduced ? "reproduced" : "not reproduced");
-      md << "- " << v.claim << ": **" << verdict << "** (" << v.evidence << ")\n";
+      md << "- " << v.claim << ": **" << verdict_word(v) << "** (" << v.evidence << ")\n";
     }
     md << '\n';
   }
@@ -229,6 +273,15 @@ std::string compare_report_markdown(const std::string& compare_dir) {
     }
   }
   const toml::table* table = scenario ? &*scenario : nullptr;
+  std::optional<Scenario> parsed;
+  if (scenario) {
+    const std::string path = setup_run(set)->run_dir + "/scenario.toml";
+    try {
+      parsed = parse_scenario(read_file(path), path, builtin_registry());
+    } catch (const InputError&) {
+      parsed.reset();
+    }
+  }
 
   std::ostringstream md;
   const std::string name = set.document.value("scenario", std::string("(unnamed scenario)"));
@@ -239,7 +292,7 @@ std::string compare_report_markdown(const std::string& compare_dir) {
   md << "; plants:";
   for (const std::string& p : set.plants) md << ' ' << p;
   md << ". Each run's files are in `<controller>-<plant>/` beside this report.\n\n";
-  write_setup(md, set, table, source);
+  write_setup(md, set, table, parsed, source);
   write_metrics(md, set);
   md << "## Figures\n\n";
   for (const std::string& plant : set.plants) {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/errors.h"
@@ -24,6 +25,31 @@ bool contains(const std::vector<std::string>& v, const std::string& x) {
 }
 
 }  // namespace
+
+std::string reference_display_label(const std::string& label) {
+  std::string out = label.empty() ? std::string("theta_d") : label;
+  const auto at = out.find("theta");
+  if (at != std::string::npos) out.replace(at, 5, "θ");
+  return out;
+}
+
+RunScenarioInfo read_run_scenario_info(const std::string& run_dir) {
+  RunScenarioInfo info;
+  const std::string path = run_dir + "/scenario.toml";
+  if (!fs::is_regular_file(path)) return info;
+  try {
+    const Scenario s = parse_scenario(read_file(path), path, builtin_registry());
+    info.known = true;
+    info.reference_label = reference_display_label(s.reference_entry().label);
+    info.has_cart = s.plant_entry().has_cart;
+    info.disturbance_kind = s.disturbance.name;
+    info.u_max = s.actuator.u_max;
+    info.track_half_length = s.track.half_length;
+  } catch (const InputError&) {
+    info.known = false;
+  }
+  return info;
+}
 
 const CompareRunEntry* CompareSet::find(const std::string& controller, const std::string& plant) const {
   for (const CompareRunEntry& r : runs) {
@@ -47,6 +73,7 @@ CompareSet read_compare_set(const std::string& compare_dir) {
       e.metrics = run.contains("metrics") ? run.at("metrics") : nlohmann::ordered_json(nullptr);
       e.run_dir = fs::path(e.dir).is_absolute() ? e.dir : compare_dir + "/" + e.dir;
       e.has_trajectory = fs::is_regular_file(e.trajectory_path());
+      e.info = read_run_scenario_info(e.run_dir);
       if (!contains(set.controllers, e.controller)) set.controllers.push_back(e.controller);
       if (!contains(set.plants, e.plant)) set.plants.push_back(e.plant);
       set.runs.push_back(std::move(e));

@@ -8,6 +8,11 @@
 //   fig4_s_<plant>            s(t), each controller's own surface    (Fig. 4)
 //   fig5_u_<plant>            u(t)                                   (Fig. 5)
 //   fig6_delta_<plant>        Delta_hat(t) against Delta(t)          (Fig. 6)
+//   fig_x_<plant>, fig_x_dot_<plant>  cart x(t) (with the track limits
+//                             when track.half_length > 0) and x_dot(t), on
+//                             plants with a cart
+// The reference is labelled by its registry label (θ_d (34) only for the
+// paper's reference); u(t) shows the saturation limit when actuator.u_max > 0.
 // and, for each model-vs-engine pair (compare.json "divergence"; paper vs
 // bullet when it is absent) whose two runs exist:
 //   model_vs_engine_<controller>_<model>_<engine>: theta on both plants,

@@ -13,6 +13,22 @@
 
 namespace cartpole::analysis {
 
+// What a run's scenario.toml says about how to draw it (parsed against the
+// built-in registry; the defaults below when it is absent or does not parse).
+struct RunScenarioInfo {
+  bool known = false;                    // scenario.toml parsed
+  std::string reference_label = "θ_d";   // "θ_d (34)" for the paper's reference (ReferenceEntry::label)
+  std::string disturbance_kind = "paper";  // disturbance.kind: "(33)" labels only for "paper"
+  bool has_cart = true;                  // the plant has a cart (PlantEntry::has_cart)
+  double u_max = 0.0;                    // actuator.u_max [N]; 0 = no saturation
+  double track_half_length = 0.0;        // track.half_length [m]; 0 = endless
+};
+
+// The figure label of a reference label: "theta_d (34)" -> "θ_d (34)".
+[[nodiscard]] std::string reference_display_label(const std::string& label);
+// Reads RUN_DIR/scenario.toml; defaults when absent or not parsable.
+[[nodiscard]] RunScenarioInfo read_run_scenario_info(const std::string& run_dir);
+
 struct CompareRunEntry {
   std::string controller;  // "aftsmc-do", ...
   std::string plant;       // "paper", "exact", "bullet", ...
@@ -21,6 +37,7 @@ struct CompareRunEntry {
   nlohmann::ordered_json metrics;  // as in summary.json; null when absent
   std::string run_dir;     // COMPARE_DIR/dir (or dir when absolute)
   bool has_trajectory = false;
+  RunScenarioInfo info;    // from run_dir/scenario.toml
 
   [[nodiscard]] std::string trajectory_path() const { return run_dir + "/trajectory.csv"; }
 };
