@@ -7,6 +7,7 @@
 #include <map>
 
 #include "cartpole/analysis/compare_set.h"
+#include "cartpole/analysis/statistics.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/number_format.h"
 
@@ -173,14 +174,120 @@ void add_monte_carlo(const SweepTable& table, const SweepSpec& spec, const std::
   }
 }
 
+// The metric against the one grid axis: per controller the median over the
+// point's samples, the p5-p95 band, and the rows that stopped or never
+// settled marked.
+void add_line_plot(const SweepTable& table, const SweepSpec& spec, const std::string& metric, Output& out) {
+  if (spec.grid.size() != 1 || spec.grid[0].n < 2) return;
+  const std::vector<std::string> metrics = table.metrics();
+  const std::size_t m = metric_index(metrics, metric);
+  const std::size_t settling = metric_index(metrics, "settling_time");
+  const std::size_t points = spec.points();
+  const GridAxis& axis = spec.grid[0];
+  Figure f;
+  f.name = "line_" + metric;
+  f.title = plain(metric) + " against " + plain(axis.key) +
+            (spec.samples > 1 ? " (median and p5-p95 of " + std::to_string(spec.samples) + " samples per point)" : "");
+  PlotPanel p;
+  p.xlabel = plain(axis.key);
+  p.ylabel = plain(metric) + metric_unit(metric) +
+             (m == settling ? " (never settled or stopped = duration)" : std::string());
+  p.settings = {"set key outside right top", "set grid"};
+  std::vector<PlotSeries> bands, lines, marks;
+  for (std::size_t c = 0; c < table.controllers().size(); ++c) {
+    const std::string controller = table.controllers()[c];
+    const std::string colour = controller_colour(controller, c);
+    std::vector<std::vector<double>> values(axis.n);
+    std::string failed = axis.key + ",value\n", unsettled = failed;
+    std::size_t n_failed = 0, n_unsettled = 0;
+    std::vector<std::pair<std::size_t, const SweepRow*>> marked;
+    for (const SweepRow& row : table.rows) {
+      if (row.index / points != c) continue;
+      const std::size_t g = (row.index % points) / spec.samples;
+      if (g >= axis.n) continue;
+      if (const auto v = row_value(row, m, settling)) values[g].push_back(*v);
+      const bool stopped = row.status != "ok" && row.status != kInvalidStatus;
+      const bool never = row.status == "ok" && settling < row.metrics.size() && !row.metrics[settling];
+      if (stopped || never) marked.emplace_back(g, &row);
+    }
+    std::string csv = axis.key + ",median,p5,p95,n\n";
+    bool any = false;
+    for (std::size_t g = 0; g < axis.n; ++g) {
+      csv += format_number(axis.value(g));
+      if (values[g].empty()) {
+        csv += ",NaN,NaN,NaN,0\n";
+        continue;
+      }
+      any = true;
+      csv += "," + format_number(median(values[g])) + "," + format_number(percentile(values[g], 0.05)) + "," +
+             format_number(percentile(values[g], 0.95)) + "," + std::to_string(values[g].size()) + "\n";
+    }
+    for (const auto& [g, row] : marked) {
+      std::optional<double> y = row_value(*row, m, settling);
+      if (!y && !values[g].empty()) y = median(values[g]);
+      if (!y) continue;
+      const std::string line = format_number(axis.value(g)) + "," + format_number(*y) + "\n";
+      if (row->status == "ok") {
+        unsettled += line;
+        ++n_unsettled;
+      } else {
+        failed += line;
+        ++n_failed;
+      }
+    }
+    if (!any) continue;
+    const std::string stem = f.name + "_" + controller;
+    out.data.emplace_back(stem + ".csv", csv);
+    const std::string label = controller_label(controller);
+    if (spec.samples > 1) {
+      bands.push_back({stem + ".csv", "1:3:4", label + " p5-p95",
+                       "filledcurves lc rgb '" + colour + "' fs transparent solid 0.2 noborder"});
+    }
+    lines.push_back({stem + ".csv", "1:2", label + " median", "linespoints lw 2 pt 7 ps 0.7 lc rgb '" + colour + "'"});
+    if (n_failed > 0) {
+      out.data.emplace_back(stem + "_stopped.csv", failed);
+      marks.push_back({stem + "_stopped.csv", "1:2", label + " diverged/track_limit (" + std::to_string(n_failed) + ")",
+                       "points pt 2 ps 1.6 lw 2 lc rgb '" + colour + "'"});
+    }
+    if (n_unsettled > 0) {
+      out.data.emplace_back(stem + "_unsettled.csv", unsettled);
+      marks.push_back({stem + "_unsettled.csv", "1:2", label + " never settled (" + std::to_string(n_unsettled) + ")",
+                       "points pt 6 ps 1.6 lw 1.5 lc rgb '" + colour + "'"});
+    }
+  }
+  if (lines.empty()) return;
+  p.series = bands;
+  p.series.insert(p.series.end(), lines.begin(), lines.end());
+  p.series.insert(p.series.end(), marks.begin(), marks.end());
+  f.panels.push_back(p);
+  out.figures.push_back(f);
+}
+
+std::vector<std::string> split_metrics(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = list.find(',', start);
+    const std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!item.empty() && std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 SweepPlotsResult write_sweep_plots(const std::string& sweep_dir, const SweepTable& table, const std::string& metric) {
   const SweepSpec spec = table.spec();
-  (void)metric_index(table.metrics(), metric);
+  const std::vector<std::string> chosen = split_metrics(metric);
+  for (const std::string& m : chosen) (void)metric_index(table.metrics(), m);
   Output out;
   add_heatmaps(table, spec, out);
-  add_monte_carlo(table, spec, metric, out);
+  for (const std::string& m : chosen) {
+    add_monte_carlo(table, spec, m, out);
+    add_line_plot(table, spec, m, out);
+  }
   SweepPlotsResult result;
   if (out.figures.empty()) return result;
   const std::string dir = sweep_dir + "/plots";

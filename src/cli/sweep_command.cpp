@@ -1,6 +1,7 @@
 // cartpole sweep SCENARIO [--controllers A,B] [--plant P] [--set KEY=VALUE]...
 //   [--grid KEY=LO:HI:N]... [--random KEY=uniform(LO,HI)|normal(MU,SD)]... [--samples N] [--seed S]
 //   [--jobs J] [--shard K/N] [--metric NAME] [--no-plots] [--out DIR]
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -67,7 +68,11 @@ namespace {
 
 int run(const SweepOptions& o) {
   // Everything that needs no rollout is checked first: a bad option costs nothing.
-  (void)analysis::metric_index(analysis::metric_names(), o.metric);
+  for (std::size_t at = 0; at <= o.metric.size();) {
+    const std::size_t comma = std::min(o.metric.find(',', at), o.metric.size());
+    if (comma > at) (void)analysis::metric_index(analysis::metric_names(), o.metric.substr(at, comma - at));
+    at = comma + 1;
+  }
   if (!o.out.empty()) check_output_dir(o.out, "--out");
   if (o.samples < 1) throw InputError("--samples " + std::to_string(o.samples) + ": must be an integer >= 1");
   analysis::SweepSpec spec;
@@ -123,7 +128,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", o->seed, "Seed of the random samples")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores); results do not depend on it");
   cmd->add_option("--shard", o->shard, "Run only slice K of N (rollouts with index % N == K - 1); merge them later");
-  cmd->add_option("--metric", o->metric, "Metric of the Monte Carlo histogram/CDF plots")->capture_default_str();
+  cmd->add_option("--metric", o->metric, "Metrics (comma-separated) of the Monte Carlo histogram/CDF plots and of the 1-D grid plots")->capture_default_str();
   cmd->add_flag("--no-plots", o->no_plots, "Do not draw the robustness plots");
   cmd->add_option("--out", o->out, "Output folder (default renders/<scenario>/sweep)");
   cmd->callback([o, &exit_code]() { exit_code = run(*o); });

@@ -1,0 +1,62 @@
+// Progress on a non-terminal stream: whole lines, at most one per interval,
+// nothing at all for a short command.
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/analysis/progress.h"
+
+namespace cartpole::analysis {
+namespace {
+
+std::string contents(std::FILE* f) {
+  std::fflush(f);
+  std::rewind(f);
+  std::string out;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) out.append(buffer, n);
+  return out;
+}
+
+TEST(ReportProgress, LogModeWritesALineAtMostEveryInterval) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    ProgressLine p("sweep", 1000, ProgressMode::kLog, f, std::chrono::milliseconds(100));
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t done = 0;
+    while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(450)) {
+      p.update(++done % 1000);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    p.finish(1000);
+  }
+  const std::string text = contents(f);
+  std::fclose(f);
+  EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+  std::size_t lines = 0;
+  for (char c : text) lines += c == '\n';
+  EXPECT_GE(lines, 3u) << text;  // up to 4 intervals, then the final line
+  EXPECT_LE(lines, 5u) << text;
+  EXPECT_NE(text.find("sweep: 1000/1000 rollouts"), std::string::npos) << text;
+  EXPECT_NE(text.find("rollouts/s"), std::string::npos) << text;
+  EXPECT_NE(text.find("left\n"), std::string::npos) << text;
+}
+
+TEST(ReportProgress, AShortCommandPrintsNothingInLogMode) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    ProgressLine p("fixed-time", 10, ProgressMode::kLog, f);  // the 10 s default
+    for (std::size_t i = 0; i < 10; ++i) p.update(i);
+    p.finish(10);
+  }
+  EXPECT_EQ(contents(f), "");
+  std::fclose(f);
+}
+
+}  // namespace
+}  // namespace cartpole::analysis
