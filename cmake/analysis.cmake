@@ -14,7 +14,10 @@ add_library(cartpole_analysis STATIC
   src/analysis/compare_set.cpp
   src/analysis/compare_figures.cpp
   src/analysis/paper_claims.cpp
+  src/analysis/markdown.cpp
+  src/analysis/scenario_diff.cpp
   src/analysis/compare_report.cpp
+  src/analysis/run_overlay.cpp
   src/analysis/sweep_plots.cpp
   src/analysis/fixed_time_bound.cpp
   src/analysis/fixed_time_study.cpp
@@ -33,6 +36,14 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_sweep_spec.cpp
     tests/test_sweep_run.cpp
     tests/test_sweep_cli.cpp
+    tests/test_report_setup.cpp
+    tests/test_report_markdown.cpp
+    tests/test_report_verdicts.cpp
+    tests/test_report_outcome.cpp
+    tests/test_report_labels.cpp
+    tests/test_report_sweep_plots.cpp
+    tests/test_report_plot_cli.cpp
+    tests/test_report_progress.cpp
   )
   target_link_libraries(test_analysis PRIVATE cartpole_analysis GTest::gtest_main)
   if(STB_FOUND)

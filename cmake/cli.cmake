@@ -15,6 +15,7 @@ add_executable(cartpole
   src/cli/validate_command.cpp
   src/cli/linearize_command.cpp
   src/cli/list_command.cpp
+  src/cli/plot_command.cpp
   src/cli/render_after_run.cpp
 )
 target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_render_cli CLI11::CLI11)

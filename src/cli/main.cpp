@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   cartpole::cli::add_validate_command(app, exit_code);
   cartpole::cli::add_linearize_command(app, exit_code);
   cartpole::cli::add_list_command(app, exit_code);
+  cartpole::cli::add_plot_command(app, exit_code);
   cartpole::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
