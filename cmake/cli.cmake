@@ -16,6 +16,7 @@ add_executable(cartpole
   src/cli/validate_command.cpp
   src/cli/linearize_command.cpp
   src/cli/list_command.cpp
+  src/cli/plot_command.cpp
   src/cli/render_after_run.cpp
   src/cli/stop_signal.cpp
   src/cli/replay_command.cpp

@@ -99,7 +99,11 @@ void remove_file(const std::string& path) {
 
 int run(const SweepOptions& o, const std::atomic<bool>* stop) {
   // Everything that needs no rollout is checked first: a bad option costs nothing.
-  (void)analysis::metric_index(analysis::metric_names(), o.metric);
+  for (std::size_t at = 0; at <= o.metric.size();) {
+    const std::size_t comma = std::min(o.metric.find(',', at), o.metric.size());
+    if (comma > at) (void)analysis::metric_index(analysis::metric_names(), o.metric.substr(at, comma - at));
+    at = comma + 1;
+  }
   if (!o.out.empty()) check_output_path(o.out, "--out");
   if (o.samples < 1) throw InputError("--samples " + std::to_string(o.samples) + ": must be an integer >= 1");
   analysis::SweepSpec spec;
@@ -224,7 +228,7 @@ void add_sweep_command(CLI::App& app, int& exit_code, const std::atomic<bool>* s
   cmd->add_option("--seed", o->seed, "Seed of the random samples")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores); results do not depend on it");
   cmd->add_option("--shard", o->shard, "Run only slice K of N (rollouts with index % N == K - 1); merge them later");
-  cmd->add_option("--metric", o->metric, "Metric of the Monte Carlo histogram/CDF plots")->capture_default_str();
+  cmd->add_option("--metric", o->metric, "Metrics (comma-separated) of the Monte Carlo histogram/CDF plots and of the 1-D grid plots")->capture_default_str();
   cmd->add_flag("--no-plots", o->no_plots, "Do not draw the robustness plots");
   cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/sweep[-N])");
   cmd->add_flag("--resume", o->resume,
