@@ -14,6 +14,7 @@
 #include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/reference.h"
 #include "cartpole/sim/sensor.h"
+#include "cartpole/sim/stepper.h"
 
 namespace cartpole {
 
@@ -28,11 +29,6 @@ std::string_view to_string(RolloutStatus status) {
 
 namespace {
 
-bool finite_state(const CartPoleState& s, bool has_cart) {
-  const bool pole = std::isfinite(s.theta) && std::isfinite(s.theta_dot);
-  return has_cart ? pole && std::isfinite(s.x) && std::isfinite(s.x_dot) : pole;
-}
-
 std::string describe_u(double u, double bound) {
   char text[160];
   if (std::isfinite(u)) {
@@ -41,16 +37,6 @@ std::string describe_u(double u, double bound) {
     std::snprintf(text, sizeof text, "controller output u is %s", std::isnan(u) ? "NaN" : "infinite");
   }
   return text;
-}
-
-// The plant input for Delta [rad/s^2] through the chosen channel: exactly
-// Delta on theta_ddot, or the cart force F_d = Delta / b_true(theta) whose
-// gain is floored like the controllers' at 2% of |b_true(0)| near pi/2.
-PlantInput disturbed_input(DisturbanceChannel channel, const Plant& plant, double force, double delta,
-                           double theta, double gain_floor) {
-  if (channel == DisturbanceChannel::kPole) return {force, delta};
-  bool floored = false;
-  return {force + delta / regularized_gain(plant.input_gain(theta), gain_floor, floored), 0.0};
 }
 
 // After the run: the lumped uncertainty as the controller's observer sees it,
@@ -111,28 +97,17 @@ std::vector<std::string> signal_names(const Controller& controller) {
 RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller& controller,
                           const Reference& reference, Disturbance& disturbance) {
   const double period = config.control_period;
-  const double dt = config.dt;
-  const auto periods = static_cast<std::size_t>(std::llround(config.duration / period));
-  const auto substeps = static_cast<std::size_t>(std::llround(period / dt));
-  const double gain_floor = 0.02 * std::abs(plant.input_gain(0.0));
-  const double track = plant.has_cart() ? config.track_half_length : 0.0;
-  const DisturbanceChannel channel = config.channel;
-
   RolloutResult result{Trajectory(signal_names(controller))};
-  result.trajectory.reserve(periods + 1);
-  Sensor sensor(config.sensor);
-  Actuator actuator(config.actuator);
   std::vector<double> telemetry(controller.signals().size());
-  plant.reset(config.initial);
-  double applied = 0.0;  // actuator output at the period's start [N]
+  Stepper stepper(config, plant, reference, disturbance);
+  result.trajectory.reserve(stepper.periods() + 1);
 
-  for (std::size_t k = 0; k <= periods; ++k) {
-    const double t = static_cast<double>(k) * period;
-    const CartPoleState state = plant.state();
-    const Observation obs = sensor.measure(t, state);
-    const ReferenceSample ref = reference.evaluate(t);
-    if (k == 0) controller.reset(obs, ref);
-    const double u_command = controller.update(obs, ref, period);
+  for (;;) {
+    const StepSample& sample = stepper.sample();
+    const double t = sample.t;
+    const CartPoleState& state = sample.state;
+    if (sample.k == 0) controller.reset(sample.obs, sample.ref);
+    const double u_command = controller.update(sample.obs, sample.ref, period);
     controller.telemetry(telemetry);
     const bool regularized = controller.b_regularized();
 
@@ -142,8 +117,8 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
       result.status = RolloutStatus::kDiverged;
       result.stopped_at = t;
       result.reason = describe_u(u_command, config.max_abs_u);
-      log_row(result.trajectory, t, state, obs, ref, std::numeric_limits<double>::quiet_NaN(), u_command,
-              disturbance.evaluate(state.theta, state.theta_dot, t), regularized, telemetry);
+      log_row(result.trajectory, t, state, sample.obs, sample.ref, std::numeric_limits<double>::quiet_NaN(),
+              u_command, stepper.delta_at_sample(), regularized, telemetry);
       break;
     }
     if (regularized) {
@@ -154,37 +129,16 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
     if (!result.first_half_pi_crossing && std::abs(state.theta) >= std::numbers::pi / 2) {
       result.first_half_pi_crossing = t;
     }
-    if (k < periods) disturbance.begin_control_period();
-    const double delayed = actuator.push_command(u_command);
-    const double delta = disturbance.evaluate(state.theta, state.theta_dot, t);
-    // Physics of period k. The row logs the force and Delta of its first substep.
-    for (std::size_t j = 0; j < substeps && k < periods; ++j) {
-      const double force = actuator.apply(delayed, dt);
-      const CartPoleState s = j == 0 ? state : plant.state();
-      const double d = j == 0 ? delta
-                              : disturbance.evaluate(s.theta, s.theta_dot, t + static_cast<double>(j) * dt);
-      if (j == 0) applied = force;
-      plant.step(disturbed_input(channel, plant, force, d, s.theta, gain_floor), dt);
-    }
-    if (k == periods) applied = actuator.apply(delayed, 0.0);  // the force at t_N, no time passes
-    log_row(result.trajectory, t, state, obs, ref, applied, u_command, delta, regularized, telemetry);
-    if (k == periods) break;
+    const PeriodRecord record = stepper.apply(u_command);
+    log_row(result.trajectory, t, state, sample.obs, sample.ref, record.applied, u_command, record.delta,
+            regularized, telemetry);
+    if (stepper.at_last_sample()) break;
 
-    const CartPoleState next = plant.state();
-    const double t_next = static_cast<double>(k + 1) * period;
-    if (!finite_state(next, plant.has_cart())) {
-      result.status = RolloutStatus::kDiverged;
-      result.stopped_at = t_next;
-      result.reason = "plant state became non-finite (NaN or Inf)";
-      break;
-    }
-    if (track > 0.0 && std::abs(next.x) > track) {
-      char text[128];
-      std::snprintf(text, sizeof text, "cart left the track at x = %.4g m (track.half_length = %.4g m)",
-                    next.x, track);
-      result.status = RolloutStatus::kTrackLimit;
-      result.stopped_at = t_next;
-      result.reason = text;
+    const StepCheck check = stepper.advance();
+    if (check.status != RolloutStatus::kOk) {
+      result.status = check.status;
+      result.stopped_at = check.t;
+      result.reason = check.reason;
       break;
     }
   }
