@@ -15,8 +15,13 @@ endif()
 option(CARTPOLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CARTPOLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CARTPOLE_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(CARTPOLE_BUILD_PYTHON "Build the cartpole_smc Python module (pybind11) into build/python" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CARTPOLE_BUILD_PYTHON)
+  # The static libraries go into the Python extension module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 if(CARTPOLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -44,6 +49,9 @@ include(cmake/render.cmake)
 include(cmake/bullet.cmake)
 include(cmake/analysis.cmake)
 include(cmake/cli.cmake)
+if(CARTPOLE_BUILD_PYTHON)
+  include(cmake/python.cmake)
+endif()
 
 if(CARTPOLE_BUILD_TESTS)
   # The layers of docs/architecture.md: no include may run upward; the

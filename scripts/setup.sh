@@ -10,6 +10,7 @@ packages=(
   libbullet-dev liburdfdom-dev
   libosmesa6-dev libstb-dev libpng-dev
   ffmpeg gnuplot-nox
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

@@ -1,0 +1,48 @@
+"""cartpole-smc from Python.
+
+The C++ testbed's scenarios, runs and loop, bound with pybind11:
+
+    import cartpole_smc as cp
+    s = cp.load_scenario("assets/scenarios/paper.toml", {"sim.duration": 2.0})
+    r = cp.run(s, controller="aftsmc-do", plant="bullet")
+    r.trajectory["theta"]      # numpy float64, a column of trajectory.csv
+    r.summary["metrics"]       # summary.json as a dict
+    r.save("renders/py-run")   # the run folder `cartpole run --out` writes
+
+Simulator steps the loop by hand; CartPoleEnv wraps it in the Gymnasium API.
+Bad input raises ValueError (InputError) with the line the CLI prints.
+"""
+
+from ._core import (  # noqa: F401
+    Controller,
+    InputError,
+    NominalModel,
+    Observation,
+    ReferenceSample,
+    Renderer,
+    Result,
+    Scenario,
+    Simulator,
+    State,
+    load_scenario,
+    make_controller,
+    run,
+)
+from .env import CartPoleEnv  # noqa: F401
+
+__all__ = [
+    "CartPoleEnv",
+    "Controller",
+    "InputError",
+    "NominalModel",
+    "Observation",
+    "ReferenceSample",
+    "Renderer",
+    "Result",
+    "Scenario",
+    "Simulator",
+    "State",
+    "load_scenario",
+    "make_controller",
+    "run",
+]

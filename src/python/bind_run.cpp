@@ -1,0 +1,110 @@
+// run(): the CLI's `run`, with the result in memory; Result.save writes the
+// run folder the CLI writes.
+#include <memory>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "bindings.h"
+#include "cartpole/app/plants.h"
+#include "cartpole/app/run_output.h"
+#include "cartpole/app/run_scenario.h"
+#include "python_controller.h"
+
+namespace py = pybind11;
+
+namespace cartpole::python {
+
+namespace {
+
+struct PyResult {
+  RunOutcome outcome;
+  std::string origin;
+};
+
+py::object to_python(const nlohmann::ordered_json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+py::dict trajectory_dict(const Trajectory& tr) {
+  py::dict columns;
+  for (std::size_t c = 0; c < tr.column_count(); ++c) {
+    const std::vector<double>& values = tr.column(c);
+    columns[py::str(tr.column_name(c))] = py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+  }
+  return columns;
+}
+
+// run_scenario with a Python controller in place of the selected one.
+RunOutcome run_with_python(Scenario scenario, PythonController& controller) {
+  validate_scenario(scenario, "scenario");
+  resolve_truth(scenario);
+  const std::unique_ptr<Plant> plant = make_plant(scenario);
+  RunOutcome outcome{scenario, run_rollout(scenario, *plant, controller), {}, {}};
+  if (!controller.error().empty()) outcome.result.reason = controller.error();
+  outcome.metrics = compute_metrics(outcome.result.trajectory, scenario.sim.duration, scenario.metrics.settle_band);
+  outcome.summary = make_summary(scenario, outcome.result, outcome.metrics);
+  outcome.summary["controller"] = controller.label();
+  outcome.summary["gains"] = nlohmann::ordered_json::object();
+  return outcome;
+}
+
+PyResult run(const PyScenario& input, const py::object& controller, const py::object& plant,
+             const py::object& overrides) {
+  PyScenario s = input;
+  apply_overrides(s.scenario, overrides);
+  const bool python_controller = !controller.is_none() && !py::isinstance<py::str>(controller);
+  if (!controller.is_none() && !python_controller) s.scenario.select_controller(controller.cast<std::string>());
+  if (!plant.is_none()) s.scenario.select_plant(plant.cast<std::string>());
+  validate_scenario(s.scenario, s.origin);
+  if (python_controller) {
+    PythonController adapter(controller);
+    return {run_with_python(s.scenario, adapter), s.origin};
+  }
+  py::gil_scoped_release release;
+  return {run_scenario(s.scenario), s.origin};
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  py::class_<PyResult>(m, "Result", "One finished rollout: the CLI's run folder in memory.")
+      .def_property_readonly("trajectory", [](const PyResult& r) { return trajectory_dict(r.outcome.result.trajectory); },
+                             "{trajectory.csv column: 1-D float64 array}; NaN where the CSV is empty.")
+      .def_property_readonly("summary", [](const PyResult& r) { return to_python(r.outcome.summary); },
+                             "The summary.json document as a dict.")
+      .def_property_readonly("metrics", [](const PyResult& r) { return to_python(r.outcome.summary["metrics"]); },
+                             "summary['metrics'].")
+      .def_property_readonly("status", [](const PyResult& r) { return std::string(to_string(r.outcome.result.status)); },
+                             "'ok', 'diverged' or 'track_limit'.")
+      .def_property_readonly("reason", [](const PyResult& r) { return r.outcome.result.reason; },
+                             "Why the run stopped; empty when ok.")
+      .def_property_readonly("scenario", [](const PyResult& r) { return PyScenario{r.outcome.scenario, r.origin}; },
+                             "The scenario as run, truth resolved.")
+      .def("save",
+           [](const PyResult& r, const std::string& dir) {
+             check_output_dir(dir, "dir");
+             write_run(dir, r.outcome.scenario, r.outcome.result, r.outcome.summary);
+           },
+           py::arg("dir"), "Writes trajectory.csv, summary.json and scenario.toml into dir, as `cartpole run --out dir`.")
+      .def("__repr__", [](const PyResult& r) {
+        return "Result(" + std::string(to_string(r.outcome.result.status)) + ", " +
+               std::to_string(r.outcome.result.trajectory.rows()) + " samples)";
+      });
+
+  m.def("run", &run, py::arg("scenario"), py::arg("controller") = py::none(), py::arg("plant") = py::none(),
+        py::arg("overrides") = py::none(),
+        "One rollout, as `cartpole run`: overrides ({key: value}, as --set), then controller and plant\n"
+        "selected by name, validated and run. `controller` may also be a Python controller: an object with\n"
+        "reset(obs, reference) and update(obs, reference, dt) -> float, or a callable f(obs, reference, dt);\n"
+        "an exception in it stops the run as 'diverged' with the exception as the reason.");
+
+  py::class_<Controller, std::unique_ptr<Controller>>(m, "Controller", "A registered C++ controller.")
+      .def_property_readonly("name", [](const Controller& c) { return std::string(c.name()); })
+      .def("reset", &Controller::reset, py::arg("obs"), py::arg("reference"))
+      .def("update", &Controller::update, py::arg("obs"), py::arg("reference"), py::arg("dt"));
+  m.def("make_controller", [](const PyScenario& s) { return make_controller(s.scenario); }, py::arg("scenario"),
+        "The scenario's selected controller, built with its nominal model (for stepping a Simulator by hand).");
+}
+
+}  // namespace cartpole::python

@@ -1,0 +1,71 @@
+// The small value types a controller and a simulator exchange.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "bindings.h"
+#include "cartpole/control/controller.h"
+#include "cartpole/model/exact_model.h"
+#include "cartpole/model/nominal_model.h"
+
+namespace py = pybind11;
+
+namespace cartpole::python {
+
+void bind_types(py::module_& m) {
+  py::class_<Observation>(m, "Observation", "The measured state at one control instant (what a controller sees).")
+      .def(py::init([](double t, double x, double x_dot, double theta, double theta_dot) {
+             return Observation{t, x, x_dot, theta, theta_dot};
+           }),
+           py::arg("t") = 0.0, py::arg("x") = 0.0, py::arg("x_dot") = 0.0, py::arg("theta") = 0.0,
+           py::arg("theta_dot") = 0.0)
+      .def_readonly("t", &Observation::t, "time [s]")
+      .def_readonly("x", &Observation::x, "cart position [m] (NaN on plants without a cart)")
+      .def_readonly("x_dot", &Observation::x_dot, "cart velocity [m/s] (NaN on plants without a cart)")
+      .def_readonly("theta", &Observation::theta, "pole angle from upright [rad]")
+      .def_readonly("theta_dot", &Observation::theta_dot, "pole rate [rad/s]")
+      .def("to_numpy",
+           [](const Observation& o) {
+             py::array_t<double> a(4);
+             double* p = a.mutable_data();
+             p[0] = o.x; p[1] = o.x_dot; p[2] = o.theta; p[3] = o.theta_dot;
+             return a;
+           },
+           "[x, x_dot, theta, theta_dot] as float64")
+      .def("__repr__", [](const Observation& o) {
+        return py::str("Observation(t={}, x={}, x_dot={}, theta={}, theta_dot={})")
+            .format(o.t, o.x, o.x_dot, o.theta, o.theta_dot);
+      });
+
+  py::class_<ReferenceSample>(m, "ReferenceSample", "The reference x_d at one instant and its derivatives.")
+      .def(py::init([](double value, double rate, double accel) { return ReferenceSample{value, rate, accel}; }),
+           py::arg("value") = 0.0, py::arg("rate") = 0.0, py::arg("accel") = 0.0)
+      .def_readonly("value", &ReferenceSample::value, "x_d [rad]")
+      .def_readonly("rate", &ReferenceSample::rate, "x_d_dot [rad/s]")
+      .def_readonly("accel", &ReferenceSample::accel, "x_d_ddot [rad/s^2]")
+      .def("__repr__", [](const ReferenceSample& r) {
+        return py::str("ReferenceSample(value={}, rate={}, accel={})").format(r.value, r.rate, r.accel);
+      });
+
+  py::class_<CartPoleState>(m, "State", "The true plant state.")
+      .def_readonly("x", &CartPoleState::x, "cart position [m]")
+      .def_readonly("x_dot", &CartPoleState::x_dot, "cart velocity [m/s]")
+      .def_readonly("theta", &CartPoleState::theta, "pole angle from upright [rad]")
+      .def_readonly("theta_dot", &CartPoleState::theta_dot, "pole angular velocity [rad/s]")
+      .def("to_numpy",
+           [](const CartPoleState& s) {
+             py::array_t<double> a(4);
+             double* p = a.mutable_data();
+             p[0] = s.x; p[1] = s.x_dot; p[2] = s.theta; p[3] = s.theta_dot;
+             return a;
+           },
+           "[x, x_dot, theta, theta_dot] as float64")
+      .def("__repr__", [](const CartPoleState& s) {
+        return py::str("State(x={}, x_dot={}, theta={}, theta_dot={})").format(s.x, s.x_dot, s.theta, s.theta_dot);
+      });
+
+  py::class_<NominalModel>(m, "NominalModel", "The controllers' model theta_ddot = f(theta, theta_dot) + b(theta) u.")
+      .def("f", &NominalModel::f, py::arg("theta"), py::arg("theta_dot"), "f(x) [rad/s^2]")
+      .def("b", &NominalModel::b, py::arg("theta"), "b(x) [rad/(s^2 N)]");
+}
+
+}  // namespace cartpole::python

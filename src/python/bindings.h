@@ -1,0 +1,28 @@
+#pragma once
+// The parts of the cartpole_smc module, one bind function per file.
+
+#include <string>
+
+#include <pybind11/pybind11.h>
+
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole::python {
+
+// A scenario and the name its messages use (the file it came from), as
+// validate_scenario reports it in the CLI.
+struct PyScenario {
+  Scenario scenario;
+  std::string origin;
+};
+
+// Applies a dict of dotted keys through apply_override, as --set does.
+void apply_overrides(Scenario& scenario, const pybind11::object& overrides);
+
+void bind_types(pybind11::module_& m);      // Observation, ReferenceSample, state, nominal model
+void bind_scenario(pybind11::module_& m);   // Scenario, load_scenario
+void bind_run(pybind11::module_& m);        // run, Result, make_controller
+void bind_simulator(pybind11::module_& m);  // Simulator
+void bind_renderer(pybind11::module_& m);   // Renderer
+
+}  // namespace cartpole::python

@@ -1,0 +1,61 @@
+#include "simulator.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "cartpole/app/plants.h"
+#include "cartpole/app/run_scenario.h"
+
+namespace cartpole::python {
+
+Simulator::Simulator(Scenario scenario, const std::string& origin) : scenario_(std::move(scenario)) {
+  validate_scenario(scenario_, origin);
+  resolve_truth(scenario_);
+  plant_ = make_plant(scenario_);
+  reference_ = scenario_.reference_entry().make(scenario_.selected_reference_params());
+  reset(std::nullopt);
+}
+
+const Observation& Simulator::reset(std::optional<std::uint64_t> seed) {
+  if (seed) {
+    scenario_.disturbance_seed = *seed;
+    scenario_.sensor.seed = *seed + 1;
+  }
+  config_ = rollout_config(scenario_);
+  stepper_.reset();
+  disturbance_ = scenario_.disturbance_entry().make(scenario_.selected_disturbance_params(), scenario_.disturbance_seed);
+  stepper_ = std::make_unique<Stepper>(config_, *plant_, *reference_, *disturbance_);
+  done_ = false;
+  status_ = RolloutStatus::kOk;
+  reason_.clear();
+  return stepper_->sample().obs;
+}
+
+const Observation& Simulator::step(double u) {
+  if (done_) throw std::logic_error("the episode is done (" + std::string(to_string(status_)) + "): call reset()");
+  if (!std::isfinite(u) || std::abs(u) > config_.max_abs_u) {
+    char text[160];
+    if (std::isfinite(u)) {
+      std::snprintf(text, sizeof text, "|u| = %.6g N exceeds sim.max_abs_u = %.6g N", std::abs(u), config_.max_abs_u);
+    } else {
+      std::snprintf(text, sizeof text, "controller output u is %s", std::isnan(u) ? "NaN" : "infinite");
+    }
+    done_ = true;
+    status_ = RolloutStatus::kDiverged;
+    reason_ = text;
+    return stepper_->sample().obs;
+  }
+  (void)stepper_->apply(u);
+  const StepCheck check = stepper_->advance();
+  if (check.status != RolloutStatus::kOk) {
+    done_ = true;
+    status_ = check.status;
+    reason_ = check.reason;
+  } else if (stepper_->at_last_sample()) {
+    done_ = true;
+  }
+  return stepper_->sample().obs;
+}
+
+}  // namespace cartpole::python
