@@ -4,4 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh "$@"
 build_dir="${CARTPOLE_BUILD_DIR:-build}"
-ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"
+ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" -E "^Python\.pytest$"
+# The Python module's tests (ctest runs them too, as Python.pytest).
+if [ -d "$build_dir/python/cartpole_smc" ]; then
+  PYTHONPATH="$build_dir/python" CARTPOLE_BUILD_DIR="$build_dir" MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1 \
+    /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+fi

@@ -1,0 +1,85 @@
+"""CartPoleEnv keeps the Gymnasium contract."""
+
+import numpy as np
+import pytest
+
+import cartpole_smc as cp
+
+
+@pytest.fixture
+def env():
+    e = cp.CartPoleEnv(overrides={"sim.duration": 0.2})
+    yield e
+    e.close()
+
+
+def test_reset_and_step_signatures(env):
+    obs, info = env.reset(seed=5)
+    assert obs.dtype == np.float64 and obs.shape == (4,)
+    assert obs in env.observation_space
+    assert obs[2] == pytest.approx(0.2)  # upright.toml starts at 0.2 rad
+    assert set(info) >= {"t", "state", "reference", "status"}
+    obs, reward, terminated, truncated, info = env.step(np.array([0.0]))
+    assert obs.shape == (4,) and reward == 1.0
+    assert terminated is False and truncated is False
+    assert info["t"] == pytest.approx(0.001)
+
+
+def test_an_episode_truncates_at_the_duration(env):
+    env.reset(seed=0)
+    steps = 0
+    while True:
+        _, _, terminated, truncated, _ = env.step(env.action_space.sample() * 0.0)
+        steps += 1
+        if terminated or truncated:
+            break
+    assert truncated and not terminated
+    assert steps == 200
+    with pytest.raises(RuntimeError):
+        env.step([0.0])
+
+
+def test_falling_terminates():
+    env = cp.CartPoleEnv(theta_limit=0.25)
+    env.reset(seed=0)
+    for _ in range(5000):
+        _, reward, terminated, truncated, info = env.step([env.max_force])
+        if terminated:
+            break
+    assert terminated and reward == 0.0 and not truncated
+    assert abs(info["state"][2]) > 0.25 or info["status"] != "ok"
+
+
+def test_seeds_reproduce_episodes():
+    env = cp.CartPoleEnv(overrides={"sim.duration": 0.05, "sensor.theta_noise": 0.01})
+    a = [env.reset(seed=1)[0]] + [env.step([1.0])[0] for _ in range(10)]
+    b = [env.reset(seed=1)[0]] + [env.step([1.0])[0] for _ in range(10)]
+    c = [env.reset(seed=2)[0]] + [env.step([1.0])[0] for _ in range(10)]
+    assert np.array_equal(np.array(a), np.array(b))
+    assert not np.array_equal(np.array(a), np.array(c))
+
+
+def test_spaces_and_clipping(env):
+    assert env.action_space.shape == (1,)
+    assert env.action_space.high[0] == env.max_force == 50.0
+    assert env.observation_space.shape == (4,)
+    env.reset(seed=0)
+    env.step([1e6])  # clipped to max_force, not a divergence
+    assert env.sim.status == "ok"
+
+
+def test_render_rgb_array():
+    env = cp.CartPoleEnv(render_mode="rgb_array", width=160, height=120)
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
+    assert frame.std() > 0.0  # a picture, not a blank
+    env.step([5.0])
+    assert env.render().shape == (120, 160, 3)
+    env.close()
+    assert cp.CartPoleEnv().render() is None
+
+
+def test_bad_render_mode():
+    with pytest.raises(ValueError):
+        cp.CartPoleEnv(render_mode="human")

@@ -1,0 +1,73 @@
+"""run() is the CLI's run: the same numbers, bit for bit, and the same files."""
+
+import json
+
+import pytest
+
+import cartpole_smc as cp
+from conftest import BUILD, PAPER, assert_same_columns, cli, read_csv
+
+SHORT = {"sim.duration": 2.0}
+
+
+@pytest.mark.parametrize("plant", ["paper", "bullet"])
+def test_run_equals_cli(tmp_path, plant):
+    out = tmp_path / "cli"
+    cli("run", PAPER, "--plant", plant, "--set", "sim.duration=2", "--out", out)
+    result = cp.run(cp.load_scenario(PAPER, SHORT), plant=plant)
+
+    assert_same_columns(read_csv(out / "trajectory.csv"), result.trajectory)
+    assert result.summary == json.loads((out / "summary.json").read_text())
+    assert result.metrics == result.summary["metrics"]
+    assert result.status == "ok" and result.reason == ""
+
+    mine = tmp_path / "py"
+    result.save(str(mine))
+    for name in ("trajectory.csv", "summary.json", "scenario.toml"):
+        assert (mine / name).read_bytes() == (out / name).read_bytes(), name
+
+
+def test_full_paper_run_on_bullet_equals_cli(tmp_path):
+    out = tmp_path / "cli"
+    cli("run", PAPER, "--plant", "bullet", "--out", out)
+    result = cp.run(cp.load_scenario(PAPER), plant="bullet")
+    assert_same_columns(read_csv(out / "trajectory.csv"), result.trajectory)
+    assert result.summary == json.loads((out / "summary.json").read_text())
+    assert len(result.trajectory["t"]) == 10001
+
+
+def test_controller_and_overrides_select_like_the_cli(tmp_path):
+    out = tmp_path / "cli"
+    cli("run", PAPER, "--controller", "lqr", "--plant", "exact", "--set", "sim.duration=1",
+        "--set", "disturbance.seed=7", "--out", out)
+    result = cp.run(cp.load_scenario(PAPER), controller="lqr", plant="exact",
+                    overrides={"sim.duration": 1.0, "disturbance.seed": 7})
+    assert result.summary == json.loads((out / "summary.json").read_text())
+    assert result.summary["controller"] == "lqr" and result.summary["seed"] == 7
+    assert_same_columns(read_csv(out / "trajectory.csv"), result.trajectory)
+
+
+def test_scenario_accessors():
+    s = cp.load_scenario(PAPER)
+    assert s.get("sim.duration") == 10.0
+    assert s.get("controller.name") == "aftsmc-d" + "o"
+    assert s.get("disturbance.seed") == 0 and isinstance(s.get("disturbance.seed"), int)
+    assert "sim.duration" in s.keys()
+    t = s.with_overrides({"sim.duration": 0.5, "controller.name": "pid"})
+    assert t.get("sim.duration") == 0.5 and t.controller == "pid"
+    assert s.get("sim.duration") == 10.0  # the original is untouched
+    assert "duration = 0.5" in t.to_toml()
+    with pytest.raises(KeyError):
+        s.get("sim.nope")
+
+
+def test_trajectory_columns_are_float64_arrays():
+    result = cp.run(cp.load_scenario(PAPER, {"sim.duration": 0.1}))
+    traj = result.trajectory
+    assert traj["t"].shape == (101,)
+    assert traj["t"][-1] == pytest.approx(0.1)
+    assert {"t", "x", "theta", "u", "u_command", "delta_lumped"} <= set(traj)
+
+
+def test_cli_is_next_to_the_module():
+    assert (BUILD / "cartpole").exists()
