@@ -136,10 +136,15 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
         """One control period with the force `action`; (obs, reward, terminated, truncated, info)."""
         if self._over:
             raise RuntimeError("step() after the episode ended: call reset()")
-        u = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0], -self.max_force, self.max_force))
-        obs = self.sim.step(u)
-        terminated = self.sim.status != "ok" or abs(self.sim.state.theta) > self.theta_limit
-        truncated = not terminated and self.sim.done
+        try:
+            u = float(action[0])
+        except (TypeError, IndexError):
+            u = float(action)
+        u = min(max(u, -self.max_force), self.max_force)
+        sim = self.sim
+        obs = sim.step(u)
+        terminated = sim.done and sim.status != "ok" or abs(sim.state.theta) > self.theta_limit
+        truncated = not terminated and sim.done
         self._over = terminated or truncated
         return obs.to_numpy(), 0.0 if terminated else 1.0, terminated, truncated, self._info()
 
