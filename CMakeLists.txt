@@ -17,8 +17,13 @@ option(CARTPOLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CARTPOLE_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(CARTPOLE_TSAN "Build with ThreadSanitizer (not with CARTPOLE_SANITIZE)" OFF)
 option(CARTPOLE_FUZZ "Build the libFuzzer targets fuzz_* (needs clang: CXX=clang++)" OFF)
+option(CARTPOLE_BUILD_PYTHON "Build the cartpole_smc Python module (pybind11) into build/python" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CARTPOLE_BUILD_PYTHON)
+  # The static libraries go into the Python extension module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 if(CARTPOLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -59,6 +64,9 @@ include(cmake/bullet.cmake)
 include(cmake/analysis.cmake)
 include(cmake/cli.cmake)
 include(cmake/fuzz.cmake)
+if(CARTPOLE_BUILD_PYTHON)
+  include(cmake/python.cmake)
+endif()
 
 if(CARTPOLE_BUILD_TESTS)
   # The layers of docs/architecture.md: no include may run upward; the
