@@ -26,6 +26,8 @@ from ._core import (  # noqa: F401
     State,
     load_scenario,
     make_controller,
+    render_frames,
+    render_video,
     run,
 )
 from .env import CartPoleEnv  # noqa: F401
@@ -44,5 +46,7 @@ __all__ = [
     "State",
     "load_scenario",
     "make_controller",
+    "render_frames",
+    "render_video",
     "run",
 ]

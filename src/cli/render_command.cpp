@@ -31,18 +31,6 @@ struct RenderCommandOptions {
   RenderOptions render;
 };
 
-Layout parse_layout(const std::string& s) {
-  if (s == "overlay") return Layout::kOverlay;
-  if (s == "tiles") return Layout::kTiles;
-  throw InputError("--layout must be overlay or tiles, got '" + s + "'");
-}
-
-CameraMode parse_camera(const std::string& s) {
-  if (s == "follow") return CameraMode::kFollow;
-  if (s == "fixed") return CameraMode::kFixed;
-  throw InputError("--camera must be follow or fixed, got '" + s + "'");
-}
-
 // One run: inside its folder. Several: a "compare" folder beside the first.
 std::string default_out(const std::vector<std::string>& run_dirs) {
   const std::filesystem::path first(run_dirs.front());
@@ -57,25 +45,15 @@ void run(RenderCommandOptions& o, const std::atomic<bool>* stop) {
   options.write_frames = o.frames;
   if (o.t0_option->count() > 0) options.t0 = o.t0;
   if (o.t1_option->count() > 0) options.t1 = o.t1;
-  options.layout = parse_layout(o.layout);
-  options.camera = parse_camera(o.camera);
+  options.layout = parse_layout(o.layout, "--layout");
+  options.camera = parse_camera(o.camera, "--camera");
   options.stop = stop;
   validate_render_options(options);
 
   std::vector<RunToRender> runs;
   for (const std::string& dir : o.run_dirs) runs.push_back(load_run(dir));
   const std::string out = o.out.empty() ? default_out(o.run_dirs) : o.out;
-  check_output_path(out, "--out");
-  const DirLock lock(out, "--out");  // no other cartpole writes it meanwhile
-  if (const auto kind = read_output_marker(out); kind && *kind != "run" && *kind != "render") {
-    throw InputError("--out " + out + ": is the output of `" + *kind + "`, not of `render`: choose another folder");
-  }
-  std::error_code ec;
-  if (!std::filesystem::exists(out, ec)) {
-    std::filesystem::create_directories(out, ec);
-    if (!ec) write_output_marker(out, "render");
-  }
-  const RenderReport report = render_runs(runs, options, out);
+  const RenderReport report = render_runs_into_folder(runs, options, out, "--out");
 
   std::printf("rendered %zu frames of t = [%.3f, %.3f] s at %dx%d, %g frames/s, speed %g",
               report.frames, report.t0, report.t1, options.width, options.height, options.fps,

@@ -17,11 +17,6 @@ namespace cartpole::python {
 
 namespace {
 
-struct PyResult {
-  RunOutcome outcome;
-  std::string origin;
-};
-
 py::object to_python(const nlohmann::ordered_json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
@@ -49,9 +44,9 @@ RunOutcome run_with_python(Scenario scenario, PythonController& controller) {
   return outcome;
 }
 
-PyResult run(const PyScenario& input, const py::object& controller, const py::object& plant,
+PyResult run(const py::object& scenario, const py::object& controller, const py::object& plant,
              const py::object& overrides) {
-  PyScenario s = input;
+  PyScenario s = as_scenario(scenario);
   apply_overrides(s.scenario, overrides);
   const bool python_controller = !controller.is_none() && !py::isinstance<py::str>(controller);
   if (!controller.is_none() && !python_controller) s.scenario.select_controller(controller.cast<std::string>());
@@ -94,7 +89,7 @@ void bind_run(py::module_& m) {
 
   m.def("run", &run, py::arg("scenario"), py::arg("controller") = py::none(), py::arg("plant") = py::none(),
         py::arg("overrides") = py::none(),
-        "One rollout, as `cartpole run`: overrides ({key: value}, as --set), then controller and plant\n"
+        "One rollout, as `cartpole run`: scenario (a Scenario or a file's path), overrides ({key: value}, as --set), then controller and plant\n"
         "selected by name, validated and run. `controller` may also be a Python controller: an object with\n"
         "reset(obs, reference) and update(obs, reference, dt) -> float, or a callable f(obs, reference, dt);\n"
         "an exception in it stops the run as 'diverged' with the exception as the reason.");

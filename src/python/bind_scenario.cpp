@@ -51,6 +51,16 @@ void apply_overrides(Scenario& scenario, const py::object& overrides) {
   }
 }
 
+PyScenario as_scenario(const py::handle& scenario) {
+  if (py::isinstance<PyScenario>(scenario)) return scenario.cast<PyScenario>();
+  if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
+    const std::string path = py::module_::import("os").attr("fspath")(scenario).cast<std::string>();
+    return PyScenario{load_builtin_scenario(path), path};
+  }
+  throw py::type_error("scenario must be a Scenario or a scenario file's path, got " +
+                       py::str(py::type::of(scenario).attr("__name__")).cast<std::string>());
+}
+
 void bind_scenario(py::module_& m) {
   py::class_<PyScenario>(m, "Scenario", "A scenario: every key of every table, as the CLI resolves it.")
       .def(py::init([]() { return PyScenario{default_scenario(), "scenario"}; }), "The defaults.")
@@ -83,8 +93,8 @@ void bind_scenario(py::module_& m) {
       });
 
   m.def("load_scenario",
-        [](const std::string& path, const py::object& overrides) {
-          PyScenario s{load_builtin_scenario(path), path};
+        [](const py::object& path, const py::object& overrides) {
+          PyScenario s = as_scenario(path);
           apply_overrides(s.scenario, overrides);
           return s;
         },

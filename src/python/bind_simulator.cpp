@@ -14,7 +14,8 @@ void bind_simulator(py::module_& m) {
                         "The scenario's loop opened up for stepping: one control period per step(u),\n"
                         "with the scenario's sensor, actuator, disturbance and track, through the same\n"
                         "code as run(). done when the run would stop, or at the last sample t = duration.")
-      .def(py::init([](const PyScenario& s, const py::object& plant) {
+      .def(py::init([](const py::object& scenario_or_path, const py::object& plant) {
+             const PyScenario s = as_scenario(scenario_or_path);
              Scenario scenario = s.scenario;
              if (!plant.is_none()) scenario.select_plant(plant.cast<std::string>());
              return std::make_unique<Simulator>(std::move(scenario), s.origin);

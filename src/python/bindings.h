@@ -5,6 +5,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
 
 namespace cartpole::python {
@@ -16,6 +17,16 @@ struct PyScenario {
   std::string origin;
 };
 
+// One finished rollout, as run() returns it.
+struct PyResult {
+  RunOutcome outcome;
+  std::string origin;
+};
+
+// A Scenario, or a scenario file's path (str or os.PathLike), loaded as
+// load_scenario does; TypeError for anything else.
+[[nodiscard]] PyScenario as_scenario(const pybind11::handle& scenario);
+
 // Applies a dict of dotted keys through apply_override, as --set does.
 void apply_overrides(Scenario& scenario, const pybind11::object& overrides);
 
@@ -23,6 +34,6 @@ void bind_types(pybind11::module_& m);      // Observation, ReferenceSample, sta
 void bind_scenario(pybind11::module_& m);   // Scenario, load_scenario
 void bind_run(pybind11::module_& m);        // run, Result, make_controller
 void bind_simulator(pybind11::module_& m);  // Simulator
-void bind_renderer(pybind11::module_& m);   // Renderer
+void bind_renderer(pybind11::module_& m);   // Renderer, render_frames, render_video
 
 }  // namespace cartpole::python

@@ -82,4 +82,16 @@ void validate_render_options(const RenderOptions& options) {
   }
 }
 
+Layout parse_layout(const std::string& word, const std::string& option) {
+  if (word == "overlay") return Layout::kOverlay;
+  if (word == "tiles") return Layout::kTiles;
+  throw InputError(option + " must be overlay or tiles, got '" + word + "'");
+}
+
+CameraMode parse_camera(const std::string& word, const std::string& option) {
+  if (word == "follow") return CameraMode::kFollow;
+  if (word == "fixed") return CameraMode::kFixed;
+  throw InputError(option + " must be follow or fixed, got '" + word + "'");
+}
+
 }  // namespace cartpole

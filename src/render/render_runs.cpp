@@ -12,7 +12,9 @@
 #include "cartpole/render/png_sequence_writer.h"
 #include "cartpole/render/renderer.h"
 #include "cartpole/render/video_writer.h"
+#include "cartpole/base/dir_lock.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/output_folder.h"
 
 namespace cartpole {
 
@@ -84,8 +86,7 @@ SceneSetup make_scene_setup(const std::vector<RunToRender>& runs, const RenderOp
   return setup;
 }
 
-RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptions& options,
-                         const std::string& out_dir) {
+FrameClock frame_clock_for_runs(const std::vector<RunToRender>& runs, const RenderOptions& options) {
   validate_render_options(options);
   if (runs.empty()) throw InputError("RUN_DIR: give at least one run folder");
   double data_t0 = 0.0, data_t1 = 0.0;
@@ -95,12 +96,45 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
     data_t0 = i == 0 ? t.front() : std::min(data_t0, t.front());
     data_t1 = i == 0 ? t.back() : std::max(data_t1, t.back());
   }
-  const FrameClock clock = make_frame_clock(options, data_t0, data_t1);
-  const double t1 = clock.time(clock.count - 1);
+  return make_frame_clock(options, data_t0, data_t1);
+}
+
+std::size_t render_each_frame(const std::vector<RunToRender>& runs, const RenderOptions& options,
+                              const FrameClock& clock, const FrameSink& sink) {
+  const std::unique_ptr<Renderer> renderer =
+      make_osmesa_renderer(make_scene_setup(runs, options, clock.t0, clock.time(clock.count - 1)));
+  // In an overlay a run without a cart (the paper plant) rides on the solid
+  // run's cart, so its pole is compared where the eye is, not left at x = 0.
+  std::vector<bool> rides_on_first(runs.size(), false);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    rides_on_first[i] = options.layout == Layout::kOverlay && !has_cart_position(runs[i].trajectory);
+  }
+  FrameState frame;
+  frame.frame_step = clock.step;
+  frame.poses.resize(runs.size());
+  std::size_t rendered = 0;
+  for (std::size_t k = 0; k < clock.count; ++k, ++rendered) {
+    if (options.stop != nullptr && options.stop->load()) break;
+    frame.t = clock.time(k);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      frame.poses[i] = sample_pose(runs[i].trajectory, frame.t);
+      if (rides_on_first[i]) {
+        frame.poses[i].x = frame.poses[0].x;
+        frame.poses[i].x_dot = frame.poses[0].x_dot;
+      }
+    }
+    sink(k, renderer->render(frame));
+  }
+  return rendered;
+}
+
+RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptions& options,
+                         const std::string& out_dir) {
+  const FrameClock clock = frame_clock_for_runs(runs, options);
 
   RenderReport report;
   report.t0 = clock.t0;
-  report.t1 = t1;
+  report.t1 = clock.time(clock.count - 1);
   const fs::path out(out_dir);
   make_output_directory(out);
 
@@ -124,35 +158,11 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
     frames = std::make_unique<PngSequenceWriter>(report.frames_dir, png_threads(options));
   }
 
-  const std::unique_ptr<Renderer> renderer =
-      make_osmesa_renderer(make_scene_setup(runs, options, clock.t0, t1));
-  // In an overlay a run without a cart (the paper plant) rides on the solid
-  // run's cart, so its pole is compared where the eye is, not left at x = 0.
-  std::vector<bool> rides_on_first(runs.size(), false);
-  for (std::size_t i = 1; i < runs.size(); ++i) {
-    rides_on_first[i] = options.layout == Layout::kOverlay && !has_cart_position(runs[i].trajectory);
-  }
-  FrameState frame;
-  frame.frame_step = clock.step;
-  frame.poses.resize(runs.size());
-  std::size_t rendered = 0;
-  for (std::size_t k = 0; k < clock.count; ++k, ++rendered) {
-    if (options.stop != nullptr && options.stop->load()) {
-      report.interrupted = true;
-      break;
-    }
-    frame.t = clock.time(k);
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      frame.poses[i] = sample_pose(runs[i].trajectory, frame.t);
-      if (rides_on_first[i]) {
-        frame.poses[i].x = frame.poses[0].x;
-        frame.poses[i].x_dot = frame.poses[0].x_dot;
-      }
-    }
-    const Image& image = renderer->render(frame);
+  const std::size_t rendered = render_each_frame(runs, options, clock, [&](std::size_t k, const Image& image) {
     if (video) video->write(image);
     if (frames) frames->push(k + 1, image);
-  }
+  });
+  report.interrupted = rendered < clock.count;
   if (frames) {
     frames->finish();
     remove_stale_frames(report.frames_dir, rendered);
@@ -162,6 +172,22 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
   video.reset();  // an unfinished video is discarded with its temporaries
   report.frames = rendered;
   return report;
+}
+
+RenderReport render_runs_into_folder(const std::vector<RunToRender>& runs, const RenderOptions& options,
+                                     const std::string& out_dir, const std::string& option) {
+  check_output_path(out_dir, option);
+  const DirLock lock(out_dir, option);  // no other cartpole writes it meanwhile
+  if (const auto kind = read_output_marker(out_dir); kind && *kind != "run" && *kind != "render") {
+    throw InputError(option + " " + out_dir + ": is the output of `" + *kind +
+                     "`, not of `render`: choose another folder");
+  }
+  std::error_code ec;
+  if (!fs::exists(out_dir, ec)) {
+    fs::create_directories(out_dir, ec);
+    if (!ec) write_output_marker(out_dir, "render");
+  }
+  return render_runs(runs, options, out_dir);
 }
 
 }  // namespace cartpole

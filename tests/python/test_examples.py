@@ -45,6 +45,7 @@ def test_readme_snippet(tmp_path, monkeypatch):
     exec(compile(snippet, "README.md", "exec"), namespace)
     assert namespace["result"].status == "ok"
     assert namespace["sim"].done
+    assert namespace["frames"].shape == (11, 240, 320, 3)
     assert (tmp_path / "renders" / "python" / "readme" / "summary.json").exists()
 
 

@@ -55,4 +55,9 @@ inline constexpr std::size_t kFrameMemoryBudget = std::size_t{1} << 30;
 // Throws InputError naming the first bad option.
 void validate_render_options(const RenderOptions& options);
 
+// "overlay" | "tiles" and "follow" | "fixed"; InputError naming `option`
+// (e.g. "--layout") and the allowed words otherwise.
+[[nodiscard]] Layout parse_layout(const std::string& word, const std::string& option);
+[[nodiscard]] CameraMode parse_camera(const std::string& word, const std::string& option);
+
 }  // namespace cartpole

@@ -7,9 +7,12 @@
 // started before the first frame is rendered, so a missing ffmpeg fails fast.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "cartpole/render/frame_sampler.h"
+#include "cartpole/render/image.h"
 #include "cartpole/render/render_options.h"
 #include "cartpole/render/run_loader.h"
 #include "cartpole/render/scene.h"
@@ -29,6 +32,28 @@ struct RenderReport {
 // file or ffmpeg failures.
 RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptions& options,
                          const std::string& out_dir);
+
+// render_runs into a folder the caller names, as `cartpole render --out`
+// does: the path checked (output_folder.h), the folder locked for the
+// render, created and marked "render" when new; a folder another command
+// wrote (other than a run's, which takes its video beside the trajectory)
+// is refused. `option` names the folder in messages ("--out", "out_dir").
+RenderReport render_runs_into_folder(const std::vector<RunToRender>& runs, const RenderOptions& options,
+                                     const std::string& out_dir, const std::string& option);
+
+// The frame clock of the runs' common window under `options`. Validates the
+// options and every run first (InputError naming the option or the run).
+[[nodiscard]] FrameClock frame_clock_for_runs(const std::vector<RunToRender>& runs,
+                                              const RenderOptions& options);
+
+// The render loop without the writers: renders frame k = 0 .. clock.count-1
+// of the runs and hands each to sink(k, image); the image is reused by the
+// next frame. Stops after the current frame when options.stop is set.
+// Returns the number of frames rendered. render_runs is this plus PNG and
+// video writers; Python's render_frames copies each frame into an array.
+using FrameSink = std::function<void(std::size_t, const Image&)>;
+std::size_t render_each_frame(const std::vector<RunToRender>& runs, const RenderOptions& options,
+                              const FrameClock& clock, const FrameSink& sink);
 
 // The SceneSetup render_runs uses: one RunStyle per run, travel measured over
 // the window [t0, t1] [s]. Exposed for tests and benchmarks.
