@@ -18,6 +18,7 @@ if(CARTPOLE_BUILD_TESTS)
   add_executable(test_bullet
     tests/test_bullet_plant.cpp
     tests/test_urdf_truth.cpp
+    tests/test_truth_friction.cpp
   )
   target_link_libraries(test_bullet PRIVATE cartpole_bullet cartpole_truth PkgConfig::BULLET
                         GTest::gtest_main)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <mutex>
 
+#include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 #include "cartpole/model/urdf_truth.h"
 
 namespace cartpole {
@@ -20,6 +22,11 @@ CartPoleParams load_urdf_serialized(const std::string& path) {
 }  // namespace
 
 void resolve_truth(Scenario& scenario) {
+  const EngineTruth& e = scenario.truth.engine;
+  if (e.cart_static > 0.0 && e.cart_static < e.cart_coulomb) {
+    throw InputError("truth.cart_static = " + format_toml_float(e.cart_static) +
+                     " N must be 0 or >= truth.cart_coulomb = " + format_toml_float(e.cart_coulomb) + " N");
+  }
   CartPoleParams& p = scenario.truth.params;
   if (!std::isnan(p.cart_mass) && !std::isnan(p.pole_mass) && !std::isnan(p.pole_length)) return;
   if (scenario.truth.urdf.empty()) scenario.truth.urdf = CARTPOLE_ASSET_DIR "/cartpole.urdf";

@@ -1,6 +1,7 @@
 #include "cartpole/app/validate.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -47,6 +48,59 @@ std::string label(const char* format, double v) {
   char text[96];
   std::snprintf(text, sizeof text, format, v);
   return text;
+}
+
+// Dry friction (btMultiBodyJointMotor) against rigid-body results: with the
+// pole held by pivot friction the cart-pole slides as one mass and Coulomb
+// friction mu decelerates it at mu / (m_c + m_p); stiction holds the cart
+// under 0.9 of the static limit; energy never rises with friction only.
+void add_dry_friction_checks(const CartPoleParams& truth, double dt, double duration,
+                             ValidationReport& report) {
+  const double pi = std::acos(-1.0);
+  const long steps = std::llround(duration / dt);
+  EngineTruth slide;
+  slide.cart_coulomb = 0.2 * truth.total_mass() * truth.gravity;  // a = 0.2 g
+  slide.pivot_coulomb = 10.0 * truth.pole_mass * truth.gravity * truth.half_length();
+  BulletPlant plant(truth, Friction{}, BulletIntegrator::kRk4, slide);
+  const double a = slide.cart_coulomb / truth.total_mass();
+  const double v0 = std::min(1.0, 0.5 * a * duration);  // stops at half the duration
+  plant.reset({0.0, v0, pi, 0.0});
+  double worst = 0.0;
+  for (long k = 1; k <= steps; ++k) {
+    plant.step({0.0, 0.0}, dt);
+    worst = std::max(worst, std::abs(plant.state().x_dot - std::max(0.0, v0 - a * dt * static_cast<double>(k))));
+  }
+  report.checks.push_back({"cart Coulomb 0.2 (m_c+m_p) g, pole held: x_dot vs v0 - mu t/(m_c+m_p)", worst, 1e-9, "m/s"});
+
+  EngineTruth stick;
+  stick.cart_coulomb = 0.5 * slide.cart_coulomb;
+  stick.cart_static = slide.cart_coulomb;
+  stick.pivot_coulomb = slide.pivot_coulomb;
+  BulletPlant held(truth, Friction{}, BulletIntegrator::kRk4, stick);
+  held.reset({0.0, 0.0, pi, 0.0});
+  double moved = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    held.step({0.9 * stick.cart_static, 0.0}, dt);
+    moved = std::max(moved, std::abs(held.state().x));
+  }
+  report.checks.push_back({"cart stiction under 0.9 cart_static: |x|", moved, 1e-12, "m"});
+
+  EngineTruth both;
+  both.cart_coulomb = 0.05 * truth.total_mass() * truth.gravity;
+  both.pivot_coulomb = 0.02 * truth.pole_mass * truth.gravity * truth.half_length();
+  BulletPlant swing(truth, Friction{}, BulletIntegrator::kRk4, both);
+  const ExactModel model(truth);
+  swing.reset({0.0, 0.5, 1.0, 0.0});
+  const double e0 = model.energy(swing.state());
+  double previous = e0, rise = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    swing.step({0.0, 0.0}, dt);
+    const double now = model.energy(swing.state());
+    rise = std::max(rise, (now - previous) / std::abs(e0));
+    previous = now;
+  }
+  report.checks.push_back({"dry friction only, swing from theta = 1.0: largest one-step energy rise", rise,
+                           1e-12, "relative"});
 }
 
 }  // namespace
@@ -137,6 +191,7 @@ ValidationReport validate_bullet(const CartPoleParams& truth, double dt, double 
   const Deviation euler_gap = compare_plants(euler, exact, {0.0, 0.0, 0.3, 0.0}, dt, duration, no_force);
   report.checks.push_back({"Euler integrator from theta = 0.3: theta vs exact (first order)", euler_gap.theta,
                            500.0 * dt, "rad"});
+  add_dry_friction_checks(truth, dt, duration, report);
   return report;
 }
 

@@ -10,9 +10,12 @@
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "BulletPlant needs double-precision Bullet (pkg-config module bullet-float64)"
@@ -51,13 +54,32 @@ const CartPoleParams& checked(const CartPoleParams& p) {
   return p;
 }
 
+const EngineTruth& checked(const EngineTruth& e) {
+  const auto ok = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!ok(e.cart_coulomb) || !ok(e.cart_static) || !ok(e.pivot_coulomb) ||
+      (e.cart_static > 0.0 && e.cart_static < e.cart_coulomb)) {
+    throw std::invalid_argument(
+        "BulletPlant: cart_coulomb = " + std::to_string(e.cart_coulomb) + " N, cart_static = " +
+        std::to_string(e.cart_static) + " N, pivot_coulomb = " + std::to_string(e.pivot_coulomb) +
+        " N m; allowed: finite and >= 0, cart_static 0 or >= cart_coulomb");
+  }
+  return e;
+}
+
 }  // namespace
 
 // Declaration order is construction order: the world keeps raw pointers to
 // the configuration, dispatcher, broadphase and solver declared before it.
 struct BulletPlant::Engine {
-  Engine(const CartPoleParams& truth, BulletIntegrator integrator);
-  ~Engine() { world.removeMultiBody(&body); }
+  Engine(const CartPoleParams& truth, BulletIntegrator integrator, const EngineTruth& dry);
+  ~Engine() {
+    if (cart_motor) world.removeMultiBodyConstraint(cart_motor.get());
+    if (pivot_motor) world.removeMultiBodyConstraint(pivot_motor.get());
+    for (auto& c : colliders) {
+      if (c) world.removeCollisionObject(c.get());
+    }
+    world.removeMultiBody(&body);
+  }
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
 
@@ -68,9 +90,15 @@ struct BulletPlant::Engine {
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   // Two links, massless fixed base, canSleep = false.
   btMultiBody body{2, 0.0, btVector3(0, 0, 0), true, false};
+  // Dry friction: velocity-0 motors with a bounded impulse; null when off.
+  std::unique_ptr<btMultiBodyJointMotor> cart_motor;
+  std::unique_ptr<btMultiBodyJointMotor> pivot_motor;
+  btSphereShape marker_shape{0.01};
+  std::unique_ptr<btMultiBodyLinkCollider> colliders[2];
 };
 
-BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integrator) {
+BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integrator,
+                            const EngineTruth& dry) {
   world.setGravity(btVector3(0, 0, -truth.gravity));
   // The cart only translates (its joint's motion subspace is pure x
   // translation), so its rotational inertia never enters the dynamics: 0.
@@ -87,13 +115,34 @@ BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integr
   body.setCanSleep(false);
   body.useRK4Integration(integrator == BulletIntegrator::kRk4);
   world.addMultiBody(&body);
+  if (!dry.has_dry_friction()) return;  // no constraint: the solver never runs
+  // Bullet solves multibody constraints island by island, and islands are
+  // built from collision objects: a body without colliders has its motors
+  // silently skipped (tested). So each link gets a collider that collides
+  // with nothing (filter group and mask 0) and never deactivates.
+  for (int link : {kCartLink, kPoleLink}) {
+    auto& collider = colliders[static_cast<std::size_t>(link)];
+    collider = std::make_unique<btMultiBodyLinkCollider>(&body, link);
+    collider->setCollisionShape(&marker_shape);
+    collider->setWorldTransform(body.getLink(link).m_cachedWorldTransform);
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    world.addCollisionObject(collider.get(), 0, 0);
+    body.getLink(link).m_collider = collider.get();
+  }
+  // Impulse bounds are set every step (they scale with dt and, for the cart,
+  // switch between stiction and sliding).
+  cart_motor = std::make_unique<btMultiBodyJointMotor>(&body, kCartLink, 0, 0.0, 0.0);
+  pivot_motor = std::make_unique<btMultiBodyJointMotor>(&body, kPoleLink, 0, 0.0, 0.0);
+  world.addMultiBodyConstraint(cart_motor.get());
+  world.addMultiBodyConstraint(pivot_motor.get());
 }
 
 BulletPlant::BulletPlant(const CartPoleParams& truth, const Friction& friction,
-                         BulletIntegrator integrator)
+                         BulletIntegrator integrator, const EngineTruth& engine)
     : model_(checked(truth), friction),
       friction_(friction),
-      engine_(std::make_unique<Engine>(truth, integrator)) {
+      dry_(checked(engine)),
+      engine_(std::make_unique<Engine>(truth, integrator, dry_)) {
   reset(CartPoleState{});
 }
 
@@ -129,6 +178,11 @@ void BulletPlant::step(const PlantInput& input, double dt) {
   // Bullet zeroes joint forces inside every step, so they are set anew here.
   engine_->body.addJointTorque(kCartLink, cart_force);
   engine_->body.addJointTorque(kPoleLink, pole_torque);
+  if (engine_->cart_motor) {
+    const double cart_limit = std::abs(s.x_dot) <= kRestSpeed ? dry_.cart_stiction() : dry_.cart_coulomb;
+    engine_->cart_motor->setMaxAppliedImpulse(cart_limit * dt);
+    engine_->pivot_motor->setMaxAppliedImpulse(dry_.pivot_coulomb * dt);
+  }
   // maxSubSteps = 0: a single internal step of exactly dt, no interpolation.
   engine_->world.stepSimulation(dt, 0, dt);
 }
@@ -159,7 +213,7 @@ PlantEntry bullet_plant_entry() {
   e.ground_truth = true;
   e.make = [](const ParamSet& params, const TruthSpec& truth) -> std::unique_ptr<Plant> {
     return std::make_unique<BulletPlant>(truth.params, truth.friction,
-                                         params.get<BulletParams>().integrator);
+                                         params.get<BulletParams>().integrator, truth.engine);
   };
   return e;
 }

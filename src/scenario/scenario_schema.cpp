@@ -59,6 +59,11 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   visit_body(v, "truth", s.truth.params, kPositiveOrUrdf);
   v.real("truth.cart_viscous", s.truth.friction.cart_viscous, kNonNegative, "N s/m");
   v.real("truth.pivot_viscous", s.truth.friction.pivot_viscous, kNonNegative, "N m s/rad");
+  // Engine-only truth (docs/truth.md); 0 = off, the exact plant ignores it.
+  v.real("truth.cart_coulomb", s.truth.engine.cart_coulomb, kNonNegative, "N, dry friction, bullet only");
+  v.real("truth.cart_static", s.truth.engine.cart_static, kNonNegative,
+         "N, stiction >= cart_coulomb, 0 = cart_coulomb, bullet only");
+  v.real("truth.pivot_coulomb", s.truth.engine.pivot_coulomb, kNonNegative, "N m, dry friction, bullet only");
 
   visit_selection(v, "reference.kind", "reference", s.reference, r.references);
 

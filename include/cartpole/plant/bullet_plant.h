@@ -33,7 +33,15 @@
 //   kEuler Bullet's default: v += dt a(q, v), then q += dt v. First order, and
 //          not symplectic here (velocity form with a theta-dependent M), so
 //          the energy error drifts with time instead of staying bounded.
-// step() itself allocates nothing.
+// step() itself allocates nothing (without dry friction; with it Bullet's
+// constraint solver runs and may use its own scratch).
+//
+// Dry friction (EngineTruth, docs/truth.md), only when a key is > 0: one
+// btMultiBodyJointMotor per joint with target velocity 0 and a maximum
+// impulse of friction * dt per step. The solver applies the impulse that
+// stops the joint if it is within that bound, else the bound: Coulomb
+// friction, exact stiction. The cart's bound is cart_static * dt while
+// |x_dot| <= kRestSpeed, cart_coulomb * dt otherwise.
 
 #include <memory>
 #include <string_view>
@@ -44,6 +52,7 @@
 #include "cartpole/plant/bullet_integrator.h"
 #include "cartpole/plant/plant.h"
 #include "cartpole/plant/plant_entry.h"
+#include "cartpole/plant/truth.h"
 
 namespace cartpole {
 
@@ -51,7 +60,10 @@ class BulletPlant final : public Plant {
  public:
   // Throws std::invalid_argument unless the masses and the pole length are
   // finite and > 0 and gravity is finite (Bullet would silently misbehave).
-  BulletPlant(const CartPoleParams& truth, const Friction& friction, BulletIntegrator integrator);
+  // Also throws unless every EngineTruth value is finite and >= 0 and a
+  // non-zero cart_static is >= cart_coulomb.
+  BulletPlant(const CartPoleParams& truth, const Friction& friction, BulletIntegrator integrator,
+              const EngineTruth& engine = {});
   ~BulletPlant() override;
   BulletPlant(const BulletPlant&) = delete;
   BulletPlant& operator=(const BulletPlant&) = delete;
@@ -73,12 +85,15 @@ class BulletPlant final : public Plant {
   [[nodiscard]] const ExactModel& model() const { return model_; }
   // Pole tip from Bullet's own forward kinematics, world frame (z up) [m].
   [[nodiscard]] Eigen::Vector3d pole_tip_position() const;
+  // Below this cart speed the stiction bound applies [m/s].
+  static constexpr double kRestSpeed = 1e-9;
 
  private:
   struct Engine;  // Bullet objects; keeps Bullet headers out of this header.
 
   ExactModel model_;
   Friction friction_;
+  EngineTruth dry_;
   std::unique_ptr<Engine> engine_;
 };
 

@@ -11,12 +11,26 @@
 
 namespace cartpole {
 
+// Engine-only truth (docs/truth.md): effects the rigid-body equations of
+// exact_model.h lack. Every value 0 = off; the exact plant ignores them.
+struct EngineTruth {
+  double cart_coulomb = 0.0;   // kinetic dry friction on the cart [N]
+  double cart_static = 0.0;    // stiction limit on the cart [N]; 0 = cart_coulomb
+  double pivot_coulomb = 0.0;  // dry friction torque at the pivot [N m]
+  [[nodiscard]] bool has_dry_friction() const {
+    return cart_coulomb > 0.0 || cart_static > 0.0 || pivot_coulomb > 0.0;
+  }
+  // The stiction limit in force: cart_static, or cart_coulomb when it is 0.
+  [[nodiscard]] double cart_stiction() const { return cart_static > 0.0 ? cart_static : cart_coulomb; }
+};
+
 struct TruthSpec {
   static constexpr double kFromUrdf = std::numeric_limits<double>::quiet_NaN();
   std::string urdf;  // path; empty = the shipped assets/cartpole.urdf
   // cart_mass, pole_mass, pole_length: NaN until resolved from the URDF.
   CartPoleParams params{kFromUrdf, kFromUrdf, kFromUrdf, 9.81};
   Friction friction;
+  EngineTruth engine;
 };
 
 }  // namespace cartpole
