@@ -97,10 +97,10 @@ TEST(OutputFolders, DefaultFoldersNeverOverwrite) {
   const auto b = testing::run_cli_in(cwd, {"run", kPaper, "--set", "sim.duration=1"});
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
-  EXPECT_NE(a.out.find("-> renders/paper/aftsmc-do-paper\n"), std::string::npos) << a.out;
-  EXPECT_NE(b.out.find("-> renders/paper/aftsmc-do-paper-2\n"), std::string::npos) << b.out;
-  EXPECT_TRUE(fs::exists(cwd + "/renders/paper/aftsmc-do-paper/trajectory.csv"));
-  EXPECT_TRUE(fs::exists(cwd + "/renders/paper/aftsmc-do-paper-2/trajectory.csv"));
+  EXPECT_NE(a.out.find("-> renders/paper/aftsmc-do-bullet\n"), std::string::npos) << a.out;
+  EXPECT_NE(b.out.find("-> renders/paper/aftsmc-do-bullet-2\n"), std::string::npos) << b.out;
+  EXPECT_TRUE(fs::exists(cwd + "/renders/paper/aftsmc-do-bullet/trajectory.csv"));
+  EXPECT_TRUE(fs::exists(cwd + "/renders/paper/aftsmc-do-bullet-2/trajectory.csv"));
 }
 
 TEST(OutputFolders, AFolderOfAnotherKindIsRefused) {

@@ -107,7 +107,7 @@ TEST(Scenario, OverridesNameTheKeyAndTheRange) {
             "--set: sim.duration / sim.dt = 1e+10 physics steps: at most 1e8 per rollout");
   EXPECT_EQ(override_error("theta"), "--set theta: expected KEY=VALUE, e.g. sim.duration=5");
   EXPECT_EQ(override_error("sim.plant=mujoco"),
-            "--set sim.plant=mujoco: must be one of \"paper\", \"exact\", \"bullet\", "
+            "--set sim.plant=mujoco: must be one of \"bullet\", \"paper\", \"exact\", "
             "\"double-integrator\"");
   EXPECT_EQ(override_error("controller.aftsmc-do.rho_hat0=9"),
             "--set: controller.aftsmc-do.rho_hat0 = 9.0 must be below controller.aftsmc-do.rho_max = 5.0 (23)");
@@ -127,6 +127,13 @@ TEST(Scenario, ResolvedTomlRoundTripsEveryKey) {
   EXPECT_EQ(back.disturbance_seed, 99u);
   EXPECT_EQ(back.controller_params("aftsmc-do").get<AftsmcDoParams>().law, AftsmcLaw::kPrinted);
   EXPECT_EQ(back.truth.params.pole_length, 0.6);
+}
+
+TEST(Scenario, TheDefaultPlantIsTheEngine) {
+  // Neither the scenario nor the command line names a plant: Bullet, the
+  // ground truth. paper.toml names none either; --plant paper is one flag away.
+  EXPECT_EQ(default_scenario().plant.name, "bullet");
+  EXPECT_EQ(load_builtin_scenario(CARTPOLE_ASSET_DIR "/scenarios/paper.toml").plant.name, "bullet");
 }
 
 }  // namespace

@@ -29,9 +29,10 @@ Registry make_builtin_registry() {
   r.controllers.add(smc_entry());
   r.controllers.add(super_twisting_entry());
 
+  // The first plant is the default (sim.plant): the engine is the truth.
+  r.plants.add(bullet_plant_entry());
   r.plants.add(paper_plant_entry());
   r.plants.add(exact_plant_entry());
-  r.plants.add(bullet_plant_entry());
   r.plants.add(double_integrator_plant_entry());
 
   r.references.add(paper_reference_entry());

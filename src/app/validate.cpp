@@ -1,6 +1,7 @@
 #include "cartpole/app/validate.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -47,6 +48,94 @@ std::string label(const char* format, double v) {
   char text[96];
   std::snprintf(text, sizeof text, format, v);
   return text;
+}
+
+// Dry friction (btMultiBodyJointMotor) against rigid-body results: with the
+// pole held by pivot friction the cart-pole slides as one mass and Coulomb
+// friction mu decelerates it at mu / (m_c + m_p); stiction holds the cart
+// under 0.9 of the static limit; energy never rises with friction only.
+void add_dry_friction_checks(const CartPoleParams& truth, double dt, double duration,
+                             ValidationReport& report) {
+  const double pi = std::acos(-1.0);
+  const long steps = std::llround(duration / dt);
+  EngineTruth slide;
+  slide.cart_coulomb = 0.2 * truth.total_mass() * truth.gravity;  // a = 0.2 g
+  slide.pivot_coulomb = 10.0 * truth.pole_mass * truth.gravity * truth.half_length();
+  BulletPlant plant(truth, Friction{}, BulletIntegrator::kRk4, slide);
+  const double a = slide.cart_coulomb / truth.total_mass();
+  const double v0 = std::min(1.0, 0.5 * a * duration);  // stops at half the duration
+  plant.reset({0.0, v0, pi, 0.0});
+  double worst = 0.0;
+  for (long k = 1; k <= steps; ++k) {
+    plant.step({0.0, 0.0}, dt);
+    worst = std::max(worst, std::abs(plant.state().x_dot - std::max(0.0, v0 - a * dt * static_cast<double>(k))));
+  }
+  report.checks.push_back({"cart Coulomb 0.2 (m_c+m_p) g, pole held: x_dot vs v0 - mu t/(m_c+m_p)", worst, 1e-9, "m/s"});
+
+  EngineTruth stick;
+  stick.cart_coulomb = 0.5 * slide.cart_coulomb;
+  stick.cart_static = slide.cart_coulomb;
+  stick.pivot_coulomb = slide.pivot_coulomb;
+  BulletPlant held(truth, Friction{}, BulletIntegrator::kRk4, stick);
+  held.reset({0.0, 0.0, pi, 0.0});
+  double moved = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    held.step({0.9 * stick.cart_static, 0.0}, dt);
+    moved = std::max(moved, std::abs(held.state().x));
+  }
+  report.checks.push_back({"cart stiction under 0.9 cart_static: |x|", moved, 1e-12, "m"});
+
+  EngineTruth both;
+  both.cart_coulomb = 0.05 * truth.total_mass() * truth.gravity;
+  both.pivot_coulomb = 0.02 * truth.pole_mass * truth.gravity * truth.half_length();
+  BulletPlant swing(truth, Friction{}, BulletIntegrator::kRk4, both);
+  const ExactModel model(truth);
+  swing.reset({0.0, 0.5, 1.0, 0.0});
+  const double e0 = model.energy(swing.state());
+  double previous = e0, rise = 0.0;
+  for (long k = 0; k < steps; ++k) {
+    swing.step({0.0, 0.0}, dt);
+    const double now = model.energy(swing.state());
+    rise = std::max(rise, (now - previous) / std::abs(e0));
+    previous = now;
+  }
+  report.checks.push_back({"dry friction only, swing from theta = 1.0: largest one-step energy rise", rise,
+                           1e-12, "relative"});
+}
+
+// A tip mass m_t = m_p / 2 against the rod with a point mass, by hand:
+// hanging, linearized, cart free, omega^2 = S g / (J - S^2 / (m_c + M)) with
+// S = m_p l + m_t 2l, J = (4/3) m_p l^2 + m_t (2l)^2, M = m_p + m_t. The
+// period is measured from upward zero crossings of theta - pi (linearly
+// interpolated) over the duration, or four periods if that is longer.
+void add_tip_mass_check(const CartPoleParams& truth, double dt, double duration, ValidationReport& report) {
+  const double pi = std::acos(-1.0);
+  EngineTruth tip;
+  tip.tip_mass = 0.5 * truth.pole_mass;
+  BulletPlant plant(truth, Friction{}, BulletIntegrator::kRk4, tip);
+  const double l = truth.half_length(), two_l = truth.pole_length;
+  const double s = truth.pole_mass * l + tip.tip_mass * two_l;
+  const double j = 4.0 / 3.0 * truth.pole_mass * l * l + tip.tip_mass * two_l * two_l;
+  const double period = 2.0 * pi / std::sqrt(s * truth.gravity / (j - s * s / (truth.total_mass() + tip.tip_mass)));
+  const double phi0 = 0.01;
+  plant.reset({0.0, 0.0, pi + phi0, 0.0});
+  double previous = phi0, first = -1.0, last = -1.0;
+  int crossings = 0;
+  const double window = std::max(duration, 4.0 * period);  // at least three whole periods
+  for (long k = 1; k <= std::llround(window / dt); ++k) {
+    plant.step({0.0, 0.0}, dt);
+    const double phi = plant.state().theta - pi;
+    if (previous < 0.0 && phi >= 0.0) {
+      const double t = (static_cast<double>(k - 1) + previous / (previous - phi)) * dt;
+      if (first < 0.0) first = t;
+      last = t;
+      ++crossings;
+    }
+    previous = phi;
+  }
+  const double measured = crossings > 1 ? (last - first) / (crossings - 1) : 0.0;
+  report.checks.push_back({label("tip mass m_p/2, hanging: period vs rod + point mass %.4f s", period),
+                           std::abs(measured - period) / period, 1e-4, "relative"});
 }
 
 }  // namespace
@@ -137,6 +226,8 @@ ValidationReport validate_bullet(const CartPoleParams& truth, double dt, double 
   const Deviation euler_gap = compare_plants(euler, exact, {0.0, 0.0, 0.3, 0.0}, dt, duration, no_force);
   report.checks.push_back({"Euler integrator from theta = 0.3: theta vs exact (first order)", euler_gap.theta,
                            500.0 * dt, "rad"});
+  add_dry_friction_checks(truth, dt, duration, report);
+  add_tip_mass_check(truth, dt, duration, report);
   return report;
 }
 

@@ -74,8 +74,8 @@ CartPoleState DoubleIntegratorPlant::state() const {
   return {kNone, kNone, theta_, theta_dot_};
 }
 
-ExactPlant::ExactPlant(const CartPoleParams& params, const Friction& friction)
-    : model_(params, friction) {}
+ExactPlant::ExactPlant(const CartPoleParams& params, const Friction& friction, double tip_mass)
+    : model_(params, friction, tip_mass) {}
 
 void ExactPlant::reset(const CartPoleState& initial) { state_ = initial; }
 
@@ -104,8 +104,10 @@ PlantEntry exact_plant_entry() {
   e.name = "exact";
   e.description = "RK4 of the exact rigid-body cart-pole equations, cart included";
   e.label = "exact rigid-body model";
+  // Of the engine truth only the tip mass is in these equations; dry
+  // friction and the other engine effects are not (docs/truth.md).
   e.make = [](const ParamSet&, const TruthSpec& truth) -> std::unique_ptr<Plant> {
-    return std::make_unique<ExactPlant>(truth.params, truth.friction);
+    return std::make_unique<ExactPlant>(truth.params, truth.friction, truth.engine.tip_mass);
   };
   return e;
 }

@@ -9,6 +9,13 @@
 //   Q = (F - c_x x_dot, tau - c_theta theta_dot)   (viscous friction optional).
 // Eliminating x_ddot yields theta_ddot = f(x) + b_true(x) F with f equal to the
 // paper's f of eq. (32) and b_true = b_paper / (m_c + m_p).
+//
+// With a point mass m_t at the tip (truth.tip_mass, engine truth), the pole
+// is a rigid body of mass M = m_p + m_t, first moment about the pivot
+// S = m_p l + m_t 2l and pivot inertia J = (4/3) m_p l^2 + m_t (2l)^2:
+//   M = [ m_c+M         -S cos(theta) ]    h = [ S sin(theta) theta_dot^2 ]
+//       [ -S cos(theta)   J           ]        [ -S g sin(theta)          ]
+// (m_t = 0 gives the rod's expressions bit for bit.)
 
 #include <Eigen/Core>
 
@@ -45,9 +52,15 @@ struct Friction {
 
 class ExactModel {
  public:
-  explicit ExactModel(const CartPoleParams& params, const Friction& friction = {});
+  explicit ExactModel(const CartPoleParams& params, const Friction& friction = {}, double tip_mass = 0.0);
 
   [[nodiscard]] const CartPoleParams& params() const { return params_; }
+  // m_t [kg]; 0 = the uniform rod alone.
+  [[nodiscard]] double tip_mass() const { return tip_mass_; }
+  // The pole with its tip mass: M [kg], S [kg m], J about the pivot [kg m^2].
+  [[nodiscard]] double pole_mass_total() const { return params_.pole_mass + tip_mass_; }
+  [[nodiscard]] double pole_first_moment() const;
+  [[nodiscard]] double pole_pivot_inertia() const;
 
   // Joint-space inertia M(theta) [kg, kg m, kg m^2].
   [[nodiscard]] Eigen::Matrix2d mass_matrix(double theta) const;
@@ -68,6 +81,7 @@ class ExactModel {
  private:
   CartPoleParams params_;
   Friction friction_;
+  double tip_mass_;
 };
 
 }  // namespace cartpole

@@ -32,7 +32,8 @@ class PaperPlant final : public Plant {
 
 class ExactPlant final : public Plant {
  public:
-  ExactPlant(const CartPoleParams& params, const Friction& friction);
+  // tip_mass [kg]: a point mass at the pole tip, in the equations (exact_model.h).
+  ExactPlant(const CartPoleParams& params, const Friction& friction, double tip_mass = 0.0);
   [[nodiscard]] std::string_view name() const override { return "exact"; }
   [[nodiscard]] bool has_cart() const override { return true; }
   void reset(const CartPoleState& initial) override;
