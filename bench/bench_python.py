@@ -1,5 +1,8 @@
 """Per-call cost of Simulator.step and CartPoleEnv.step against a pure-Python
-Gymnasium-style CartPole Euler step (the classic control task's equations).
+Gymnasium-style CartPole Euler step (the classic control task's equations),
+the binding's own cost (env step minus the C++ loop's cost of one period on
+the same plant), and a Python-callback controller inside the C++ loop against
+the same law in C++ (open-loop 2 sin(3 t)), all in one run.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/bench_python.py [--steps 20000]
 """
@@ -38,15 +41,19 @@ class EulerCartPole:
         return self.state, 1.0, terminated, False, {}
 
 
+REPEATS = 3  # each figure is the fastest of three: the machine is shared
+
+
 def per_call(step, reset, n):
-    reset()
-    start = time.perf_counter()
-    done = 0
-    for _ in range(n):
-        if step():
-            reset()
-            done += 1
-    return (time.perf_counter() - start) / n
+    best = math.inf
+    for _ in range(REPEATS):
+        reset()
+        start = time.perf_counter()
+        for _ in range(n):
+            if step():
+                reset()
+        best = min(best, (time.perf_counter() - start) / n)
+    return best
 
 
 def main():
@@ -64,15 +71,39 @@ def main():
         results[f"Simulator.step ({plant})"] = per_call(
             lambda: (sim.step(-(30.0 * sim.observation.theta)), sim.done)[1], sim.reset, n)
 
-    env = cp.CartPoleEnv()
     action = np.array([0.0])
-    results["CartPoleEnv.step (bullet)"] = per_call(
-        lambda: any(env.step(action)[2:4]), lambda: env.reset(seed=0), n)
+    for plant in ("paper", "bullet"):
+        env = cp.CartPoleEnv(plant=plant)
+        results[f"CartPoleEnv.step ({plant})"] = per_call(
+            lambda: any(env.step(action)[2:4]), lambda: env.reset(seed=0), n)
+
+    # The C++ loop per period: a whole run() of the open-loop controller
+    # (logging and metrics included) divided by its periods.
+    periods = max(1000, n)
+    loop = cp.load_scenario(upright, {"sim.duration": periods * 0.001, "track.half_length": 0.0,
+                                      "controller.open-loop.amplitude": 2.0,
+                                      "controller.open-loop.omega": 3.0})
+    python_law = lambda obs, reference, dt: 2.0 * math.sin(3.0 * obs.t)  # noqa: E731
+    for plant in ("paper", "bullet"):
+        for label, controller in (("C++ open-loop", "open-loop"), ("Python callback", python_law)):
+            best = math.inf
+            for _ in range(REPEATS):
+                start = time.perf_counter()
+                cp.run(loop, controller=controller, plant=plant)
+                best = min(best, (time.perf_counter() - start) / (periods + 1))
+            results[f"run() {label} ({plant}), per period"] = best
 
     base = results["python euler (gym classic)"]
-    print(f"{'what':32} {'us/call':>10} {'x euler':>8}")
+    print(f"{'what':44} {'us/call':>10} {'x euler':>8}")
     for name, seconds in results.items():
-        print(f"{name:32} {seconds * 1e6:10.2f} {seconds / base:8.2f}")
+        print(f"{name:44} {seconds * 1e6:10.2f} {seconds / base:8.2f}")
+    print()
+    for plant in ("paper", "bullet"):
+        cpp = results[f"run() C++ open-loop ({plant}), per period"]
+        own = results[f"CartPoleEnv.step ({plant})"] - cpp
+        print(f"{plant}: binding's own cost per env step {own * 1e6:.2f} us = {own / base:.2f}x the Python Euler "
+              f"step (target <= 1.5); Python callback / C++ controller run: "
+              f"{results[f'run() Python callback ({plant}), per period'] / cpp:.2f} (target <= 2 on bullet)")
 
 
 if __name__ == "__main__":

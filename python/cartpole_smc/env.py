@@ -13,7 +13,7 @@ Terminated   |theta| > theta_limit (default 0.8 rad), or the run stops as
              the CLI's run would: "track_limit" (cart beyond
              track.half_length) or "diverged" (non-finite state).
 Truncated    the episode reached t = sim.duration without terminating.
-Info         t, the true state, the reference value, status and reason.
+Info         t, the true state, the reference value, status; reason when status is not "ok".
 
 reset(seed=s) sets disturbance.seed = s and sensor.seed = s + 1; reset()
 without a seed continues with the previous seed + 1, so episodes differ and
@@ -113,13 +113,8 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
         self._over = False
 
     def _info(self) -> dict:
-        return {
-            "t": self.sim.t,
-            "state": self.sim.state.to_numpy(),
-            "reference": self.sim.reference.value,
-            "status": self.sim.status,
-            "reason": self.sim.reason,
-        }
+        return {"t": self.sim.t, "state": self.sim.state.to_numpy(), "reference": self.sim.reference.value,
+                "status": self.sim.status}
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         """Starts an episode at the scenario's [initial]; returns (observation, info)."""
@@ -141,12 +136,14 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
         except (TypeError, IndexError):
             u = float(action)
         u = min(max(u, -self.max_force), self.max_force)
-        sim = self.sim
-        obs = sim.step(u)
-        terminated = sim.done and sim.status != "ok" or abs(sim.state.theta) > self.theta_limit
-        truncated = not terminated and sim.done
+        obs, state, t, reference, done, status = self.sim.step_arrays(u)
+        terminated = bool(done and status != "ok" or abs(float(state[2])) > self.theta_limit)
+        truncated = not terminated and done
         self._over = terminated or truncated
-        return obs.to_numpy(), 0.0 if terminated else 1.0, terminated, truncated, self._info()
+        info = {"t": t, "state": state, "reference": reference, "status": status}
+        if status != "ok":
+            info["reason"] = self.sim.reason
+        return obs, 0.0 if terminated else 1.0, terminated, truncated, info
 
     def render(self):
         """The true state as an (height, width, 3) uint8 array when render_mode == 'rgb_array'."""

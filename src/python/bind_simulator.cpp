@@ -1,4 +1,5 @@
 // Simulator: stepping by hand.
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -8,6 +9,31 @@
 namespace py = pybind11;
 
 namespace cartpole::python {
+
+namespace {
+
+py::array_t<double> four(double a, double b, double c, double d) {
+  py::array_t<double> out(4);
+  double* p = out.mutable_data();
+  p[0] = a;
+  p[1] = b;
+  p[2] = c;
+  p[3] = d;
+  return out;
+}
+
+// One period for CartPoleEnv in one call (each attribute read from Python
+// costs a call): (observation array, true state array, t, reference, done,
+// status).
+py::tuple step_arrays(Simulator& sim, double u) {
+  const Observation& o = sim.step(u);
+  const StepSample& s = sim.sample();
+  return py::make_tuple(four(o.x, o.x_dot, o.theta, o.theta_dot),
+                        four(s.state.x, s.state.x_dot, s.state.theta, s.state.theta_dot), s.t, s.ref.value, sim.done(),
+                        py::str(std::string(to_string(sim.status()))));
+}
+
+}  // namespace
 
 void bind_simulator(py::module_& m) {
   py::class_<Simulator>(m, "Simulator",
@@ -27,6 +53,9 @@ void bind_simulator(py::module_& m) {
       .def("step", &Simulator::step, py::arg("u"),
            "Holds the command u [N] over one control period; returns the next Observation.\n"
            "A u that is not finite or exceeds sim.max_abs_u ends the episode as 'diverged'.")
+      .def("step_arrays", &step_arrays, py::arg("u"),
+           "step(u) for CartPoleEnv, in one call: (observation [x, x_dot, theta, theta_dot] float64,\n"
+           "true state as the same array, t, reference value, done, status).")
       .def_property_readonly("observation", [](const Simulator& s) { return s.sample().obs; })
       .def_property_readonly("state", [](const Simulator& s) { return s.sample().state; }, "The true State.")
       .def_property_readonly("t", [](const Simulator& s) { return s.sample().t; }, "Time of the current sample [s].")
