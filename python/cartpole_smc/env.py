@@ -158,3 +158,7 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
 
     def close(self) -> None:
         self._renderer = None
+
+
+if _EnvBase is not object:  # with Gymnasium: gymnasium.make("cartpole_smc/CartPole-v0")
+    _gym.register(id="cartpole_smc/CartPole-v0", entry_point="cartpole_smc.env:CartPoleEnv")
