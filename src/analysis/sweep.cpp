@@ -88,7 +88,8 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::
     row.reason = e.what();
     return row;
   }
-  const RunOutcome outcome = run_scenario(scenario, stop);
+  DiscardRows discard;  // a sweep keeps metrics only: its memory does not grow with the duration
+  const RunOutcome outcome = run_scenario(scenario, stop, &discard);
   row.status = std::string(to_string(outcome.result.status));
   row.metrics = metric_values(outcome.summary.at("metrics"), names);
   row.stopped_at = outcome.result.stopped_at;

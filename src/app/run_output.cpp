@@ -50,7 +50,7 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
   j["plant"] = s.plant.name;
   j["seed"] = s.disturbance_seed;
   j["duration"] = s.sim.duration;
-  j["samples"] = r.trajectory.rows();
+  j["samples"] = r.samples;
   j["metrics"] = {
       {"iae", m.iae},
       {"ise", m.ise},
@@ -93,10 +93,14 @@ void write_run(const std::string& dir, const Scenario& scenario, const RolloutRe
 
 void write_run_files(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
                      const nlohmann::ordered_json& summary) {
-  write_output_marker(dir, "run");
   std::string csv;
   write_trajectory_csv(result.trajectory, csv);
   write_file_atomically(dir + "/trajectory.csv", csv);
+  write_run_metadata(dir, scenario, summary);
+}
+
+void write_run_metadata(const std::string& dir, const Scenario& scenario, const nlohmann::ordered_json& summary) {
+  write_output_marker(dir, "run");
   write_file_atomically(dir + "/scenario.toml", to_toml(scenario));
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
 }

@@ -21,6 +21,7 @@ RolloutConfig rollout_config(const Scenario& s) {
   c.sensor = s.sensor;
   c.track_half_length = s.track.half_length;
   c.nominal = NominalModel(s.nominal.kind, s.nominal.params);
+  c.settle_band = s.metrics.settle_band;
   return c;
 }
 
@@ -35,23 +36,27 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
       scenario.reference_entry().make(scenario.selected_reference_params());
   const std::unique_ptr<Disturbance> disturbance =
       scenario.disturbance_entry().make(scenario.selected_disturbance_params(), scenario.disturbance_seed);
-  return run_rollout(rollout_config(scenario), plant, controller, *reference, *disturbance, options);
+  RolloutOptions with_log = options;
+  with_log.log_every = static_cast<std::size_t>(scenario.log.every);
+  return run_rollout(rollout_config(scenario), plant, controller, *reference, *disturbance, with_log);
 }
 
-RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop) {
+RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, TrajectorySink* sink) {
   validate_scenario(scenario, "scenario");
   resolve_truth(scenario);
   RunOutcome outcome{scenario, {}, {}, {}};
   try {
     const std::unique_ptr<Plant> plant = make_plant(scenario);
     const std::unique_ptr<Controller> controller = make_controller(scenario);
-    outcome.result = run_rollout(scenario, *plant, *controller, RolloutOptions{stop});
+    RolloutOptions options;
+    options.stop = stop;
+    options.sink = sink;
+    outcome.result = run_rollout(scenario, *plant, *controller, options);
   } catch (const std::invalid_argument& e) {
     // The plants refuse what they cannot simulate (a step, a mass) this way.
     throw InputError(scenario.plant.name + " plant: " + e.what());
   }
-  outcome.metrics = compute_metrics(outcome.result.trajectory, scenario.sim.duration,
-                                    scenario.metrics.settle_band);
+  outcome.metrics = outcome.result.metrics;
   outcome.summary = make_summary(scenario, outcome.result, outcome.metrics);
   outcome.summary["provenance"] = provenance(scenario);
   return outcome;

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <cstring>
 #include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "cartpole/base/errors.h"
 #include "cartpole/base/io_error.h"
@@ -74,6 +76,39 @@ void write_file_atomically(const std::string& path, std::string_view content) {
     const int err = errno;
     ::unlink(tmp.c_str());
     throw_io_error("cannot rename " + tmp + " to " + path, err);
+  }
+}
+
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  fd_ = open_unique_temp(path_, temp_);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temp_.c_str());
+}
+
+void AtomicFileWriter::append(std::string_view content) {
+  if (fd_ < 0) throw std::logic_error("AtomicFileWriter::append after commit: " + path_);
+  if (!write_all(fd_, content)) throw_io_error("cannot write " + path_, errno);
+}
+
+void AtomicFileWriter::commit() {
+  if (fd_ < 0) throw std::logic_error("AtomicFileWriter::commit twice: " + path_);
+  const bool synced = ::fsync(fd_) == 0;
+  const int sync_errno = errno;
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!synced || !closed) {
+    const int err = !synced ? sync_errno : errno;
+    ::unlink(temp_.c_str());
+    throw_io_error("cannot write " + path_, err);
+  }
+  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(temp_.c_str());
+    throw_io_error("cannot rename " + temp_ + " to " + path_, err);
   }
 }
 

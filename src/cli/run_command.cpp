@@ -12,6 +12,7 @@
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
+#include "cartpole/sim/trajectory_csv_file.h"
 #include "cartpole/app/run_output.h"
 #include "commands.h"
 #include "render_after_run.h"
@@ -43,12 +44,15 @@ int run(const RunOptions& o, const std::atomic<bool>* stop) {
   const OutputFolder folder = claim_output_folder({o.out, base, "run"});
   const std::string& out = folder.path;
   StagedDir staged(out, "--out");
-  const RunOutcome outcome = run_scenario(scenario, stop);
+  // The rows stream into the staged trajectory.csv while the run goes.
+  TrajectoryCsvFile csv(staged.path() + "/trajectory.csv");
+  const RunOutcome outcome = run_scenario(scenario, stop, &csv);
+  csv.commit();
   const RolloutResult& result = outcome.result;
   const Metrics& metrics = outcome.metrics;
-  write_run_files(staged.path(), outcome.scenario, result, outcome.summary);
+  write_run_metadata(staged.path(), outcome.scenario, outcome.summary);
   const bool interrupted = result.status == RolloutStatus::kInterrupted;
-  if (o.render.any() && result.trajectory.rows() >= 2 && !interrupted) {
+  if (o.render.any() && result.samples >= 2 && !interrupted) {
     render_run_dirs({staged.path()}, Layout::kOverlay, o.render, staged.path(), stop);
   } else if (o.render.any() && !interrupted) {
     std::printf("nothing to render: the run stopped at its first sample\n");

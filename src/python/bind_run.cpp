@@ -37,7 +37,7 @@ RunOutcome run_with_python(Scenario scenario, PythonController& controller) {
   const std::unique_ptr<Plant> plant = make_plant(scenario);
   RunOutcome outcome{scenario, run_rollout(scenario, *plant, controller), {}, {}};
   if (!controller.error().empty()) outcome.result.reason = controller.error();
-  outcome.metrics = compute_metrics(outcome.result.trajectory, scenario.sim.duration, scenario.metrics.settle_band);
+  outcome.metrics = outcome.result.metrics;
   outcome.summary = make_summary(scenario, outcome.result, outcome.metrics);
   outcome.summary["controller"] = controller.label();
   outcome.summary["gains"] = nlohmann::ordered_json::object();

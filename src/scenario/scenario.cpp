@@ -338,6 +338,7 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
     fail("sim.duration / sim.dt = " + format_toml_float(s.sim.duration / s.sim.dt) +
          " physics steps: at most 1e8 per rollout");
   }
+  if (s.log.every < 1) fail("log.every = 0 must be at least 1 (1 = every control period)");
   if (s.actuator.delay_periods > 100000) {
     fail("actuator.delay_periods = " + std::to_string(s.actuator.delay_periods) + " must be at most 100000");
   }

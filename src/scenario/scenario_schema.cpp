@@ -87,6 +87,7 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   v.integer("sensor.seed", s.sensor.seed, kTomlIntegerMax);
   v.real("track.half_length", s.track.half_length, kNonNegative, "m, 0 = endless");
   v.real("metrics.settle_band", s.metrics.settle_band, kPositive, "rad");
+  v.integer("log.every", s.log.every, 100000000);
 }
 
 }  // namespace cartpole

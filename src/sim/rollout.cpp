@@ -1,17 +1,20 @@
 #include "cartpole/sim/rollout.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "cartpole/control/sliding_math.h"
 #include "cartpole/model/nominal_model.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbance.h"
+#include "cartpole/sim/metrics.h"
 #include "cartpole/sim/reference.h"
 #include "cartpole/sim/sensor.h"
 #include "cartpole/sim/stepper.h"
@@ -38,30 +41,6 @@ std::string describe_u(double u, double bound) {
     std::snprintf(text, sizeof text, "controller output u is %s", std::isnan(u) ? "NaN" : "infinite");
   }
   return text;
-}
-
-// After the run: the lumped uncertainty as the controller's observer sees it,
-// (1)'s Delta = x2_dot - f - b u with x2_dot the mean over each period, u the
-// controller's command and b its (regularised) nominal gain. On the paper
-// plant with the paper model it is eq. (33)'s Delta; on exact and bullet it
-// adds the model error (e.g. the 1.1x input gain), and with an actuator
-// model the actuator's effect. A controller without a nominal model is
-// measured against the scenario's [nominal] model (config.nominal), unfloored. No cost in the
-// loop.
-void log_lumped_disturbance(const RolloutConfig& config, const Controller& controller, Trajectory& tr) {
-  const NominalModel& model =
-      controller.nominal_model() != nullptr ? *controller.nominal_model() : config.nominal;
-  const double floor = controller.b_floor();
-  const double period = config.control_period;
-  for (std::size_t k = 0; k + 1 < tr.rows(); ++k) {
-    const double theta = tr.get(k, Column::kTheta);
-    const double theta_dot = tr.get(k, Column::kThetaDot);
-    const double accel = (tr.get(k + 1, Column::kThetaDot) - theta_dot) / period;
-    bool regularized = false;
-    const double b = regularized_gain(model.b(theta), floor, regularized);
-    tr.set(k, Column::kDeltaLumped,
-           accel - model.f(theta, theta_dot) - b * tr.get(k, Column::kUCommand));
-  }
 }
 
 // One row: the loop's columns, then the controller's signals.
@@ -93,15 +72,107 @@ std::vector<std::string> signal_names(const Controller& controller) {
   return names;
 }
 
+// Finishes rows one period behind the loop, because the lumped Delta of
+// row k needs theta_dot of row k+1:
+//   lumped Delta: (1)'s Delta = x2_dot - f - b u with x2_dot the mean over the
+//     period, u the controller's command and b its (regularised) nominal
+//     gain. On the paper plant with the paper model it is eq. (33)'s Delta;
+//     on exact and bullet it adds the model error (e.g. the 1.1x input
+//     gain), and with an actuator model the actuator's effect. A controller
+//     without a nominal model is measured against the scenario's [nominal]
+//     model (config.nominal), unfloored.
+//   metrics: every finished row, at full rate (MetricsAccumulator);
+//   log: every `log_every`-th row and always the last stay in the
+//     trajectory; with a sink, each block of `block_rows` kept rows is
+//     handed to it and dropped, so memory does not grow with the duration.
+// The trajectory holds the kept rows, then at most one pending row. No
+// allocation: rows are added within the capacity reserved up front.
+class RowPipeline {
+ public:
+  RowPipeline(const RolloutConfig& config, const Controller& controller, Trajectory& tr,
+              const RolloutOptions& options)
+      : model_(controller.nominal_model() != nullptr ? *controller.nominal_model() : config.nominal),
+        floor_(controller.b_floor()),
+        period_(config.control_period),
+        tr_(tr),
+        options_(options),
+        metrics_(config.duration, config.settle_band, tr.find("delta_hat")) {}
+
+  // After a row was appended: finishes the one before it.
+  void on_new_row() {
+    if (tr_.rows() < kept_ + 2) return;  // the first row: pending
+    const std::size_t row = kept_, newest = kept_ + 1;
+    finish_row(row, tr_.get(newest, Column::kT), tr_.get(newest, Column::kThetaDot));
+    if (index_ % options_.log_every == 0) {
+      ++kept_;
+    } else {
+      tr_.copy_row(newest, row);
+      tr_.truncate(kept_ + 1);
+    }
+    ++index_;
+    if (options_.sink != nullptr && kept_ >= options_.block_rows) flush(true);
+  }
+
+  // After the loop: the pending row is the last; it is always kept.
+  void finish() {
+    if (tr_.rows() == kept_ + 1) {
+      finish_row(kept_, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
+      ++kept_;
+    }
+    if (options_.sink != nullptr) flush(false);
+  }
+
+  [[nodiscard]] Metrics metrics() const { return metrics_.finish(); }
+  [[nodiscard]] std::size_t samples() const { return flushed_ + kept_; }
+
+ private:
+  void finish_row(std::size_t row, double t_next, double theta_dot_next) {
+    if (!std::isnan(theta_dot_next)) {
+      const double theta = tr_.get(row, Column::kTheta);
+      const double theta_dot = tr_.get(row, Column::kThetaDot);
+      const double accel = (theta_dot_next - theta_dot) / period_;
+      bool regularized = false;
+      const double b = regularized_gain(model_.b(theta), floor_, regularized);
+      tr_.set(row, Column::kDeltaLumped, accel - model_.f(theta, theta_dot) - b * tr_.get(row, Column::kUCommand));
+    }
+    metrics_.add(tr_, row, t_next);
+  }
+
+  // Hands the kept rows to the sink; a pending row moves to the front.
+  void flush(bool pending) {
+    options_.sink->write(tr_, kept_);
+    flushed_ += kept_;
+    if (pending) tr_.copy_row(kept_, 0);
+    tr_.truncate(pending ? 1 : 0);
+    kept_ = 0;
+  }
+
+  const NominalModel& model_;
+  double floor_;
+  double period_;
+  Trajectory& tr_;
+  const RolloutOptions& options_;
+  MetricsAccumulator metrics_;
+  std::size_t kept_ = 0;     // finished rows at the front of tr_
+  std::size_t index_ = 0;    // period index of the next row to finish
+  std::size_t flushed_ = 0;  // rows already handed to the sink
+};
+
 }  // namespace
 
 RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller& controller,
                           const Reference& reference, Disturbance& disturbance, const RolloutOptions& options) {
   const double period = config.control_period;
-  RolloutResult result{Trajectory(signal_names(controller))};
+  RolloutResult result;
+  result.trajectory = Trajectory(signal_names(controller));
   std::vector<double> telemetry(controller.signals().size());
+  if (options.log_every == 0 || options.block_rows == 0) {
+    throw std::invalid_argument("run_rollout: log_every and block_rows must be >= 1");
+  }
   Stepper stepper(config, plant, reference, disturbance);
-  result.trajectory.reserve(stepper.periods() + 1);
+  const std::size_t logged = stepper.periods() / options.log_every + 2;
+  result.trajectory.reserve(options.sink != nullptr ? std::min(logged, options.block_rows + 2) : logged);
+  RowPipeline rows(config, controller, result.trajectory, options);
 
   for (;;) {
     const StepSample& sample = stepper.sample();
@@ -126,6 +197,7 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
       result.reason = describe_u(u_command, config.max_abs_u);
       log_row(result.trajectory, t, state, sample.obs, sample.ref, std::numeric_limits<double>::quiet_NaN(),
               u_command, stepper.delta_at_sample(), regularized, telemetry);
+      rows.on_new_row();
       break;
     }
     if (regularized) {
@@ -139,6 +211,7 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
     const PeriodRecord record = stepper.apply(u_command);
     log_row(result.trajectory, t, state, sample.obs, sample.ref, record.applied, u_command, record.delta,
             regularized, telemetry);
+    rows.on_new_row();
     if (stepper.at_last_sample()) break;
 
     const StepCheck check = stepper.advance();
@@ -149,7 +222,9 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
       break;
     }
   }
-  log_lumped_disturbance(config, controller, result.trajectory);
+  rows.finish();
+  result.metrics = rows.metrics();
+  result.samples = rows.samples();
   return result;
 }
 

@@ -38,18 +38,26 @@ std::size_t Trajectory::add_row() {
   return columns_[0].size() - 1;
 }
 
-void write_trajectory_csv(const Trajectory& trajectory, std::string& out) {
-  out.clear();
-  // ~16 bytes per field is typical for shortest round-trip doubles.
-  const std::size_t columns = trajectory.column_count();
-  out.reserve((trajectory.rows() + 1) * columns * 16);
-  for (std::size_t c = 0; c < columns; ++c) {
+void Trajectory::copy_row(std::size_t from, std::size_t to) {
+  for (auto& c : columns_) c[to] = c[from];
+}
+
+void Trajectory::truncate(std::size_t rows) {
+  for (auto& c : columns_) c.resize(rows);
+}
+
+void append_csv_header(const Trajectory& trajectory, std::string& out) {
+  for (std::size_t c = 0; c < trajectory.column_count(); ++c) {
     if (c > 0) out.push_back(',');
     out.append(trajectory.column_name(c));
   }
   out.push_back('\n');
+}
+
+void append_csv_rows(const Trajectory& trajectory, std::size_t first, std::size_t count, std::string& out) {
+  const std::size_t columns = trajectory.column_count();
   char buffer[32];
-  for (std::size_t r = 0; r < trajectory.rows(); ++r) {
+  for (std::size_t r = first; r < first + count; ++r) {
     for (std::size_t c = 0; c < columns; ++c) {
       if (c > 0) out.push_back(',');
       const double v = trajectory.column(c)[r];
@@ -59,6 +67,14 @@ void write_trajectory_csv(const Trajectory& trajectory, std::string& out) {
     }
     out.push_back('\n');
   }
+}
+
+void write_trajectory_csv(const Trajectory& trajectory, std::string& out) {
+  out.clear();
+  // ~16 bytes per field is typical for shortest round-trip doubles.
+  out.reserve((trajectory.rows() + 1) * trajectory.column_count() * 16);
+  append_csv_header(trajectory, out);
+  append_csv_rows(trajectory, 0, trajectory.rows(), out);
 }
 
 namespace {

@@ -35,5 +35,8 @@ void write_run(const std::string& dir, const Scenario& scenario, const RolloutRe
 // folder the caller publishes).
 void write_run_files(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
                      const nlohmann::ordered_json& summary);
+// The run folder's files besides trajectory.csv (the marker, scenario.toml,
+// summary.json), for a run whose rows streamed into the folder.
+void write_run_metadata(const std::string& dir, const Scenario& scenario, const nlohmann::ordered_json& summary);
 
 }  // namespace cartpole

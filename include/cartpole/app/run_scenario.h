@@ -31,9 +31,11 @@ struct RunOutcome {
 };
 
 // Validates, resolves the truth from the URDF and runs; `stop` (may be null)
-// interrupts the loop (status "interrupted"). summary carries "provenance"
+// interrupts the loop (status "interrupted"); with a `sink` the rows stream
+// to it (the result's trajectory is then empty; result.samples counts them). summary carries "provenance"
 // (provenance.h). Throws InputError, also when the plant refuses a step
 // (e.g. a step Bullet cannot take).
-[[nodiscard]] RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop = nullptr);
+[[nodiscard]] RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop = nullptr,
+                                      TrajectorySink* sink = nullptr);
 
 }  // namespace cartpole

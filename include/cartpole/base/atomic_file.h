@@ -25,6 +25,28 @@ inline constexpr std::size_t kMaxDataInputBytes = std::size_t{1} << 30;    // 1 
 // True when `name` (a file name, no folder) is one make_unique_temp gives.
 [[nodiscard]] bool is_temp_name(std::string_view name);
 
+// A file written piece by piece and published as a whole: the pieces go to
+// "<path>.tmp.<pid>.<n>"; commit() fsyncs and renames it over <path>. A
+// writer destroyed without commit() removes its temporary, so a failed or
+// interrupted run leaves no partial <path>. Errors throw as
+// write_file_atomically does.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::string path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void append(std::string_view content);
+  void commit();
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string temp_;
+  int fd_ = -1;
+};
+
 // Throws InputError naming the path for what the user can fix (no space, no
 // permission, read-only, a file in the way; base/io_error.h), else
 // std::runtime_error.

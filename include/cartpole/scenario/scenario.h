@@ -50,6 +50,13 @@ struct MetricsParams {
   double settle_band = 0.02;  // |e1| band for the settling time [rad]
 };
 
+// [log]
+struct LogParams {
+  // Keep every N-th control period's row in trajectory.csv (and the last);
+  // metrics always use every period.
+  std::uint64_t every = 1;
+};
+
 // Which component of one kind a scenario selects, and the parameters of
 // every registered component of that kind (in registry order).
 struct Selection {
@@ -75,6 +82,7 @@ struct Scenario {
   SensorParams sensor;      // truth side
   TrackParams track;        // truth side; ignored on plants without a cart
   MetricsParams metrics;
+  LogParams log;
 
   // The parameters of a registered component; throws std::logic_error for a
   // name the registry does not have.

@@ -34,6 +34,35 @@ struct Metrics {
   std::optional<double> lumped_delta_rms_error;  // vs delta_lumped [rad/s^2]
 };
 
+// The same metrics computed online, one finished row at a time, so a
+// streaming rollout needs no whole trajectory (compute_metrics is this over
+// every row). add(tr, k, t_next) takes row k of `tr` together with the time
+// of the next sample (NaN for the last row: its period is 0); rows must
+// arrive in order, every control period, before any decimation.
+class MetricsAccumulator {
+ public:
+  // `delta_hat`: the column of a controller signal named "delta_hat", if any.
+  MetricsAccumulator(double duration, double settle_band, std::optional<std::size_t> delta_hat);
+  void add(const Trajectory& tr, std::size_t row, double t_next);
+  [[nodiscard]] Metrics finish() const;
+
+ private:
+  double duration_;
+  double settle_band_;
+  std::optional<std::size_t> delta_hat_;
+  Metrics m_;
+  std::size_t rows_ = 0;
+  double t_first_ = 0.0;
+  double t_last_ = 0.0;
+  double u_previous_ = std::numeric_limits<double>::quiet_NaN();
+  bool ever_outside_ = false;
+  std::optional<double> settled_at_;  // t after the last row outside the band
+  double tail_sq_ = 0.0;
+  std::size_t tail_n_ = 0;
+  double delta_sq_ = 0.0, lumped_sq_ = 0.0;
+  std::size_t delta_n_ = 0, lumped_n_ = 0;
+};
+
 // `duration` [s] is the planned run length (tail = t >= duration / 2). A run
 // that stopped early has integrals over its shorter horizon only, and no
 // tail metrics if it stopped before the tail. Non-finite u (the sample that

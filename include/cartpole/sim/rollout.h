@@ -10,6 +10,10 @@
 //              saturation, lag) and Delta(x, t) at the substep's start state
 //     check    state finite, else "diverged"; |x| on the track, else
 //              "track_limit"
+//
+// Row k is finished when row k+1 exists (its lumped Delta needs the next
+// theta_dot): then it enters the metrics, is kept or dropped (log.every),
+// and with a sink streams out in blocks, so memory is bounded by the block.
 
 #include <atomic>
 #include <optional>
@@ -21,6 +25,7 @@
 #include "cartpole/plant/plant.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/disturbance.h"
+#include "cartpole/sim/metrics.h"
 #include "cartpole/sim/reference.h"
 #include "cartpole/sim/sensor.h"
 #include "cartpole/sim/trajectory.h"
@@ -49,6 +54,7 @@ struct RolloutConfig {
   double track_half_length = 0.0;  // [m]; 0 = endless, ignored without a cart
   // For the lumped-disturbance column of controllers without a model.
   NominalModel nominal{NominalKind::kPaper, CartPoleParams{}};
+  double settle_band = 0.02;  // |e1| band of the settling time [rad]
 };
 
 [[nodiscard]] std::string_view to_string(RolloutStatus status);
@@ -61,7 +67,11 @@ struct RegularizationLog {
 };
 
 struct RolloutResult {
+  // The logged rows (every log_every-th period and the last); empty after a
+  // streaming run, whose rows went to the sink.
   Trajectory trajectory;
+  std::size_t samples = 0;  // rows logged, streamed or not
+  Metrics metrics;          // over every control period, before decimation
   RolloutStatus status = RolloutStatus::kOk;
   std::optional<double> stopped_at;  // time of the failure [s]
   std::string reason;                // why it stopped, empty when ok
@@ -71,6 +81,11 @@ struct RolloutResult {
 
 struct RolloutOptions {
   const std::atomic<bool>* stop = nullptr;  // polled once per control period
+  // Streaming: finished rows go to the sink in blocks of block_rows and are
+  // dropped from memory. Null: the whole trajectory stays in the result.
+  TrajectorySink* sink = nullptr;
+  std::size_t block_rows = 4096;
+  std::size_t log_every = 1;  // keep every N-th period's row (log.every), and the last
 };
 
 // Runs the loop on `plant` with `controller`, `reference` and

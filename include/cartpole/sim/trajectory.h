@@ -59,6 +59,10 @@ class Trajectory {
   void reserve(std::size_t rows);
   // Appends a row of NaN values and returns its index.
   std::size_t add_row();
+  // Copies row `from` over row `to` (every column).
+  void copy_row(std::size_t from, std::size_t to);
+  // Keeps the first `rows` rows (rows <= this->rows()); capacity is kept.
+  void truncate(std::size_t rows);
   void set(std::size_t row, Column c, double value) { column(c)[row] = value; }
   void set(std::size_t row, std::size_t column_index, double value) { columns_[column_index][row] = value; }
   [[nodiscard]] double get(std::size_t row, Column c) const { return column(c)[row]; }
@@ -80,9 +84,29 @@ class Trajectory {
   std::vector<std::vector<double>> columns_;
 };
 
+// Where a streaming rollout hands its finished rows (run_rollout with
+// RolloutOptions::sink): rows [0, count) of `block`, in order, each call
+// after the previous one's rows. A run's rows arrive in blocks, so memory
+// does not grow with its duration.
+class TrajectorySink {
+ public:
+  virtual ~TrajectorySink() = default;
+  virtual void write(const Trajectory& block, std::size_t count) = 0;
+};
+
+// A sink that drops the rows: a rollout whose metrics are all that is kept.
+class DiscardRows final : public TrajectorySink {
+ public:
+  void write(const Trajectory&, std::size_t) override {}
+};
+
 // Writes the trajectory as CSV (header, then one line per row; shortest
 // round-trip decimal for each value, empty for NaN).
 void write_trajectory_csv(const Trajectory& trajectory, std::string& out);
+// The CSV header line of `trajectory`'s columns, appended to `out`.
+void append_csv_header(const Trajectory& trajectory, std::string& out);
+// Rows [first, first + count) as CSV lines, appended to `out`.
+void append_csv_rows(const Trajectory& trajectory, std::size_t first, std::size_t count, std::string& out);
 // Parses a trajectory.csv. The loop's columns are matched by header name
 // (missing ones stay NaN); every other column is kept as a signal.
 // Throws InputError naming the file and line on malformed input: a row with

@@ -1,0 +1,29 @@
+#pragma once
+// TrajectoryCsvFile: a streaming rollout's rows written to trajectory.csv as
+// they are finished, in blocks (one formatting pass and one write() per
+// block, not per row), published whole by commit() (base/atomic_file.h). The
+// bytes equal write_trajectory_csv of the whole trajectory.
+
+#include <string>
+
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/sim/trajectory.h"
+
+namespace cartpole {
+
+class TrajectoryCsvFile final : public TrajectorySink {
+ public:
+  explicit TrajectoryCsvFile(const std::string& path) : file_(path) {}
+  // The first call also writes the header (the rollout always makes one,
+  // at its end if not before, so even a run without rows has its header).
+  void write(const Trajectory& block, std::size_t count) override;
+  // fsync and rename into place; without it the file is never published.
+  void commit() { file_.commit(); }
+
+ private:
+  AtomicFileWriter file_;
+  std::string text_;  // one block's CSV, reused
+  bool header_written_ = false;
+};
+
+}  // namespace cartpole
