@@ -61,24 +61,6 @@ bool is_temp_name(std::string_view name) {
   return true;
 }
 
-void write_file_atomically(const std::string& path, std::string_view content) {
-  std::string tmp;
-  const int fd = open_unique_temp(path, tmp);
-  const bool written = write_all(fd, content) && ::fsync(fd) == 0;
-  const int write_errno = errno;
-  const bool closed = ::close(fd) == 0;
-  if (!written || !closed) {
-    const int err = !written ? write_errno : errno;
-    ::unlink(tmp.c_str());
-    throw_io_error("cannot write " + path, err);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw_io_error("cannot rename " + tmp + " to " + path, err);
-  }
-}
-
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
   fd_ = open_unique_temp(path_, temp_);
 }
@@ -110,6 +92,12 @@ void AtomicFileWriter::commit() {
     ::unlink(temp_.c_str());
     throw_io_error("cannot rename " + temp_ + " to " + path_, err);
   }
+}
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+  AtomicFileWriter file(path);
+  file.append(content);
+  file.commit();
 }
 
 std::string read_file(const std::string& path, std::size_t max_bytes) {
