@@ -20,10 +20,9 @@ option(CARTPOLE_FUZZ "Build the libFuzzer targets fuzz_* (needs clang: CXX=clang
 option(CARTPOLE_BUILD_PYTHON "Build the cartpole_smc Python module (pybind11) into build/python" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-if(CARTPOLE_BUILD_PYTHON)
-  # The static libraries go into the Python extension module.
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
+# The static libraries go into modules: cartpole_gl.so (the renderer,
+# loaded on first use) and the Python extension.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(CARTPOLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

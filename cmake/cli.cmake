@@ -23,6 +23,7 @@ add_executable(cartpole
 )
 target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_render_cli CLI11::CLI11)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_dependencies(cartpole cartpole_gl)  # loaded at the first frame (cmake/render.cmake)
 
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_realism
@@ -40,7 +41,7 @@ if(CARTPOLE_BUILD_TESTS)
 
   add_executable(test_cli tests/test_cli.cpp tests/test_linearize_cli.cpp tests/test_registry_cli.cpp
     tests/test_cli_output_folders.cpp tests/test_cli_inputs.cpp tests/test_cli_interrupt.cpp
-    tests/test_cli_replay.cpp tests/test_sweep_resume.cpp)
+    tests/test_cli_replay.cpp tests/test_sweep_resume.cpp tests/test_cli_startup.cpp)
   target_link_libraries(test_cli PRIVATE cartpole_app GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE CARTPOLE_CLI_PATH="$<TARGET_FILE:cartpole>")
   add_dependencies(test_cli cartpole)

@@ -27,7 +27,7 @@ foreach(file IN LISTS CARTPOLE_PYTHON_FILES)
   list(APPEND copied ${CARTPOLE_PYTHON_DIR}/${name})
 endforeach()
 add_custom_target(cartpole_smc_python ALL DEPENDS ${copied})
-add_dependencies(cartpole_smc_core cartpole_smc_python)
+add_dependencies(cartpole_smc_core cartpole_smc_python cartpole_gl)
 
 if(CARTPOLE_BUILD_TESTS)
   add_test(NAME Python.pytest

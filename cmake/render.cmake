@@ -9,30 +9,46 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(PNG REQUIRED)
 
+#
+# The GL part (cartpole_render_gl) is linked only into the module
+# cartpole_gl.so, which make_osmesa_renderer loads on first use
+# (src/render/renderer_loader.cpp): libOSMesa pulls in LLVM, whose loading
+# and static constructors cost every process start ~0.1 s, so programs that
+# never render do not pay it. The white-box render tests link it directly.
 add_library(cartpole_render STATIC
   src/render/async_stdin_writer.cpp
   src/render/camera.cpp
   src/render/frame_sampler.cpp
-  src/render/gl_shapes.cpp
-  src/render/gl_text.cpp
-  src/render/offscreen_target.cpp
-  src/render/osmesa_context.cpp
-  src/render/osmesa_renderer.cpp
-  src/render/overlay_painter.cpp
   src/render/png_encode.cpp
   src/render/png_sequence_writer.cpp
   src/render/render_options.cpp
   src/render/render_runs.cpp
+  src/render/renderer_loader.cpp
   src/render/run_colour.cpp
   src/render/run_loader.cpp
-  src/render/scene_painter.cpp
   src/render/subprocess.cpp
   src/render/video_writer.cpp
   src/render/yuv420.cpp
 )
 target_link_libraries(cartpole_render
   PUBLIC cartpole_core
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG Threads::Threads)
+  PRIVATE PkgConfig::STB PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
+
+add_library(cartpole_render_gl STATIC
+  src/render/gl_shapes.cpp
+  src/render/gl_text.cpp
+  src/render/offscreen_target.cpp
+  src/render/osmesa_context.cpp
+  src/render/osmesa_renderer.cpp
+  src/render/overlay_painter.cpp
+  src/render/scene_painter.cpp
+)
+target_link_libraries(cartpole_render_gl PUBLIC cartpole_render PkgConfig::OSMESA PRIVATE PkgConfig::STB)
+
+add_library(cartpole_gl MODULE src/render/gl_module.cpp)
+target_link_libraries(cartpole_gl PRIVATE cartpole_render_gl)
+set_target_properties(cartpole_gl PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(cartpole_render PRIVATE CARTPOLE_GL_MODULE="$<TARGET_FILE:cartpole_gl>")
 
 # `cartpole render ...`: the CLI11 subcommand, kept apart so the library
 # does not depend on CLI11.
@@ -52,13 +68,14 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_render_text.cpp
     tests/test_render_yuv.cpp
   )
-  target_link_libraries(test_render PRIVATE cartpole_render_cli PkgConfig::OSMESA PkgConfig::STB
+  target_link_libraries(test_render PRIVATE cartpole_render_cli cartpole_render_gl PkgConfig::STB
                                             GTest::gtest_main)
+  add_dependencies(test_render cartpole_gl)
   # White-box tests of the text and overlay code use the private headers.
   target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
   # The wrong link order on purpose: libGL before libOSMesa.
   add_executable(test_render_link_probe tests/test_render_link_probe.cpp)
-  target_link_libraries(test_render_link_probe PRIVATE -lGL cartpole_render PkgConfig::OSMESA)
+  target_link_libraries(test_render_link_probe PRIVATE -lGL cartpole_render_gl PkgConfig::OSMESA)
   add_dependencies(test_render test_render_link_probe)
   target_compile_definitions(test_render PRIVATE
     CARTPOLE_RENDER_LINK_PROBE="$<TARGET_FILE:test_render_link_probe>"
@@ -69,4 +86,5 @@ endif()
 if(CARTPOLE_BUILD_BENCH)
   add_executable(bench_render bench/bench_render.cpp)
   target_link_libraries(bench_render PRIVATE cartpole_render PkgConfig::STB benchmark::benchmark)
+  add_dependencies(bench_render cartpole_gl)
 endif()

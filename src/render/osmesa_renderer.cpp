@@ -12,6 +12,7 @@
 #include "cartpole/render/offscreen_target.h"
 #include "cartpole/render/osmesa_context.h"
 #include "cartpole/render/renderer.h"
+#include "osmesa_renderer.h"
 #include "gl_headers.h"
 #include "gl_shapes.h"
 #include "gl_text.h"
@@ -181,7 +182,7 @@ class OsmesaRenderer final : public Renderer {
 
 }  // namespace
 
-std::unique_ptr<Renderer> make_osmesa_renderer(const SceneSetup& setup) {
+std::unique_ptr<Renderer> make_osmesa_renderer_linked(const SceneSetup& setup) {
   return std::make_unique<OsmesaRenderer>(setup);
 }
 
