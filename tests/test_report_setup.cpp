@@ -66,6 +66,14 @@ TEST(ReportSetup, ListsTheKeysTheRunChangedAndTheGains) {
   EXPECT_TRUE(has(setup, "Gains of LQR (`[controller.lqr]`)"));
 }
 
+TEST(ReportSetup, TheTitleNamesEveryControllerCompared) {
+  const std::string dir = build_report_dir("title", {"aftsmc-do", "lqr", "smc"}, {"paper"}, {"sim.duration=0.5"});
+  const std::string md = compare_report_markdown(dir);
+  const std::string title = md.substr(0, md.find('\n'));
+  EXPECT_EQ(title.rfind("# AFTSMC-DO, LQR and SMC: ", 0), 0u) << title;
+  EXPECT_FALSE(has(title, "AFOTVSMC")) << title;
+}
+
 TEST(ReportSetup, TheEstimationVerdictUsesTheNoiseFloorOfThePaperDisturbance) {
   const std::string dir = build_report_dir("floor", {"aftsmc-do", "afotvsmc"}, {"paper"}, {"sim.duration=2"});
   const std::string md = compare_report_markdown(dir);

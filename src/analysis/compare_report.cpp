@@ -288,7 +288,12 @@ std::string compare_report_markdown(const std::string& compare_dir) {
 
   std::ostringstream md;
   const std::string name = set.document.value("scenario", std::string("(unnamed scenario)"));
-  md << "# AFTSMC-DO and AFOTVSMC: " << name << "\n\n";
+  // The title names the controllers compared (as many as there are).
+  md << "# ";
+  for (std::size_t i = 0; i < set.controllers.size(); ++i) {
+    md << (i == 0 ? "" : i + 1 == set.controllers.size() ? " and " : ", ") << controller_label(set.controllers[i]);
+  }
+  md << ": " << name << "\n\n";
   md << "Seed " << (set.document.contains("seed") ? set.document["seed"].dump() : std::string("?"))
      << "; controllers:";
   for (const std::string& c : set.controllers) md << ' ' << controller_label(c);
