@@ -54,7 +54,7 @@ target_compile_definitions(cartpole_render PRIVATE CARTPOLE_GL_MODULE="$<TARGET_
 # does not depend on CLI11.
 add_library(cartpole_render_cli STATIC src/cli/render_command.cpp)
 target_include_directories(cartpole_render_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(cartpole_render_cli PUBLIC cartpole_render CLI11::CLI11)
+target_link_libraries(cartpole_render_cli PUBLIC cartpole_render cartpole_analysis CLI11::CLI11)
 
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_render

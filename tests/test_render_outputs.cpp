@@ -105,6 +105,20 @@ TEST(RenderOutputs, SlowMotionAndWindowSetTheFrameCount) {
   EXPECT_NEAR(r.t1, 0.3, 1e-9);
 }
 
+TEST(RenderOutputs, ProgressIsReportedOncePerFrame) {
+  test::TempDir tmp;
+  const std::vector<RunToRender> runs = {swinging_run(tmp, "run")};
+  RenderOptions o = small_options();
+  o.t1 = 0.2;
+  o.fps = 20.0;  // frames at 0, 0.05, ..., 0.2 s
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  o.on_frame = [&calls](std::size_t done, std::size_t total) { calls.emplace_back(done, total); };
+  const RenderReport r = render_runs(runs, o, tmp.path() + "/out");
+  ASSERT_EQ(r.frames, 5U);
+  ASSERT_EQ(calls.size(), 5U);
+  for (std::size_t k = 0; k < calls.size(); ++k) EXPECT_EQ(calls[k], std::make_pair(k + 1, std::size_t{5}));
+}
+
 TEST(RenderOutputs, VideoHasTheExpectedFrameCountAndSize) {
   if (!have_program("ffmpeg") || !have_program("ffprobe")) GTEST_SKIP() << "ffmpeg not installed";
   test::TempDir tmp;

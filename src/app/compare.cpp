@@ -121,6 +121,7 @@ CompareResult run_compare(const CompareSpec& spec) {
       }
       RunOutcome run = run_scenario(s, spec.stop);
       out.interrupted = run.result.status == RolloutStatus::kInterrupted;
+      if (spec.on_run) spec.on_run(out.runs.size() + 1, spec.controllers.size() * spec.plants.size());
       const std::string dir = run_dir_name(run);
       write_run(spec.out_dir + "/" + dir, run.scenario, run.result, run.summary);
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;

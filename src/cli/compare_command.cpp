@@ -13,6 +13,7 @@
 #include "cartpole/app/compare.h"
 #include "cartpole/base/output_folder.h"
 #include "commands.h"
+#include "cartpole/analysis/progress.h"
 #include "render_after_run.h"
 
 namespace cartpole::cli {
@@ -64,7 +65,10 @@ int compare(const CompareOptions& o, const std::atomic<bool>* stop) {
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare", "compare"});
   spec.out_dir = folder.path;
   spec.stop = stop;
+  analysis::ProgressLine progress("compare", spec.controllers.size() * spec.plants.size());
+  spec.on_run = [&progress](std::size_t done, std::size_t) { progress.update(done); };
   const CompareResult result = run_compare(spec);
+  progress.finish(result.runs.size());
   if (result.interrupted) {
     std::printf("interrupted: the finished runs and the partial one (status \"interrupted\") are in %s; "
                 "compare.json says \"status\": \"interrupted\"\n", spec.out_dir.c_str());

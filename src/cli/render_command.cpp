@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cartpole/analysis/progress.h"
 #include "cartpole/render/render_options.h"
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/run_loader.h"
@@ -53,7 +55,13 @@ void run(RenderCommandOptions& o, const std::atomic<bool>* stop) {
   std::vector<RunToRender> runs;
   for (const std::string& dir : o.run_dirs) runs.push_back(load_run(dir));
   const std::string out = o.out.empty() ? default_out(o.run_dirs) : o.out;
+  std::optional<analysis::ProgressLine> progress;  // the frame count is known at the first frame
+  options.on_frame = [&progress](std::size_t done, std::size_t total) {
+    if (!progress) progress.emplace("render", total);
+    progress->update(done);
+  };
   const RenderReport report = render_runs_into_folder(runs, options, out, "--out");
+  if (progress) progress->finish(report.frames);
 
   std::printf("rendered %zu frames of t = [%.3f, %.3f] s at %dx%d, %g frames/s, speed %g",
               report.frames, report.t0, report.t1, options.width, options.height, options.fps,

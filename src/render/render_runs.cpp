@@ -124,6 +124,7 @@ std::size_t render_each_frame(const std::vector<RunToRender>& runs, const Render
       }
     }
     sink(k, renderer->render(frame));
+    if (options.on_frame) options.on_frame(k + 1, clock.count);
   }
   return rendered;
 }

@@ -6,6 +6,7 @@
 // both plants have a cart, and the metric deltas b - a).
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct CompareSpec {
   std::vector<std::string> plants;
   std::string out_dir;
   const std::atomic<bool>* stop = nullptr;  // stop token (may be null)
+  // Called after each run with (runs done, runs in all); may be empty.
+  std::function<void(std::size_t, std::size_t)> on_run;
 };
 
 struct CompareResult {

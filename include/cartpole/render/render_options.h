@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,8 @@ struct RenderOptions {
   int video_crf = 18;           // x264 constant rate factor, 0 (lossless) .. 51
   std::string ffmpeg_program = "ffmpeg";  // looked up on PATH (posix_spawnp)
   const std::atomic<bool>* stop = nullptr;  // set: stop after the current frame (stop_signal.h)
+  // Called after each frame with (frames done, frames in all); may be empty.
+  std::function<void(std::size_t, std::size_t)> on_frame;
 };
 
 // Largest accepted --width/--height [px].
