@@ -39,6 +39,11 @@ if(CARTPOLE_BUILD_TESTS)
   target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
   gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)
 
+  # Its own program: it replaces operator new to count allocations.
+  add_executable(test_loop_allocations tests/test_loop_allocations.cpp)
+  target_link_libraries(test_loop_allocations PRIVATE cartpole_app GTest::gtest_main)
+  gtest_discover_tests(test_loop_allocations DISCOVERY_TIMEOUT 60)
+
   add_executable(test_cli tests/test_cli.cpp tests/test_linearize_cli.cpp tests/test_registry_cli.cpp
     tests/test_cli_output_folders.cpp tests/test_cli_inputs.cpp tests/test_cli_interrupt.cpp
     tests/test_cli_replay.cpp tests/test_sweep_resume.cpp tests/test_cli_startup.cpp)
