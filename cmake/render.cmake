@@ -52,15 +52,16 @@ target_compile_definitions(cartpole_render PRIVATE CARTPOLE_GL_MODULE="$<TARGET_
 
 # `cartpole render ...`: the CLI11 subcommand, kept apart so the library
 # does not depend on CLI11.
-add_library(cartpole_render_cli STATIC src/cli/render_command.cpp)
+add_library(cartpole_render_cli STATIC src/cli/render_command.cpp src/cli/options_note.cpp)
 target_include_directories(cartpole_render_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(cartpole_render_cli PUBLIC cartpole_render cartpole_analysis CLI11::CLI11)
+target_link_libraries(cartpole_render_cli PUBLIC cartpole_render cartpole_analysis cartpole_app CLI11::CLI11)
 
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_render
     tests/test_render_cli.cpp
     tests/test_render_golden.cpp
     tests/test_render_options.cpp
+    tests/test_render_options_note.cpp
     tests/test_render_osmesa.cpp
     tests/test_render_outputs.cpp
     tests/test_render_scene.cpp

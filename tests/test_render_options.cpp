@@ -54,7 +54,12 @@ TEST(RenderOptions, BadValuesNameTheOptionAndRange) {
   expect_input_error(with([](RenderOptions& o) { o.t0 = 1.0, o.t1 = 1.0; }), {"empty"});
   expect_input_error(with([](RenderOptions& o) { o.width = 641; }),
                      {"--video", "even", "641x720"});
-  expect_input_error(with([](RenderOptions& o) { o.write_video = false; }), {"--video", "--frames"});
+  // render_runs (not the options alone: render_each_frame has no writers) refuses nothing to write.
+  expect_input_error([] {
+    RenderOptions o;
+    o.write_video = false;
+    (void)render_runs({}, o, "unused");
+  }, {"--video", "--frames"});
   expect_input_error(with([](RenderOptions& o) { o.video_crf = 60; }), {"--crf", "[0, 51]"});
   // Odd sizes are fine for PNG frames.
   RenderOptions frames;

@@ -4,6 +4,7 @@
 
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/run_loader.h"
+#include "options_note.h"
 
 namespace cartpole::cli {
 
@@ -22,6 +23,7 @@ void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,
   options.stop = stop;
   std::vector<RunToRender> runs;
   for (const std::string& dir : run_dirs) runs.push_back(load_run(dir));
+  options.options_note = options_note(run_dirs.front());
   const RenderReport report = render_runs(runs, options, out_dir);
   std::printf("rendered %zu frames%s", report.frames, report.interrupted ? " (interrupted)" : "");
   if (!report.video_path.empty()) std::printf(" -> %s", report.video_path.c_str());

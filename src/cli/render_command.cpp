@@ -13,6 +13,7 @@
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/run_loader.h"
 #include "cartpole/base/errors.h"
+#include "options_note.h"
 #include "cartpole/base/output_folder.h"
 
 namespace cartpole::cli {
@@ -54,6 +55,7 @@ void run(RenderCommandOptions& o, const std::atomic<bool>* stop) {
 
   std::vector<RunToRender> runs;
   for (const std::string& dir : o.run_dirs) runs.push_back(load_run(dir));
+  options.options_note = options_note(o.run_dirs.front());
   const std::string out = o.out.empty() ? default_out(o.run_dirs) : o.out;
   std::optional<analysis::ProgressLine> progress;  // the frame count is known at the first frame
   options.on_frame = [&progress](std::size_t done, std::size_t total) {

@@ -113,7 +113,6 @@ py::array_t<std::uint8_t> render_frames(const py::object& runs_in, int width, in
                                         double camera_x, int msaa) {
   const std::vector<RunToRender> runs = to_runs(runs_in);
   RenderOptions options = render_options(width, height, fps, t0, t1, speed, layout, camera, camera_x, msaa);
-  // write_video stays as validate_render_options wants it: render_each_frame has no writers.
   const FrameClock clock = frame_clock_for_runs(runs, options);
   const std::size_t frame_bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
   const double bytes = static_cast<double>(clock.count) * static_cast<double>(frame_bytes);

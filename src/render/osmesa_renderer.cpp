@@ -149,6 +149,7 @@ class OsmesaRenderer final : public Renderer {
     const double half_width = view.framing.half_height * view.aspect;
     overlay_.travel_bar(bar_runs, bar_poses, view.camera_x - half_width,
                         view.camera_x + half_width, s);
+    if (!setup_.options_note.empty()) overlay_.corner_note(setup_.options_note, s);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
   }

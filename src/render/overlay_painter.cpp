@@ -234,4 +234,38 @@ void OverlayPainter::travel_bar(const std::vector<RunStyle>& runs,
   }
 }
 
+void OverlayPainter::corner_note(const std::string& note, float s) {
+  // Above the travel bar's place (kept free whether or not the bar shows),
+  // wrapped at ", " into as many lines as the viewport's width needs.
+  const float size = 0.8F * s;
+  const float margin = std::round(0.8F * s);
+  const float pad = std::round(0.5F * s);
+  const float room = static_cast<float>(width_) - 2.0F * margin - 2.0F * pad;
+  std::vector<std::string> lines(1);
+  std::size_t from = 0;
+  while (from < note.size()) {
+    const std::size_t comma = note.find(", ", from);
+    const std::string item = note.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    from = comma == std::string::npos ? note.size() : comma + 2;
+    const std::string joined = lines.back().empty() ? item : lines.back() + ", " + item;
+    if (lines.back().empty() || text_.width(joined, size) <= room) {
+      lines.back() = joined;
+    } else {
+      lines.push_back(item);
+    }
+  }
+  float widest = 0.0F;
+  for (const std::string& l : lines) widest = std::max(widest, text_.width(l, size));
+  const float line_height = 1.5F * text_.cap_height(size);
+  const float height = text_.cap_height(size) + line_height * static_cast<float>(lines.size() - 1) + 2.0F * pad;
+  const float top = static_cast<float>(height_) - 2.0F * margin - 1.9F * s - height;
+  rounded_rect(margin, top, std::min(widest, room) + 2.0F * pad, height, 0.3F * std::min(height, 2.0F * s),
+               rgba(palette::kPanel, palette::kPanelAlpha));
+  float baseline = top + pad + text_.cap_height(size);
+  for (const std::string& l : lines) {
+    text_.draw(l, margin + pad, baseline, size, rgba(palette::kMutedText));
+    baseline += line_height;
+  }
+}
+
 }  // namespace cartpole

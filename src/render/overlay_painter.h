@@ -29,6 +29,8 @@ class OverlayPainter {
   // the span the camera shows ([view_x0, view_x1] m).
   void travel_bar(const std::vector<RunStyle>& runs, const std::vector<RunPose>& poses,
                   double view_x0, double view_x1, float text_size);
+  // One muted line of text in the bottom-left corner, above the travel bar.
+  void corner_note(const std::string& text, float text_size);
   // A line of `thickness` px (tile separators).
   void line(float x0, float y0, float x1, float y1, float thickness, const Rgb& colour);
 

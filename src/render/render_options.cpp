@@ -58,9 +58,6 @@ void validate_render_options(const RenderOptions& options) {
     throw InputError("--camera-x must be a finite position in m, got " +
                      format_number(options.fixed_camera_x));
   }
-  if (!options.write_frames && !options.write_video) {
-    throw InputError("nothing to write: pass --video, --frames or both");
-  }
   if (options.write_video && (options.width % 2 != 0 || options.height % 2 != 0)) {
     throw InputError("--video needs an even --width and --height (H.264 yuv420p), got " +
                      std::to_string(options.width) + "x" + std::to_string(options.height));

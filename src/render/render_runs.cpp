@@ -59,6 +59,7 @@ SceneSetup make_scene_setup(const std::vector<RunToRender>& runs, const RenderOp
   setup.layout = options.layout;
   setup.camera = options.camera;
   setup.fixed_camera_x = options.fixed_camera_x;
+  setup.options_note = options.options_note;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunToRender& run = runs[i];
     RunStyle style;
@@ -131,6 +132,9 @@ std::size_t render_each_frame(const std::vector<RunToRender>& runs, const Render
 
 RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptions& options,
                          const std::string& out_dir) {
+  if (!options.write_frames && !options.write_video) {
+    throw InputError("nothing to write: pass --video, --frames or both");
+  }
   const FrameClock clock = frame_clock_for_runs(runs, options);
 
   RenderReport report;

@@ -38,6 +38,8 @@ struct RenderOptions {
   int video_crf = 18;           // x264 constant rate factor, 0 (lossless) .. 51
   std::string ffmpeg_program = "ffmpeg";  // looked up on PATH (posix_spawnp)
   const std::atomic<bool>* stop = nullptr;  // set: stop after the current frame (stop_signal.h)
+  // The video's corner line of non-default options (SceneSetup::options_note).
+  std::string options_note;
   // Called after each frame with (frames done, frames in all); may be empty.
   std::function<void(std::size_t, std::size_t)> on_frame;
 };

@@ -35,6 +35,9 @@ struct SceneSetup {
   CameraMode camera = CameraMode::kFollow;
   double fixed_camera_x = 0.0;  // [m], for CameraMode::kFixed
   std::vector<RunStyle> runs;   // at least one; runs[0] is the solid one in kOverlay
+  // One line in the bottom-left corner naming the run's non-default truth,
+  // actuator, sensor and track options ("truth.cart_coulomb = 1 N, ..."); empty: none.
+  std::string options_note;
 };
 
 struct FrameState {
