@@ -6,6 +6,9 @@
 set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the bindings are built for")
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 CONFIG REQUIRED)
+# pybind11 adds -flto to the module in Release unless this is set; GCC then
+# links it in serial LTRANS jobs, a minute of CI for no measured gain.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 
 set(CARTPOLE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/cartpole_smc)
 file(GLOB CARTPOLE_PYTHON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/python/*.cpp)
