@@ -41,17 +41,18 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
   return run_rollout(rollout_config(scenario), plant, controller, *reference, *disturbance, with_log);
 }
 
-RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, TrajectorySink* sink) {
+RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, TrajectorySink* sink,
+                        Controller* controller) {
   validate_scenario(scenario, "scenario");
   resolve_truth(scenario);
   RunOutcome outcome{scenario, {}, {}, {}};
   try {
     const std::unique_ptr<Plant> plant = make_plant(scenario);
-    const std::unique_ptr<Controller> controller = make_controller(scenario);
+    const std::unique_ptr<Controller> selected = controller == nullptr ? make_controller(scenario) : nullptr;
     RolloutOptions options;
     options.stop = stop;
     options.sink = sink;
-    outcome.result = run_rollout(scenario, *plant, *controller, options);
+    outcome.result = run_rollout(scenario, *plant, controller != nullptr ? *controller : *selected, options);
   } catch (const std::invalid_argument& e) {
     // The plants refuse what they cannot simulate (a step, a mass) this way.
     throw InputError(scenario.plant.name + " plant: " + e.what());

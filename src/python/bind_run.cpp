@@ -30,15 +30,14 @@ py::dict trajectory_dict(const Trajectory& tr) {
   return columns;
 }
 
-// run_scenario with a Python controller in place of the selected one.
-RunOutcome run_with_python(Scenario scenario, PythonController& controller) {
-  validate_scenario(scenario, "scenario");
-  resolve_truth(scenario);
-  const std::unique_ptr<Plant> plant = make_plant(scenario);
-  RunOutcome outcome{scenario, run_rollout(scenario, *plant, controller), {}, {}};
-  if (!controller.error().empty()) outcome.result.reason = controller.error();
-  outcome.metrics = outcome.result.metrics;
-  outcome.summary = make_summary(scenario, outcome.result, outcome.metrics);
+// run_scenario with a Python controller in place of the selected one; the
+// summary names it, and its exception (if any) is the reason.
+RunOutcome run_with_python(const Scenario& scenario, PythonController& controller) {
+  RunOutcome outcome = run_scenario(scenario, nullptr, nullptr, &controller);
+  if (!controller.error().empty()) {
+    outcome.result.reason = controller.error();
+    outcome.summary["reason"] = controller.error();
+  }
   outcome.summary["controller"] = controller.label();
   outcome.summary["gains"] = nlohmann::ordered_json::object();
   return outcome;

@@ -32,10 +32,12 @@ struct RunOutcome {
 
 // Validates, resolves the truth from the URDF and runs; `stop` (may be null)
 // interrupts the loop (status "interrupted"); with a `sink` the rows stream
-// to it (the result's trajectory is then empty; result.samples counts them). summary carries "provenance"
+// to it (the result's trajectory is then empty; result.samples counts them);
+// a `controller` (not owned, e.g. one written in Python) runs in place of the
+// scenario's selected one. summary carries "provenance"
 // (provenance.h). Throws InputError, also when the plant refuses a step
 // (e.g. a step Bullet cannot take).
 [[nodiscard]] RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop = nullptr,
-                                      TrajectorySink* sink = nullptr);
+                                      TrajectorySink* sink = nullptr, Controller* controller = nullptr);
 
 }  // namespace cartpole
