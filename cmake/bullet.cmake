@@ -10,7 +10,8 @@ add_library(cartpole_truth STATIC src/model/urdf_truth.cpp src/model/urdf_presca
 target_link_libraries(cartpole_truth PUBLIC cartpole_model PRIVATE urdfdom::urdfdom_model tinyxml)
 
 # Bullet stays out of the public header (pimpl), so it is a private dependency.
-add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp src/plant/bullet_version.cpp)
+add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp src/plant/end_stop_constraint.cpp
+            src/plant/bullet_version.cpp)
 target_link_libraries(cartpole_bullet PUBLIC cartpole_plant PRIVATE PkgConfig::BULLET)
 
 if(CARTPOLE_BUILD_TESTS)
@@ -20,6 +21,9 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_urdf_truth.cpp
     tests/test_truth_friction.cpp
     tests/test_truth_tip_mass.cpp
+    tests/test_truth_end_stops.cpp
+    tests/test_truth_flexible_pole.cpp
+    tests/test_truth_pole_contact.cpp
   )
   target_link_libraries(test_bullet PRIVATE cartpole_bullet cartpole_truth PkgConfig::BULLET
                         GTest::gtest_main)

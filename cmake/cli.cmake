@@ -31,6 +31,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_bullet_closed_loop.cpp
     tests/test_baselines_bullet.cpp
     tests/test_lab_scenario.cpp
+    tests/test_truth_scenario_keys.cpp
     tests/test_streaming.cpp
     tests/test_closed_loop.cpp
     tests/test_scenario.cpp

@@ -1,10 +1,12 @@
 #include "cartpole/app/plants.h"
 
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
+#include "cartpole/model/flexible_pole.h"
 #include "cartpole/model/urdf_truth.h"
 
 namespace cartpole {
@@ -19,6 +21,29 @@ CartPoleParams load_urdf_serialized(const std::string& path) {
   return load_cartpole_urdf(path);
 }
 
+// The flexible pole's keys, once the body is known: at least one segment,
+// and a first bending mode that sim.dt resolves (model/flexible_pole.h).
+void check_flexible_pole(const Scenario& scenario) {
+  const EngineTruth& e = scenario.truth.engine;
+  if (e.pole_segments < 1) throw InputError("truth.pole_segments = 0 must be at least 1 (1 = a rigid pole)");
+  if (!e.is_flexible()) return;
+  if (!(e.pole_bending_hz > 0.0)) {
+    throw InputError("truth.pole_bending_hz = " + format_toml_float(e.pole_bending_hz) +
+                     " must be > 0 when truth.pole_segments = " + std::to_string(e.pole_segments) + " > 1");
+  }
+  const CartPoleParams& p = scenario.truth.params;
+  const double limit = max_bending_hz(p.pole_mass, p.pole_length, e.tip_mass, static_cast<int>(e.pole_segments),
+                                      e.pole_damping_ratio, scenario.sim.dt);
+  if (e.pole_bending_hz > limit) {
+    char bound[32];
+    std::snprintf(bound, sizeof bound, "%.4g", limit);
+    throw InputError("truth.pole_bending_hz = " + format_toml_float(e.pole_bending_hz) + " Hz is above " + bound +
+                     " Hz, the most that sim.dt = " + format_toml_float(scenario.sim.dt) +
+                     " s resolves with truth.pole_segments = " + std::to_string(e.pole_segments) +
+                     " (lower it, or sim.dt, or the segments)");
+  }
+}
+
 }  // namespace
 
 void resolve_truth(Scenario& scenario) {
@@ -28,16 +53,24 @@ void resolve_truth(Scenario& scenario) {
                      " N must be 0 or >= truth.cart_coulomb = " + format_toml_float(e.cart_coulomb) + " N");
   }
   CartPoleParams& p = scenario.truth.params;
-  if (!std::isnan(p.cart_mass) && !std::isnan(p.pole_mass) && !std::isnan(p.pole_length)) return;
-  if (scenario.truth.urdf.empty()) scenario.truth.urdf = CARTPOLE_ASSET_DIR "/cartpole.urdf";
-  const CartPoleParams urdf = load_urdf_serialized(scenario.truth.urdf);
-  if (std::isnan(p.cart_mass)) p.cart_mass = urdf.cart_mass;
-  if (std::isnan(p.pole_mass)) p.pole_mass = urdf.pole_mass;
-  if (std::isnan(p.pole_length)) p.pole_length = urdf.pole_length;
+  if (std::isnan(p.cart_mass) || std::isnan(p.pole_mass) || std::isnan(p.pole_length)) {
+    if (scenario.truth.urdf.empty()) scenario.truth.urdf = CARTPOLE_ASSET_DIR "/cartpole.urdf";
+    const CartPoleParams urdf = load_urdf_serialized(scenario.truth.urdf);
+    if (std::isnan(p.cart_mass)) p.cart_mass = urdf.cart_mass;
+    if (std::isnan(p.pole_mass)) p.pole_mass = urdf.pole_mass;
+    if (std::isnan(p.pole_length)) p.pole_length = urdf.pole_length;
+  }
+  check_flexible_pole(scenario);
 }
 
 std::unique_ptr<Plant> make_plant(const Scenario& s) {
-  return s.plant_entry().make(s.selected_plant_params(), s.truth);
+  if (s.track.end_stop == EndStop::kStop || s.track.half_length <= 0.0) {
+    return s.plant_entry().make(s.selected_plant_params(), s.truth);
+  }
+  TruthSpec truth = s.truth;  // the track's bumpers are part of the engine's truth
+  truth.engine.end_stop_half_length = s.track.half_length;
+  truth.engine.restitution = s.track.restitution;
+  return s.plant_entry().make(s.selected_plant_params(), truth);
 }
 
 }  // namespace cartpole

@@ -74,6 +74,9 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
       {"last_active_at", optional_number(r.regularization.last_active_at)},
   };
   j["first_half_pi_crossing"] = optional_number(r.first_half_pi_crossing);
+  if (s.track.end_stop == EndStop::kBumper && s.track.half_length > 0.0) {
+    j["end_stops"] = {{"impacts", r.impacts.count}, {"max_impact_speed", r.impacts.max_speed}};
+  }
   return j;
 }
 

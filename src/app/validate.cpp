@@ -8,6 +8,7 @@
 #include "cartpole/model/nominal_model.h"
 #include "cartpole/plant/analytic_plants.h"
 #include "cartpole/plant/bullet_plant.h"
+#include "validate_engine_truth.h"
 
 namespace cartpole {
 
@@ -119,21 +120,13 @@ void add_tip_mass_check(const CartPoleParams& truth, double dt, double duration,
   const double period = 2.0 * pi / std::sqrt(s * truth.gravity / (j - s * s / (truth.total_mass() + tip.tip_mass)));
   const double phi0 = 0.01;
   plant.reset({0.0, 0.0, pi + phi0, 0.0});
-  double previous = phi0, first = -1.0, last = -1.0;
-  int crossings = 0;
+  UpwardCrossings crossings(phi0);
   const double window = std::max(duration, 4.0 * period);  // at least three whole periods
-  for (long k = 1; k <= std::llround(window / dt); ++k) {
+  for (long k = 0; k < std::llround(window / dt); ++k) {
     plant.step({0.0, 0.0}, dt);
-    const double phi = plant.state().theta - pi;
-    if (previous < 0.0 && phi >= 0.0) {
-      const double t = (static_cast<double>(k - 1) + previous / (previous - phi)) * dt;
-      if (first < 0.0) first = t;
-      last = t;
-      ++crossings;
-    }
-    previous = phi;
+    crossings.add(k, plant.state().theta - pi, dt);
   }
-  const double measured = crossings > 1 ? (last - first) / (crossings - 1) : 0.0;
+  const double measured = crossings.mean_period();
   report.checks.push_back({label("tip mass m_p/2, hanging: period vs rod + point mass %.4f s", period),
                            std::abs(measured - period) / period, 1e-4, "relative"});
 }
@@ -228,6 +221,9 @@ ValidationReport validate_bullet(const CartPoleParams& truth, double dt, double 
                            500.0 * dt, "rad"});
   add_dry_friction_checks(truth, dt, duration, report);
   add_tip_mass_check(truth, dt, duration, report);
+  add_end_stop_checks(truth, dt, report);
+  add_flexible_pole_checks(truth, dt, duration, report);
+  add_pole_contact_check(truth, dt, report);
   return report;
 }
 

@@ -1,21 +1,29 @@
 #include "cartpole/plant/bullet_plant.h"
 
+#include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+
+#include "end_stop_constraint.h"
 
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "BulletPlant needs double-precision Bullet (pkg-config module bullet-float64)"
@@ -25,39 +33,47 @@ namespace cartpole {
 
 namespace {
 
-constexpr int kCartLink = 0;  // prismatic, joint position x [m]
-constexpr int kPoleLink = 1;  // revolute, joint position theta [rad]
+constexpr int kCartLink = 0;   // prismatic, joint position x [m]
+constexpr int kPivotLink = 1;  // revolute, joint position theta [rad]: the encoder
 
 // Bullet's stepSimulation treats |dt| < SIMD_EPSILON (= DBL_EPSILON in double
 // precision) as zero and takes no step.
 constexpr double kMinStep = DBL_EPSILON;  // [s]
 
-// Thin uniform rod along the link's z axis: m (2l)^2 / 12 about both
-// transverse axes (x and y; the joint axis is -y), 0 about its own axis.
-btVector3 rod_inertia(const CartPoleParams& p) {
-  const double transverse = p.pole_inertia_com();
-  return {transverse, transverse, 0.0};
-}
+// Collision groups (bit masks): the pole's segments and the rail touch each
+// other and nothing else; markers (colliders that only put a link into a
+// simulation island) touch nothing.
+constexpr int kPoleGroup = 2;
+constexpr int kRailGroup = 4;
+// Contact of the pole with the rail: a capsule of BulletPlant::kPoleRadius
+// per segment (the shipped URDF draws the pole with it); no bounce.
+constexpr double kRailFriction = 0.3;
 
-// The pole link: the rod alone, or the rod and a tip point mass m_t merged
-// into one rigid body (a fixed joint folded into its parent): mass
-// M = m_p + m_t, centre of mass d = (m_p l + m_t 2l) / M from the pivot,
-// transverse inertia about that centre by the parallel-axis theorem,
-// m_p (2l)^2/12 + m_p (d - l)^2 + m_t (2l - d)^2.
-struct PoleLink {
+// One pole segment: a thin uniform rod of mass m and length a along the
+// link's z axis, and at its far end a point mass m_t (the tip mass, last
+// segment only), merged into one rigid body as a fixed joint folded into its
+// parent: mass M = m + m_t, centre of mass d = (m a/2 + m_t a) / M from the
+// segment's joint, transverse inertia about that centre by the parallel-axis
+// theorem, m a^2/12 + m (d - a/2)^2 + m_t (a - d)^2; 0 about its own axis.
+struct SegmentLink {
   double mass;
   double com_distance;  // d [m]
   btVector3 inertia;    // about the centre of mass, link frame [kg m^2]
 };
 
-PoleLink pole_link(const CartPoleParams& p, double tip_mass) {
-  if (tip_mass == 0.0) return {p.pole_mass, p.half_length(), rod_inertia(p)};
-  const double l = p.half_length();
-  const double mass = p.pole_mass + tip_mass;
-  const double d = (p.pole_mass * l + tip_mass * p.pole_length) / mass;
-  const double transverse =
-      p.pole_inertia_com() + p.pole_mass * (d - l) * (d - l) + tip_mass * (p.pole_length - d) * (p.pole_length - d);
-  return {mass, d, btVector3(transverse, transverse, 0.0)};
+SegmentLink segment_link(double mass, double length, double tip_mass) {
+  const double half = 0.5 * length;
+  const double rod = mass * length * length / 12.0;
+  if (tip_mass == 0.0) return {mass, half, btVector3(rod, rod, 0.0)};
+  const double total = mass + tip_mass;
+  const double d = (mass * half + tip_mass * length) / total;
+  const double transverse = rod + mass * (d - half) * (d - half) + tip_mass * (length - d) * (length - d);
+  return {total, d, btVector3(transverse, transverse, 0.0)};
+}
+
+// Segment i of n (0-based) of the pole.
+SegmentLink pole_segment(const FlexiblePole& pole, double tip_mass, int i) {
+  return segment_link(pole.segment_mass, pole.segment_length, i + 1 == pole.segments ? tip_mass : 0.0);
 }
 
 // Bullet does not complain about a non-positive mass: it zeroes the joint's
@@ -88,7 +104,20 @@ const EngineTruth& checked(const EngineTruth& e) {
         std::to_string(e.cart_static) + " N, pivot_coulomb = " + std::to_string(e.pivot_coulomb) +
         " N m; allowed: finite and >= 0, cart_static 0 or >= cart_coulomb");
   }
+  if (!ok(e.end_stop_half_length) || !(e.restitution >= 0.0 && e.restitution <= 1.0) ||
+      !(std::isfinite(e.pivot_height) && e.pivot_height > 0.0)) {
+    throw std::invalid_argument("BulletPlant: end_stop_half_length = " + std::to_string(e.end_stop_half_length) +
+                                " m, restitution = " + std::to_string(e.restitution) + ", pivot_height = " +
+                                std::to_string(e.pivot_height) +
+                                " m; allowed: half-length >= 0, restitution in [0, 1], pivot height > 0");
+  }
   return e;
+}
+
+FlexiblePole make_pole(const CartPoleParams& p, const EngineTruth& e) {
+  return make_flexible_pole(p.pole_mass, p.pole_length, e.tip_mass,
+                            {static_cast<int>(std::min<std::uint64_t>(e.pole_segments, 1u << 16)),
+                             e.pole_bending_hz, e.pole_damping_ratio});
 }
 
 }  // namespace
@@ -96,10 +125,11 @@ const EngineTruth& checked(const EngineTruth& e) {
 // Declaration order is construction order: the world keeps raw pointers to
 // the configuration, dispatcher, broadphase and solver declared before it.
 struct BulletPlant::Engine {
-  Engine(const CartPoleParams& truth, BulletIntegrator integrator, const EngineTruth& dry);
+  Engine(const CartPoleParams& truth, BulletIntegrator integrator, const EngineTruth& engine,
+         const FlexiblePole& pole);
   ~Engine() {
-    if (cart_motor) world.removeMultiBodyConstraint(cart_motor.get());
-    if (pivot_motor) world.removeMultiBodyConstraint(pivot_motor.get());
+    for (auto* c : constraints) world.removeMultiBodyConstraint(c);
+    if (rail) world.removeCollisionObject(rail.get());
     for (auto& c : colliders) {
       if (c) world.removeCollisionObject(c.get());
     }
@@ -108,32 +138,46 @@ struct BulletPlant::Engine {
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
 
+  void add_link_colliders(const EngineTruth& engine, const FlexiblePole& pole);
+  void add_rail(const EngineTruth& engine);
+
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
-  // Two links, massless fixed base, canSleep = false.
-  btMultiBody body{2, 0.0, btVector3(0, 0, 0), true, false};
+  // Cart and pole segments, massless fixed base, canSleep = false.
+  btMultiBody body;
   // Dry friction: velocity-0 motors with a bounded impulse; null when off.
   std::unique_ptr<btMultiBodyJointMotor> cart_motor;
   std::unique_ptr<btMultiBodyJointMotor> pivot_motor;
+  std::unique_ptr<EndStopConstraint> end_stops;
+  std::vector<btMultiBodyConstraint*> constraints;  // those above that exist
+  // Colliders, one per link when any constraint or contact exists.
   btSphereShape marker_shape{0.01};
-  std::unique_ptr<btMultiBodyLinkCollider> colliders[2];
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::unique_ptr<btBoxShape> rail_shape;
+  std::unique_ptr<btCollisionObject> rail;
 };
 
-BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integrator,
-                            const EngineTruth& dry) {
+BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integrator, const EngineTruth& engine,
+                            const FlexiblePole& pole)
+    : body(1 + pole.segments, 0.0, btVector3(0, 0, 0), true, false) {
   world.setGravity(btVector3(0, 0, -truth.gravity));
   // The cart only translates (its joint's motion subspace is pure x
   // translation), so its rotational inertia never enters the dynamics: 0.
-  body.setupPrismatic(kCartLink, truth.cart_mass, btVector3(0, 0, 0), -1,
-                      btQuaternion::getIdentity(), btVector3(1, 0, 0), btVector3(0, 0, 0),
-                      btVector3(0, 0, 0), true);
-  const PoleLink pole = pole_link(truth, dry.tip_mass);
-  body.setupRevolute(kPoleLink, pole.mass, pole.inertia, kCartLink,
-                     btQuaternion::getIdentity(), btVector3(0, -1, 0), btVector3(0, 0, 0),
-                     btVector3(0, 0, pole.com_distance), true);
+  body.setupPrismatic(kCartLink, truth.cart_mass, btVector3(0, 0, 0), -1, btQuaternion::getIdentity(),
+                      btVector3(1, 0, 0), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  // Segment 0 on the pivot; segment i on a joint at the far end of i - 1.
+  double parent_com_to_end = 0.0;
+  for (int i = 0; i < pole.segments; ++i) {
+    const SegmentLink link = pole_segment(pole, engine.tip_mass, i);
+    body.setupRevolute(kPivotLink + i, link.mass, link.inertia, kCartLink + i, btQuaternion::getIdentity(),
+                       btVector3(0, -1, 0), btVector3(0, 0, parent_com_to_end), btVector3(0, 0, link.com_distance),
+                       true);
+    parent_com_to_end = pole.segment_length - link.com_distance;
+  }
   body.finalizeMultiDof();
   body.setLinearDamping(0.0);
   body.setAngularDamping(0.0);
@@ -141,34 +185,84 @@ BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integr
   body.setCanSleep(false);
   body.useRK4Integration(integrator == BulletIntegrator::kRk4);
   world.addMultiBody(&body);
-  if (!dry.has_dry_friction()) return;  // no constraint: the solver never runs
-  // Bullet solves multibody constraints island by island, and islands are
-  // built from collision objects: a body without colliders has its motors
-  // silently skipped (tested). So each link gets a collider that collides
-  // with nothing (filter group and mask 0) and never deactivates.
-  for (int link : {kCartLink, kPoleLink}) {
-    auto& collider = colliders[static_cast<std::size_t>(link)];
-    collider = std::make_unique<btMultiBodyLinkCollider>(&body, link);
-    collider->setCollisionShape(&marker_shape);
-    collider->setWorldTransform(body.getLink(link).m_cachedWorldTransform);
-    collider->setActivationState(DISABLE_DEACTIVATION);
-    world.addCollisionObject(collider.get(), 0, 0);
-    body.getLink(link).m_collider = collider.get();
+  if (engine.has_dry_friction()) {
+    // Impulse bounds are set every step (they scale with dt and, for the
+    // cart, switch between stiction and sliding).
+    cart_motor = std::make_unique<btMultiBodyJointMotor>(&body, kCartLink, 0, 0.0, 0.0);
+    pivot_motor = std::make_unique<btMultiBodyJointMotor>(&body, kPivotLink, 0, 0.0, 0.0);
+    constraints.push_back(cart_motor.get());
+    constraints.push_back(pivot_motor.get());
   }
-  // Impulse bounds are set every step (they scale with dt and, for the cart,
-  // switch between stiction and sliding).
-  cart_motor = std::make_unique<btMultiBodyJointMotor>(&body, kCartLink, 0, 0.0, 0.0);
-  pivot_motor = std::make_unique<btMultiBodyJointMotor>(&body, kPoleLink, 0, 0.0, 0.0);
-  world.addMultiBodyConstraint(cart_motor.get());
-  world.addMultiBodyConstraint(pivot_motor.get());
+  if (engine.has_end_stops()) {
+    end_stops = std::make_unique<EndStopConstraint>(&body, kCartLink, engine.end_stop_half_length,
+                                                    engine.restitution);
+    constraints.push_back(end_stops.get());
+  }
+  if (constraints.empty() && !engine.pole_contact) return;  // the solver never runs
+  add_link_colliders(engine, pole);
+  if (engine.pole_contact) add_rail(engine);
+  for (auto* c : constraints) world.addMultiBodyConstraint(c);
 }
 
-BulletPlant::BulletPlant(const CartPoleParams& truth, const Friction& friction,
-                         BulletIntegrator integrator, const EngineTruth& engine)
+// Bullet solves multibody constraints island by island, and islands are
+// built from collision objects: a body without colliders has its motors
+// silently skipped (tested). So every link gets a collider that never
+// deactivates: the pole's segments a capsule that touches the rail when
+// pole_contact is on, every other one a marker that touches nothing.
+void BulletPlant::Engine::add_link_colliders(const EngineTruth& engine, const FlexiblePole& pole) {
+  for (int link = 0; link < body.getNumLinks(); ++link) {
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&body, link);
+    int group = 0;
+    int mask = 0;
+    if (link >= kPivotLink && engine.pole_contact) {
+      const SegmentLink segment = pole_segment(pole, engine.tip_mass, link - kPivotLink);
+      // A capsule over the segment's length, its centre a/2 from the joint,
+      // in the link frame (the centre of mass, d from the joint).
+      auto capsule = std::make_unique<btCapsuleShapeZ>(kPoleRadius, pole.segment_length);
+      auto compound = std::make_unique<btCompoundShape>();
+      compound->addChildShape(btTransform(btQuaternion::getIdentity(),
+                                          btVector3(0, 0, 0.5 * pole.segment_length - segment.com_distance)),
+                              capsule.get());
+      collider->setCollisionShape(compound.get());
+      collider->setFriction(kRailFriction);
+      collider->setRestitution(0.0);
+      shapes.push_back(std::move(capsule));
+      shapes.push_back(std::move(compound));
+      group = kPoleGroup;
+      mask = kRailGroup;
+    } else {
+      collider->setCollisionShape(&marker_shape);
+    }
+    collider->setWorldTransform(body.getLink(link).m_cachedWorldTransform);
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    world.addCollisionObject(collider.get(), group, mask);
+    body.getLink(link).m_collider = collider.get();
+    colliders.push_back(std::move(collider));
+  }
+}
+
+// The rail's top face, pivot_height below the pivot: a long static box.
+void BulletPlant::Engine::add_rail(const EngineTruth& engine) {
+  constexpr double kHalfX = 1e3;     // [m], longer than any track
+  constexpr double kHalfY = 0.05;    // [m]
+  constexpr double kHalfZ = 0.05;    // [m]
+  rail_shape = std::make_unique<btBoxShape>(btVector3(kHalfX, kHalfY, kHalfZ));
+  rail = std::make_unique<btCollisionObject>();
+  rail->setCollisionShape(rail_shape.get());
+  rail->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -engine.pivot_height - kHalfZ)));
+  rail->setFriction(kRailFriction);
+  rail->setRestitution(0.0);
+  world.addCollisionObject(rail.get(), kRailGroup, kPoleGroup);
+}
+
+BulletPlant::BulletPlant(const CartPoleParams& truth, const Friction& friction, BulletIntegrator integrator,
+                         const EngineTruth& engine)
     : model_(checked(truth), friction, checked(engine).tip_mass),
       friction_(friction),
       dry_(engine),
-      engine_(std::make_unique<Engine>(truth, integrator, dry_)) {
+      pole_(make_pole(truth, engine)),
+      spring_lead_(integrator == BulletIntegrator::kRk4 ? 0.5 : 0.0),
+      engine_(std::make_unique<Engine>(truth, integrator, dry_, pole_)) {
   reset(CartPoleState{});
 }
 
@@ -182,12 +276,15 @@ void BulletPlant::reset(const CartPoleState& initial) {
   body.clearConstraintForces();
   body.clearVelocities();  // base and joints
   body.setJointPos(kCartLink, initial.x);  // also refreshes the link's cached transform
-  body.setJointPos(kPoleLink, initial.theta);
+  body.setJointPos(kPivotLink, initial.theta);
+  for (int link = kPivotLink + 1; link < body.getNumLinks(); ++link) body.setJointPos(link, 0.0);  // straight
   body.setJointVel(kCartLink, initial.x_dot);
-  body.setJointVel(kPoleLink, initial.theta_dot);
+  body.setJointVel(kPivotLink, initial.theta_dot);
   body.setPosUpdated(false);
   body.wakeUp();
+  if (engine_->end_stops) engine_->end_stops->reset();
   engine_->world.forwardKinematics();  // world transforms of the links
+  for (auto& c : engine_->colliders) c->setWorldTransform(body.getLink(c->m_link).m_cachedWorldTransform);
 }
 
 void BulletPlant::step(const PlantInput& input, double dt) {
@@ -201,9 +298,17 @@ void BulletPlant::step(const PlantInput& input, double dt) {
   const double pole_torque =
       model_.pole_torque_for_theta_accel(s.theta, input.pole_disturbance) -
       friction_.pivot_viscous * s.theta_dot;
+  btMultiBody& body = engine_->body;
   // Bullet zeroes joint forces inside every step, so they are set anew here.
-  engine_->body.addJointTorque(kCartLink, cart_force);
-  engine_->body.addJointTorque(kPoleLink, pole_torque);
+  body.addJointTorque(kCartLink, cart_force);
+  body.addJointTorque(kPivotLink, pole_torque);
+  // The bending springs, evaluated at the middle of the step
+  // (model/flexible_pole.h, "Time step").
+  for (int link = kPivotLink + 1; link < body.getNumLinks(); ++link) {
+    const double q = body.getJointPos(link);
+    const double q_dot = body.getJointVel(link);
+    body.addJointTorque(link, -pole_.stiffness * (q + spring_lead_ * dt * q_dot) - pole_.damping * q_dot);
+  }
   if (engine_->cart_motor) {
     const double cart_limit = std::abs(s.x_dot) <= kRestSpeed ? dry_.cart_stiction() : dry_.cart_coulomb;
     engine_->cart_motor->setMaxAppliedImpulse(cart_limit * dt);
@@ -215,15 +320,66 @@ void BulletPlant::step(const PlantInput& input, double dt) {
 
 CartPoleState BulletPlant::state() const {
   const btMultiBody& body = engine_->body;
-  return {body.getJointPos(kCartLink), body.getJointVel(kCartLink), body.getJointPos(kPoleLink),
-          body.getJointVel(kPoleLink)};
+  return {body.getJointPos(kCartLink), body.getJointVel(kCartLink), body.getJointPos(kPivotLink),
+          body.getJointVel(kPivotLink)};
+}
+
+ImpactLog BulletPlant::impacts() const {
+  if (!engine_->end_stops) return {};
+  return {engine_->end_stops->impacts(), engine_->end_stops->max_impact_speed()};
+}
+
+double BulletPlant::bending_angle(int joint) const {
+  if (joint < 0 || joint + 1 >= pole_.segments) {
+    throw std::invalid_argument("BulletPlant::bending_angle: joint " + std::to_string(joint) + " of a pole with " +
+                                std::to_string(pole_.segments - 1) + " bending joints");
+  }
+  return engine_->body.getJointPos(kPivotLink + 1 + joint);
+}
+
+double BulletPlant::kinetic_energy() const {
+  const btMultiBody& body = engine_->body;
+  const auto n = static_cast<std::size_t>(body.getNumLinks()) + 1;  // [0] = the base
+  std::vector<btVector3> omega(n), velocity(n);
+  body.compTreeLinkVelocities(omega.data(), velocity.data());
+  double energy = 0.0;
+  for (int link = 0; link < body.getNumLinks(); ++link) {
+    const auto i = static_cast<std::size_t>(link) + 1;
+    const btVector3& inertia = body.getLinkInertia(link);
+    energy += 0.5 * body.getLinkMass(link) * velocity[i].length2() +
+              0.5 * (inertia * omega[i] * omega[i]).dot(btVector3(1, 1, 1));
+  }
+  return energy;
+}
+
+double BulletPlant::spring_energy() const {
+  double energy = 0.0;
+  for (int joint = 0; joint + 1 < pole_.segments; ++joint) {
+    const double q = bending_angle(joint);
+    energy += 0.5 * pole_.stiffness * q * q;
+  }
+  return energy;
+}
+
+void BulletPlant::set_bending_angle(int joint, double angle) {
+  if (joint < 0 || joint + 1 >= pole_.segments) {
+    throw std::invalid_argument("BulletPlant::set_bending_angle: joint " + std::to_string(joint) + " of a pole with " +
+                                std::to_string(pole_.segments - 1) + " bending joints");
+  }
+  btMultiBody& body = engine_->body;
+  body.setJointPos(kPivotLink + 1 + joint, angle);
+  body.setJointVel(kPivotLink + 1 + joint, 0.0);
+  engine_->world.forwardKinematics();
+  for (auto& c : engine_->colliders) c->setWorldTransform(body.getLink(c->m_link).m_cachedWorldTransform);
 }
 
 Eigen::Vector3d BulletPlant::pole_tip_position() const {
-  // The link frame sits at the pole's centre of mass, d from the pivot; the
-  // tip is 2l from the pivot.
-  const double d = pole_link(model_.params(), dry_.tip_mass).com_distance;
-  const btVector3 tip = engine_->body.localPosToWorld(kPoleLink, btVector3(0, 0, model_.params().pole_length - d));
+  // The last segment's link frame sits at its centre of mass, d from its
+  // joint; the tip is a from the joint.
+  const int last = pole_.segments - 1;
+  const double d = pole_segment(pole_, dry_.tip_mass, last).com_distance;
+  const btVector3 tip =
+      engine_->body.localPosToWorld(kPivotLink + last, btVector3(0, 0, pole_.segment_length - d));
   return {tip.x(), tip.y(), tip.z()};
 }
 

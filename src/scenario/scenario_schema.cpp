@@ -5,6 +5,9 @@ namespace cartpole {
 namespace {
 
 constexpr Range kPositiveOrUrdf{0.0, kInfinity, true, true, true};
+// More segments than this resolve nothing a controller could feel and cost
+// a step each.
+constexpr std::uint64_t kMaxPoleSegments = 32;
 
 void visit_body(ParamVisitor& v, const std::string& table, CartPoleParams& p, const Range& mass) {
   v.real(table + ".cart_mass", p.cart_mass, mass, "kg");
@@ -65,6 +68,13 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
          "N, stiction >= cart_coulomb, 0 = cart_coulomb, bullet only");
   v.real("truth.pivot_coulomb", s.truth.engine.pivot_coulomb, kNonNegative, "N m, dry friction, bullet only");
   v.real("truth.tip_mass", s.truth.engine.tip_mass, kNonNegative, "kg, point mass at the pole tip, bullet only");
+  v.integer("truth.pole_segments", s.truth.engine.pole_segments, kMaxPoleSegments);
+  v.real("truth.pole_bending_hz", s.truth.engine.pole_bending_hz, kNonNegative,
+         "Hz, first bending mode (pivot clamped), needed when pole_segments > 1, bullet only");
+  v.real("truth.pole_damping_ratio", s.truth.engine.pole_damping_ratio, Range{0.0, 1.0, false, false},
+         "of the first bending mode, bullet only");
+  v.boolean("truth.pole_contact", s.truth.engine.pole_contact);
+  v.real("truth.pivot_height", s.truth.engine.pivot_height, kPositive, "m, pivot above the rail top, bullet only");
 
   visit_selection(v, "reference.kind", "reference", s.reference, r.references);
 
@@ -86,6 +96,8 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   v.real("sensor.theta_resolution", s.sensor.theta_resolution, kNonNegative, "rad, 0 = continuous");
   v.integer("sensor.seed", s.sensor.seed, kTomlIntegerMax);
   v.real("track.half_length", s.track.half_length, kNonNegative, "m, 0 = endless");
+  visit_choice(v, "track.end_stop", s.track.end_stop, {"stop", "bumper"});
+  v.real("track.restitution", s.track.restitution, Range{0.0, 1.0, false, false}, "rebound / impact speed, bumper only");
   v.real("metrics.settle_band", s.metrics.settle_band, kPositive, "rad");
   v.integer("log.every", s.log.every, 100000000);
 }

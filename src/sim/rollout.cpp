@@ -225,6 +225,7 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   rows.finish();
   result.metrics = rows.metrics();
   result.samples = rows.samples();
+  result.impacts = plant.impacts();
   return result;
 }
 

@@ -35,7 +35,7 @@ Stepper::Stepper(const RolloutConfig& config, Plant& plant, const Reference& ref
       periods_(static_cast<std::size_t>(std::llround(config.duration / config.control_period))),
       substeps_(static_cast<std::size_t>(std::llround(config.control_period / config.dt))),
       gain_floor_(0.02 * std::abs(plant.input_gain(0.0))),
-      track_(plant.has_cart() ? config.track_half_length : 0.0),
+      track_(plant.has_cart() && !plant.has_end_stops() ? config.track_half_length : 0.0),
       sensor_(config.sensor),
       actuator_(config.actuator) {
   plant_.reset(config_.initial);

@@ -14,7 +14,11 @@
 // Engine layout (as assets/cartpole.urdf): world z up, gravity (0, 0, -g);
 // fixed base; link 0 = cart, prismatic along +x (joint position = x); link 1
 // = pole, revolute about -y (joint position = theta), centre of mass l above
-// the pivot at theta = 0. No collision shapes.
+// the pivot at theta = 0. With truth.pole_segments = N > 1 links 1..N are
+// the segments of model/flexible_pole.h, each on a revolute joint about -y
+// at the far end of the one before; link 1's joint stays theta (the
+// encoder), links 2..N carry the bending springs, unmodelled and unobserved.
+// No collision shapes unless a constraint or contact needs them (below).
 //
 // Bullet defaults that would corrupt a ground truth, each switched off here
 // and tested in tests/test_bullet_plant.cpp:
@@ -42,6 +46,12 @@
 // stops the joint if it is within that bound, else the bound: Coulomb
 // friction, exact stiction. The cart's bound is cart_static * dt while
 // |x_dot| <= kRestSpeed, cart_coulomb * dt otherwise.
+//
+// End stops (track.end_stop = "bumper"): EndStopConstraint
+// (src/plant/end_stop_constraint.h), Newton impacts of restitution e on the
+// cart's joint, solved with the whole body. Pole contact (truth.pole_contact):
+// a capsule per segment against a static box whose top is pivot_height below
+// the pivot, through Bullet's contact solver (no bounce, friction 0.3).
 
 #include <memory>
 #include <string_view>
@@ -49,6 +59,7 @@
 #include <Eigen/Core>
 
 #include "cartpole/model/exact_model.h"
+#include "cartpole/model/flexible_pole.h"
 #include "cartpole/plant/bullet_integrator.h"
 #include "cartpole/plant/plant.h"
 #include "cartpole/plant/plant_entry.h"
@@ -80,11 +91,27 @@ class BulletPlant final : public Plant {
   void step(const PlantInput& input, double dt) override;
   [[nodiscard]] CartPoleState state() const override;
   [[nodiscard]] double input_gain(double theta) const override { return model_.input_gain(theta); }
+  [[nodiscard]] bool has_end_stops() const override { return dry_.has_end_stops(); }
+  [[nodiscard]] ImpactLog impacts() const override;
 
   // The same truth as exact equations, for energy and the disturbance torque.
   [[nodiscard]] const ExactModel& model() const { return model_; }
   // Pole tip from Bullet's own forward kinematics, world frame (z up) [m].
   [[nodiscard]] Eigen::Vector3d pole_tip_position() const;
+  // The flexible pole's segments, stiffness and damping (rigid: 1 segment).
+  [[nodiscard]] const FlexiblePole& pole() const { return pole_; }
+  // Relative angle of bending joint `joint` (0 .. segments - 2) [rad];
+  // reset() straightens the pole, set_bending_angle() bends it (at rest),
+  // for experiments on the bending modes.
+  [[nodiscard]] double bending_angle(int joint) const;
+  void set_bending_angle(int joint, double angle);
+  // Kinetic energy of the whole body, from Bullet's own link velocities
+  // (sum of m v^2/2 + omega^T I omega/2), and the potential energy of the
+  // bending springs, k q^2 / 2 summed [J]. Not for the per-step loop.
+  [[nodiscard]] double kinetic_energy() const;
+  [[nodiscard]] double spring_energy() const;
+  // Radius of the pole's collision capsules (truth.pole_contact) [m].
+  static constexpr double kPoleRadius = 0.01;
   // Below this cart speed the stiction bound applies [m/s].
   static constexpr double kRestSpeed = 1e-9;
 
@@ -94,6 +121,8 @@ class BulletPlant final : public Plant {
   ExactModel model_;
   Friction friction_;
   EngineTruth dry_;
+  FlexiblePole pole_;
+  double spring_lead_;  // beta of model/flexible_pole.h for the integrator
   std::unique_ptr<Engine> engine_;
 };
 

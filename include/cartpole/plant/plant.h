@@ -4,6 +4,7 @@
 // knows nothing else about the plant, so analytic and Bullet plants are
 // interchangeable.
 
+#include <cstddef>
 #include <string_view>
 
 #include "cartpole/model/exact_model.h"
@@ -14,6 +15,12 @@ namespace cartpole {
 struct PlantInput {
   double cart_force = 0.0;         // force on the cart along +x [N]
   double pole_disturbance = 0.0;   // added to theta_ddot exactly, eq. (33) [rad/s^2]
+};
+
+// Impacts at the ends of the track (bumpers), since the last reset.
+struct ImpactLog {
+  std::size_t count = 0;
+  double max_speed = 0.0;  // largest cart speed into a stop [m/s]
 };
 
 class Plant {
@@ -32,6 +39,10 @@ class Plant {
   // The true input gain d(theta_ddot)/dF at angle theta [rad/(s^2 N)], for
   // turning a disturbance into a matched cart force.
   [[nodiscard]] virtual double input_gain(double theta) const = 0;
+  // True when the plant models the track's ends itself (physical end stops):
+  // the loop then lets the run go on at the track's half-length.
+  [[nodiscard]] virtual bool has_end_stops() const { return false; }
+  [[nodiscard]] virtual ImpactLog impacts() const { return {}; }
 };
 
 }  // namespace cartpole

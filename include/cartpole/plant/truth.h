@@ -3,6 +3,7 @@
 // unless a truth.* key overrides them, and friction. The controllers never
 // see it.
 
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -18,9 +19,24 @@ struct EngineTruth {
   double cart_static = 0.0;    // stiction limit on the cart [N]; 0 = cart_coulomb
   double pivot_coulomb = 0.0;  // dry friction torque at the pivot [N m]
   double tip_mass = 0.0;       // point mass at the pole's tip [kg] (a sensor, a weight)
+  // Flexible pole (model/flexible_pole.h): N rigid segments on spring-damper
+  // joints; 1 = rigid. The first bending mode (pivot clamped, no gravity) has
+  // pole_bending_hz and damping ratio pole_damping_ratio.
+  std::uint64_t pole_segments = 1;
+  double pole_bending_hz = 0.0;      // [Hz]
+  double pole_damping_ratio = 0.02;  // of the first bending mode
+  // End stops (track.end_stop = "bumper"): the cart's travel ends at
+  // |x| = end_stop_half_length with Newton impacts of restitution e; 0 = none.
+  double end_stop_half_length = 0.0;  // [m]
+  double restitution = 0.5;
+  // The pole collides with the rail, whose top is pivot_height below the pivot.
+  bool pole_contact = false;
+  double pivot_height = 0.1;  // [m]
   [[nodiscard]] bool has_dry_friction() const {
     return cart_coulomb > 0.0 || cart_static > 0.0 || pivot_coulomb > 0.0;
   }
+  [[nodiscard]] bool is_flexible() const { return pole_segments > 1; }
+  [[nodiscard]] bool has_end_stops() const { return end_stop_half_length > 0.0; }
   // The stiction limit in force: cart_static, or cart_coulomb when it is 0.
   [[nodiscard]] double cart_stiction() const { return cart_static > 0.0 ? cart_static : cart_coulomb; }
 };

@@ -41,8 +41,15 @@ struct NominalSpec {
 };
 
 // [track]
+// What happens at |x| = half_length: kStop ends the run as "track_limit";
+// kBumper is a physical end stop in the engine (restitution, the run goes
+// on); plants without one (the analytic ones) stop as with kStop.
+enum class EndStop { kStop, kBumper };
+
 struct TrackParams {
-  double half_length = 0.0;  // |x| beyond this stops the run as "track_limit" [m]; 0 = endless
+  double half_length = 0.0;  // [m]; 0 = endless
+  EndStop end_stop = EndStop::kStop;
+  double restitution = 0.5;  // rebound speed / impact speed at a bumper
 };
 
 // [metrics]

@@ -77,6 +77,7 @@ struct RolloutResult {
   std::string reason;                // why it stopped, empty when ok
   RegularizationLog regularization;
   std::optional<double> first_half_pi_crossing;  // first t with |theta| >= pi/2 [s]
+  ImpactLog impacts;  // at the track's end stops, on plants that have them
 };
 
 struct RolloutOptions {

@@ -1,0 +1,104 @@
+// The engine-truth keys of the scenario (flexible pole, end stops, pole
+// contact): their ranges, with one line naming the key and the bound, and
+// what the loop and the summary make of them.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/base/errors.h"
+
+namespace cartpole {
+namespace {
+
+Scenario with(std::initializer_list<const char*> overrides) {
+  Scenario s = default_scenario();
+  s.sim.duration = 1.0;
+  for (const char* o : overrides) apply_override(s, o);
+  return s;
+}
+
+std::string run_error(const Scenario& s) {
+  try {
+    (void)run_scenario(s);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TruthScenarioKeys, ZeroSegmentsAreRefusedNamingTheKey) {
+  EXPECT_EQ(run_error(with({"truth.pole_segments=0"})),
+            "truth.pole_segments = 0 must be at least 1 (1 = a rigid pole)");
+}
+
+TEST(TruthScenarioKeys, AFlexiblePoleNeedsABendingFrequency) {
+  EXPECT_EQ(run_error(with({"truth.pole_segments=2"})),
+            "truth.pole_bending_hz = 0.0 must be > 0 when truth.pole_segments = 2 > 1");
+}
+
+TEST(TruthScenarioKeys, ABendingFrequencyTheStepCannotResolveIsRefusedWithTheBound) {
+  const std::string error = run_error(with({"truth.pole_segments=3", "truth.pole_bending_hz=80"}));
+  EXPECT_NE(error.find("truth.pole_bending_hz = 80.0 Hz is above 23.92 Hz, the most that sim.dt = 0.001 s"),
+            std::string::npos)
+      << error;
+  // A finer step resolves it.
+  EXPECT_EQ(run_error(with({"truth.pole_segments=3", "truth.pole_bending_hz=80", "sim.dt=1e-4",
+                            "sim.control_period=1e-3"})),
+            "");
+}
+
+TEST(TruthScenarioKeys, OutOfRangeValuesAreRefusedAtTheOverride) {
+  const auto refused = [](const char* assignment, const std::string& expected) {
+    Scenario s = default_scenario();
+    try {
+      apply_override(s, assignment);
+      ADD_FAILURE() << assignment << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused("track.restitution=1.5", "--set track.restitution=1.5: must be a finite number in [0, 1]");
+  refused("track.restitution=-0.1", "in [0, 1]");
+  refused("truth.pole_damping_ratio=2", "in [0, 1]");
+  refused("truth.pivot_height=0", "truth.pivot_height=0");
+  refused("truth.pole_bending_hz=-1", "truth.pole_bending_hz=-1");
+  refused("truth.pole_segments=33", "truth.pole_segments=33");
+  refused("track.end_stop=wall", "track.end_stop=wall");
+}
+
+TEST(TruthScenarioKeys, WithBumpersTheRunGoesOnAndTheSummaryCountsTheImpacts) {
+  // Open loop, the cart pushed by 20 sin(2t) N along a 0.2 m track.
+  const Scenario base = with({"controller.name=open-loop", "controller.open-loop.amplitude=20", "track.half_length=0.2",
+                              "initial.theta=3.141592653589793"});
+  const RunOutcome stopped = run_scenario(base);
+  EXPECT_EQ(stopped.result.status, RolloutStatus::kTrackLimit);
+  EXPECT_FALSE(stopped.summary.contains("end_stops"));
+
+  Scenario bumper = base;
+  apply_override(bumper, "track.end_stop=bumper");
+  apply_override(bumper, "track.restitution=0.5");
+  const RunOutcome bounced = run_scenario(bumper);
+  EXPECT_EQ(bounced.result.status, RolloutStatus::kOk) << bounced.result.reason;
+  EXPECT_GE(bounced.summary.at("end_stops").at("impacts").get<int>(), 1);
+  EXPECT_GT(bounced.summary.at("end_stops").at("max_impact_speed").get<double>(), 0.5);
+
+  // The analytic plants have no stops: the run ends at the limit as before.
+  Scenario exact = bumper;
+  apply_override(exact, "sim.plant=exact");
+  EXPECT_EQ(run_scenario(exact).result.status, RolloutStatus::kTrackLimit);
+}
+
+TEST(TruthScenarioKeys, EveryControllerRunsOnAFlexibleContactingPole) {
+  for (const ControllerEntry& entry : builtin_registry()->controllers.entries()) {
+    Scenario s = with({"truth.pole_segments=2", "truth.pole_bending_hz=12", "truth.pole_contact=true",
+                       "track.half_length=2", "track.end_stop=bumper", "reference.kind=constant"});
+    s.select_controller(entry.name);
+    const RunOutcome run = run_scenario(s);
+    EXPECT_NE(run.result.status, RolloutStatus::kDiverged) << entry.name << ": " << run.result.reason;
+  }
+}
+
+}  // namespace
+}  // namespace cartpole
