@@ -1,4 +1,4 @@
-// load_cartpole_urdf: the shipped file, and every kind of bad file giving one
+// load_urdf_truth: the shipped files, and every kind of bad file giving one
 // InputError line that names the file and what is wrong.
 #include <cstdio>
 #include <filesystem>
@@ -37,10 +37,10 @@ std::string variant(const std::string& name, const std::string& from, const std:
   return path.string();
 }
 
-// The InputError message load_cartpole_urdf(path) throws ("" if none).
+// The InputError message load_urdf_truth(path) throws ("" if none).
 std::string error_of(const std::string& path) {
   try {
-    (void)load_cartpole_urdf(path);
+    (void)load_urdf_truth(path);
   } catch (const InputError& e) {
     std::printf("%s\n", e.what());
     return e.what();
@@ -56,7 +56,7 @@ void expect_error(const std::string& path, const std::string& says) {
 }
 
 TEST(UrdfTruth, ShippedFileGivesThePapersCartPole) {
-  const CartPoleParams p = load_cartpole_urdf(kShipped);
+  const CartPoleParams p = load_urdf_truth(kShipped).params;
   std::printf("%s: m_c %.17g kg, m_p %.17g kg, 2l %.17g m, g %.17g m/s^2\n", kShipped.c_str(),
               p.cart_mass, p.pole_mass, p.pole_length, p.gravity);
   EXPECT_EQ(p.cart_mass, 1.0);
@@ -66,7 +66,7 @@ TEST(UrdfTruth, ShippedFileGivesThePapersCartPole) {
 }
 
 TEST(UrdfTruth, BulletPlantBuiltFromTheFileMatchesTheExactEquations) {
-  const CartPoleParams p = load_cartpole_urdf(kShipped);
+  const CartPoleParams p = load_urdf_truth(kShipped).params;
   BulletPlant bullet(p, {}, BulletIntegrator::kRk4);
   ExactPlant exact(CartPoleParams{}, {});
   bullet.reset({0.0, 0.0, 0.3, 0.0});
@@ -98,7 +98,7 @@ TEST(UrdfTruth, EquivalentRotatedFramesAreAccepted) {
   text.replace(at, hinge_origin.size(),
                "<child link=\"pole\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 3.14159265358979323846\"/>");
   std::ofstream(path) << text;
-  const CartPoleParams p = load_cartpole_urdf(path);
+  const CartPoleParams p = load_urdf_truth(path).params;
   EXPECT_NEAR(p.pole_length, 0.5, 1e-15);
 }
 
@@ -120,19 +120,19 @@ TEST(UrdfTruth, JointWithoutParentIsReported) {
 
 TEST(UrdfTruth, MissingPrismaticJoint) {
   expect_error(variant("no_prismatic", "type=\"prismatic\"", "type=\"fixed\""),
-               "no prismatic joint");
+               "root link 'rail' must have exactly one joint, a prismatic one");
 }
 
 TEST(UrdfTruth, MissingContinuousJoint) {
   expect_error(variant("no_continuous", "type=\"continuous\"", "type=\"fixed\""),
-               "no continuous joint");
+               "cart link 'cart' must carry exactly one continuous or revolute joint (0 moving joints found)");
 }
 
-TEST(UrdfTruth, ExtraJointIsRejected) {
+TEST(UrdfTruth, ATipLinkWithoutMassIsRejected) {
   expect_error(variant("extra", "</robot>",
                        "<link name=\"tip\"/><joint name=\"tip_fix\" type=\"fixed\"><parent "
                        "link=\"pole\"/><child link=\"tip\"/></joint></robot>"),
-               "has 3 joints");
+               "tip link 'tip' has no <inertial>");
 }
 
 TEST(UrdfTruth, NegativeMassIsRejected) {
@@ -158,12 +158,12 @@ TEST(UrdfTruth, MissingInertialIsRejected) {
 TEST(UrdfTruth, NonUniformRodInertiaIsRejected) {
   // 1e-6 relative off a uniform rod: beyond the 1e-9 tolerance.
   expect_error(variant("inertia", "iyy=\"0.00208333333333333\"", "iyy=\"0.00208333541666667\""),
-               "pole inertia about the joint axis");
+               "pole link 'pole' inertia about the joint axis");
 }
 
 TEST(UrdfTruth, WrongPoleAxisBreaksTheSignConvention) {
   expect_error(variant("axis", "<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>"),
-               "continuous axis of 'pole_hinge'");
+               "axis of 'pole_hinge' is (0, 1, 0) in the world frame; the project's convention needs it along (0, -1, 0)");
 }
 
 TEST(UrdfTruth, WrongSliderAxis) {
@@ -174,7 +174,108 @@ TEST(UrdfTruth, WrongSliderAxis) {
 TEST(UrdfTruth, PoleHangingDownIsRejected) {
   expect_error(variant("hanging", "<origin xyz=\"0 0 0.25\" rpy=\"0 0 0\"/>\n      <mass value=\"0.1\"/>",
                        "<origin xyz=\"0 0 -0.25\" rpy=\"0 0 0\"/>\n      <mass value=\"0.1\"/>"),
-               "pole centre of mass offset from the pivot");
+               "centre of mass of pole link 'pole' from its joint");
+}
+
+
+const std::string kTipMass = std::string(CARTPOLE_ASSET_DIR) + "/cartpole-tipmass.urdf";
+
+TEST(UrdfTruth, TheTipMassFileGivesItsTipAndItsJointFriction) {
+  const UrdfTruth t = load_urdf_truth(kTipMass);
+  EXPECT_EQ(t.params.cart_mass, 1.0);
+  EXPECT_EQ(t.params.pole_mass, 0.1);
+  EXPECT_EQ(t.params.pole_length, 0.5);
+  EXPECT_EQ(t.tip_mass, 0.02);
+  EXPECT_EQ(t.friction.cart_viscous, 0.5);
+  EXPECT_EQ(t.cart_coulomb, 1.0);
+  EXPECT_EQ(t.friction.pivot_viscous, 0.0005);
+  EXPECT_EQ(t.pivot_coulomb, 0.002);
+  EXPECT_EQ(t.pole_segments, 1u);
+}
+
+TEST(UrdfTruth, TheShippedFileHasNoFrictionTipOrSegments) {
+  const UrdfTruth t = load_urdf_truth(kShipped);
+  EXPECT_EQ(t.tip_mass, 0.0);
+  EXPECT_EQ(t.friction.cart_viscous, 0.0);
+  EXPECT_EQ(t.cart_coulomb, 0.0);
+  EXPECT_EQ(t.pole_segments, 1u);
+}
+
+TEST(UrdfTruth, AttachmentsFixedToTheCartAddTheirMass) {
+  const UrdfTruth t = load_urdf_truth(variant(
+      "cart_attachment", "</robot>",
+      "<link name=\"motor\"><inertial><origin xyz=\"0.1 0 -0.02\"/><mass value=\"0.3\"/><inertia ixx=\"1e-4\" "
+      "ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial></link><joint name=\"motor_mount\" "
+      "type=\"fixed\"><parent link=\"cart\"/><child link=\"motor\"/><origin xyz=\"0.1 0 0\"/></joint></robot>"));
+  EXPECT_DOUBLE_EQ(t.params.cart_mass, 1.3);
+}
+
+// The shipped pole split into two rods of 0.05 kg and 0.25 m on a second
+// revolute joint at the first's end.
+std::string two_segment_urdf(const std::string& name, const std::string& second_origin) {
+  std::string text = shipped_text();
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  };
+  replace("<origin xyz=\"0 0 0.25\" rpy=\"0 0 0\"/>\n      <mass value=\"0.1\"/>",
+          "<origin xyz=\"0 0 0.125\" rpy=\"0 0 0\"/>\n      <mass value=\"0.05\"/>");
+  replace("<inertia ixx=\"0.00208333333333333\" ixy=\"0\" ixz=\"0\"\n               iyy=\"0.00208333333333333\"",
+          "<inertia ixx=\"0.000260416666666667\" ixy=\"0\" ixz=\"0\"\n               iyy=\"0.000260416666666667\"");
+  replace("</robot>",
+          "<link name=\"pole2\"><inertial><origin xyz=\"0 0 0.125\"/><mass value=\"0.05\"/><inertia "
+          "ixx=\"0.000260416666666667\" ixy=\"0\" ixz=\"0\" iyy=\"0.000260416666666667\" iyz=\"0\" izz=\"0\"/>"
+          "</inertial></link><joint name=\"bend\" type=\"revolute\"><parent link=\"pole\"/><child "
+          "link=\"pole2\"/><origin xyz=\"" + second_origin + "\"/><axis xyz=\"0 -1 0\"/><limit lower=\"-1\" "
+          "upper=\"1\" effort=\"0\" velocity=\"0\"/></joint></robot>");
+  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / ("cartpole_urdf_" + name + ".urdf");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(UrdfTruth, RevoluteJointsAlongThePoleMakeItsSegments) {
+  const UrdfTruth t = load_urdf_truth(two_segment_urdf("two_segments", "0 0 0.25"));
+  EXPECT_EQ(t.pole_segments, 2u);
+  EXPECT_DOUBLE_EQ(t.params.pole_mass, 0.1);
+  EXPECT_DOUBLE_EQ(t.params.pole_length, 0.5);
+}
+
+TEST(UrdfTruth, ASegmentJointOffTheEndOfTheRodBeforeIsRejected) {
+  expect_error(two_segment_urdf("two_segments_gap", "0 0 0.3"),
+               "joint 'bend' sits at (0, 0, 0.3) in 'pole'; a pole joint must sit at the end of the segment before");
+}
+
+TEST(UrdfTruth, APrismaticJointOnThePoleIsNotACartPole) {
+  expect_error(variant("prismatic_on_pole", "</robot>",
+                       "<link name=\"slide\"><inertial><mass value=\"0.01\"/><inertia ixx=\"0\" ixy=\"0\" "
+                       "ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link><joint name=\"slider2\" "
+                       "type=\"prismatic\"><parent link=\"pole\"/><child link=\"slide\"/><axis xyz=\"0 0 1\"/>"
+                       "<limit lower=\"0\" upper=\"1\" effort=\"0\" velocity=\"0\"/></joint></robot>"),
+               "joint 'slider2' on the pole is not revolute; expected a cart-pole chain");
+}
+
+TEST(UrdfTruth, ATipOffThePoleTipOrWithInertiaIsRejected) {
+  const std::string tip = "<link name=\"tip\"><inertial><mass value=\"0.02\"/><inertia ixx=\"INERTIA\" ixy=\"0\" "
+                          "ixz=\"0\" iyy=\"INERTIA\" iyz=\"0\" izz=\"0\"/></inertial></link><joint name=\"tip_fix\" "
+                          "type=\"fixed\"><parent link=\"pole\"/><child link=\"tip\"/><origin xyz=\"0 0 AT\"/>"
+                          "</joint></robot>";
+  const auto with = [&tip](const std::string& inertia, const std::string& at) {
+    std::string t = tip;
+    for (std::size_t p; (p = t.find("INERTIA")) != std::string::npos;) t.replace(p, 7, inertia);
+    t.replace(t.find("AT"), 2, at);
+    return t;
+  };
+  expect_error(variant("tip_midway", "</robot>", with("0", "0.3")),
+               "tip 'tip' has its centre of mass at (0, 0, 0.3) m from the last joint; the truth models a point mass "
+               "at the pole's tip (0, 0, 0.5)");
+  expect_error(variant("tip_inertia", "</robot>", with("1e-5", "0.5")), "tip 'tip' has an inertia of its own");
+}
+
+TEST(UrdfTruth, NegativeJointFrictionIsRejected) {
+  expect_error(variant("negative_damping", "<axis xyz=\"0 -1 0\"/>",
+                       "<axis xyz=\"0 -1 0\"/><dynamics damping=\"-0.1\" friction=\"0\"/>"),
+               "joint 'pole_hinge' <dynamics damping=\"-0.1\" friction=\"0\">; allowed: finite and >= 0");
 }
 
 }  // namespace

@@ -15,10 +15,21 @@ namespace {
 
 // load_cartpole_urdf swaps urdfdom's process-wide log handler while it
 // parses; parallel sweeps resolve truths concurrently, so parses take turns.
-CartPoleParams load_urdf_serialized(const std::string& path) {
+UrdfTruth load_urdf_serialized(const std::string& path) {
   static std::mutex urdf_parse;
   const std::lock_guard<std::mutex> lock(urdf_parse);
-  return load_cartpole_urdf(path);
+  return load_urdf_truth(path);
+}
+
+void fill(double& value, double from_urdf) {
+  if (std::isnan(value)) value = from_urdf;
+}
+
+bool has_unset(const TruthSpec& t) {
+  return std::isnan(t.params.cart_mass) || std::isnan(t.params.pole_mass) || std::isnan(t.params.pole_length) ||
+         std::isnan(t.friction.cart_viscous) || std::isnan(t.friction.pivot_viscous) ||
+         std::isnan(t.engine.cart_coulomb) || std::isnan(t.engine.pivot_coulomb) || std::isnan(t.engine.tip_mass) ||
+         !t.urdf.empty();
 }
 
 // The flexible pole's keys, once the body is known: at least one segment,
@@ -47,18 +58,24 @@ void check_flexible_pole(const Scenario& scenario) {
 }  // namespace
 
 void resolve_truth(Scenario& scenario) {
-  const EngineTruth& e = scenario.truth.engine;
+  TruthSpec& t = scenario.truth;
+  if (has_unset(t)) {
+    if (t.urdf.empty()) t.urdf = CARTPOLE_ASSET_DIR "/cartpole.urdf";
+    const UrdfTruth urdf = load_urdf_serialized(t.urdf);
+    fill(t.params.cart_mass, urdf.params.cart_mass);
+    fill(t.params.pole_mass, urdf.params.pole_mass);
+    fill(t.params.pole_length, urdf.params.pole_length);
+    fill(t.friction.cart_viscous, urdf.friction.cart_viscous);
+    fill(t.friction.pivot_viscous, urdf.friction.pivot_viscous);
+    fill(t.engine.cart_coulomb, urdf.cart_coulomb);
+    fill(t.engine.pivot_coulomb, urdf.pivot_coulomb);
+    fill(t.engine.tip_mass, urdf.tip_mass);
+    if (t.engine.pole_segments == 1) t.engine.pole_segments = urdf.pole_segments;
+  }
+  const EngineTruth& e = t.engine;
   if (e.cart_static > 0.0 && e.cart_static < e.cart_coulomb) {
     throw InputError("truth.cart_static = " + format_toml_float(e.cart_static) +
                      " N must be 0 or >= truth.cart_coulomb = " + format_toml_float(e.cart_coulomb) + " N");
-  }
-  CartPoleParams& p = scenario.truth.params;
-  if (std::isnan(p.cart_mass) || std::isnan(p.pole_mass) || std::isnan(p.pole_length)) {
-    if (scenario.truth.urdf.empty()) scenario.truth.urdf = CARTPOLE_ASSET_DIR "/cartpole.urdf";
-    const CartPoleParams urdf = load_urdf_serialized(scenario.truth.urdf);
-    if (std::isnan(p.cart_mass)) p.cart_mass = urdf.cart_mass;
-    if (std::isnan(p.pole_mass)) p.pole_mass = urdf.pole_mass;
-    if (std::isnan(p.pole_length)) p.pole_length = urdf.pole_length;
   }
   check_flexible_pole(scenario);
 }

@@ -2,12 +2,14 @@
 
 #include "cartpole/base/atomic_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -30,7 +32,7 @@ constexpr double kDirectionTolerance = 1e-9;
 std::string fmt(double v) {
   std::ostringstream out;
   out.precision(12);
-  out << v;
+  out << v + 0.0;  // no "-0"
   return out.str();
 }
 
@@ -97,22 +99,6 @@ Eigen::Quaterniond to_eigen(const urdf::Rotation& r) {
   return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized();
 }
 
-// The one joint of `type`; fails when there is none or more than one.
-const urdf::Joint& single_joint(const urdf::ModelInterface& model, int type,
-                                const std::string& type_name, const std::string& path) {
-  const urdf::Joint* found = nullptr;
-  for (const auto& [name, joint] : model.joints_) {
-    if (joint->type != type) continue;
-    if (found != nullptr) {
-      fail(path, "more than one " + type_name + " joint ('" + found->name + "', '" + name +
-                     "'); expected exactly one");
-    }
-    found = joint.get();
-  }
-  if (found == nullptr) fail(path, "no " + type_name + " joint");
-  return *found;
-}
-
 const urdf::Inertial& inertial_of(const urdf::ModelInterface& model, const std::string& link_name,
                                   const std::string& role, const std::string& path) {
   const urdf::LinkConstSharedPtr link = model.getLink(link_name);
@@ -150,67 +136,196 @@ double inertia_about(const urdf::Inertial& in, const Eigen::Vector3d& axis) {
   return axis.dot(r * tensor * r.transpose() * axis);
 }
 
-// The pole must be a uniform rod: inertia about the joint axis through the
-// centre of mass m (2l)^2 / 12.
-void check_uniform_rod(const urdf::Inertial& pole, const Eigen::Vector3d& axis_in_link,
-                       double pole_length, const std::string& path) {
-  const double actual = inertia_about(pole, axis_in_link);
-  const double rod = pole.mass * pole_length * pole_length / 12.0;
-  const double rel = std::abs(actual - rod) / rod;
+// A pole segment must be a uniform rod: inertia about the joint axis through
+// its centre of mass m a^2 / 12.
+void check_uniform_rod(const urdf::Inertial& rod, const Eigen::Vector3d& axis_in_link, double length,
+                       const std::string& name, const std::string& path) {
+  const double actual = inertia_about(rod, axis_in_link);
+  const double expected = rod.mass * length * length / 12.0;
+  const double rel = std::abs(actual - expected) / expected;
   if (!(rel <= kRodInertiaRelTolerance)) {
-    fail(path, "pole inertia about the joint axis is " + fmt(actual) +
-                   " kg m^2, a uniform rod of mass " + fmt(pole.mass) + " kg and length " +
-                   fmt(pole_length) + " m needs m (2l)^2/12 = " + fmt(rod) +
-                   " kg m^2 (relative difference " + fmt(rel) + ", allowed 1e-9)");
+    fail(path, "pole link '" + name + "' inertia about the joint axis is " + fmt(actual) +
+                   " kg m^2, a uniform rod of mass " + fmt(rod.mass) + " kg and length " + fmt(length) +
+                   " m needs m L^2/12 = " + fmt(expected) + " kg m^2 (relative difference " + fmt(rel) +
+                   ", allowed 1e-9)");
   }
 }
 
-CartPoleParams extract(const urdf::ModelInterface& model, const std::string& path) {
-  if (model.joints_.size() != 2) {
-    fail(path, "has " + std::to_string(model.joints_.size()) +
-                   " joints; expected exactly two (prismatic cart, continuous pole)");
-  }
-  const urdf::Joint& slider = single_joint(model, urdf::Joint::PRISMATIC, "prismatic", path);
-  const urdf::Joint& hinge = single_joint(model, urdf::Joint::CONTINUOUS, "continuous", path);
-  if (slider.parent_link_name != model.getRoot()->name) {
-    fail(path, "prismatic joint '" + slider.name + "' must hang from the root link '" +
-                   model.getRoot()->name + "', not '" + slider.parent_link_name + "'");
-  }
-  if (hinge.parent_link_name != slider.child_link_name) {
-    fail(path, "continuous joint '" + hinge.name + "' must hang from the cart link '" +
-                   slider.child_link_name + "', not '" + hinge.parent_link_name + "'");
-  }
+// The joints hanging from `link`, split into fixed ones and the rest.
+struct ChildJoints {
+  std::vector<const urdf::Joint*> fixed;
+  std::vector<const urdf::Joint*> moving;
+};
 
-  // Orientations at q = 0 with the root frame as the world frame.
+ChildJoints child_joints(const urdf::ModelInterface& model, const std::string& link_name) {
+  ChildJoints children;
+  const urdf::LinkConstSharedPtr link = model.getLink(link_name);
+  for (const auto& joint : link->child_joints) {
+    (joint->type == urdf::Joint::FIXED ? children.fixed : children.moving).push_back(joint.get());
+  }
+  return children;
+}
+
+std::string expected_chain() {
+  return "expected a cart-pole chain: root -prismatic-> cart -continuous or revolute-> pole segment "
+         "[-revolute-> segment ...], with fixed joints only for attachments (merged into the cart, "
+         "or point masses at the pole's tip)";
+}
+
+// Mass of `link_name` and everything fixed below it; the cart only
+// translates, so its attachments add mass and nothing else [kg].
+double fixed_subtree_mass(const urdf::ModelInterface& model, const std::string& link_name, const std::string& path) {
+  const ChildJoints children = child_joints(model, link_name);
+  if (!children.moving.empty()) {
+    fail(path, "joint '" + children.moving.front()->name + "' moves a link fixed to the cart; " + expected_chain());
+  }
+  const urdf::LinkConstSharedPtr link = model.getLink(link_name);
+  double mass = link->inertial ? checked_mass(*link->inertial, "cart attachment '" + link_name + "'", path) : 0.0;
+  for (const urdf::Joint* j : children.fixed) mass += fixed_subtree_mass(model, j->child_link_name, path);
+  return mass;
+}
+
+// A fixed attachment of the last pole segment: a point mass (no inertia of
+// its own) on the pole's axis at its tip, `tip` from the segment's joint, in
+// the segment's frame. Returns its mass [kg].
+double tip_point_mass(const urdf::ModelInterface& model, const urdf::Joint& joint, double tip,
+                      const std::string& path) {
+  const std::string& name = joint.child_link_name;
+  const ChildJoints children = child_joints(model, name);
+  if (!children.moving.empty() || !children.fixed.empty()) {
+    fail(path, "link '" + name + "' fixed to the pole has links of its own; " + expected_chain());
+  }
+  const urdf::Inertial& in = inertial_of(model, name, "tip", path);
+  const double mass = checked_mass(in, "tip '" + name + "'", path);
+  const Eigen::Vector3d at = to_eigen(joint.parent_to_joint_origin_transform.position) +
+                             to_eigen(joint.parent_to_joint_origin_transform.rotation) * to_eigen(in.origin.position);
+  if ((at - Eigen::Vector3d(0, 0, tip)).norm() > kDirectionTolerance * std::max(1.0, tip)) {
+    fail(path, "tip '" + name + "' has its centre of mass at (" + fmt(at.x()) + ", " + fmt(at.y()) + ", " +
+                   fmt(at.z()) + ") m from the last joint; the truth models a point mass at the pole's tip (0, 0, " +
+                   fmt(tip) + ")");
+  }
+  const double own = std::max({std::abs(in.ixx), std::abs(in.iyy), std::abs(in.izz), std::abs(in.ixy),
+                               std::abs(in.ixz), std::abs(in.iyz)});
+  if (own > kRodInertiaRelTolerance * mass * tip * tip) {
+    fail(path, "tip '" + name + "' has an inertia of its own (" + fmt(own) +
+                   " kg m^2); the truth models a point mass at the pole's tip: give it zero inertia");
+  }
+  return mass;
+}
+
+// No <dynamics> on a bending joint: its spring-damper comes from
+// truth.pole_bending_hz and truth.pole_damping_ratio.
+void check_no_dynamics(const urdf::Joint& joint, const std::string& path) {
+  if (joint.dynamics && (joint.dynamics->damping != 0.0 || joint.dynamics->friction != 0.0)) {
+    fail(path, "joint '" + joint.name + "' between pole segments has <dynamics>; its spring-damper comes from "
+                   "truth.pole_bending_hz and truth.pole_damping_ratio");
+  }
+}
+
+void read_dynamics(const urdf::Joint& joint, double& viscous, double& coulomb, const std::string& path) {
+  if (!joint.dynamics) return;
+  viscous = joint.dynamics->damping;
+  coulomb = joint.dynamics->friction;
+  if (!std::isfinite(viscous) || viscous < 0.0 || !std::isfinite(coulomb) || coulomb < 0.0) {
+    fail(path, "joint '" + joint.name + "' <dynamics damping=\"" + fmt(viscous) + "\" friction=\"" + fmt(coulomb) +
+                   "\">; allowed: finite and >= 0");
+  }
+}
+
+UrdfTruth extract(const urdf::ModelInterface& model, const std::string& path) {
+  UrdfTruth truth;
+  // root -prismatic-> cart
+  const ChildJoints from_root = child_joints(model, model.getRoot()->name);
+  if (from_root.moving.size() != 1 || !from_root.fixed.empty() ||
+      from_root.moving.front()->type != urdf::Joint::PRISMATIC) {
+    fail(path, "root link '" + model.getRoot()->name + "' must have exactly one joint, a prismatic one (no " +
+                   (from_root.moving.empty() && from_root.fixed.empty() ? "joint" : "other joint") +
+                   " allowed); " + expected_chain());
+  }
+  const urdf::Joint& slider = *from_root.moving.front();
   const Eigen::Quaterniond cart_rot = to_eigen(slider.parent_to_joint_origin_transform.rotation);
-  const Eigen::Quaterniond pole_rot =
-      cart_rot * to_eigen(hinge.parent_to_joint_origin_transform.rotation);
   check_direction(cart_rot * to_eigen(slider.axis), Eigen::Vector3d::UnitX(),
                   "prismatic axis of '" + slider.name + "'", path);
-  const Eigen::Vector3d hinge_axis = to_eigen(hinge.axis).normalized();
-  check_direction(pole_rot * hinge_axis, -Eigen::Vector3d::UnitY(),
-                  "continuous axis of '" + hinge.name + "'", path);
+  read_dynamics(slider, truth.friction.cart_viscous, truth.cart_coulomb, path);
+  truth.params.cart_mass = checked_mass(inertial_of(model, slider.child_link_name, "cart", path), "cart", path);
 
-  const urdf::Inertial& cart = inertial_of(model, slider.child_link_name, "cart", path);
-  const urdf::Inertial& pole = inertial_of(model, hinge.child_link_name, "pole", path);
-  CartPoleParams params;
-  params.cart_mass = checked_mass(cart, "cart", path);
-  params.pole_mass = checked_mass(pole, "pole", path);
+  // cart -continuous|revolute-> pole; fixed attachments merged into the cart.
+  const ChildJoints from_cart = child_joints(model, slider.child_link_name);
+  for (const urdf::Joint* j : from_cart.fixed) truth.params.cart_mass += fixed_subtree_mass(model, j->child_link_name, path);
+  if (from_cart.moving.size() != 1 || (from_cart.moving.front()->type != urdf::Joint::CONTINUOUS &&
+                                       from_cart.moving.front()->type != urdf::Joint::REVOLUTE)) {
+    fail(path, "cart link '" + slider.child_link_name + "' must carry exactly one continuous or revolute joint (" +
+                   std::to_string(from_cart.moving.size()) + " moving joints found); " + expected_chain());
+  }
+  const urdf::Joint& pivot = *from_cart.moving.front();
+  read_dynamics(pivot, truth.friction.pivot_viscous, truth.pivot_coulomb, path);
 
-  // The pole link frame is the pivot; its centre of mass must sit above it.
-  const Eigen::Vector3d com = to_eigen(pole.origin.position);
-  check_direction(pole_rot * com, Eigen::Vector3d::UnitZ(),
-                  "pole centre of mass offset from the pivot", path);
-  params.pole_length = 2.0 * com.norm();
-  check_uniform_rod(pole, hinge_axis, params.pole_length, path);
-  return params;
+  // The pole: uniform rods of one length and mass on revolute joints along
+  // its axis, each joint at the end of the rod before.
+  Eigen::Quaterniond pole_rot = cart_rot * to_eigen(pivot.parent_to_joint_origin_transform.rotation);
+  const urdf::Joint* joint = &pivot;
+  double segment_length = 0.0, segment_mass = 0.0;
+  std::uint64_t segments = 0;
+  while (true) {
+    const std::string& name = joint->child_link_name;
+    const Eigen::Vector3d axis = to_eigen(joint->axis).normalized();
+    check_direction(pole_rot * axis, -Eigen::Vector3d::UnitY(), "axis of '" + joint->name + "'", path);
+    const urdf::Inertial& rod = inertial_of(model, name, "pole", path);
+    const double mass = checked_mass(rod, "pole", path);
+    const Eigen::Vector3d com = to_eigen(rod.origin.position);
+    check_direction(pole_rot * com, Eigen::Vector3d::UnitZ(),
+                    "centre of mass of pole link '" + name + "' from its joint", path);
+    const double length = 2.0 * com.norm();
+    check_uniform_rod(rod, axis, length, name, path);
+    if (segments > 0 && (std::abs(length - segment_length) > kDirectionTolerance * segment_length ||
+                         std::abs(mass - segment_mass) > kDirectionTolerance * segment_mass)) {
+      fail(path, "pole link '" + name + "' is " + fmt(length) + " m and " + fmt(mass) +
+                     " kg; every pole segment must be alike (the first is " + fmt(segment_length) + " m and " +
+                     fmt(segment_mass) + " kg)");
+    }
+    segment_length = length;
+    segment_mass = mass;
+    ++segments;
+    const ChildJoints children = child_joints(model, name);
+    if (children.moving.size() > 1) {
+      fail(path, "pole link '" + name + "' carries " + std::to_string(children.moving.size()) +
+                     " moving joints; " + expected_chain());
+    }
+    if (children.moving.empty()) {
+      for (const urdf::Joint* tip : children.fixed) {
+        truth.tip_mass += tip_point_mass(model, *tip, length, path);
+      }
+      break;
+    }
+    if (!children.fixed.empty()) {
+      fail(path, "link '" + children.fixed.front()->child_link_name + "' is fixed to pole segment '" + name +
+                     "', which is not the last; " + expected_chain());
+    }
+    const urdf::Joint& next = *children.moving.front();
+    if (next.type != urdf::Joint::REVOLUTE && next.type != urdf::Joint::CONTINUOUS) {
+      fail(path, "joint '" + next.name + "' on the pole is not revolute; " + expected_chain());
+    }
+    const Eigen::Vector3d at = to_eigen(next.parent_to_joint_origin_transform.position);
+    if ((at - Eigen::Vector3d(0, 0, length)).norm() > kDirectionTolerance * std::max(1.0, length)) {
+      fail(path, "joint '" + next.name + "' sits at (" + fmt(at.x()) + ", " + fmt(at.y()) + ", " + fmt(at.z()) +
+                     ") in '" + name + "'; a pole joint must sit at the end of the segment before (0, 0, " +
+                     fmt(length) + ")");
+    }
+    check_no_dynamics(next, path);
+    pole_rot = pole_rot * to_eigen(next.parent_to_joint_origin_transform.rotation);
+    joint = &next;
+  }
+  truth.pole_segments = segments;
+  truth.params.pole_mass = segment_mass * static_cast<double>(segments);
+  truth.params.pole_length = segment_length * static_cast<double>(segments);
+  return truth;
 }
 
 }  // namespace
 
-CartPoleParams load_cartpole_urdf(const std::string& path) { return parse_cartpole_urdf(read_text(path), path); }
+UrdfTruth load_urdf_truth(const std::string& path) { return parse_urdf_truth(read_text(path), path); }
 
-CartPoleParams parse_cartpole_urdf(const std::string& xml, const std::string& origin) {
+UrdfTruth parse_urdf_truth(const std::string& xml, const std::string& origin) {
   prescan_urdf_joints(xml, origin);
   const urdf::ModelInterfaceSharedPtr model = parse(origin, xml);
   return extract(*model, origin);

@@ -5,6 +5,7 @@ namespace cartpole {
 namespace {
 
 constexpr Range kPositiveOrUrdf{0.0, kInfinity, true, true, true};
+constexpr Range kNonNegativeOrUrdf{0.0, kInfinity, false, true, true};
 // More segments than this resolve nothing a controller could feel and cost
 // a step each.
 constexpr std::uint64_t kMaxPoleSegments = 32;
@@ -60,14 +61,20 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
 
   v.text("truth.urdf", s.truth.urdf);
   visit_body(v, "truth", s.truth.params, kPositiveOrUrdf);
-  v.real("truth.cart_viscous", s.truth.friction.cart_viscous, kNonNegative, "N s/m");
-  v.real("truth.pivot_viscous", s.truth.friction.pivot_viscous, kNonNegative, "N m s/rad");
+  v.real("truth.cart_viscous", s.truth.friction.cart_viscous, kNonNegativeOrUrdf,
+         "N s/m, nan = the URDF slider's <dynamics damping>");
+  v.real("truth.pivot_viscous", s.truth.friction.pivot_viscous, kNonNegativeOrUrdf,
+         "N m s/rad, nan = the URDF pivot's <dynamics damping>");
   // Engine-only truth (docs/truth.md); 0 = off, the exact plant ignores it.
-  v.real("truth.cart_coulomb", s.truth.engine.cart_coulomb, kNonNegative, "N, dry friction, bullet only");
+  v.real("truth.cart_coulomb", s.truth.engine.cart_coulomb, kNonNegativeOrUrdf,
+         "N, dry friction, nan = the URDF slider's <dynamics friction>, bullet only");
   v.real("truth.cart_static", s.truth.engine.cart_static, kNonNegative,
          "N, stiction >= cart_coulomb, 0 = cart_coulomb, bullet only");
-  v.real("truth.pivot_coulomb", s.truth.engine.pivot_coulomb, kNonNegative, "N m, dry friction, bullet only");
-  v.real("truth.tip_mass", s.truth.engine.tip_mass, kNonNegative, "kg, point mass at the pole tip, bullet only");
+  v.real("truth.pivot_coulomb", s.truth.engine.pivot_coulomb, kNonNegativeOrUrdf,
+         "N m, dry friction, nan = the URDF pivot's <dynamics friction>, bullet only");
+  v.real("truth.tip_mass", s.truth.engine.tip_mass, kNonNegativeOrUrdf,
+         "kg, point mass at the pole tip, nan = the URDF's tip links, bullet and exact");
+  // 1 (the default) lets a segmented URDF decide; any other value overrides it.
   v.integer("truth.pole_segments", s.truth.engine.pole_segments, kMaxPoleSegments);
   v.real("truth.pole_bending_hz", s.truth.engine.pole_bending_hz, kNonNegative,
          "Hz, first bending mode (pivot clamped), needed when pole_segments > 1, bullet only");

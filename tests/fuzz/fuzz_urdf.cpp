@@ -8,7 +8,7 @@ namespace cartpole::fuzz {
 
 int urdf(const std::uint8_t* data, std::size_t size) {
   try {
-    (void)parse_cartpole_urdf(std::string(reinterpret_cast<const char*>(data), size), "fuzz.urdf");
+    (void)parse_urdf_truth(std::string(reinterpret_cast<const char*>(data), size), "fuzz.urdf");
   } catch (const InputError&) {
   }
   return 0;

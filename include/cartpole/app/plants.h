@@ -9,8 +9,10 @@
 
 namespace cartpole {
 
-// Fills truth.cart_mass, truth.pole_mass and truth.pole_length that are NaN
-// from the URDF (truth.urdf, or the shipped assets/cartpole.urdf).
+// Fills every truth value that is NaN (the body, the viscous and Coulomb
+// friction, the tip mass) and truth.pole_segments left at 1 from the URDF
+// (truth.urdf, or the shipped assets/cartpole.urdf), then checks the
+// cross-key bounds (stiction, the flexible pole's frequency against sim.dt).
 void resolve_truth(Scenario& scenario);
 // `scenario` must be resolved.
 [[nodiscard]] std::unique_ptr<Plant> make_plant(const Scenario& scenario);

@@ -41,13 +41,16 @@ struct EngineTruth {
   [[nodiscard]] double cart_stiction() const { return cart_static > 0.0 ? cart_static : cart_coulomb; }
 };
 
+// NaN values are taken from the URDF when the truth is resolved
+// (app/plants.h): the body, the joints' <dynamics> and the tip's point
+// masses; a truth.* key that is set overrides the file.
 struct TruthSpec {
   static constexpr double kFromUrdf = std::numeric_limits<double>::quiet_NaN();
   std::string urdf;  // path; empty = the shipped assets/cartpole.urdf
-  // cart_mass, pole_mass, pole_length: NaN until resolved from the URDF.
   CartPoleParams params{kFromUrdf, kFromUrdf, kFromUrdf, 9.81};
-  Friction friction;
-  EngineTruth engine;
+  Friction friction{kFromUrdf, kFromUrdf};
+  // cart_coulomb, cart_static, pivot_coulomb, tip_mass.
+  EngineTruth engine{kFromUrdf, 0.0, kFromUrdf, kFromUrdf};
 };
 
 }  // namespace cartpole
