@@ -30,6 +30,17 @@ void expect_error(const testing::CliResult& r, const std::string& needle) {
   EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
 }
 
+TEST(CliInputs, AStepBulletCannotTakeIsExitTwoNamingTheBoundAndWritesNothing) {
+  // The schema allows any sim.dt in (0, 0.1]; Bullet takes no step below
+  // DBL_EPSILON (tests/test_bullet_plant.cpp pins that down), so the plant
+  // refuses it at the first step, before a row is published.
+  const std::string out = fresh_dir("tiny_dt") + "/run";
+  expect_error(run_cli({"run", kPaper, "--set", "sim.dt=1e-17", "--set", "sim.control_period=1e-17", "--set",
+                        "sim.duration=1e-15", "--out", out}),
+               "bullet plant: BulletPlant::step: dt = 1e-17 s; allowed: finite and > 2.2e-16 s");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(CliInputs, AFifoAsScenarioIsRefusedWithoutBlocking) {
   const std::string fifo = fresh_dir("fifo") + ".toml";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
