@@ -10,6 +10,7 @@ add_library(cartpole_analysis STATIC
   src/analysis/parallel.cpp
   src/analysis/sweep.cpp
   src/analysis/sweep_io.cpp
+  src/analysis/audit.cpp
   src/analysis/sweep_journal.cpp
   src/analysis/plot.cpp
   src/analysis/compare_set.cpp
@@ -45,6 +46,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_report_sweep_plots.cpp
     tests/test_report_plot_cli.cpp
     tests/test_report_progress.cpp
+    tests/test_report_audit.cpp
   )
   target_link_libraries(test_analysis PRIVATE cartpole_analysis GTest::gtest_main)
   if(STB_FOUND)

@@ -20,6 +20,7 @@ add_executable(cartpole
   src/cli/render_after_run.cpp
   src/cli/stop_signal.cpp
   src/cli/replay_command.cpp
+  src/cli/audit_command.cpp
 )
 target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_render_cli CLI11::CLI11)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

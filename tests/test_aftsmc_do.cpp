@@ -155,5 +155,35 @@ TEST(AftsmcDo, ControllerTelemetrySolvesTheSigmaRelation) {
               1e-12);
 }
 
+TEST(AftsmcDo, TheLowPassSigmaEstimatorFiltersTheMeasuredSurfaceRate) {
+  // sigma_estimator = lowpass: sigma = s_dot_hat + k1 sig^g1(s) + k2 sig^g2(s)
+  // with s_dot_hat = 0 at the first sample, then
+  // s_dot_hat += T/(sigma_tau + T) ((s_k - s_{k-1})/T - s_dot_hat).
+  AftsmcDoParams p;
+  p.sigma_estimator = SigmaEstimator::kLowPass;
+  p.sigma_tau = 0.004;
+  const NominalModel model(NominalKind::kPaper, CartPoleParams{});
+  AftsmcDoController controller(p, model);
+  const double period = 1e-3;
+  const ReferenceSample ref{0.0, 0.0, 0.0};
+  const Observation first{0.0, 0.0, 0.0, 0.3, -0.2};
+  const Observation second{period, 0.0, 0.0, 0.29, -0.25};
+  controller.reset(first, ref);
+  std::array<double, 4> tel{};
+  (void)controller.update(first, ref, period);
+  controller.telemetry(tel);
+  const double s1 = aftsmc_surface(p, {0.3, -0.2});
+  EXPECT_NEAR(tel[1], aftsmc_reaching_terms(p, s1), 1e-12);
+  (void)controller.update(second, ref, period);
+  controller.telemetry(tel);
+  const double s2 = aftsmc_surface(p, {0.29, -0.25});
+  const double s_dot_hat = period / (p.sigma_tau + period) * ((s2 - s1) / period);
+  EXPECT_NEAR(tel[1], s_dot_hat + aftsmc_reaching_terms(p, s2), 1e-9);
+  controller.reset(first, ref);  // forgets the filter
+  (void)controller.update(first, ref, period);
+  controller.telemetry(tel);
+  EXPECT_NEAR(tel[1], aftsmc_reaching_terms(p, s1), 1e-12);
+}
+
 }  // namespace
 }  // namespace cartpole

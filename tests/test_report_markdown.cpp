@@ -8,6 +8,7 @@
 #include "cartpole/analysis/fixed_time_study.h"
 #include "cartpole/analysis/markdown.h"
 #include "cartpole/analysis/progress.h"
+#include "cartpole/app/validate.h"
 #include "cartpole/base/atomic_file.h"
 #include "cli_runner.h"
 #include "report_fixture.h"
@@ -31,6 +32,12 @@ std::size_t table_count(const std::string& md) {
     ++at;
   }
   return n;
+}
+
+TEST(ReportMarkdown, EveryTableOfTheValidateReportIsWellFormed) {
+  const std::string md = validate_bullet(CartPoleParams{}, 1e-3, 1.0).table();
+  EXPECT_EQ(table_count(md), 1u);
+  EXPECT_EQ(problems_of(md), "") << md;
 }
 
 TEST(ReportMarkdown, CellsEscapePipes) {

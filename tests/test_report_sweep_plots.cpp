@@ -1,5 +1,6 @@
 // A 1-D sweep plots each chosen metric against its parameter: median, the
 // p5-p95 band, per controller, with stopped and unsettled rows marked.
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -47,6 +48,54 @@ TEST(ReportSweepPlots, OneAxisGivesAMetricAgainstTheParameter) {
   EXPECT_GT(info.ink, 0.01);
   EXPECT_GT(info.colours, 4u);
 #endif
+}
+
+// A grid over initial.theta with Monte Carlo pole masses; returns the folder.
+std::string grid_with_samples(const std::string& name, const std::string& points, const std::string& samples) {
+  const std::string out = fresh_dir(name);
+  EXPECT_EQ(run_cli({"sweep", cartpole::testing::kPaperScenario, "--controllers", "aftsmc-do", "--plant", "paper",
+                     "--set", "sim.duration=1", "--grid", "initial.theta=0.1:0.3:" + points, "--random",
+                     "truth.pole_mass=uniform(0.09,0.11)", "--samples", samples, "--metric", "iae", "--out", out})
+                .exit_code,
+            0);
+  return out;
+}
+
+TEST(ReportSweepPlots, FewGridCellsGetAMonteCarloDistributionEachManyArePooled) {
+  const std::string few = grid_with_samples("mc_cells_few", "2", "4");
+  const std::string cells = read_file(few + "/plots/mc_cells_iae_aftsmc-do.gp");
+  EXPECT_TRUE(has(cells, "4 Monte Carlo samples per grid cell")) << cells;
+  EXPECT_TRUE(has(cells, "initial.theta = 0.1")) << cells;
+  EXPECT_TRUE(has(cells, "initial.theta = 0.3")) << cells;
+  EXPECT_EQ(cartpole::testing::line_count(read_file(few + "/plots/mc_cells_iae_aftsmc-do_0.csv")), 5);
+  EXPECT_TRUE(has(read_file(few + "/plots/cdf_iae.gp"), "(pooled over 2 grid cells)"));
+
+  const std::string many = grid_with_samples("mc_cells_many", "7", "2");
+  EXPECT_FALSE(fs::exists(many + "/plots/mc_cells_iae_aftsmc-do.gp"));
+  EXPECT_TRUE(has(read_file(many + "/plots/cdf_iae.gp"),
+                  "(pooled over 7 grid cells; too many for one distribution each)"));
+}
+
+TEST(ReportSweepPlots, HeatMapLabelsAreSizedToTheirCellsAndDroppedWhenTheyDoNotFit) {
+  const auto heatmap = [](const std::string& name, const std::string& nx, const std::string& ny) {
+    const std::string out = fresh_dir(name);
+    EXPECT_EQ(run_cli({"sweep", cartpole::testing::kPaperScenario, "--controllers", "aftsmc-do", "--plant", "paper",
+                       "--set", "sim.duration=0.5", "--grid", "initial.theta=0.1:0.3:" + nx, "--grid",
+                       "truth.pole_mass=0.09:0.11:" + ny, "--out", out})
+                  .exit_code,
+              0);
+    return read_file(out + "/plots/heatmap_settling_time_aftsmc-do.gp");
+  };
+  const std::string small = heatmap("heat_small", "3", "3");
+  EXPECT_TRUE(has(small, "labels font ',14' tc rgb '#202020'")) << small;  // large cells: the largest font
+  EXPECT_TRUE(has(small, "labels font ',14' tc rgb '#ffffff'")) << small;  // and white on the dark ones
+  const std::string dense = heatmap("heat_dense", "30", "4");
+  EXPECT_FALSE(has(dense, "with labels")) << dense;  // 30 columns: a label would not fit
+  // At most 8 tics per axis: 30 grid values give every 4th.
+  const std::size_t at = dense.find("set xtics (");
+  ASSERT_NE(at, std::string::npos);
+  const std::string tics = dense.substr(at, dense.find(')', at) - at);
+  EXPECT_EQ(std::count(tics.begin(), tics.end(), ','), 7) << tics;
 }
 
 TEST(ReportSweepPlots, AnUnknownMetricInTheListIsRefused) {

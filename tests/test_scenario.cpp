@@ -59,7 +59,7 @@ TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
   EXPECT_EQ(error_of("[controller.aftsmc-do]\ngama1 = 0.5\n"),
             "bad.toml: unknown key 'controller.aftsmc-do.gama1'; keys of [controller.aftsmc-do] are "
             "alpha1, alpha2, p, q, k1, k2, gamma1, gamma2, tau, delta, rho_max, chi, rho_hat0, "
-            "b_floor, law");
+            "b_floor, law, sigma_estimator, sigma_tau");
   EXPECT_EQ(error_of("[controller.aftsmc-do]\ngamma1 = 1.0\n"),
             "bad.toml: controller.aftsmc-do.gamma1 = 1.0: must be a finite number in (0, 1)");
   EXPECT_EQ(error_of("[sim]\nduration = \"long\"\n"),

@@ -213,15 +213,6 @@ std::optional<double> disturbance_rms(const CompareRunEntry& run, Column column)
   return n > 0 ? std::optional<double>(std::sqrt(sum / static_cast<double>(n))) : std::nullopt;
 }
 
-std::optional<double> estimation_floor(const toml::table* scenario) {
-  if (scenario == nullptr) return std::nullopt;
-  const auto kind = scenario->at_path("disturbance.kind").value<std::string>();
-  auto scale = scenario->at_path("disturbance.paper.rand_scale").value<double>();  // [disturbance.paper]
-  if (!scale) scale = scenario->at_path("disturbance.rand_scale").value<double>();  // before the registries
-  if (!kind || *kind != "paper" || !scale) return std::nullopt;
-  return std::abs(*scale) / std::sqrt(12.0);
-}
-
 void write_claims(std::ostringstream& md, const CompareSet& set, const toml::table* scenario) {
   md << "## The paper's claims\n\n"
         "AFTSMC-DO against AFOTVSMC on each plant (paper_claims.h): a claim is reproduced when AFTSMC-DO is "

@@ -30,8 +30,15 @@ std::string show(std::optional<double> v, const std::string& status, const char*
   return text;
 }
 
+// (b - a) / max(|a|, |b|), with a value of +inf losing to any finite one.
+double relative_advantage(double a, double b) {
+  if (std::isinf(a) || std::isinf(b)) return std::isinf(a) && std::isinf(b) ? 0.0 : std::isinf(a) ? -1.0 : 1.0;
+  const double scale = std::max(std::abs(a), std::abs(b));
+  return scale > 0.0 ? (b - a) / scale : 0.0;
+}
+
 ClaimVerdict lower(const ClaimInput& in, const char* claim, const char* measure, const char* key, const char* unit) {
-  ClaimVerdict v{claim, measure, std::nullopt, ""};
+  ClaimVerdict v{claim, measure, std::nullopt, "", false, std::nullopt};
   const auto a = value(in.proposed, in.proposed_status, key);
   const auto b = value(in.baseline, in.baseline_status, key);
   v.evidence = std::string(measure) + ": AFTSMC-DO " + show(a, in.proposed_status, unit) + " vs AFOTVSMC " +
@@ -39,6 +46,7 @@ ClaimVerdict lower(const ClaimInput& in, const char* claim, const char* measure,
   // Neither run finished (diverged, track_limit): neither is better.
   const bool both_stopped = in.proposed_status != "ok" && in.baseline_status != "ok";
   if (!a || !b || both_stopped) return v;
+  v.margin = relative_advantage(*a, *b);
   // One run stopped: it loses, whatever the other's value.
   if (in.proposed_status != "ok" || in.baseline_status != "ok") {
     v.reproduced = in.proposed_status == "ok";
@@ -58,9 +66,10 @@ ClaimVerdict effort(const ClaimInput& in) {
   const ClaimVerdict parts[] = {lower(in, "", "u energy", "u_energy", "N^2 s"),
                                 lower(in, "", "u total variation", "u_total_variation", "N"),
                                 lower(in, "", "max |u|", "max_abs_u", "N")};
-  ClaimVerdict v{"lower control effort", "u energy, total variation and max |u|", std::nullopt, ""};
+  ClaimVerdict v{"lower control effort", "u energy, total variation and max |u|", std::nullopt, "", false, std::nullopt};
   bool decidable = true, worse = false, better = false;
   for (const ClaimVerdict& p : parts) {
+    if (p.margin) v.margin = v.margin ? std::min(*v.margin, *p.margin) : *p.margin;
     v.evidence += (v.evidence.empty() ? "" : "; ") + p.evidence;
     if (p.tie) continue;
     if (!p.reproduced) decidable = false;
@@ -83,7 +92,7 @@ ClaimVerdict effort(const ClaimInput& in) {
 ClaimVerdict estimation(const ClaimInput& in) {
   const bool lumped = in.estimation_key == "lumped_delta_rms_error";
   const char* what = lumped ? "lumped Delta" : "Delta";
-  ClaimVerdict est{"accurate disturbance estimation", in.estimation_key + " / RMS(" + what + ")", std::nullopt, ""};
+  ClaimVerdict est{"accurate disturbance estimation", in.estimation_key + " / RMS(" + what + ")", std::nullopt, "", false, std::nullopt};
   const auto err = in.proposed_status == "ok" ? value(in.proposed, "ok", in.estimation_key.c_str())
                                               : std::optional<double>(kInf);
   if (in.proposed_status != "ok") {
@@ -109,10 +118,12 @@ ClaimVerdict estimation(const ClaimInput& in) {
                   *in.estimation_floor, to_floor, kFloorFactor, what);
     est.evidence += text;
     est.reproduced = to_floor <= kFloorFactor && ratio < 1.0;
+    est.margin = std::min(1.0 - to_floor / kFloorFactor, 1.0 - ratio);
   } else {
     std::snprintf(text, sizeof text, ", criterion <= %.2g (no unpredictable term in Delta)", kEstimationRatio);
     est.evidence += text;
     est.reproduced = ratio <= kEstimationRatio;
+    est.margin = 1.0 - ratio / kEstimationRatio;
   }
   return est;
 }
@@ -135,6 +146,15 @@ std::string verdict_word(const ClaimVerdict& v) {
   if (v.tie) return "tie";
   if (!v.reproduced) return "not decidable";
   return *v.reproduced ? "reproduced" : "not reproduced";
+}
+
+std::optional<double> estimation_floor(const toml::table* scenario) {
+  if (scenario == nullptr) return std::nullopt;
+  const auto kind = scenario->at_path("disturbance.kind").value<std::string>();
+  auto scale = scenario->at_path("disturbance.paper.rand_scale").value<double>();  // [disturbance.paper]
+  if (!scale) scale = scenario->at_path("disturbance.rand_scale").value<double>();  // before the registries
+  if (!kind || *kind != "paper" || !scale) return std::nullopt;
+  return std::abs(*scale) / std::sqrt(12.0);
 }
 
 std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& in) {

@@ -47,13 +47,37 @@ struct Output {
   std::vector<Figure> figures;
 };
 
+// The heat map's figure size and the fraction of it the cells cover.
+constexpr int kHeatmapWidth = 900;
+constexpr int kHeatmapHeight = 700;
+constexpr double kPlotAreaX = 0.68;
+constexpr double kPlotAreaY = 0.72;
+// Cell labels ("1.25", four characters) only when a font of at least this
+// many points fits a cell; the font grows with the cell up to the largest.
+constexpr double kMinLabelPoints = 8.0;
+constexpr double kMaxLabelPoints = 14.0;
+// A glyph is about 0.6 of the font size wide; a point is a pixel here.
+constexpr double kGlyphWidth = 0.6;
+constexpr double kLabelChars = 4.0;
+
+// The font size [pt] that fits the label in a cell of the grid, or 0.
+double label_points(std::size_t nx, std::size_t ny) {
+  const double cell_w = kHeatmapWidth * kPlotAreaX / static_cast<double>(nx);
+  const double cell_h = kHeatmapHeight * kPlotAreaY / static_cast<double>(ny);
+  const double fits = std::min(0.8 * cell_w / (kGlyphWidth * kLabelChars), 0.5 * cell_h);
+  return fits >= kMinLabelPoints ? std::min(fits, kMaxLabelPoints) : 0.0;
+}
+
+// At most this many tics per axis; more grid values get every k-th one.
+constexpr std::size_t kMaxTics = 8;
+
 void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
   if (spec.grid.size() != 2 || spec.grid[0].n < 2 || spec.grid[1].n < 2) return;
   const std::vector<std::string> metrics = table.metrics();
   const std::size_t settling = metric_index(metrics, "settling_time");
   const std::size_t points = spec.points();
   const std::size_t cells = spec.grid_points();
-  const bool labels = cells <= 144;
+  const double font = label_points(spec.grid[0].n, spec.grid[1].n);
   for (std::size_t c = 0; c < table.controllers().size(); ++c) {
     const std::string controller = table.controllers()[c];
     std::vector<double> worst(cells, std::numeric_limits<double>::quiet_NaN());
@@ -73,8 +97,8 @@ void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
     f.name = "heatmap_settling_time_" + controller;
     f.title = "Settling time over the grid, " + controller_label(controller) +
               (spec.samples > 1 ? " (worst of " + std::to_string(spec.samples) + " samples per cell)" : "");
-    f.width = 900;
-    f.height = 700;
+    f.width = kHeatmapWidth;
+    f.height = kHeatmapHeight;
     PlotPanel p;
     p.xlabel = plain(spec.grid[0].key);
     p.ylabel = plain(spec.grid[1].key);
@@ -88,18 +112,94 @@ void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
                   "set cbrange [0:*]",
                   "set grid front",
                   "unset key"};
-    for (std::size_t a = 0; a < 2; ++a) {  // a tic at every grid value when there are few
-      if (spec.grid[a].n > 12) continue;
+    for (std::size_t a = 0; a < 2; ++a) {  // tics on grid values, at most kMaxTics of them
+      const std::size_t n = spec.grid[a].n;
+      const std::size_t every = (n + kMaxTics - 1) / kMaxTics;
       std::string tics = std::string(a == 0 ? "set xtics (" : "set ytics (");
-      for (std::size_t i = 0; i < spec.grid[a].n; ++i) tics += (i ? ", " : "") + format_number(spec.grid[a].value(i));
-      p.settings.push_back(tics + ")");
+      for (std::size_t i = 0; i < n; i += every) tics += (i ? ", " : "") + format_number(spec.grid[a].value(i));
+      p.settings.push_back(tics + ") font ',12'");
     }
+    p.settings.push_back("set xlabel font ',13'");
+    p.settings.push_back("set ylabel font ',13'");
     p.series.push_back({f.name + ".csv", "1:2:3", "settling time", "image"});
-    if (labels) {
-      p.series.push_back({f.name + ".csv", "1:2:(sprintf('%.2f', $3))", "", "labels font ',9' tc rgb '#202020'"});
+    if (font > 0.0) {
+      // Dark text on the light cells, white on the dark (the upper 40 % of
+      // the colour range), so every label reads against its cell.
+      double top = 0.0;
+      for (double v : worst) top = std::isnan(v) ? top : std::max(top, v);
+      const std::string split = format_number(0.6 * top);
+      const std::string size = "font '," + std::to_string(static_cast<int>(font)) + "'";
+      p.series.push_back({f.name + ".csv", "1:2:($3 <= " + split + " ? sprintf('%.3g', $3) : '')", "",
+                          "labels " + size + " tc rgb '#202020'"});
+      p.series.push_back({f.name + ".csv", "1:2:($3 > " + split + " ? sprintf('%.3g', $3) : '')", "",
+                          "labels " + size + " tc rgb '#ffffff'"});
     }
     f.panels.push_back(p);
     out.data.emplace_back(f.name + ".csv", csv);
+    out.figures.push_back(f);
+  }
+}
+
+// Grid cells up to this many get a distribution each; more are pooled.
+constexpr std::size_t kMaxCellDistributions = 6;
+
+// One colour per grid cell, in grid order (viridis, dark to light).
+std::string series_colour(std::size_t cell) {
+  static constexpr const char* kCellPalette[] = {"#440154", "#414487", "#2a788e", "#22a884", "#7ad151", "#c8b000"};
+  return kCellPalette[cell % (sizeof kCellPalette / sizeof kCellPalette[0])];
+}
+
+// "initial.theta = 0.1, truth.pole_mass = 0.12": the grid values of a cell.
+std::string cell_name(const SweepSpec& spec, std::size_t cell) {
+  std::string name;
+  std::size_t rest = cell;
+  std::vector<std::size_t> index(spec.grid.size());
+  for (std::size_t a = spec.grid.size(); a-- > 0;) {
+    index[a] = rest % spec.grid[a].n;
+    rest /= spec.grid[a].n;
+  }
+  for (std::size_t a = 0; a < spec.grid.size(); ++a) {
+    name += (a ? ", " : "") + plain(spec.grid[a].key) + " = " + format_number(spec.grid[a].value(index[a]));
+  }
+  return name;
+}
+
+// With a grid and Monte Carlo samples per point: per controller, the
+// empirical CDF of each grid cell's samples, one line each.
+void add_cell_distributions(const SweepTable& table, const SweepSpec& spec, const std::string& metric, Output& out) {
+  const std::size_t cells = spec.grid_points();
+  const std::size_t m = metric_index(table.metrics(), metric);
+  const std::size_t settling = metric_index(table.metrics(), "settling_time");
+  const std::size_t points = spec.points();
+  for (std::size_t c = 0; c < table.controllers().size(); ++c) {
+    const std::string controller = table.controllers()[c];
+    std::vector<std::vector<double>> values(cells);
+    for (const SweepRow& row : table.rows) {
+      if (row.index / points != c) continue;
+      if (const auto v = row_value(row, m, settling)) values[(row.index % points) / spec.samples].push_back(*v);
+    }
+    Figure f;
+    f.name = "mc_cells_" + metric + "_" + controller;
+    f.title = controller_label(controller) + ": " + plain(metric) + ", " + std::to_string(spec.samples) +
+              " Monte Carlo samples per grid cell";
+    PlotPanel e;
+    e.xlabel = plain(metric) + metric_unit(metric);
+    e.ylabel = "fraction of the cell's runs ≤ value";
+    e.settings = {"set yrange [0:1.02]", "set key bottom right opaque box"};
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+      std::vector<double>& v = values[cell];
+      if (v.empty()) continue;
+      std::sort(v.begin(), v.end());
+      const std::string name = f.name + "_" + std::to_string(cell) + ".csv";
+      std::string cdf = metric + ",fraction\n";
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        cdf += format_number(v[i]) + "," + format_number(static_cast<double>(i + 1) / static_cast<double>(v.size())) + "\n";
+      }
+      out.data.emplace_back(name, cdf);
+      e.series.push_back({name, "1:2", cell_name(spec, cell), "steps lw 2 lc rgb '" + series_colour(cell) + "'"});
+    }
+    if (e.series.empty()) continue;
+    f.panels.push_back(e);
     out.figures.push_back(f);
   }
 }
@@ -110,9 +210,16 @@ void add_monte_carlo(const SweepTable& table, const SweepSpec& spec, const std::
   const std::size_t m = metric_index(metrics, metric);
   const std::size_t settling = metric_index(metrics, "settling_time");
   const std::size_t points = spec.points();
+  const std::size_t cells = spec.grid_points();
+  if (cells > 1 && cells <= kMaxCellDistributions) add_cell_distributions(table, spec, metric, out);
+  // The pooled distributions; over several grid cells the titles say so.
+  const std::string pooled =
+      cells > 1 ? " (pooled over " + std::to_string(cells) + " grid cells" +
+                      (cells > kMaxCellDistributions ? "; too many for one distribution each" : "") + ")"
+                : "";
   Figure overlay;
   overlay.name = "cdf_" + metric;
-  overlay.title = "Empirical CDF of " + plain(metric) + " over " + std::to_string(points) + " sampled scenarios";
+  overlay.title = "Empirical CDF of " + plain(metric) + " over " + std::to_string(points) + " sampled scenarios" + pooled;
   PlotPanel all;
   all.xlabel = plain(metric) + metric_unit(metric);
   all.ylabel = "fraction of runs ≤ value";
@@ -149,7 +256,7 @@ void add_monte_carlo(const SweepTable& table, const SweepSpec& spec, const std::
     Figure f;
     f.name = "mc_" + metric + "_" + controller;
     f.title = controller_label(controller) + ": " + plain(metric) + " over " + std::to_string(values.size()) +
-              " Monte Carlo runs";
+              " Monte Carlo runs" + pooled;
     f.height = 800;
     PlotPanel h;
     h.title = "histogram";

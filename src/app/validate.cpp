@@ -84,7 +84,7 @@ void add_dry_friction_checks(const CartPoleParams& truth, double dt, double dura
     held.step({0.9 * stick.cart_static, 0.0}, dt);
     moved = std::max(moved, std::abs(held.state().x));
   }
-  report.checks.push_back({"cart stiction under 0.9 cart_static: |x|", moved, 1e-12, "m"});
+  report.checks.push_back({"cart stiction under 0.9 cart_static: max abs x", moved, 1e-12, "m"});
 
   EngineTruth both;
   both.cart_coulomb = 0.05 * truth.total_mass() * truth.gravity;

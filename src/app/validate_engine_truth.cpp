@@ -81,7 +81,7 @@ void add_end_stop_checks(const CartPoleParams& truth, double dt, ValidationRepor
     }
     report.checks.push_back({label("bumper, restitution %.1f: rebound speed vs e v0 (first impact)", e),
                              one_impact ? std::abs(-after - e * before) / kSpeed : 1.0, 1e-9, "relative"});
-    report.checks.push_back({label("bumper, restitution %.1f, then pushed by 0.5 (m_c+m_p) g: |x| - half_length", e),
+    report.checks.push_back({label("bumper, restitution %.1f, then pushed by 0.5 (m_c+m_p) g: max abs x - half_length", e),
                              beyond, 1e-3, "m"});
   }
 }

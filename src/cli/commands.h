@@ -23,5 +23,6 @@ void add_linearize_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, int& exit_code);
 void add_plot_command(CLI::App& app, int& exit_code);
+void add_audit_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop);
 
 }  // namespace cartpole::cli

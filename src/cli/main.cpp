@@ -40,6 +40,7 @@ int run(int argc, char** argv) {
   cartpole::cli::add_list_command(app, exit_code);
   cartpole::cli::add_replay_command(app, exit_code);
   cartpole::cli::add_plot_command(app, exit_code);
+  cartpole::cli::add_audit_command(app, exit_code, stop);
   cartpole::cli::add_render_command(app, stop);
   try {
     app.parse(argc, argv);

@@ -61,6 +61,8 @@ void AftsmcDoController::reset(const Observation& first, const ReferenceSample&)
   observer_.reset(first.theta_dot);
   rho_hat_ = params_.rho_hat0;
   previous_delta_hat_ = 0.0;
+  previous_s_ = 0.0;
+  s_dot_hat_ = 0.0;
   has_previous_ = false;
   telemetry_.fill(std::numeric_limits<double>::quiet_NaN());
   regularized_ = false;
@@ -73,22 +75,10 @@ double AftsmcDoController::update(const Observation& obs, const ReferenceSample&
   const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized);
   const double delta_hat = observer_.estimate(obs.theta_dot);  // (16)
 
-  // Estimated observer error Delta - Delta_hat. In continuous time the
-  // observer gives Delta_tilde = tau Delta_hat_dot exactly; one backward
-  // difference of Delta_hat over the last period is its causal estimate
-  // (= mean measured x2_dot over that period minus the observer's prediction).
-  const double delta_tilde =
-      has_previous_ ? params_.tau * (delta_hat - previous_delta_hat_) / dt : 0.0;
-
-  // sigma of (19), evaluated under the command it selects: with the
-  // acceleration x2_dot = f + b u + Delta_hat + Delta_tilde and the switching
-  // term entering as -rho_hat sat(sigma/delta), sigma = a - rho_hat sat(sigma/delta).
   const double s = aftsmc_surface(params_, e);
-  const double u_without_switching = aftsmc_command(params_, f, b, e, ref, 0.0, 0.0, delta_hat);
-  const double x2_dot_without_switching = f + b * u_without_switching + delta_hat + delta_tilde;
-  const double a = x2_dot_without_switching - ref.accel + aftsmc_surface_rate_terms(params_, e) +
-                   aftsmc_reaching_terms(params_, s);
-  const double sigma = solve_sigma(a, rho_hat_, params_.delta);
+  const double sigma = params_.sigma_estimator == SigmaEstimator::kImplicit
+                           ? implicit_sigma(f, b, e, ref, s, delta_hat, dt)
+                           : lowpass_sigma(s, dt);
   const double u = aftsmc_command(params_, f, b, e, ref, sigma, rho_hat_, delta_hat);
 
   telemetry_ = {s, sigma, rho_hat_, delta_hat};
@@ -96,8 +86,33 @@ double AftsmcDoController::update(const Observation& obs, const ReferenceSample&
   observer_.advance(f + b * u, delta_hat, dt);
   rho_hat_ = adapt_rho_hat(params_, rho_hat_, sigma, dt);  // (25)
   previous_delta_hat_ = delta_hat;
+  previous_s_ = s;
   has_previous_ = true;
   return u;
+}
+
+double AftsmcDoController::implicit_sigma(double f, double b, const TrackingError& e, const ReferenceSample& ref,
+                                          double s, double delta_hat, double dt) const {
+  // Estimated observer error Delta - Delta_hat. In continuous time the
+  // observer gives Delta_tilde = tau Delta_hat_dot exactly; one backward
+  // difference of Delta_hat over the last period is its causal estimate
+  // (= mean measured x2_dot over that period minus the observer's prediction).
+  const double delta_tilde = has_previous_ ? params_.tau * (delta_hat - previous_delta_hat_) / dt : 0.0;
+  // sigma of (19), evaluated under the command it selects: with the
+  // acceleration x2_dot = f + b u + Delta_hat + Delta_tilde and the switching
+  // term entering as -rho_hat sat(sigma/delta), sigma = a - rho_hat sat(sigma/delta).
+  const double u_without_switching = aftsmc_command(params_, f, b, e, ref, 0.0, 0.0, delta_hat);
+  const double x2_dot_without_switching = f + b * u_without_switching + delta_hat + delta_tilde;
+  const double a = x2_dot_without_switching - ref.accel + aftsmc_surface_rate_terms(params_, e) +
+                   aftsmc_reaching_terms(params_, s);
+  return solve_sigma(a, rho_hat_, params_.delta);
+}
+
+double AftsmcDoController::lowpass_sigma(double s, double dt) {
+  // (19) with s_dot from the measured surface: a backward difference through
+  // a first-order low-pass (backward Euler), 0 before there is a difference.
+  if (has_previous_) s_dot_hat_ += dt / (params_.sigma_tau + dt) * ((s - previous_s_) / dt - s_dot_hat_);
+  return s_dot_hat_ + aftsmc_reaching_terms(params_, s);
 }
 
 void AftsmcDoController::telemetry(std::span<double> values) const {
@@ -120,6 +135,8 @@ void describe_params(AftsmcDoParams& p, ParamVisitor& v) {
   v.real("rho_hat0", p.rho_hat0, kNonNegative, "rad/s^2, < rho_max");
   v.real("b_floor", p.b_floor, kUnitOpen, "fraction of |b(0)|");
   visit_choice(v, "law", p.law, {"corrected", "printed"});
+  visit_choice(v, "sigma_estimator", p.sigma_estimator, {"implicit", "lowpass"});
+  v.real("sigma_tau", p.sigma_tau, kPositive, "s, lowpass sigma estimator's time constant");
 }
 
 ControllerEntry aftsmc_do_entry() {

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <toml++/toml.h>
 
 namespace cartpole::analysis {
 
@@ -61,9 +62,18 @@ struct ClaimVerdict {
   std::optional<bool> reproduced;   // empty: a tie or not decidable from these runs
   std::string evidence;             // the numbers
   bool tie = false;                 // the two runs are equal within kTieTolerance
+  // AFTSMC-DO's relative advantage on the measure, (baseline - proposed) /
+  // max(|baseline|, |proposed|): > 0 better, -1 / +1 when only one run has a
+  // finite value; for effort the least of its three measures; for
+  // estimation 1 - error / criterion. Empty when not decidable.
+  std::optional<double> margin;
 };
 
 [[nodiscard]] std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& input);
+
+// The estimation floor of a scenario (its resolved TOML): rand_scale /
+// sqrt(12) for the paper's disturbance (33), else empty.
+[[nodiscard]] std::optional<double> estimation_floor(const toml::table* scenario);
 
 // Equal within the tolerance (both infinite: equal).
 [[nodiscard]] bool is_tie(double a, double b);

@@ -23,8 +23,14 @@
 // which doubles the feed-forward terms instead of cancelling them
 // (docs/paper-notes.md, "Eq. 21-22").
 //
-// sigma needs x2_dot. It is estimated causally from the observer (see
-// estimate_sigma below and docs/paper-notes.md, "sigma causally").
+// sigma needs x2_dot, which no sensor gives. Two causal estimates
+// (sigma_estimator, docs/paper-notes.md, "sigma causally"):
+//   implicit (default)  x2_dot from the model, the observer and its error
+//                       estimate, under the command sigma selects (solve_sigma)
+//   lowpass             s_dot from the measured s: its backward difference
+//                       through a first-order low-pass of time constant
+//                       sigma_tau, s_dot_hat += T/(sigma_tau + T) (ds/T - s_dot_hat)
+//                       (one period late, no model).
 
 #include <array>
 #include <string_view>
@@ -37,6 +43,7 @@
 namespace cartpole {
 
 enum class AftsmcLaw { kCorrected, kPrinted };
+enum class SigmaEstimator { kImplicit, kLowPass };
 
 struct AftsmcDoParams {
   double alpha1 = 3.0;     // (17) [1/s]
@@ -54,6 +61,8 @@ struct AftsmcDoParams {
   double rho_hat0 = 0.1;   // rho_hat(0) [rad/s^2], < rho_max         (not in paper)
   double b_floor = 0.02;   // |b| floor as a fraction of |b(0)| (regularisation)
   AftsmcLaw law = AftsmcLaw::kCorrected;
+  SigmaEstimator sigma_estimator = SigmaEstimator::kImplicit;  // (not in paper)
+  double sigma_tau = 0.01;  // lowpass time constant [s]          (not in paper)
 };
 
 void describe_params(AftsmcDoParams& p, ParamVisitor& v);
@@ -94,7 +103,7 @@ class AftsmcDoController final : public Controller {
   // s (17), sigma (19), rho_hat (25), delta_hat (16).
   static constexpr std::array<SignalSpec, 4> kSignals{{
       {"s", "rad/s", "sliding surface (17)"},
-      {"sigma", "rad/s^2", "sliding manifold (19), evaluated under its own command"},
+      {"sigma", "rad/s^2", "sliding manifold (19), as sigma_estimator estimates it"},
       {"rho_hat", "rad/s^2", "adaptive switching gain used in this command (25)"},
       {"delta_hat", "rad/s^2", "disturbance observer estimate (16)"},
   }};
@@ -105,12 +114,19 @@ class AftsmcDoController final : public Controller {
   [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
+  // sigma of (19) by the chosen estimator (header).
+  [[nodiscard]] double implicit_sigma(double f, double b, const TrackingError& e, const ReferenceSample& ref,
+                                      double s, double delta_hat, double dt) const;
+  double lowpass_sigma(double s, double dt);
+
   AftsmcDoParams params_;
   NominalModel model_;
   double b_floor_;  // absolute |b| floor [rad/(s^2 N)]
   DisturbanceObserver observer_;
   double rho_hat_ = 0.0;
   double previous_delta_hat_ = 0.0;
+  double previous_s_ = 0.0;
+  double s_dot_hat_ = 0.0;  // lowpass estimator's state
   bool has_previous_ = false;
   std::array<double, kSignals.size()> telemetry_{};
   bool regularized_ = false;

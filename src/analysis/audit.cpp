@@ -1,0 +1,275 @@
+#include "cartpole/analysis/audit.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include "cartpole/analysis/markdown.h"
+#include "cartpole/analysis/paper_claims.h"
+#include "cartpole/analysis/parallel.h"
+#include "cartpole/analysis/progress.h"
+#include "cartpole/app/plants.h"
+#include "cartpole/app/run_output.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/output_folder.h"
+
+namespace cartpole::analysis {
+
+namespace {
+
+constexpr const char* kProposed = "aftsmc-do";
+constexpr const char* kBaseline = "afotvsmc";
+constexpr const char* kBaselineVariant = "baseline";
+
+// RMS of the injected and the lumped Delta over t >= 1 s (the window of
+// delta_rms_error), from the rows as they stream by: the rows are dropped.
+class DeltaRms final : public TrajectorySink {
+ public:
+  void write(const Trajectory& block, std::size_t count) override {
+    for (std::size_t k = 0; k < count; ++k) {
+      if (block.get(k, Column::kT) < 1.0) continue;
+      add(injected_, block.get(k, Column::kDelta));
+      add(lumped_, block.get(k, Column::kDeltaLumped));
+    }
+  }
+  [[nodiscard]] std::optional<double> rms(bool lumped) const {
+    const Sum& s = lumped ? lumped_ : injected_;
+    return s.n > 0 ? std::optional<double>(std::sqrt(s.sum / static_cast<double>(s.n))) : std::nullopt;
+  }
+
+ private:
+  struct Sum {
+    double sum = 0.0;
+    std::size_t n = 0;
+  };
+  static void add(Sum& s, double v) {
+    if (std::isnan(v)) return;
+    s.sum += v * v;
+    ++s.n;
+  }
+  Sum injected_;
+  Sum lumped_;
+};
+
+struct AuditRun {
+  Scenario scenario;
+  nlohmann::ordered_json metrics;
+  std::string status;
+  std::optional<double> delta_rms;
+  std::optional<double> lumped_rms;
+};
+
+nlohmann::ordered_json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+std::string percent(double fraction) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.0f %%", 100.0 * fraction);
+  return text;
+}
+
+std::string signed_number(const nlohmann::ordered_json& v) {
+  if (!v.is_number()) return "—";
+  char text[24];
+  std::snprintf(text, sizeof text, "%+.3g", v.get<double>());
+  return text;
+}
+
+}  // namespace
+
+std::vector<AuditVariant> audit_variants() {
+  std::vector<AuditVariant> v;
+  v.push_back({"", kBaselineVariant, {}});
+  const auto one = [&v](const std::string& choice, const std::string& key, const std::string& value) {
+    v.push_back({choice, key + "=" + value, {"controller." + key + "=" + value}});
+  };
+  // AFOTVSMC's lambda(t) of (8): its rate a (the paper gives none) and the
+  // fixed time t_f of (4).
+  one("AFOTVSMC lambda(t) rate a (8)", "afotvsmc.a", "10");
+  one("AFOTVSMC lambda(t) rate a (8)", "afotvsmc.a", "200");
+  one("AFOTVSMC fixed time t_f (4)", "afotvsmc.t_f", "0.5");
+  one("AFOTVSMC fixed time t_f (4)", "afotvsmc.t_f", "2");
+  // AFTSMC-DO's observer (16): its time constant tau.
+  one("AFTSMC-DO observer tau (16)", "aftsmc-do.tau", "0.005");
+  one("AFTSMC-DO observer tau (16)", "aftsmc-do.tau", "0.05");
+  // How sigma (19) is estimated causally.
+  v.push_back({"AFTSMC-DO sigma estimator (19)", "aftsmc-do.sigma_estimator=lowpass (10 ms)",
+               {"controller.aftsmc-do.sigma_estimator=lowpass", "controller.aftsmc-do.sigma_tau=0.01"}});
+  v.push_back({"AFTSMC-DO sigma estimator (19)", "aftsmc-do.sigma_estimator=lowpass (3 ms)",
+               {"controller.aftsmc-do.sigma_estimator=lowpass", "controller.aftsmc-do.sigma_tau=0.003"}});
+  // The floor on |b(x)| near pi/2, both controllers alike.
+  for (const char* floor : {"0.01", "0.05"}) {
+    v.push_back({"b(x) floor (regularisation)", std::string("b_floor=") + floor,
+                 {std::string("controller.aftsmc-do.b_floor=") + floor,
+                  std::string("controller.afotvsmc.b_floor=") + floor}});
+  }
+  // Combined: the baseline's lambda rate against the proposed's sigma estimate.
+  for (const char* a : {"10", "200"}) {
+    for (const char* estimator : {"implicit", "lowpass"}) {
+      v.push_back({"grid", std::string("afotvsmc.a=") + a + " + sigma " + estimator,
+                   {std::string("controller.afotvsmc.a=") + a,
+                    std::string("controller.aftsmc-do.sigma_estimator=") + estimator}});
+    }
+  }
+  return v;
+}
+
+std::vector<ClaimSurvival> summarize_audit(const std::vector<AuditCell>& cells, const std::string& baseline) {
+  std::vector<ClaimSurvival> out;
+  std::map<std::pair<std::string, std::string>, std::size_t> index;
+  for (const AuditCell& c : cells) {
+    const auto key = std::make_pair(c.claim, c.plant);
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, out.size()).first;
+      out.push_back({c.claim, c.plant, "", 0, 0, 0, {}, std::nullopt, std::nullopt});
+    }
+    ClaimSurvival& s = out[it->second];
+    ++s.variants;
+    if (c.verdict != "not decidable") ++s.decided;
+    if (c.verdict == "reproduced") ++s.holds;
+    if (c.variant == baseline) s.baseline_verdict = c.verdict;
+    if (c.margin) {
+      s.min_margin = s.min_margin ? std::min(*s.min_margin, *c.margin) : *c.margin;
+      s.max_margin = s.max_margin ? std::max(*s.max_margin, *c.margin) : *c.margin;
+    }
+  }
+  for (ClaimSurvival& s : out) {
+    for (const AuditCell& c : cells) {
+      if (c.claim == s.claim && c.plant == s.plant && c.variant != baseline && c.verdict != s.baseline_verdict) {
+        s.flipped_by.push_back(c.variant + " (" + c.verdict + ")");
+      }
+    }
+  }
+  return out;
+}
+
+nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) {
+  if (spec.plants.empty()) throw InputError("--plants needs at least one name");
+  if (spec.variants.empty() || spec.variants.front().name != kBaselineVariant) {
+    throw std::logic_error("run_audit: the first variant must be the baseline");
+  }
+  Scenario base = spec.scenario;
+  resolve_truth(base);  // a bad URDF fails here, before any run
+  // Every run's scenario, checked before the first runs.
+  std::vector<AuditRun> runs;
+  for (const AuditVariant& variant : spec.variants) {
+    for (const std::string& plant : spec.plants) {
+      for (const char* controller : {kProposed, kBaseline}) {
+        Scenario s = base;
+        for (const std::string& o : variant.overrides) apply_override(s, o);
+        s.select_controller(controller);
+        s.select_plant(plant, "--plants");
+        validate_scenario(s, spec.scenario_path + " (" + variant.name + ")");
+        runs.push_back({std::move(s), {}, "", std::nullopt, std::nullopt});
+      }
+    }
+  }
+  std::filesystem::create_directories(spec.out_dir);
+  write_output_marker(spec.out_dir, "audit");
+  run_parallel(
+      runs.size(), spec.jobs,
+      [&](std::size_t i) {
+        DeltaRms delta;
+        const RunOutcome outcome = run_scenario(runs[i].scenario, spec.stop, &delta);
+        runs[i].metrics = outcome.summary["metrics"];
+        runs[i].status = outcome.summary["status"].get<std::string>();
+        runs[i].delta_rms = delta.rms(false);
+        runs[i].lumped_rms = delta.rms(true);
+      },
+      progress);
+  bool interrupted = false;
+  for (const AuditRun& r : runs) interrupted = interrupted || r.status == "interrupted";
+
+  const toml::table floor_table = toml::parse(to_toml(base));
+  const std::optional<double> floor = estimation_floor(&floor_table);
+  std::vector<AuditCell> cells;
+  nlohmann::ordered_json doc;
+  doc["scenario"] = spec.scenario_path;
+  doc["plants"] = spec.plants;
+  doc["status"] = interrupted ? "interrupted" : "complete";
+  doc["variants"] = nlohmann::ordered_json::array();
+  for (const AuditVariant& v : spec.variants) {
+    doc["variants"].push_back({{"name", v.name}, {"choice", v.choice}, {"overrides", v.overrides}});
+  }
+  std::size_t r = 0;
+  for (const AuditVariant& variant : spec.variants) {
+    for (const std::string& plant : spec.plants) {
+      const AuditRun& a = runs[r++];
+      const AuditRun& b = runs[r++];
+      ClaimInput in;
+      in.proposed = a.metrics;
+      in.proposed_status = a.status;
+      in.baseline = b.metrics;
+      in.baseline_status = b.status;
+      const bool lumped = a.metrics.contains("lumped_delta_rms_error") && a.metrics["lumped_delta_rms_error"].is_number();
+      in.estimation_key = lumped ? "lumped_delta_rms_error" : "delta_rms_error";
+      in.disturbance_rms = lumped ? a.lumped_rms : a.delta_rms;
+      in.estimation_floor = floor;
+      for (const ClaimVerdict& v : evaluate_paper_claims(in)) {
+        cells.push_back({variant.name, plant, v.claim, verdict_word(v), v.margin, v.evidence});
+      }
+    }
+  }
+  doc["cells"] = nlohmann::ordered_json::array();
+  for (const AuditCell& c : cells) {
+    doc["cells"].push_back({{"variant", c.variant},
+                            {"plant", c.plant},
+                            {"claim", c.claim},
+                            {"verdict", c.verdict},
+                            {"margin", optional_json(c.margin)},
+                            {"evidence", c.evidence}});
+  }
+  doc["claims"] = nlohmann::ordered_json::array();
+  for (const ClaimSurvival& s : summarize_audit(cells, kBaselineVariant)) {
+    doc["claims"].push_back({{"claim", s.claim},
+                             {"plant", s.plant},
+                             {"baseline", s.baseline_verdict},
+                             {"holds", s.holds},
+                             {"decided", s.decided},
+                             {"variants", s.variants},
+                             {"fraction_holding", s.fraction()},
+                             {"flipped_by", s.flipped_by},
+                             {"min_margin", optional_json(s.min_margin)},
+                             {"max_margin", optional_json(s.max_margin)}});
+  }
+  write_file_atomically(spec.out_dir + "/audit.json", doc.dump(2) + "\n");
+  write_file_atomically(spec.out_dir + "/audit.md", audit_markdown(doc));
+  return doc;
+}
+
+std::string audit_markdown(const nlohmann::ordered_json& doc) {
+  std::ostringstream md;
+  md << "# Audit of the paper's claims: " << doc["scenario"].get<std::string>() << "\n\n";
+  if (doc["status"] == "interrupted") md << "**Interrupted**: runs that did not finish count as such.\n\n";
+  md << "AFTSMC-DO against AFOTVSMC (paper_claims.h) under " << doc["variants"].size()
+     << " variants of the choices the paper leaves open (docs/paper-notes.md). *Holds* is the share of "
+        "variants with a verdict in which the claim is reproduced; *margin* is AFTSMC-DO's relative advantage "
+        "on the claim's measure (> 0: better), its range over the variants.\n\n";
+  md << "| claim | plant | baseline | holds | margin min .. max | flipped by |\n|---|---|---|---|---|---|\n";
+  for (const auto& c : doc["claims"]) {
+    std::string flips;
+    for (const auto& f : c["flipped_by"]) flips += (flips.empty() ? "" : "; ") + f.get<std::string>();
+    md << "| " << md_cell(c["claim"].get<std::string>()) << " | " << md_cell(c["plant"].get<std::string>()) << " | "
+       << md_cell(c["baseline"].get<std::string>()) << " | " << c["holds"] << " / " << c["decided"] << " ("
+       << percent(c["fraction_holding"].get<double>()) << ") | " << signed_number(c["min_margin"]) << " .. "
+       << signed_number(c["max_margin"]) << " | " << md_cell(flips.empty() ? "none" : flips) << " |\n";
+  }
+  md << "\n## Variants\n\n| variant | open choice | --set |\n|---|---|---|\n";
+  for (const auto& v : doc["variants"]) {
+    std::string sets;
+    for (const auto& o : v["overrides"]) sets += (sets.empty() ? "" : " ") + o.get<std::string>();
+    md << "| " << md_cell(v["name"].get<std::string>()) << " | "
+       << md_cell(v["choice"].get<std::string>().empty() ? "(the project's defaults)" : v["choice"].get<std::string>())
+       << " | " << md_cell(sets.empty() ? "—" : sets) << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace cartpole::analysis

@@ -1,0 +1,72 @@
+// cartpole audit SCENARIO [--plants P,Q,...] [--set KEY=VALUE]... [--jobs N] [--out DIR]
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cartpole/analysis/audit.h"
+#include "cartpole/analysis/progress.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/base/output_folder.h"
+#include "commands.h"
+
+namespace cartpole::cli {
+
+namespace {
+
+struct AuditOptions {
+  std::string scenario;
+  std::vector<std::string> plants{"exact", "bullet"};
+  std::vector<std::string> overrides;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::string out;
+};
+
+int audit(const AuditOptions& o, const std::atomic<bool>* stop) {
+  analysis::AuditSpec spec;
+  spec.scenario_path = o.scenario;
+  spec.scenario = load_builtin_scenario(o.scenario);
+  for (const std::string& assignment : o.overrides) apply_override(spec.scenario, assignment);
+  validate_scenario(spec.scenario, o.scenario);
+  for (const std::string& p : o.plants) spec.plants.push_back(spec.scenario.registry->plants.at(p, "--plants").name);
+  if (o.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
+  spec.jobs = o.jobs;
+  spec.stop = stop;
+  const OutputFolder folder = claim_output_folder(
+      {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/audit", "audit"});
+  spec.out_dir = folder.path;
+  analysis::ProgressLine progress("audit", analysis::audit_runs(spec));
+  const nlohmann::ordered_json doc = analysis::run_audit(spec, progress);
+  progress.finish(analysis::audit_runs(spec));
+  for (const auto& c : doc["claims"]) {
+    std::printf("%-34s %-7s baseline %-15s holds %zu/%zu\n", c["claim"].get<std::string>().c_str(),
+                c["plant"].get<std::string>().c_str(), c["baseline"].get<std::string>().c_str(),
+                c["holds"].get<std::size_t>(), c["decided"].get<std::size_t>());
+  }
+  if (doc["status"] == "interrupted") {
+    std::printf("interrupted: audit.json says \"status\": \"interrupted\"; unfinished runs count as such\n");
+  }
+  std::printf("-> %s/audit.md, %s/audit.json\n", spec.out_dir.c_str(), spec.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_audit_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
+  auto options = std::make_shared<AuditOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "audit", "Re-run AFTSMC-DO vs AFOTVSMC over the paper's open choices; say which claims survive them");
+  cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
+  const std::shared_ptr<const Registry> registry = builtin_registry();
+  cmd->add_option("--plants", options->plants, "Comma-separated plants: " + registry->plants.alternatives())
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  cmd->add_option("--jobs", options->jobs, "Parallel runs")->capture_default_str();
+  cmd->add_option("--out", options->out, "Output folder (default: a new renders/<scenario>/audit[-N])");
+  cmd->callback([options, &exit_code, stop]() { exit_code = audit(*options, stop); });
+}
+
+}  // namespace cartpole::cli

@@ -1,0 +1,105 @@
+// audit: the claims against the paper's open choices. The summary logic on
+// hand-made verdict tables, and a short real audit's files.
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/analysis/audit.h"
+#include "cartpole/analysis/markdown.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
+#include "cli_runner.h"
+
+namespace cartpole::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+AuditCell cell(const std::string& variant, const std::string& claim, const std::string& verdict,
+               std::optional<double> margin) {
+  return {variant, "exact", claim, verdict, margin, ""};
+}
+
+TEST(Audit, AVariantThatFlipsAClaimIsNamedAndCounted) {
+  const std::vector<AuditCell> cells = {
+      cell("baseline", "faster convergence", "reproduced", 0.2),
+      cell("baseline", "lower control effort", "not reproduced", -0.5),
+      cell("afotvsmc.a=10", "faster convergence", "reproduced", 0.1),
+      cell("afotvsmc.a=10", "lower control effort", "not reproduced", -0.4),
+      cell("lowpass", "faster convergence", "not reproduced", -0.05),
+      cell("lowpass", "lower control effort", "tie", 0.01),
+      cell("t_f=0.5", "faster convergence", "not decidable", std::nullopt),
+      cell("t_f=0.5", "lower control effort", "reproduced", 0.9),
+  };
+  const std::vector<ClaimSurvival> s = summarize_audit(cells, "baseline");
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].claim, "faster convergence");
+  EXPECT_EQ(s[0].baseline_verdict, "reproduced");
+  EXPECT_EQ(s[0].variants, 4u);
+  EXPECT_EQ(s[0].decided, 3u);  // "not decidable" is not a verdict
+  EXPECT_EQ(s[0].holds, 2u);
+  EXPECT_DOUBLE_EQ(s[0].fraction(), 2.0 / 3.0);
+  EXPECT_EQ(s[0].flipped_by, (std::vector<std::string>{"lowpass (not reproduced)", "t_f=0.5 (not decidable)"}));
+  EXPECT_DOUBLE_EQ(*s[0].min_margin, -0.05);
+  EXPECT_DOUBLE_EQ(*s[0].max_margin, 0.2);
+  EXPECT_EQ(s[1].holds, 1u);
+  EXPECT_EQ(s[1].decided, 4u);  // a tie is decided, and does not hold
+  EXPECT_EQ(s[1].flipped_by, (std::vector<std::string>{"lowpass (tie)", "t_f=0.5 (reproduced)"}));
+}
+
+TEST(Audit, EveryOpenChoiceHasAVariantAndTheBaselineComesFirst) {
+  const std::vector<AuditVariant> v = audit_variants();
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v.front().name, "baseline");
+  EXPECT_TRUE(v.front().overrides.empty());
+  std::set<std::string> choices;
+  for (const AuditVariant& a : v) choices.insert(a.choice);
+  for (const char* c : {"AFOTVSMC lambda(t) rate a (8)", "AFOTVSMC fixed time t_f (4)", "AFTSMC-DO observer tau (16)",
+                        "AFTSMC-DO sigma estimator (19)", "b(x) floor (regularisation)", "grid"}) {
+    EXPECT_EQ(choices.count(c), 1u) << c;
+  }
+  // Every override is a key the schema knows.
+  for (const AuditVariant& a : v) {
+    Scenario s = default_scenario();
+    for (const std::string& o : a.overrides) EXPECT_NO_THROW(apply_override(s, o)) << o;
+  }
+}
+
+TEST(Audit, AShortAuditWritesEveryClaimForEveryPlantAndAValidTable) {
+  AuditSpec spec;
+  spec.scenario = load_builtin_scenario(::cartpole::testing::kPaperScenario);
+  apply_override(spec.scenario, "sim.duration=2");
+  spec.scenario_path = "paper.toml";
+  spec.plants = {"exact", "paper"};
+  spec.out_dir = (fs::temp_directory_path() / "cartpole_audit_short").string();
+  fs::remove_all(spec.out_dir);
+  spec.jobs = 2;
+  ProgressLine progress("audit", audit_runs(spec), false);
+  const nlohmann::ordered_json doc = run_audit(spec, progress);
+  EXPECT_EQ(doc["status"], "complete");
+  EXPECT_EQ(doc["variants"].size(), audit_variants().size());
+  EXPECT_EQ(doc["cells"].size(), audit_variants().size() * 2 * 5);  // variants x plants x claims
+  ASSERT_EQ(doc["claims"].size(), 10u);
+  for (const auto& c : doc["claims"]) {
+    EXPECT_EQ(c["variants"], audit_variants().size());
+    EXPECT_LE(c["holds"].get<std::size_t>(), c["decided"].get<std::size_t>());
+  }
+  EXPECT_TRUE(fs::exists(spec.out_dir + "/audit.json"));
+  const std::string md = read_file(spec.out_dir + "/audit.md");
+  EXPECT_TRUE(md_table_problems(md).empty());
+  EXPECT_NE(md.find("| lower control effort | exact |"), std::string::npos) << md;
+}
+
+TEST(Audit, TheCommandRefusesAnUnknownPlantBeforeRunning) {
+  const std::string out = ::cartpole::testing::fresh_dir("audit_bad_plant") + "/a";
+  const auto r = ::cartpole::testing::run_cli({"audit", ::cartpole::testing::kPaperScenario, "--plants", "exact,nope", "--out", out});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("nope"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace cartpole::analysis
