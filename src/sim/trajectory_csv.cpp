@@ -55,18 +55,23 @@ void append_csv_header(const Trajectory& trajectory, std::string& out) {
 }
 
 void append_csv_rows(const Trajectory& trajectory, std::size_t first, std::size_t count, std::string& out) {
+  // The shortest round-trip form of a double has at most 24 characters;
+  // with its separator a field needs at most 25. Room for every row is made
+  // once, the digits go straight into it, and the rest is cut off.
+  constexpr std::size_t kMaxField = 25;
   const std::size_t columns = trajectory.column_count();
-  char buffer[32];
+  const std::size_t start = out.size();
+  out.resize(start + count * (columns * kMaxField + 1));
+  char* p = out.data() + start;
   for (std::size_t r = first; r < first + count; ++r) {
     for (std::size_t c = 0; c < columns; ++c) {
-      if (c > 0) out.push_back(',');
+      if (c > 0) *p++ = ',';
       const double v = trajectory.column(c)[r];
-      if (std::isnan(v)) continue;
-      const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-      out.append(buffer, result.ptr);
+      if (!std::isnan(v)) p = std::to_chars(p, p + kMaxField, v).ptr;
     }
-    out.push_back('\n');
+    *p++ = '\n';
   }
+  out.resize(static_cast<std::size_t>(p - out.data()));
 }
 
 void write_trajectory_csv(const Trajectory& trajectory, std::string& out) {
