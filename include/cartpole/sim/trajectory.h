@@ -52,8 +52,12 @@ inline constexpr std::array<std::string_view, kBaseColumnCount> kBaseColumnNames
 
 class Trajectory {
  public:
+  // The loop's columns only. Not explicit: aggregates holding a Trajectory
+  // (RolloutResult, RunOutcome) copy-list-initialise it from {} (clang
+  // rejects that with an explicit default constructor).
+  Trajectory() : Trajectory(std::vector<std::string>{}) {}
   // The loop's columns followed by one column per signal name.
-  explicit Trajectory(const std::vector<std::string>& signal_names = {});
+  explicit Trajectory(const std::vector<std::string>& signal_names);
 
   // Reserves room for `rows` samples.
   void reserve(std::size_t rows);
