@@ -1,5 +1,6 @@
 #include "urdf_prescan.h"
 
+#include <cstddef>
 #include <map>
 #include <set>
 
@@ -8,6 +9,55 @@
 #include "cartpole/base/errors.h"
 
 namespace cartpole {
+
+namespace {
+
+// Length of the well-formed UTF-8 sequence at text[i], 0 when there is none
+// (RFC 3629 table 3-7: no overlong forms, surrogates or code points past
+// U+10FFFF; a sequence cut short by the end of the text is malformed).
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char low = 0x80;  // allowed range of the second byte
+  unsigned char high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;   // overlong
+    if (lead == 0xED) high = 0x9F;  // surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;   // overlong
+    if (lead == 0xF4) high = 0x8F;  // past U+10FFFF
+  } else {
+    return 0;  // a continuation byte, C0, C1 or F5..FF
+  }
+  if (text.size() - i < length) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return length;
+}
+
+}  // namespace
+
+void check_urdf_text(const std::string& xml, const std::string& origin) {
+  for (std::size_t i = 0; i < xml.size();) {
+    if (xml[i] == '\0') {
+      throw InputError(origin + ": not a valid URDF: a NUL byte at byte offset " + std::to_string(i));
+    }
+    const std::size_t length = utf8_sequence_length(xml, i);
+    if (length == 0) {
+      throw InputError(origin + ": not a valid URDF: not UTF-8 text (malformed sequence at byte offset " +
+                       std::to_string(i) + ")");
+    }
+    i += length;
+  }
+}
 
 void prescan_urdf_joints(const std::string& xml, const std::string& origin) {
   TiXmlDocument doc;

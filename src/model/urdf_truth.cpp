@@ -211,6 +211,7 @@ CartPoleParams extract(const urdf::ModelInterface& model, const std::string& pat
 CartPoleParams load_cartpole_urdf(const std::string& path) { return parse_cartpole_urdf(read_text(path), path); }
 
 CartPoleParams parse_cartpole_urdf(const std::string& xml, const std::string& origin) {
+  check_urdf_text(xml, origin);
   prescan_urdf_joints(xml, origin);
   const urdf::ModelInterfaceSharedPtr model = parse(origin, xml);
   return extract(*model, origin);
