@@ -1,6 +1,7 @@
 #include "urdf_prescan.h"
 
 #include <cstddef>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -59,12 +60,31 @@ void check_urdf_text(const std::string& xml, const std::string& origin) {
   }
 }
 
-void prescan_urdf_joints(const std::string& xml, const std::string& origin) {
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  if (doc.Error()) return;
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (robot == nullptr) return;
+namespace {
+
+// Every element of the document, depth first, without recursion (the
+// nesting depth is the input's to choose).
+void check_attributes(const TiXmlDocument& doc, const std::string& origin) {
+  const TiXmlNode* node = doc.FirstChild();
+  while (node != nullptr) {
+    if (const TiXmlElement* e = node->ToElement(); e != nullptr) {
+      for (const TiXmlAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+        if (std::strchr(a->Value(), '%') != nullptr) {
+          throw InputError(origin + ": not a valid URDF: attribute '" + a->Name() + "' of <" + e->Value() +
+                           "> holds a '%' (urdfdom would read it as a printf directive)");
+        }
+      }
+    }
+    if (node->FirstChild() != nullptr) {
+      node = node->FirstChild();
+      continue;
+    }
+    while (node != nullptr && node->NextSibling() == nullptr) node = node->Parent();
+    if (node != nullptr) node = node->NextSibling();
+  }
+}
+
+void check_joint_tree(const TiXmlElement* robot, const std::string& origin) {
   std::map<std::string, std::string> parent_of;  // child link -> parent link
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr; j = j->NextSiblingElement("joint")) {
     const TiXmlElement* parent = j->FirstChildElement("parent");
@@ -87,6 +107,17 @@ void prescan_urdf_joints(const std::string& xml, const std::string& origin) {
       link = up->second;
     }
   }
+}
+
+}  // namespace
+
+void prescan_urdf(const std::string& xml, const std::string& origin) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) return;
+  check_attributes(doc, origin);
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (robot != nullptr) check_joint_tree(robot, origin);
 }
 
 }  // namespace cartpole

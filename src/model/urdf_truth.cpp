@@ -212,7 +212,7 @@ CartPoleParams load_cartpole_urdf(const std::string& path) { return parse_cartpo
 
 CartPoleParams parse_cartpole_urdf(const std::string& xml, const std::string& origin) {
   check_urdf_text(xml, origin);
-  prescan_urdf_joints(xml, origin);
+  prescan_urdf(xml, origin);
   const urdf::ModelInterfaceSharedPtr model = parse(origin, xml);
   return extract(*model, origin);
 }
