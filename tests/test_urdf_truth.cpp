@@ -113,6 +113,32 @@ TEST(UrdfTruth, MalformedXmlIsReported) {
   expect_error(variant("malformed", "</robot>", "</robt>"), "not a valid URDF");
 }
 
+// Found by fuzz_urdf: TinyXML stepped past the end of the text over a cut
+// UTF-8 sequence, and urdfdom used a material name as a printf format.
+TEST(UrdfTruth, TextThatIsNotUtf8IsRejected) {
+  expect_error(variant("not_utf8", "</robot>", "<!-- \xC3 --></robot>"), "not UTF-8 text");
+  expect_error(variant("nul", "</robot>", std::string("\0</robot>", 9)), "a NUL byte");
+}
+
+TEST(UrdfTruth, Utf8TextIsAccepted) {
+  const CartPoleParams p =
+      load_cartpole_urdf(variant("utf8", "</robot>", "<!-- \u00c4 \u20ac \U0001d703 --></robot>"));
+  EXPECT_NEAR(p.pole_length, 0.5, 1e-15);
+}
+
+TEST(UrdfTruth, PercentInAnAttributeIsRejected) {
+  expect_error(variant("percent", "</robot>", "<material name=\"%s%n\"/></robot>"),
+               "attribute 'name' of <material> holds a '%'");
+  expect_error(variant("percent_entity", "</robot>", "<material name=\"&#37;n\"/></robot>"), "holds a '%'");
+}
+
+// TinyXML recurses once per nesting level; 40000 levels overflowed its stack.
+TEST(UrdfTruth, DeepNestingIsRejected) {
+  std::string deep;
+  for (int i = 0; i < 40000; ++i) deep += "<a>";
+  expect_error(variant("deep", "</robot>", deep + "</robot>"), "more than 10000 elements");
+}
+
 TEST(UrdfTruth, JointWithoutParentIsReported) {
   expect_error(variant("dangling", "<parent link=\"cart\"/>", "<parent link=\"wagon\"/>"),
                "not a valid URDF");

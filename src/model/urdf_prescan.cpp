@@ -47,7 +47,13 @@ std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
 }  // namespace
 
 void check_urdf_text(const std::string& xml, const std::string& origin) {
+  std::size_t elements = 0;
   for (std::size_t i = 0; i < xml.size();) {
+    if (xml[i] == '<' && (i + 1 == xml.size() || (xml[i + 1] != '/' && xml[i + 1] != '!' && xml[i + 1] != '?')) &&
+        ++elements > kMaxUrdfElements) {
+      throw InputError(origin + ": not a valid URDF: more than " + std::to_string(kMaxUrdfElements) +
+                       " elements (a cart-pole has tens; deeper nesting would overflow the XML parser's stack)");
+    }
     if (xml[i] == '\0') {
       throw InputError(origin + ": not a valid URDF: a NUL byte at byte offset " + std::to_string(i));
     }

@@ -8,6 +8,10 @@
 //   bytes are there: a lead byte near the end (or before a NUL) steps it
 //   past the terminator and it parses the heap beyond the string.
 //   Well-formed UTF-8 without NUL bytes never lets it step past the end.
+// - The element count (bounds the nesting depth). TinyXML parses nested
+//   elements by recursion, about 220 bytes of stack a level: some 35000
+//   levels (a 105 kB file of "<a>") overflow an 8 MiB stack. A cart-pole
+//   URDF has tens of elements; at most kMaxUrdfElements are accepted.
 // - '%' in attribute values (regression_percent_in_attribute.urdf). urdfdom
 //   builds some error messages from attribute text (a material's name, the
 //   pieces of a vector or colour, a mass) and hands them to console_bridge as
@@ -16,12 +20,18 @@
 //   no cycle (regression_joint_cycle.urdf). urdfdom builds its link graph
 //   from shared pointers and, on a cycle, rejects the model but leaks it.
 
+#include <cstddef>
 #include <string>
 
 namespace cartpole {
 
+inline constexpr std::size_t kMaxUrdfElements = 10000;
+
 // Throws InputError "<origin>: not a valid URDF: ..." when `xml` holds a NUL
-// byte or is not well-formed UTF-8 (RFC 3629), naming the byte offset.
+// byte or is not well-formed UTF-8 (RFC 3629), naming the byte offset, or
+// has more than kMaxUrdfElements element tags. Every '<' not followed by
+// '/', '!' or '?' counts, in comments too: the count is an upper bound on
+// the elements TinyXML finds, whatever it makes of the rest.
 void check_urdf_text(const std::string& xml, const std::string& origin);
 
 // Throws InputError "<origin>: not a valid URDF: ..." on a '%' in an
