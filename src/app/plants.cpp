@@ -13,7 +13,7 @@ namespace cartpole {
 
 namespace {
 
-// load_cartpole_urdf swaps urdfdom's process-wide log handler while it
+// load_urdf_truth swaps urdfdom's process-wide log handler while it
 // parses; parallel sweeps resolve truths concurrently, so parses take turns.
 UrdfTruth load_urdf_serialized(const std::string& path) {
   static std::mutex urdf_parse;

@@ -326,7 +326,8 @@ UrdfTruth extract(const urdf::ModelInterface& model, const std::string& path) {
 UrdfTruth load_urdf_truth(const std::string& path) { return parse_urdf_truth(read_text(path), path); }
 
 UrdfTruth parse_urdf_truth(const std::string& xml, const std::string& origin) {
-  prescan_urdf_joints(xml, origin);
+  check_urdf_text(xml, origin);
+  prescan_urdf(xml, origin);
   const urdf::ModelInterfaceSharedPtr model = parse(origin, xml);
   return extract(*model, origin);
 }
