@@ -12,24 +12,14 @@ namespace cartpole::python {
 
 namespace {
 
-py::array_t<double> four(double a, double b, double c, double d) {
-  py::array_t<double> out(4);
-  double* p = out.mutable_data();
-  p[0] = a;
-  p[1] = b;
-  p[2] = c;
-  p[3] = d;
-  return out;
-}
-
 // One period for CartPoleEnv in one call (each attribute read from Python
 // costs a call): (observation array, true state array, t, reference, done,
 // status).
 py::tuple step_arrays(Simulator& sim, double u) {
   const Observation& o = sim.step(u);
   const StepSample& s = sim.sample();
-  return py::make_tuple(four(o.x, o.x_dot, o.theta, o.theta_dot),
-                        four(s.state.x, s.state.x_dot, s.state.theta, s.state.theta_dot), s.t, s.ref.value, sim.done(),
+  return py::make_tuple(state_array(o.x, o.x_dot, o.theta, o.theta_dot),
+                        state_array(s.state.x, s.state.x_dot, s.state.theta, s.state.theta_dot), s.t, s.ref.value, sim.done(),
                         py::str(std::string(to_string(sim.status()))));
 }
 

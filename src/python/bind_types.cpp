@@ -11,6 +11,16 @@ namespace py = pybind11;
 
 namespace cartpole::python {
 
+py::array_t<double> state_array(double x, double x_dot, double theta, double theta_dot) {
+  py::array_t<double> out(4);
+  double* p = out.mutable_data();
+  p[0] = x;
+  p[1] = x_dot;
+  p[2] = theta;
+  p[3] = theta_dot;
+  return out;
+}
+
 void bind_types(py::module_& m) {
   py::class_<Observation>(m, "Observation", "The measured state at one control instant (what a controller sees).")
       .def(py::init([](double t, double x, double x_dot, double theta, double theta_dot) {
@@ -24,12 +34,7 @@ void bind_types(py::module_& m) {
       .def_readonly("theta", &Observation::theta, "pole angle from upright [rad]")
       .def_readonly("theta_dot", &Observation::theta_dot, "pole rate [rad/s]")
       .def("to_numpy",
-           [](const Observation& o) {
-             py::array_t<double> a(4);
-             double* p = a.mutable_data();
-             p[0] = o.x; p[1] = o.x_dot; p[2] = o.theta; p[3] = o.theta_dot;
-             return a;
-           },
+           [](const Observation& o) { return state_array(o.x, o.x_dot, o.theta, o.theta_dot); },
            "[x, x_dot, theta, theta_dot] as float64")
       .def("__repr__", [](const Observation& o) {
         return py::str("Observation(t={}, x={}, x_dot={}, theta={}, theta_dot={})")
@@ -52,12 +57,7 @@ void bind_types(py::module_& m) {
       .def_readonly("theta", &CartPoleState::theta, "pole angle from upright [rad]")
       .def_readonly("theta_dot", &CartPoleState::theta_dot, "pole angular velocity [rad/s]")
       .def("to_numpy",
-           [](const CartPoleState& s) {
-             py::array_t<double> a(4);
-             double* p = a.mutable_data();
-             p[0] = s.x; p[1] = s.x_dot; p[2] = s.theta; p[3] = s.theta_dot;
-             return a;
-           },
+           [](const CartPoleState& s) { return state_array(s.x, s.x_dot, s.theta, s.theta_dot); },
            "[x, x_dot, theta, theta_dot] as float64")
       .def("__repr__", [](const CartPoleState& s) {
         return py::str("State(x={}, x_dot={}, theta={}, theta_dot={})").format(s.x, s.x_dot, s.theta, s.theta_dot);

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include "cartpole/app/run_scenario.h"
@@ -29,6 +30,8 @@ struct PyResult {
 
 // Applies a dict of dotted keys through apply_override, as --set does.
 void apply_overrides(Scenario& scenario, const pybind11::object& overrides);
+// [x, x_dot, theta, theta_dot] as a float64 array of 4 (states, observations).
+pybind11::array_t<double> state_array(double x, double x_dot, double theta, double theta_dot);
 
 void bind_types(pybind11::module_& m);      // Observation, ReferenceSample, state, nominal model
 void bind_scenario(pybind11::module_& m);   // Scenario, load_scenario
