@@ -6,6 +6,7 @@
 #   compare.md, report.md, figures/   the tables, the verdicts, Figs. 2-6
 #   video-*/video.mp4                 side by side on Bullet; model vs engine
 #   transient/frames/                 the first second at quarter speed, PNG
+#   audit/audit.md                    which claims survive the paper's open choices
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -15,4 +16,5 @@ build/cartpole compare assets/scenarios/paper.toml --controllers aftsmc-do,afotv
   --plants paper,exact,bullet --out "$out" --video
 build/cartpole render "$out/aftsmc-do-bullet" "$out/afotvsmc-bullet" --layout tiles \
   --frames --video --t0 0 --t1 1 --speed 0.25 --out "$out/transient"
-echo "open $out/report.md"
+build/cartpole audit assets/scenarios/paper.toml --out "$out/audit"
+echo "open $out/report.md and $out/audit/audit.md"
