@@ -3,7 +3,9 @@
 //            joint force, stepSimulation(dt, 0, dt)), the floor to beat;
 //   plant    the same loop through BulletPlant (Plant interface, friction
 //            and disturbance torque computed every step);
-//   exact    the same loop on ExactPlant (RK4 of the exact equations).
+//   exact    the same loop on ExactPlant (RK4 of the exact equations);
+//   truth    BulletPlant with each engine-only truth option on (the cost
+//            of friction's solver, a bending joint, bumpers, contact).
 // The loop: pole hanging and swinging, cart held by u = -k_x x - k_v x_dot,
 // so the state stays bounded however long the benchmark runs.
 // After the runs, the ratios plant/raw per integrator and raw/exact are
@@ -100,6 +102,22 @@ void BM_BulletPlant(benchmark::State& state) {
   closed_loop(state, plant);
 }
 
+// The engine-only truth (docs/truth.md), RK4: 0 none, 1 dry friction
+// (constraint solver runs every step), 2 a 2-segment flexible pole,
+// 3 bumpers at +-0.5 m, 4 pole-rail contact (broad- and narrow-phase).
+void BM_BulletTruth(benchmark::State& state) {
+  EngineTruth truth;
+  switch (state.range(0)) {
+    case 1: truth.cart_coulomb = 0.5; truth.pivot_coulomb = 0.002; break;
+    case 2: truth.pole_segments = 2; truth.pole_bending_hz = 15.0; break;
+    case 3: truth.end_stop_half_length = 0.5; break;
+    case 4: truth.pole_contact = true; break;
+    default: break;
+  }
+  BulletPlant plant(CartPoleParams{}, Friction{}, BulletIntegrator::kRk4, truth);
+  closed_loop(state, plant);
+}
+
 void BM_ExactPlant(benchmark::State& state) {
   ExactPlant plant(CartPoleParams{}, Friction{});
   closed_loop(state, plant);
@@ -108,6 +126,7 @@ void BM_ExactPlant(benchmark::State& state) {
 BENCHMARK(BM_RawBullet)->ArgName("rk4")->Arg(0)->Arg(1);
 BENCHMARK(BM_BulletPlant)->ArgName("rk4")->Arg(0)->Arg(1);
 BENCHMARK(BM_ExactPlant);
+BENCHMARK(BM_BulletTruth)->ArgName("option")->DenseRange(0, 4);
 
 // Console output plus, at the end, the ratios of mean real time per step.
 class RatioReporter final : public benchmark::ConsoleReporter {
