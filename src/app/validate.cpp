@@ -14,41 +14,12 @@ namespace cartpole {
 
 namespace {
 
-struct Deviation {
-  double theta = 0.0;  // max |theta_a - theta_b| [rad]
-  double x = 0.0;      // max |x_a - x_b| [m]
-};
-
-// Runs both plants from `start` under the force F(t) and returns the worst gap.
-template <class Force>
-Deviation compare_plants(Plant& a, Plant& b, const CartPoleState& start, double dt, double duration,
-                         Force force) {
-  a.reset(start);
-  b.reset(start);
-  Deviation worst;
-  const auto steps = static_cast<long>(std::llround(duration / dt));
-  for (long k = 0; k < steps; ++k) {
-    const PlantInput input{force(static_cast<double>(k) * dt), 0.0};
-    a.step(input, dt);
-    b.step(input, dt);
-    worst.theta = std::max(worst.theta, std::abs(a.state().theta - b.state().theta));
-    worst.x = std::max(worst.x, std::abs(a.state().x - b.state().x));
-  }
-  return worst;
-}
-
 // theta_ddot at `s` under `input`, from one tiny step [rad/s^2].
 double theta_accel(Plant& plant, const CartPoleState& s, const PlantInput& input) {
   constexpr double kTiny = 1e-6;
   plant.reset(s);
   plant.step(input, kTiny);
   return (plant.state().theta_dot - s.theta_dot) / kTiny;
-}
-
-std::string label(const char* format, double v) {
-  char text[96];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
 }
 
 // Dry friction (btMultiBodyJointMotor) against rigid-body results: with the
@@ -127,7 +98,7 @@ void add_tip_mass_check(const CartPoleParams& truth, double dt, double duration,
     crossings.add(k, plant.state().theta - pi, dt);
   }
   const double measured = crossings.mean_period();
-  report.checks.push_back({label("tip mass m_p/2, hanging: period vs rod + point mass %.4f s", period),
+  report.checks.push_back({check_label("tip mass m_p/2, hanging: period vs rod + point mass %.4f s", period),
                            std::abs(measured - period) / period, 1e-4, "relative"});
 }
 
@@ -176,8 +147,8 @@ ValidationReport validate_bullet(const CartPoleParams& truth, double dt, double 
   const CartPoleState swings[] = {{0.0, 0.0, 0.3, 0.0}, {0.2, -0.5, 1.0, 2.0}, {0.0, 1.0, 2.8, -3.0}};
   for (const CartPoleState& s : swings) {
     const Deviation d = compare_plants(bullet, exact, s, dt, duration, no_force);
-    report.checks.push_back({label("free swing from theta = %.1f: theta, bullet vs exact", s.theta), d.theta, 1e-9, "rad"});
-    report.checks.push_back({label("free swing from theta = %.1f: x, bullet vs exact", s.theta), d.x, 1e-9, "m"});
+    report.checks.push_back({check_label("free swing from theta = %.1f: theta, bullet vs exact", s.theta), d.theta, 1e-9, "rad"});
+    report.checks.push_back({check_label("free swing from theta = %.1f: x, bullet vs exact", s.theta), d.x, 1e-9, "m"});
   }
   // Forced sine input on the cart.
   const auto sine = [](double t) { return 2.0 * std::sin(5.0 * t); };
@@ -202,16 +173,16 @@ ValidationReport validate_bullet(const CartPoleParams& truth, double dt, double 
     const CartPoleState s{0.0, 0.0, theta, 0.0};
     const double gain = theta_accel(bullet, s, {1.0, 0.0}) - theta_accel(bullet, s, {0.0, 0.0});
     const double expected = model.input_gain(theta);
-    report.checks.push_back({label("input gain at theta = %.1f vs exact", theta),
+    report.checks.push_back({check_label("input gain at theta = %.1f vs exact", theta),
                              std::abs(gain - expected) / std::abs(expected), 1e-5, "relative"});
-    report.checks.push_back({label("input gain sign at theta = %.1f vs paper b", theta),
+    report.checks.push_back({check_label("input gain sign at theta = %.1f vs paper b", theta),
                              (gain > 0) == (paper.b(theta) > 0) ? 0.0 : 1.0, 0.0, "0 = same sign"});
   }
   // The pole disturbance adds exactly Delta to theta_ddot.
   for (double theta : {-0.8, 0.3, 1.3}) {
     const CartPoleState s{0.0, 0.5, theta, -1.0};
     const double added = theta_accel(bullet, s, {2.0, 0.7}) - theta_accel(bullet, s, {2.0, 0.0});
-    report.checks.push_back({label("disturbance 0.7 rad/s^2 added to theta_ddot at theta = %.1f", theta),
+    report.checks.push_back({check_label("disturbance 0.7 rad/s^2 added to theta_ddot at theta = %.1f", theta),
                              std::abs(added - 0.7), 1e-6, "rad/s^2"});
   }
   // Bullet's default (semi-implicit Euler) integrator: first order, bound from

@@ -13,30 +13,17 @@ namespace cartpole {
 
 namespace {
 
-std::string label(const char* format, double v) {
-  char text[128];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
-
 // Holds a joint with a stiction motor that nothing in these checks can
 // overcome [N or N m].
 constexpr double kClamp = 1e9;
 
-// Max |theta_a - theta_b| of two plants from `start`, unforced [rad].
-double theta_gap(BulletPlant& a, BulletPlant& b, const CartPoleState& start, double dt, double duration) {
-  a.reset(start);
-  b.reset(start);
-  double worst = 0.0;
-  for (long k = 0; k < std::llround(duration / dt); ++k) {
-    a.step({0.0, 0.0}, dt);
-    b.step({0.0, 0.0}, dt);
-    worst = std::max(worst, std::abs(a.state().theta - b.state().theta));
-  }
-  return worst;
-}
-
 }  // namespace
+
+std::string check_label(const char* format, double v) {
+  char text[128];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
 
 void UpwardCrossings::add(long k, double value, double dt) {
   if (previous_ < 0.0 && value >= 0.0) {
@@ -79,9 +66,9 @@ void add_end_stop_checks(const CartPoleParams& truth, double dt, ValidationRepor
       plant.step({push, 0.0}, dt);
       beyond = std::max(beyond, std::abs(plant.state().x) - kHalfLength);
     }
-    report.checks.push_back({label("bumper, restitution %.1f: rebound speed vs e v0 (first impact)", e),
+    report.checks.push_back({check_label("bumper, restitution %.1f: rebound speed vs e v0 (first impact)", e),
                              one_impact ? std::abs(-after - e * before) / kSpeed : 1.0, 1e-9, "relative"});
-    report.checks.push_back({label("bumper, restitution %.1f, then pushed by 0.5 (m_c+m_p) g: max abs x - half_length", e),
+    report.checks.push_back({check_label("bumper, restitution %.1f, then pushed by 0.5 (m_c+m_p) g: max abs x - half_length", e),
                              beyond, 1e-3, "m"});
   }
 }
@@ -114,7 +101,7 @@ void add_flexible_pole_checks(const CartPoleParams& truth, double dt, double dur
     crossings.add(k, clamped.bending_angle(kSegments - 2), dt);
   }
   const double measured_hz = crossings.mean_period() > 0.0 ? 1.0 / crossings.mean_period() : 0.0;
-  report.checks.push_back({label("flexible pole, 3 segments, pivot clamped: first mode vs pole_bending_hz = %.2f Hz",
+  report.checks.push_back({check_label("flexible pole, 3 segments, pivot clamped: first mode vs pole_bending_hz = %.2f Hz",
                                  flex.pole_bending_hz),
                            std::abs(measured_hz - flex.pole_bending_hz) / flex.pole_bending_hz, 0.03, "relative"});
 
@@ -127,7 +114,7 @@ void add_flexible_pole_checks(const CartPoleParams& truth, double dt, double dur
     bending.pole_segments = 2;
     bending.pole_bending_hz = hz;
     BulletPlant flexible(truth, Friction{}, BulletIntegrator::kRk4, bending);
-    last_gap = theta_gap(flexible, rigid, start, dt, std::min(duration, 5.0));
+    last_gap = compare_plants(flexible, rigid, start, dt, std::min(duration, 5.0), [](double) { return 0.0; }).theta;
     if (hz == 5.0) first_gap = last_gap;
     shrinking = shrinking && (hz == 5.0 || last_gap < previous_gap);
     previous_gap = last_gap;
@@ -153,7 +140,7 @@ void add_pole_contact_check(const CartPoleParams& truth, double dt, ValidationRe
   }
   const double rest =
       std::acos(-(contact.pivot_height - BulletPlant::kPoleRadius) / truth.pole_length);
-  report.checks.push_back({label("pole falls onto the rail: resting theta vs %.4f rad", rest),
+  report.checks.push_back({check_label("pole falls onto the rail: resting theta vs %.4f rad", rest),
                            std::abs(plant.state().theta - rest), 2e-3, "rad"});
   report.checks.push_back({"pole falls onto the rail: deepest theta past the resting angle",
                            std::max(0.0, deepest - rest), 0.02, "rad"});

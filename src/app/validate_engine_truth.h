@@ -1,11 +1,43 @@
 #pragma once
 // The engine-only truth checks of validate (docs/truth.md), each against an
-// independent computation: end stops, the flexible pole, pole-rail contact.
+// independent computation: end stops, the flexible pole, pole-rail contact;
+// and the helpers validate.cpp shares with them.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "cartpole/app/validate.h"
 #include "cartpole/model/cartpole_params.h"
+#include "cartpole/plant/plant.h"
 
 namespace cartpole {
+
+struct Deviation {
+  double theta = 0.0;  // max |theta_a - theta_b| [rad]
+  double x = 0.0;      // max |x_a - x_b| [m]
+};
+
+// Runs both plants from `start` under the force F(t) and returns the worst gap.
+template <class Force>
+Deviation compare_plants(Plant& a, Plant& b, const CartPoleState& start, double dt, double duration,
+                         Force force) {
+  a.reset(start);
+  b.reset(start);
+  Deviation worst;
+  const auto steps = static_cast<long>(std::llround(duration / dt));
+  for (long k = 0; k < steps; ++k) {
+    const PlantInput input{force(static_cast<double>(k) * dt), 0.0};
+    a.step(input, dt);
+    b.step(input, dt);
+    worst.theta = std::max(worst.theta, std::abs(a.state().theta - b.state().theta));
+    worst.x = std::max(worst.x, std::abs(a.state().x - b.state().x));
+  }
+  return worst;
+}
+
+// A check's name with one number in it (printf format).
+[[nodiscard]] std::string check_label(const char* format, double v);
 
 // Mean period of a sampled signal from its upward zero crossings, each
 // located by linear interpolation within its step.
