@@ -10,7 +10,11 @@
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
+#include "cartpole/app/compare.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory_csv_file.h"
+#include "cartpole/sim/trajectory_csv_reader.h"
 
 namespace cartpole {
 namespace {
@@ -126,6 +130,101 @@ TEST(Streaming, PeakMemoryDoesNotGrowWithATenfoldDuration) {
   std::size_t lines = 0;
   for (std::string line; std::getline(file, line);) ++lines;
   EXPECT_EQ(lines, rows + 1);  // the header and every row
+}
+
+// Every block a reader gives, back as CSV text.
+std::string read_back(const std::string& path, std::size_t block_rows, std::size_t* blocks = nullptr) {
+  TrajectoryCsvReader reader(path);
+  Trajectory block = reader.make_block();
+  std::string text;
+  append_csv_header(block, text);
+  std::size_t calls = 0;
+  while (const std::size_t n = reader.read(block, block_rows)) {
+    EXPECT_LE(n, block_rows);
+    append_csv_rows(block, 0, n, text);
+    ++calls;
+  }
+  if (blocks != nullptr) *blocks = calls;
+  return text;
+}
+
+TEST(Streaming, ReaderBlocksAreTheFileByteForByte) {
+  // A 10 s run's file is ~3 MB: its lines cross the reader's 1 MiB reads.
+  const std::string path = ::testing::TempDir() + "/streaming_reader.csv";
+  TrajectoryCsvFile csv(path);
+  const RunOutcome out = run_scenario(paper(10.0, "exact"), nullptr, &csv);
+  csv.commit();
+  const std::string file = read_file(path, kMaxDataInputBytes);
+  ASSERT_GT(file.size(), std::size_t{2} << 20);
+  std::size_t blocks = 0;
+  EXPECT_EQ(read_back(path, 4096, &blocks), file);
+  EXPECT_EQ(blocks, (out.result.samples + 4095) / 4096);
+  EXPECT_EQ(read_back(path, 7), file);  // a block size that does not divide the rows
+}
+
+TEST(Streaming, ReaderRefusesADamagedFileWithTheWholeFileReadersMessage) {
+  const std::string path = ::testing::TempDir() + "/streaming_damaged.csv";
+  const std::vector<std::string> damaged = {
+      "t,theta\n0,1\n0.1,2",           // truncated last line
+      "t,theta\n0,1\n0.1\n",          // a short row
+      "t,theta\n0,1\n0.1,2,3\n",      // a long row
+      "t,theta\n0,1\n0.1,abc\n",      // not a number
+      "theta\n1\n",                   // no time column
+      "",                              // empty
+  };
+  for (const std::string& text : damaged) {
+    write_file_atomically(path, text);
+    std::string whole, streamed;
+    try {
+      (void)parse_trajectory_csv(text, path);
+    } catch (const InputError& e) {
+      whole = e.what();
+    }
+    try {
+      (void)read_back(path, 1);
+    } catch (const InputError& e) {
+      streamed = e.what();
+    }
+    EXPECT_FALSE(whole.empty()) << text;
+    EXPECT_EQ(streamed, whole) << text;
+  }
+  EXPECT_THROW(TrajectoryCsvReader(::testing::TempDir()), InputError);  // a folder
+}
+
+TEST(Streaming, CompareMemoryDoesNotGrowWithATenfoldDuration) {
+  const std::string out = ::testing::TempDir() + "/streaming_compare";
+  const auto compare = [&](double duration) {
+    CompareSpec spec;
+    spec.scenario_path = kPaper;
+    spec.scenario = load_builtin_scenario(kPaper);
+    spec.scenario.sim.duration = duration;
+    spec.controllers = {"aftsmc-do"};
+    spec.plants = {"paper", "exact"};
+    spec.out_dir = out;
+    return run_compare(spec);
+  };
+  const CompareResult short_run = compare(6.0);
+  const long after_short = peak_rss_kib();
+  const CompareResult long_run = compare(60.0);
+  const long after_long = peak_rss_kib();
+  ASSERT_EQ(long_run.runs.size(), 2u);
+  const std::size_t rows = long_run.runs[0].result.samples + long_run.runs[1].result.samples;
+  // Held in memory, the two runs' rows would take ~22 MiB; streamed (and the
+  // divergence read back a block at a time) the peak grows by < 8 MiB.
+  EXPECT_GT(static_cast<double>(rows) * 24.0 * 8.0 / 1048576.0, 20.0);
+  EXPECT_EQ(long_run.runs[0].result.trajectory.rows(), 0u);
+  EXPECT_LT(after_long - after_short, 8 * 1024) << "peak " << after_short << " -> " << after_long << " KiB";
+  // The divergence read from the files is the one of the trajectories in memory.
+  const Trajectory a = read_trajectory_csv(out + "/aftsmc-do-paper/trajectory.csv");
+  const Trajectory b = read_trajectory_csv(out + "/aftsmc-do-exact/trajectory.csv");
+  double worst = 0.0;
+  for (std::size_t k = 0; k < std::min(a.rows(), b.rows()); ++k) {
+    worst = std::max(worst, std::abs(a.get(k, Column::kTheta) - b.get(k, Column::kTheta)));
+  }
+  EXPECT_GT(worst, 0.0);
+  EXPECT_EQ(long_run.document["divergence"][0]["max_abs_theta_diff"].get<double>(), worst);
+  EXPECT_TRUE(long_run.document["divergence"][0]["max_abs_x_diff"].is_null());  // the paper plant has no cart
+  (void)short_run;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/number_format.h"
+#include "cartpole/sim/trajectory_csv_reader.h"
 
 namespace cartpole::analysis {
 
@@ -26,30 +27,52 @@ std::string data_path(const CompareRunEntry& run) {
   return fs::path(run.dir).is_absolute() ? run.trajectory_path() : "../" + run.dir + "/trajectory.csv";
 }
 
-// Loaded trajectories and the column numbers of their headers.
+constexpr std::size_t kBlockRows = 4096;
+
+// What the figures need of each run's trajectory.csv (which columns have a
+// value, the last time), found in one pass a block of rows at a time: the
+// figures plot the files themselves, so no trajectory is held in memory.
 class RunData {
  public:
-  const Trajectory& trajectory(const CompareRunEntry& run) {
-    auto it = cache_.find(run.dir);
-    if (it == cache_.end()) it = cache_.emplace(run.dir, read_trajectory_csv(run.trajectory_path())).first;
-    return it->second;
-  }
   // Whether the column has at least one value.
   bool has(const CompareRunEntry& run, std::string_view name) {
-    const std::vector<double>* column = trajectory(run).column_named(name);
-    if (column == nullptr) return false;
-    for (double v : *column) {
-      if (!std::isnan(v)) return true;
+    const Scan& s = scan(run);
+    for (const std::string& n : s.with_values) {
+      if (n == name) return true;
     }
     return false;
   }
+  // The time of the last row; 0 without rows.
+  double last_time(const CompareRunEntry& run) { return scan(run).last_t; }
   std::string using_time(const CompareRunEntry& run, std::string_view name) const {
     return std::to_string(csv_column(run.trajectory_path(), Column::kT)) + ":" +
            std::to_string(csv_column(run.trajectory_path(), name));
   }
 
  private:
-  std::map<std::string, Trajectory> cache_;
+  struct Scan {
+    std::vector<std::string> with_values;
+    double last_t = 0.0;
+  };
+  const Scan& scan(const CompareRunEntry& run) {
+    auto it = cache_.find(run.dir);
+    if (it != cache_.end()) return it->second;
+    TrajectoryCsvReader reader(run.trajectory_path());
+    Trajectory block = reader.make_block();
+    std::vector<bool> any(block.column_count(), false);
+    Scan s;
+    while (const std::size_t n = reader.read(block, kBlockRows)) {
+      for (std::size_t c = 0; c < block.column_count(); ++c) {
+        for (std::size_t k = 0; k < n && !any[c]; ++k) any[c] = !std::isnan(block.column(c)[k]);
+      }
+      s.last_t = block.get(n - 1, Column::kT);
+    }
+    for (std::size_t c = 0; c < block.column_count(); ++c) {
+      if (any[c]) s.with_values.push_back(block.column_name(c));
+    }
+    return cache_.emplace(run.dir, std::move(s)).first->second;
+  }
+  std::map<std::string, Scan> cache_;
 };
 
 std::vector<const CompareRunEntry*> runs_on(const CompareSet& set, const std::string& plant) {
@@ -129,8 +152,7 @@ CompareFigure signal_figure(const CompareSet& set, RunData& data, const std::str
 double duration_of(RunData& data, const std::vector<const CompareRunEntry*>& runs) {
   double t = 0.0;
   for (const CompareRunEntry* r : runs) {
-    const auto& time = data.trajectory(*r).column(Column::kT);
-    if (!time.empty()) t = std::max(t, time.back());
+    t = std::max(t, data.last_time(*r));
   }
   return t > 0.0 ? t : 1.0;
 }
@@ -234,16 +256,28 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   if (!estimates.empty()) add_figure(plan, delta);  // the true Δ alone is no Fig. 6
 }
 
-// theta of two runs aligned by sample, and their difference.
-DerivedData difference_data(const std::string& name, const Trajectory& model, const Trajectory& engine) {
-  std::string csv = "t,theta_model,theta_engine,theta_engine_minus_model\n";
-  const std::size_t n = std::min(model.rows(), engine.rows());
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = model.get(k, Column::kTheta), b = engine.get(k, Column::kTheta);
-    csv += format_number(model.get(k, Column::kT)) + "," + format_number(a) + "," + format_number(b) + "," +
-           format_number(b - a) + "\n";
+// theta of two runs aligned by sample, and their difference, written a
+// block of rows at a time.
+void write_difference_data(const std::string& path, const DerivedData& d) {
+  TrajectoryCsvReader model(d.model_csv);
+  TrajectoryCsvReader engine(d.engine_csv);
+  Trajectory a = model.make_block();
+  Trajectory b = engine.make_block();
+  AtomicFileWriter file(path);
+  file.append("t,theta_model,theta_engine,theta_engine_minus_model\n");
+  std::string text;
+  for (;;) {
+    const std::size_t n = std::min(model.read(a, kBlockRows), engine.read(b, kBlockRows));
+    text.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      const double ta = a.get(k, Column::kTheta), tb = b.get(k, Column::kTheta);
+      text += format_number(a.get(k, Column::kT)) + "," + format_number(ta) + "," + format_number(tb) + "," +
+              format_number(tb - ta) + "\n";
+    }
+    file.append(text);
+    if (n < kBlockRows) break;
   }
-  return {name + ".csv", csv};
+  file.commit();
 }
 
 void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
@@ -253,7 +287,7 @@ void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
     if (model == nullptr || engine == nullptr || !model->has_trajectory || !engine->has_trajectory) continue;
     if (!data.has(*model, column_name(Column::kTheta)) || !data.has(*engine, column_name(Column::kTheta))) continue;
     const std::string name = "model_vs_engine_" + pair.controller + "_" + pair.reference_plant + "_" + pair.engine_plant;
-    plan.data.push_back(difference_data(name, data.trajectory(*model), data.trajectory(*engine)));
+    plan.data.push_back({name + ".csv", model->trajectory_path(), engine->trajectory_path()});
     const double duration = duration_of(data, {model, engine});
     CompareFigure f;
     f.group = "model vs engine";
@@ -297,7 +331,7 @@ CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
   CompareFiguresResult result;
   result.folder = compare_dir + "/" + kFolder;
   fs::create_directories(result.folder);
-  for (const DerivedData& d : plan.data) write_file_atomically(result.folder + "/" + d.name, d.content);
+  for (const DerivedData& d : plan.data) write_difference_data(result.folder + "/" + d.name, d);
   const Gnuplot gnuplot;
   for (const CompareFigure& f : plan.figures) {
     try {

@@ -20,6 +20,7 @@
 #include "cartpole/base/toml_nesting.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory.h"
+#include "cartpole/sim/trajectory_csv_reader.h"
 #include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
@@ -200,14 +201,17 @@ void write_divergence(std::ostringstream& md, const CompareSet& set, const std::
 // RMS of a disturbance column over t >= 1 s (the window of delta_rms_error).
 std::optional<double> disturbance_rms(const CompareRunEntry& run, Column column) {
   if (!run.has_trajectory) return std::nullopt;
-  const Trajectory tr = read_trajectory_csv(run.trajectory_path());
+  TrajectoryCsvReader reader(run.trajectory_path());  // a block at a time: no whole trajectory in memory
+  Trajectory block = reader.make_block();
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t k = 0; k < tr.rows(); ++k) {
-    const double d = tr.get(k, column);
-    if (tr.get(k, Column::kT) >= 1.0 && !std::isnan(d)) {
-      sum += d * d;
-      ++n;
+  while (const std::size_t rows = reader.read(block, 4096)) {
+    for (std::size_t k = 0; k < rows; ++k) {
+      const double d = block.get(k, column);
+      if (block.get(k, Column::kT) >= 1.0 && !std::isnan(d)) {
+        sum += d * d;
+        ++n;
+      }
     }
   }
   return n > 0 ? std::optional<double>(std::sqrt(sum / static_cast<double>(n))) : std::nullopt;

@@ -21,20 +21,32 @@ bool parse_positive(std::string_view text, double& out) {
   return !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(out) && out > 0.0;
 }
 
-// The first time after which |column| stays <= band; none if it ends outside.
-std::optional<double> time_inside(const Trajectory& tr, std::string_view column, double band) {
-  const auto& t = tr.column(Column::kT);
-  const std::vector<double>* values = tr.column_named(column);
-  if (t.empty() || values == nullptr) return std::nullopt;
-  const std::vector<double>& v = *values;
-  std::optional<std::size_t> last_outside;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    if (!(std::abs(v[k]) <= band)) last_outside = k;
+// The rows' sink that finds the first time after which |column| stays <=
+// band (none if the run ends outside it or lacks the column): the start of
+// the last streak of rows inside, kept as the rows stream past.
+class TimeInsideBand final : public TrajectorySink {
+ public:
+  TimeInsideBand(std::string_view column, double band) : column_(column), band_(band) {}
+  void write(const Trajectory& block, std::size_t count) override {
+    const std::optional<std::size_t> c = block.find(column_);
+    if (!c) return;
+    const std::vector<double>& v = block.column(*c);
+    const std::vector<double>& t = block.column(Column::kT);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!(std::abs(v[k]) <= band_)) {
+        since_.reset();
+      } else if (!since_) {
+        since_ = t[k];
+      }
+    }
   }
-  if (!last_outside) return t[0];
-  if (*last_outside + 1 < t.size()) return t[*last_outside + 1];
-  return std::nullopt;
-}
+  [[nodiscard]] std::optional<double> since() const { return since_; }
+
+ private:
+  std::string column_;
+  double band_;
+  std::optional<double> since_;
+};
 
 // Point i of `points` spanning [-half_width, half_width], as a sweep's grid axis.
 double grid_value(double half_width, std::size_t i, std::size_t points) {
@@ -100,12 +112,12 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
         s.initial.theta = ref0.value + run.e1_0;
         s.initial.theta_dot = ref0.rate + run.e2_0;
         if (o.stop != nullptr && o.stop->load()) return;
-        const RunOutcome out = run_scenario(s, o.stop);
+        TimeInsideBand s_inside("s", o.s_band);  // the rows stream past: memory does not grow with the duration
+        const RunOutcome out = run_scenario(s, o.stop, &s_inside);
         if (out.result.status == RolloutStatus::kInterrupted) return;
         run.status = std::string(to_string(out.result.status));
         run.settling_time = out.result.status == RolloutStatus::kOk ? out.metrics.settling_time : std::nullopt;
-        run.s_time = out.result.status == RolloutStatus::kOk ? time_inside(out.result.trajectory, "s", o.s_band)
-                                                            : std::nullopt;
+        run.s_time = out.result.status == RolloutStatus::kOk ? s_inside.since() : std::nullopt;
         if (kinds[c] == "aftsmc-do") {
           const double s0 = aftsmc_surface(gains, TrackingError{run.e1_0, run.e2_0});
           run.ideal_s_time = std::max(0.0, reaching_time(gains, s0) - ideal_band);

@@ -10,6 +10,8 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
+#include "cartpole/sim/trajectory_csv_reader.h"
 
 namespace cartpole {
 
@@ -20,20 +22,44 @@ constexpr const char* kMetricKeys[] = {"settling_time", "iae",        "ise",
                                        "max_abs_u",     "u_energy",   "u_total_variation",
                                        "delta_rms_error", "lumped_delta_rms_error"};
 
-std::string run_dir_name(const RunOutcome& r) {
-  return r.scenario.controller.name + "-" + r.scenario.plant.name;
-}
+std::string run_dir_name(const Scenario& s) { return s.controller.name + "-" + s.plant.name; }
 
-// max |a - b| of a column over the rows both runs have; null when either lacks it.
-nlohmann::ordered_json max_abs_difference(const Trajectory& a, const Trajectory& b, Column c) {
-  const std::size_t n = std::min(a.rows(), b.rows());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double d = a.get(k, c) - b.get(k, c);
-    if (std::isnan(d)) return nullptr;
-    worst = std::max(worst, std::abs(d));
+// max |a - b| of theta, x and u over the rows both trajectory.csv files
+// have, read a block at a time in lockstep; null for a column either lacks.
+struct ColumnDifferences {
+  static constexpr Column kColumns[] = {Column::kTheta, Column::kX, Column::kU};
+  double worst[3] = {0.0, 0.0, 0.0};
+  bool missing[3] = {false, false, false};
+
+  [[nodiscard]] nlohmann::ordered_json of(Column c) const {
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (kColumns[i] == c) return missing[i] ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(worst[i]);
+    }
+    return nullptr;
   }
-  return worst;
+};
+
+ColumnDifferences column_differences(const std::string& csv_a, const std::string& csv_b) {
+  constexpr std::size_t kBlockRows = 4096;
+  TrajectoryCsvReader reader_a(csv_a);
+  TrajectoryCsvReader reader_b(csv_b);
+  Trajectory a = reader_a.make_block();
+  Trajectory b = reader_b.make_block();
+  ColumnDifferences out;
+  for (;;) {
+    const std::size_t na = reader_a.read(a, kBlockRows);
+    const std::size_t nb = reader_b.read(b, kBlockRows);
+    const std::size_t n = std::min(na, nb);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Column c = ColumnDifferences::kColumns[i];
+      for (std::size_t k = 0; k < n; ++k) {
+        const double d = a.get(k, c) - b.get(k, c);
+        out.missing[i] = out.missing[i] || std::isnan(d);
+        out.worst[i] = std::max(out.worst[i], std::abs(d));
+      }
+    }
+    if (n < kBlockRows) return out;
+  }
 }
 
 std::string format_value(const nlohmann::ordered_json& v) {
@@ -44,18 +70,22 @@ std::string format_value(const nlohmann::ordered_json& v) {
   return text;
 }
 
+std::string trajectory_path(const std::string& out_dir, const RunOutcome& run) {
+  return out_dir + "/" + run_dir_name(run.scenario) + "/trajectory.csv";
+}
+
 }  // namespace
 
-nlohmann::ordered_json run_divergence(const RunOutcome& reference, const RunOutcome& engine) {
+nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::string& reference_csv,
+                                      const RunOutcome& engine, const std::string& engine_csv) {
   nlohmann::ordered_json d;
   d["controller"] = reference.scenario.controller.name;
   d["reference_plant"] = reference.scenario.plant.name;
   d["engine_plant"] = engine.scenario.plant.name;
-  const Trajectory& a = reference.result.trajectory;
-  const Trajectory& b = engine.result.trajectory;
-  d["max_abs_theta_diff"] = max_abs_difference(a, b, Column::kTheta);
-  d["max_abs_x_diff"] = max_abs_difference(a, b, Column::kX);
-  d["max_abs_u_diff"] = max_abs_difference(a, b, Column::kU);
+  const ColumnDifferences diff = column_differences(reference_csv, engine_csv);
+  d["max_abs_theta_diff"] = diff.of(Column::kTheta);
+  d["max_abs_x_diff"] = diff.of(Column::kX);
+  d["max_abs_u_diff"] = diff.of(Column::kU);
   nlohmann::ordered_json deltas;
   const auto& ma = reference.summary["metrics"];
   const auto& mb = engine.summary["metrics"];
@@ -119,11 +149,13 @@ CompareResult run_compare(const CompareSpec& spec) {
         out.interrupted = true;
         break;
       }
-      RunOutcome run = run_scenario(s, spec.stop);
+      const std::string dir = run_dir_name(s);
+      // The rows stream into the run's folder, published whole (staged_dir.h).
+      StagedDir staged(spec.out_dir + "/" + dir, "--out");
+      RunOutcome run = run_scenario_into(s, staged.path(), spec.stop);
+      staged.publish();
       out.interrupted = run.result.status == RolloutStatus::kInterrupted;
       if (spec.on_run) spec.on_run(out.runs.size() + 1, spec.controllers.size() * spec.plants.size());
-      const std::string dir = run_dir_name(run);
-      write_run(spec.out_dir + "/" + dir, run.scenario, run.result, run.summary);
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
       doc["runs"].push_back({{"controller", c},
                              {"plant", p},
@@ -144,7 +176,9 @@ CompareResult run_compare(const CompareSpec& spec) {
       if (resolved.registry->plants.at(spec.plants[i], "--plants").ground_truth) engine = base + i;
     }
     for (std::size_t i = base; i < out.runs.size(); ++i) {
-      if (i != engine) doc["divergence"].push_back(run_divergence(out.runs[i], out.runs[engine]));
+      if (i == engine) continue;
+      doc["divergence"].push_back(run_divergence(out.runs[i], trajectory_path(spec.out_dir, out.runs[i]),
+                                                 out.runs[engine], trajectory_path(spec.out_dir, out.runs[engine])));
     }
   }
   if (out.interrupted) doc["status"] = "interrupted";

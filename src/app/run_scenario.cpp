@@ -6,6 +6,7 @@
 #include "cartpole/app/provenance.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/sim/trajectory_csv_file.h"
 
 namespace cartpole {
 
@@ -60,6 +61,14 @@ RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, Trajec
   outcome.metrics = outcome.result.metrics;
   outcome.summary = make_summary(scenario, outcome.result, outcome.metrics);
   outcome.summary["provenance"] = provenance(scenario);
+  return outcome;
+}
+
+RunOutcome run_scenario_into(const Scenario& scenario, const std::string& dir, const std::atomic<bool>* stop) {
+  TrajectoryCsvFile csv(dir + "/trajectory.csv");
+  RunOutcome outcome = run_scenario(scenario, stop, &csv);
+  csv.commit();
+  write_run_metadata(dir, outcome.scenario, outcome.summary);
   return outcome;
 }
 

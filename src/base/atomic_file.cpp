@@ -100,7 +100,7 @@ void write_file_atomically(const std::string& path, std::string_view content) {
   file.commit();
 }
 
-std::string read_file(const std::string& path, std::size_t max_bytes) {
+int open_regular_file(const std::string& path, std::size_t& size) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
@@ -113,12 +113,19 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
     ::close(fd);
     throw InputError(path + (dir ? ": is a directory, expected a file" : ": not a regular file (a FIFO, device or socket)"));
   }
-  if (static_cast<std::size_t>(st.st_size) > max_bytes) {
+  size = static_cast<std::size_t>(st.st_size);
+  return fd;
+}
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  std::size_t size = 0;
+  const int fd = open_regular_file(path, size);
+  if (size > max_bytes) {
     ::close(fd);
-    throw InputError(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+    throw InputError(path + ": " + std::to_string(size) + " bytes, more than the " +
                      std::to_string(max_bytes >> 20) + " MiB allowed for this input");
   }
-  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::string text(size, '\0');
   std::size_t got = 0;
   for (;;) {
     if (got == text.size()) {

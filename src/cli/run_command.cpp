@@ -12,7 +12,6 @@
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
-#include "cartpole/sim/trajectory_csv_file.h"
 #include "cartpole/app/run_output.h"
 #include "commands.h"
 #include "render_after_run.h"
@@ -45,12 +44,9 @@ int run(const RunOptions& o, const std::atomic<bool>* stop) {
   const std::string& out = folder.path;
   StagedDir staged(out, "--out");
   // The rows stream into the staged trajectory.csv while the run goes.
-  TrajectoryCsvFile csv(staged.path() + "/trajectory.csv");
-  const RunOutcome outcome = run_scenario(scenario, stop, &csv);
-  csv.commit();
+  const RunOutcome outcome = run_scenario_into(scenario, staged.path(), stop);
   const RolloutResult& result = outcome.result;
   const Metrics& metrics = outcome.metrics;
-  write_run_metadata(staged.path(), outcome.scenario, outcome.summary);
   const bool interrupted = result.status == RolloutStatus::kInterrupted;
   if (o.render.any() && result.samples >= 2 && !interrupted) {
     render_run_dirs({staged.path()}, Layout::kOverlay, o.render, staged.path(), stop);

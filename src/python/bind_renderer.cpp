@@ -70,7 +70,7 @@ RunToRender to_run(const py::handle& item) {
     run.status = std::string(to_string(r.outcome.result.status));
     const double length = r.outcome.scenario.truth.params.pole_length;
     run.pole_length = std::isfinite(length) && length > 0.0 ? length : kDefaultPoleLength;
-    run.trajectory = r.outcome.result.trajectory;
+    run.trajectory = r.trajectory();
     return run;
   }
   if (py::isinstance<py::str>(item) || py::hasattr(item, "__fspath__")) {

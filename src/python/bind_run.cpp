@@ -1,5 +1,6 @@
-// run(): the CLI's `run`, with the result in memory; Result.save writes the
-// run folder the CLI writes.
+// run(): the CLI's `run`, with the result in memory, or with its rows
+// streamed into a run folder (out=DIR) so that memory does not grow with the
+// duration; Result.save writes the run folder the CLI writes.
 #include <memory>
 
 #include <pybind11/numpy.h>
@@ -9,6 +10,8 @@
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
+#include "cartpole/base/staged_dir.h"
+#include "cartpole/sim/trajectory_csv_file.h"
 #include "python_controller.h"
 
 namespace py = pybind11;
@@ -32,8 +35,8 @@ py::dict trajectory_dict(const Trajectory& tr) {
 
 // run_scenario with a Python controller in place of the selected one; the
 // summary names it, and its exception (if any) is the reason.
-RunOutcome run_with_python(const Scenario& scenario, PythonController& controller) {
-  RunOutcome outcome = run_scenario(scenario, nullptr, nullptr, &controller);
+RunOutcome run_with_python(const Scenario& scenario, PythonController& controller, TrajectorySink* sink) {
+  RunOutcome outcome = run_scenario(scenario, nullptr, sink, &controller);
   if (!controller.error().empty()) {
     outcome.result.reason = controller.error();
     outcome.summary["reason"] = controller.error();
@@ -43,28 +46,56 @@ RunOutcome run_with_python(const Scenario& scenario, PythonController& controlle
   return outcome;
 }
 
+// The run streamed into a staging folder published as `out` (the CLI's
+// `run --out`): the folder holds either the old run or this one.
+PyResult run_into(const PyScenario& s, const std::string& out, PythonController* python_controller) {
+  check_output_dir(out, "out");
+  StagedDir staged(out, "out");
+  PyResult result{{}, s.origin, out};
+  if (python_controller != nullptr) {
+    TrajectoryCsvFile csv(staged.path() + "/trajectory.csv");
+    result.outcome = run_with_python(s.scenario, *python_controller, &csv);
+    csv.commit();
+    write_run_metadata(staged.path(), result.outcome.scenario, result.outcome.summary);
+  } else {
+    py::gil_scoped_release release;
+    result.outcome = run_scenario_into(s.scenario, staged.path());
+  }
+  staged.publish();
+  return result;
+}
+
 PyResult run(const py::object& scenario, const py::object& controller, const py::object& plant,
-             const py::object& overrides) {
+             const py::object& overrides, const py::object& out) {
   PyScenario s = as_scenario(scenario);
   apply_overrides(s.scenario, overrides);
   const bool python_controller = !controller.is_none() && !py::isinstance<py::str>(controller);
   if (!controller.is_none() && !python_controller) s.scenario.select_controller(controller.cast<std::string>());
   if (!plant.is_none()) s.scenario.select_plant(plant.cast<std::string>());
   validate_scenario(s.scenario, s.origin);
-  if (python_controller) {
-    PythonController adapter(controller);
-    return {run_with_python(s.scenario, adapter), s.origin};
+  std::unique_ptr<PythonController> adapter =
+      python_controller ? std::make_unique<PythonController>(controller) : nullptr;
+  if (!out.is_none()) {
+    return run_into(s, py::module_::import("os").attr("fspath")(out).cast<std::string>(), adapter.get());
   }
+  if (adapter != nullptr) return {run_with_python(s.scenario, *adapter, nullptr), s.origin, {}};
   py::gil_scoped_release release;
-  return {run_scenario(s.scenario), s.origin};
+  return {run_scenario(s.scenario), s.origin, {}};
 }
 
 }  // namespace
 
+Trajectory PyResult::trajectory() const {
+  return dir.empty() ? outcome.result.trajectory : read_trajectory_csv(dir + "/trajectory.csv");
+}
+
 void bind_run(py::module_& m) {
-  py::class_<PyResult>(m, "Result", "One finished rollout: the CLI's run folder in memory.")
-      .def_property_readonly("trajectory", [](const PyResult& r) { return trajectory_dict(r.outcome.result.trajectory); },
-                             "{trajectory.csv column: 1-D float64 array}; NaN where the CSV is empty.")
+  py::class_<PyResult>(m, "Result", "One finished rollout: the CLI's run folder, in memory or (out=DIR) on disk.")
+      .def_property_readonly("trajectory", [](const PyResult& r) { return trajectory_dict(r.trajectory()); },
+                             "{trajectory.csv column: 1-D float64 array}; NaN where the CSV is empty. Read from "
+                             "out/trajectory.csv when the run streamed there.")
+      .def_property_readonly("dir", [](const PyResult& r) { return r.dir.empty() ? py::object(py::none()) : py::object(py::str(r.dir)); },
+                             "The run folder the rows streamed into (run(..., out=DIR)), else None.")
       .def_property_readonly("summary", [](const PyResult& r) { return to_python(r.outcome.summary); },
                              "The summary.json document as a dict.")
       .def_property_readonly("metrics", [](const PyResult& r) { return to_python(r.outcome.summary["metrics"]); },
@@ -78,20 +109,24 @@ void bind_run(py::module_& m) {
       .def("save",
            [](const PyResult& r, const std::string& dir) {
              check_output_dir(dir, "dir");
-             write_run(dir, r.outcome.scenario, r.outcome.result, r.outcome.summary);
+             RolloutResult result = r.outcome.result;
+             if (!r.dir.empty()) result.trajectory = r.trajectory();
+             write_run(dir, r.outcome.scenario, result, r.outcome.summary);
            },
            py::arg("dir"), "Writes trajectory.csv, summary.json and scenario.toml into dir, as `cartpole run --out dir`.")
       .def("__repr__", [](const PyResult& r) {
         return "Result(" + std::string(to_string(r.outcome.result.status)) + ", " +
-               std::to_string(r.outcome.result.trajectory.rows()) + " samples)";
+               std::to_string(r.outcome.result.samples) + " samples)";
       });
 
   m.def("run", &run, py::arg("scenario"), py::arg("controller") = py::none(), py::arg("plant") = py::none(),
-        py::arg("overrides") = py::none(),
+        py::arg("overrides") = py::none(), py::arg("out") = py::none(),
         "One rollout, as `cartpole run`: scenario (a Scenario or a file's path), overrides ({key: value}, as --set), then controller and plant\n"
         "selected by name, validated and run. `controller` may also be a Python controller: an object with\n"
         "reset(obs, reference) and update(obs, reference, dt) -> float, or a callable f(obs, reference, dt);\n"
-        "an exception in it stops the run as 'diverged' with the exception as the reason.");
+        "an exception in it stops the run as 'diverged' with the exception as the reason. With out=DIR the rows\n"
+        "stream into DIR/trajectory.csv as `cartpole run --out DIR` writes it (memory does not grow with the\n"
+        "duration) and Result.trajectory reads them from there.");
 
   py::class_<Controller, std::unique_ptr<Controller>>(m, "Controller", "A registered C++ controller.")
       .def_property_readonly("name", [](const Controller& c) { return std::string(c.name()); })

@@ -22,6 +22,12 @@ struct PyScenario {
 struct PyResult {
   RunOutcome outcome;
   std::string origin;
+  // Where the rows streamed (run(..., out=DIR)): then outcome's trajectory
+  // is empty and DIR/trajectory.csv holds them. Empty: rows in memory.
+  std::string dir;
+
+  // The rows: in memory, or read from dir.
+  [[nodiscard]] Trajectory trajectory() const;
 };
 
 // A Scenario, or a scenario file's path (str or os.PathLike), loaded as

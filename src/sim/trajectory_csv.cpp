@@ -8,6 +8,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory.h"
+#include "cartpole/sim/trajectory_csv_reader.h"
 
 namespace cartpole {
 
@@ -91,7 +92,57 @@ std::string_view next_field(std::string_view& line) {
   return field;
 }
 
+std::string where(const std::string& path, std::size_t line_number) {
+  return path + ":" + std::to_string(line_number);
+}
+
 }  // namespace
+
+namespace csv_detail {
+
+CsvLayout parse_csv_header(std::string_view header, const std::string& path) {
+  if (header.empty()) throw InputError(path + ": empty file, expected a trajectory.csv header");
+  std::vector<std::string> names;
+  while (true) {
+    names.emplace_back(next_field(header));
+    if (header.empty()) break;
+  }
+  CsvLayout layout;
+  for (const std::string& name : names) {
+    bool base = false;
+    for (std::string_view b : kBaseColumnNames) base = base || b == name;
+    if (!base) layout.signals.push_back(name);
+  }
+  const Trajectory columns(layout.signals);
+  for (const std::string& name : names) layout.mapping.push_back(*columns.find(name));
+  if (std::find(names.begin(), names.end(), "t") == names.end()) {
+    throw InputError(path + ": header has no 't' column");
+  }
+  return layout;
+}
+
+void parse_csv_row(std::string_view line, const CsvLayout& layout, const std::string& path,
+                   std::size_t line_number, Trajectory& trajectory, std::size_t row) {
+  // Every row has the header's cells: a short or long row is a damaged file.
+  const std::size_t cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+  if (cells != layout.mapping.size()) {
+    throw InputError(where(path, line_number) + ": " + std::to_string(cells) + " cells, the header has " +
+                     std::to_string(layout.mapping.size()));
+  }
+  for (std::size_t f = 0; f < layout.mapping.size(); ++f) {
+    const std::string_view field = next_field(line);
+    if (field.empty()) continue;
+    double value = 0.0;
+    const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (result.ec != std::errc() || result.ptr != field.data() + field.size()) {
+      throw InputError(where(path, line_number) + ": field " + std::to_string(f + 1) + " is not a number: '" +
+                       std::string(field) + "'");
+    }
+    trajectory.set(row, layout.mapping[f], value);
+  }
+}
+
+}  // namespace csv_detail
 
 Trajectory read_trajectory_csv(const std::string& path) {
   return parse_trajectory_csv(read_file(path, kMaxDataInputBytes), path);
@@ -109,49 +160,14 @@ Trajectory parse_trajectory_csv(std::string_view text, const std::string& path) 
     return line;
   };
 
-  std::string_view header = next_line();
-  if (header.empty()) throw InputError(path + ": empty file, expected a trajectory.csv header");
-  std::vector<std::string> names;
-  while (true) {
-    names.emplace_back(next_field(header));
-    if (header.empty()) break;
-  }
-  std::vector<std::string> signals;
-  for (const std::string& name : names) {
-    bool base = false;
-    for (std::string_view b : kBaseColumnNames) base = base || b == name;
-    if (!base) signals.push_back(name);
-  }
-  Trajectory trajectory(signals);
-  std::vector<int> mapping;  // file column -> trajectory column
-  for (const std::string& name : names) mapping.push_back(static_cast<int>(*trajectory.find(name)));
-  if (std::find(names.begin(), names.end(), "t") == names.end()) {
-    throw InputError(path + ": header has no 't' column");
-  }
-
+  const csv_detail::CsvLayout layout = csv_detail::parse_csv_header(next_line(), path);
+  Trajectory trajectory(layout.signals);
   std::size_t line_number = 1;
   while (!rest.empty()) {
-    std::string_view line = next_line();
-    const std::string where = path + ":" + std::to_string(++line_number);
-    if (!terminated) throw InputError(where + ": truncated last line (no newline at its end)");
-    // Every row has the header's cells: a short or long row is a damaged file.
-    const std::size_t cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
-    if (cells != mapping.size()) {
-      throw InputError(where + ": " + std::to_string(cells) + " cells, the header has " +
-                       std::to_string(mapping.size()));
-    }
-    const std::size_t row = trajectory.add_row();
-    for (std::size_t f = 0; f < mapping.size(); ++f) {
-      const std::string_view field = next_field(line);
-      if (field.empty()) continue;
-      double value = 0.0;
-      const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
-      if (result.ec != std::errc() || result.ptr != field.data() + field.size()) {
-        throw InputError(where + ": field " + std::to_string(f + 1) + " is not a number: '" +
-                         std::string(field) + "'");
-      }
-      trajectory.set(row, static_cast<std::size_t>(mapping[f]), value);
-    }
+    const std::string_view line = next_line();
+    ++line_number;
+    if (!terminated) throw InputError(where(path, line_number) + ": truncated last line (no newline at its end)");
+    csv_detail::parse_csv_row(line, layout, path, line_number, trajectory, trajectory.add_row());
   }
   return trajectory;
 }

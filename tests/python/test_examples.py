@@ -47,6 +47,8 @@ def test_readme_snippet(tmp_path, monkeypatch):
     assert namespace["sim"].done
     assert namespace["frames"].shape == (11, 240, 320, 3)
     assert (tmp_path / "renders" / "python" / "readme" / "summary.json").exists()
+    assert namespace["long"].dir == "renders/python/long" and namespace["long"].status == "ok"
+    assert (tmp_path / "renders" / "python" / "long" / "trajectory.csv").exists()
 
 
 def test_bench_runs():

@@ -27,6 +27,29 @@ def test_run_equals_cli(tmp_path, plant):
         assert (mine / name).read_bytes() == (out / name).read_bytes(), name
 
 
+@pytest.mark.parametrize("controller", [None, lambda obs, ref, dt: -5.0 * obs.theta])
+def test_out_streams_the_cli_run_folder_byte_for_byte(tmp_path, controller):
+    out = tmp_path / "cli"
+    cli("run", PAPER, "--set", "sim.duration=2", "--out", out)
+    streamed = tmp_path / "py"
+    (streamed / "stale.png").parent.mkdir()
+    (streamed / "stale.png").write_bytes(b"an earlier run's file")
+    result = cp.run(cp.load_scenario(PAPER, SHORT), controller=controller, out=streamed)
+    assert result.dir == str(streamed)
+    assert not (streamed / "stale.png").exists()  # the folder is replaced as a whole
+    assert result.summary == json.loads((streamed / "summary.json").read_text())
+    assert_same_columns(read_csv(streamed / "trajectory.csv"), result.trajectory)
+    if controller is None:
+        for name in ("trajectory.csv", "summary.json", "scenario.toml"):
+            assert (streamed / name).read_bytes() == (out / name).read_bytes(), name
+    else:
+        assert result.summary["controller"].startswith("python")
+    assert "samples" in repr(result) and str(len(result.trajectory["t"])) in repr(result)
+    copy = tmp_path / "copy"
+    result.save(str(copy))
+    assert (copy / "trajectory.csv").read_bytes() == (streamed / "trajectory.csv").read_bytes()
+
+
 def test_full_paper_run_on_bullet_equals_cli(tmp_path):
     out = tmp_path / "cli"
     cli("run", PAPER, "--plant", "bullet", "--out", out)

@@ -35,11 +35,12 @@ struct CompareFigure {
   std::string group;    // the plant, or "model vs engine"
 };
 
-// A data file a figure reads that is derived from two runs (path relative to
-// COMPARE_DIR/figures, CSV content).
+// A data file a figure reads that is derived from two runs: theta of both
+// and their difference, row by row (`name` relative to COMPARE_DIR/figures).
 struct DerivedData {
   std::string name;
-  std::string content;
+  std::string model_csv;   // the model run's trajectory.csv
+  std::string engine_csv;  // the engine run's
 };
 
 struct ComparePlan {
@@ -48,7 +49,7 @@ struct ComparePlan {
 };
 
 // The figures (and derived data) for the runs present. Reads the runs'
-// trajectories; throws InputError if one is malformed.
+// trajectories a block at a time; throws InputError if one is malformed.
 [[nodiscard]] ComparePlan plan_compare_figures(const CompareSet& set);
 
 struct CompareFiguresResult {

@@ -30,15 +30,19 @@ struct CompareSpec {
 };
 
 struct CompareResult {
-  std::vector<RunOutcome> runs;  // controller-major, in spec order
+  // Controller-major, in spec order. Each run's rows streamed into its
+  // folder, so result.trajectory is empty: memory does not grow with the
+  // duration.
+  std::vector<RunOutcome> runs;
   nlohmann::ordered_json document;  // compare.json
   bool all_ok = true;
   bool interrupted = false;  // stopped: compare.json has "status": "interrupted"
 };
 
-// Divergence between two runs of the same controller on different plants.
-[[nodiscard]] nlohmann::ordered_json run_divergence(const RunOutcome& reference,
-                                                    const RunOutcome& engine);
+// Divergence between two runs of the same controller on different plants,
+// their trajectory.csv files read a block at a time in lockstep.
+[[nodiscard]] nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::string& reference_csv,
+                                                    const RunOutcome& engine, const std::string& engine_csv);
 // Runs, writes every run folder, compare.json and compare.md.
 [[nodiscard]] CompareResult run_compare(const CompareSpec& spec);
 // Markdown tables of compare.json.

@@ -39,5 +39,10 @@ struct RunOutcome {
 // (e.g. a step Bullet cannot take).
 [[nodiscard]] RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop = nullptr,
                                       TrajectorySink* sink = nullptr, Controller* controller = nullptr);
+// run_scenario with the rows streaming into `dir`/trajectory.csv, then the
+// folder's other files (run_output.h's write_run_metadata). `dir` exists: a
+// staging folder the caller publishes (base/staged_dir.h).
+[[nodiscard]] RunOutcome run_scenario_into(const Scenario& scenario, const std::string& dir,
+                                           const std::atomic<bool>* stop = nullptr);
 
 }  // namespace cartpole

@@ -51,6 +51,10 @@ class AtomicFileWriter {
 // permission, read-only, a file in the way; base/io_error.h), else
 // std::runtime_error.
 void write_file_atomically(const std::string& path, std::string_view content);
+// Opens a regular file for reading (O_CLOEXEC; a FIFO or device is refused
+// without blocking) and sets `size` to its length; the caller closes the
+// descriptor. Throws InputError naming the path.
+[[nodiscard]] int open_regular_file(const std::string& path, std::size_t& size);
 // Reads a whole regular file of at most `max_bytes`; throws InputError
 // naming the path if it is not one or cannot be read.
 [[nodiscard]] std::string read_file(const std::string& path,
