@@ -24,7 +24,11 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # loaded on first use) and the Python extension.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(CARTPOLE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # UBSan without its alignment and null checks: they made this build ~35%
+  # slower to compile (CLI11 and Eigen code), and ASan reports a null
+  # dereference itself; every other UBSan check stays on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(CARTPOLE_TSAN)

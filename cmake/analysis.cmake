@@ -56,4 +56,11 @@ if(CARTPOLE_BUILD_TESTS)
   target_compile_definitions(test_analysis PRIVATE CARTPOLE_CLI_PATH="$<TARGET_FILE:cartpole>")
   add_dependencies(test_analysis cartpole)
   gtest_discover_tests(test_analysis DISCOVERY_TIMEOUT 60)
+
+  # The threaded code alone (sweep and fixed-time workers, the renderer's
+  # stdin feeder): small enough for .ci/run to build under ThreadSanitizer.
+  add_executable(test_threads tests/test_threads.cpp)
+  target_include_directories(test_threads PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
+  target_link_libraries(test_threads PRIVATE cartpole_analysis cartpole_render GTest::gtest_main)
+  gtest_discover_tests(test_threads DISCOVERY_TIMEOUT 60)
 endif()

@@ -213,7 +213,11 @@ TEST(Streaming, CompareMemoryDoesNotGrowWithATenfoldDuration) {
   // divergence read back a block at a time) the peak grows by < 8 MiB.
   EXPECT_GT(static_cast<double>(rows) * 24.0 * 8.0 / 1048576.0, 20.0);
   EXPECT_EQ(long_run.runs[0].result.trajectory.rows(), 0u);
+#if !defined(__SANITIZE_ADDRESS__)
+  // (Not under ASan: its quarantine keeps freed memory resident, so there
+  // the peak grows with what each compare allocates and frees, ~10 MiB.)
   EXPECT_LT(after_long - after_short, 8 * 1024) << "peak " << after_short << " -> " << after_long << " KiB";
+#endif
   // The divergence read from the files is the one of the trajectories in memory.
   const Trajectory a = read_trajectory_csv(out + "/aftsmc-do-paper/trajectory.csv");
   const Trajectory b = read_trajectory_csv(out + "/aftsmc-do-exact/trajectory.csv");

@@ -1,5 +1,5 @@
-// Sweeps end to end in the library: results independent of the number of
-// threads and of sharding (bytes), rows that survive a CSV round trip, the
+// Sweeps end to end in the library: results independent of sharding
+// (bytes; of the number of threads: test_threads.cpp), rows that survive a CSV round trip, the
 // statistics of sweep.json against hand-computed values.
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +12,7 @@
 #include "cartpole/analysis/sweep_summary.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "small_sweep.h"
 
 namespace cartpole::analysis {
 namespace {
@@ -26,15 +27,7 @@ std::string fresh_dir(const std::string& name) {
   return dir.string();
 }
 
-// A small sweep: 2 controllers x (2 x 2 grid) x 2 random samples = 16 rollouts of 1 s.
-SweepPlan small_plan() {
-  SweepSpec spec;
-  spec.grid = {parse_grid_axis("controller.aftsmc-do.k1=2:6:2"), parse_grid_axis("initial.theta_dot=-0.5:0.5:2")};
-  spec.random = {parse_random_param("initial.theta=uniform(0.1,0.6)")};
-  spec.samples = 2;
-  spec.seed = 7;
-  return make_sweep_plan(kPaper, {"sim.duration=1"}, "aftsmc-do,afotvsmc", "paper", spec);
-}
+SweepPlan small_plan() { return small_sweep_plan("1"); }
 
 SweepTable table_of(const SweepPlan& plan, const std::vector<SweepRow>& rows, std::optional<Shard> shard = {}) {
   SweepTable t;
@@ -42,21 +35,6 @@ SweepTable table_of(const SweepPlan& plan, const std::vector<SweepRow>& rows, st
   t.rows = rows;
   t.shard = shard;
   return t;
-}
-
-TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
-  const SweepPlan plan = small_plan();
-  ASSERT_EQ(plan.rollouts(), 16u);
-  ProgressLine quiet("test", plan.rollouts(), false);
-  const std::string one = sweep_csv_text(table_of(plan, run_sweep(plan, Shard{}, 1, quiet)));
-  const std::string two = sweep_csv_text(table_of(plan, run_sweep(plan, Shard{}, 2, quiet)));
-  const std::string five = sweep_csv_text(table_of(plan, run_sweep(plan, Shard{}, 5, quiet)));
-  std::printf("sweep.csv: %zu bytes; first row:\n%s\n", one.size(), one.substr(0, one.find('\n', one.find('\n') + 1)).c_str());
-  EXPECT_EQ(one, two);
-  EXPECT_EQ(one, five);
-  // Rollout i alone gives row i.
-  EXPECT_EQ(sweep_csv_line(run_sweep_rollout(plan, 11)),
-            sweep_csv_line(table_of(plan, run_sweep(plan, Shard{}, 2, quiet)).rows[11]));
 }
 
 TEST(Sweep, MergedShardsGiveTheBytesOfTheWholeSweep) {

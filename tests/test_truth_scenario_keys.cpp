@@ -1,11 +1,13 @@
 // The engine-truth keys of the scenario (flexible pole, end stops, pole
 // contact): their ranges, with one line naming the key and the bound, and
 // what the loop and the summary make of them.
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 
@@ -26,6 +28,27 @@ std::string run_error(const Scenario& s) {
     return e.what();
   }
   return "";
+}
+
+TEST(TruthScenarioKeys, AResolvedTruthIsNotParsedAgain) {
+  // Every run of a sweep or a compare resolves its copy of the base truth:
+  // a copy resolved once keeps its values and does not read the URDF again.
+  const std::string urdf = ::testing::TempDir() + "/resolved_once.urdf";
+  std::filesystem::copy_file(std::string(CARTPOLE_ASSET_DIR) + "/cartpole-tipmass.urdf", urdf,
+                             std::filesystem::copy_options::overwrite_existing);
+  Scenario s = with({});
+  s.truth.urdf = urdf;
+  resolve_truth(s);
+  const double tip_mass = s.truth.engine.tip_mass;
+  EXPECT_GT(tip_mass, 0.0);
+  std::filesystem::remove(urdf);
+  Scenario copy = s;
+  EXPECT_NO_THROW(resolve_truth(copy));
+  EXPECT_EQ(copy.truth.engine.tip_mass, tip_mass);
+  EXPECT_EQ(run_error(copy), "");
+  // Another file is read (and here, missing, refused).
+  copy.truth.urdf = urdf + ".other";
+  EXPECT_THROW(resolve_truth(copy), InputError);
 }
 
 TEST(TruthScenarioKeys, ZeroSegmentsAreRefusedNamingTheKey) {

@@ -29,7 +29,7 @@ bool has_unset(const TruthSpec& t) {
   return std::isnan(t.params.cart_mass) || std::isnan(t.params.pole_mass) || std::isnan(t.params.pole_length) ||
          std::isnan(t.friction.cart_viscous) || std::isnan(t.friction.pivot_viscous) ||
          std::isnan(t.engine.cart_coulomb) || std::isnan(t.engine.pivot_coulomb) || std::isnan(t.engine.tip_mass) ||
-         !t.urdf.empty();
+         (!t.urdf.empty() && t.urdf != t.resolved_from);
 }
 
 // The flexible pole's keys, once the body is known: at least one segment,
@@ -71,6 +71,7 @@ void resolve_truth(Scenario& scenario) {
     fill(t.engine.pivot_coulomb, urdf.pivot_coulomb);
     fill(t.engine.tip_mass, urdf.tip_mass);
     if (t.engine.pole_segments == 1) t.engine.pole_segments = urdf.pole_segments;
+    t.resolved_from = t.urdf;
   }
   const EngineTruth& e = t.engine;
   if (e.cart_static > 0.0 && e.cart_static < e.cart_coulomb) {

@@ -1,0 +1,136 @@
+// The code that runs threads, in one small executable that .ci/run also
+// builds and runs under ThreadSanitizer: the sweep's worker pool (rollouts
+// on several threads, rows appended to the journal from each), the
+// fixed-time study's, and the renderer's stdin feeder (AsyncStdinWriter,
+// the thread that hands frames to ffmpeg). Each test also checks the result
+// against the same work on one thread.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "async_stdin_writer.h"
+#include "cartpole/analysis/fixed_time_study.h"
+#include "cartpole/analysis/parallel.h"
+#include "cartpole/analysis/sweep.h"
+#include "cartpole/analysis/sweep_io.h"
+#include "cartpole/analysis/sweep_journal.h"
+#include "cartpole/base/atomic_file.h"
+#include "cartpole/render/subprocess.h"
+#include "small_sweep.h"
+
+namespace cartpole::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cartpole_threads_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+SweepPlan small_plan() { return small_sweep_plan("0.5"); }
+
+std::string csv_of(const SweepPlan& plan, std::vector<SweepRow> rows) {
+  SweepTable t;
+  t.sweep = describe_sweep(plan);
+  t.rows = std::move(rows);
+  return sweep_csv_text(t);
+}
+
+TEST(Threads, SweepResultsDoNotDependOnTheNumberOfThreads) {
+  const SweepPlan plan = small_plan();
+  ASSERT_EQ(plan.rollouts(), 16u);
+  ProgressLine quiet("test", plan.rollouts(), false);
+  const std::string one = csv_of(plan, run_sweep(plan, Shard{}, 1, quiet));
+  EXPECT_EQ(csv_of(plan, run_sweep(plan, Shard{}, 2, quiet)), one);
+  EXPECT_EQ(csv_of(plan, run_sweep(plan, Shard{}, 5, quiet)), one);
+  // Rollout i alone gives row i.
+  const std::vector<SweepRow> rows = run_sweep(plan, Shard{}, 3, quiet);
+  EXPECT_EQ(sweep_csv_line(run_sweep_rollout(plan, 11)), sweep_csv_line(rows[11]));
+}
+
+TEST(Threads, JournalAppendedFromEveryWorkerHoldsEachRowOnce) {
+  // As `sweep` does: each worker appends its finished row to rollouts.csv.
+  const SweepPlan plan = small_plan();
+  SweepTable table;
+  table.sweep = describe_sweep(plan);
+  const std::string dir = fresh_dir("journal");
+  {
+    SweepJournal journal(dir, table.columns());
+    ProgressLine quiet("test", plan.rollouts(), false);
+    run_parallel(plan.rollouts(), 4, [&](std::size_t i) { journal.append(run_sweep_rollout(plan, i)); }, quiet);
+    journal.sync();
+  }
+  const JournalContents back = read_sweep_journal(dir, table.columns());
+  EXPECT_FALSE(back.dropped_torn_line);
+  ASSERT_EQ(back.rows.size(), plan.rollouts());
+  ProgressLine quiet("test", plan.rollouts(), false);
+  EXPECT_EQ(csv_of(plan, back.rows), csv_of(plan, run_sweep(plan, Shard{}, 1, quiet)));
+}
+
+TEST(Threads, FixedTimeStudyDoesNotDependOnTheNumberOfThreads) {
+  FixedTimeOptions o;
+  o.scenario_path = kPaper;
+  o.overrides = {"sim.duration=0.5"};
+  o.plant = "paper";
+  o.controllers = "aftsmc-do,afotvsmc";
+  o.boxes = {{0.1, 0.2}, {0.3, 0.5}};
+  o.points = 2;
+  ProgressLine quiet("test", 16, false);
+  o.jobs = 1;
+  const FixedTimeStudy serial = run_fixed_time_study(o, quiet);
+  o.jobs = 3;
+  const FixedTimeStudy threaded = run_fixed_time_study(o, quiet);
+  ASSERT_EQ(serial.runs.size(), 16u);
+  ASSERT_EQ(threaded.runs.size(), serial.runs.size());
+  for (std::size_t i = 0; i < serial.runs.size(); ++i) {
+    EXPECT_EQ(threaded.runs[i].status, serial.runs[i].status) << i;
+    EXPECT_EQ(threaded.runs[i].settling_time, serial.runs[i].settling_time) << i;
+    EXPECT_EQ(threaded.runs[i].s_time, serial.runs[i].s_time) << i;
+    EXPECT_EQ(threaded.runs[i].max_abs_u, serial.runs[i].max_abs_u) << i;
+  }
+}
+
+TEST(Threads, StdinFeederDeliversEveryBufferInOrder) {
+  const std::string out = fresh_dir("feeder") + "/received.bin";
+  std::string expected;
+  {
+    SpawnOptions options;
+    options.pipe_stdin = true;
+    options.stdout_path = out;
+    Subprocess cat({"cat"}, options);
+    AsyncStdinWriter writer(cat, 3);
+    for (std::size_t frame = 0; frame < 200; ++frame) {
+      const std::size_t size = 1000 + 37 * frame;  // buffers of changing sizes, reused
+      const auto value = static_cast<std::uint8_t>(frame);
+      ASSERT_TRUE(writer.push(size, [&](std::uint8_t* p) { std::fill(p, p + size, value); }));
+      expected.append(size, static_cast<char>(value));
+    }
+    ASSERT_TRUE(writer.drain());
+    EXPECT_EQ(cat.wait(), 0);
+  }
+  EXPECT_EQ(read_file(out, kMaxDataInputBytes), expected);
+}
+
+TEST(Threads, StdinFeederStopsWhenTheChildGoesAway) {
+  SpawnOptions options;
+  options.pipe_stdin = true;
+  Subprocess head({"head", "-c", "10"}, options);  // reads 10 bytes, then exits
+  AsyncStdinWriter writer(head, 2);
+  bool refused = false;
+  for (int frame = 0; frame < 2000 && !refused; ++frame) {
+    refused = !writer.push(65536, [](std::uint8_t* p) { std::fill(p, p + 65536, std::uint8_t{1}); });
+  }
+  EXPECT_TRUE(refused || !writer.drain());
+  EXPECT_EQ(head.wait(), 0);
+}
+
+}  // namespace
+}  // namespace cartpole::analysis
