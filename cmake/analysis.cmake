@@ -1,6 +1,7 @@
-# cartpole_analysis: gnuplot figures, the compare figures and report,
-# parameter sweeps (grid, Monte Carlo, shards, merge) and the fixed-time study.
-add_library(cartpole_analysis STATIC
+# cartpole_studies: many rollouts of one scenario, on worker threads:
+# parameter sweeps (grid, Monte Carlo, shards, the resumable journal) and the
+# fixed-time study, with their statistics and files.
+add_library(cartpole_studies STATIC
   src/analysis/statistics.cpp
   src/analysis/sample_stream.cpp
   src/analysis/sweep_spec.cpp
@@ -10,8 +11,16 @@ add_library(cartpole_analysis STATIC
   src/analysis/parallel.cpp
   src/analysis/sweep.cpp
   src/analysis/sweep_io.cpp
-  src/analysis/audit.cpp
   src/analysis/sweep_journal.cpp
+  src/analysis/fixed_time_bound.cpp
+  src/analysis/fixed_time_study.cpp
+)
+target_link_libraries(cartpole_studies PUBLIC cartpole_app cartpole_core Threads::Threads)
+
+# cartpole_analysis: what the studies and compares are shown as: gnuplot
+# figures, the compare figures and report, the paper's claims, the audit.
+add_library(cartpole_analysis STATIC
+  src/analysis/audit.cpp
   src/analysis/plot.cpp
   src/analysis/compare_set.cpp
   src/analysis/compare_figures.cpp
@@ -21,11 +30,9 @@ add_library(cartpole_analysis STATIC
   src/analysis/compare_report.cpp
   src/analysis/run_overlay.cpp
   src/analysis/sweep_plots.cpp
-  src/analysis/fixed_time_bound.cpp
-  src/analysis/fixed_time_study.cpp
   src/analysis/fixed_time_outputs.cpp
 )
-target_link_libraries(cartpole_analysis PUBLIC cartpole_app cartpole_core Threads::Threads)
+target_link_libraries(cartpole_analysis PUBLIC cartpole_studies)
 
 if(CARTPOLE_BUILD_TESTS)
   # stb_image (optional) lets the figure tests look at pixels, not only headers.
@@ -61,6 +68,6 @@ if(CARTPOLE_BUILD_TESTS)
   # stdin feeder): small enough for .ci/run to build under ThreadSanitizer.
   add_executable(test_threads tests/test_threads.cpp)
   target_include_directories(test_threads PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
-  target_link_libraries(test_threads PRIVATE cartpole_analysis cartpole_render GTest::gtest_main)
+  target_link_libraries(test_threads PRIVATE cartpole_studies cartpole_subprocess GTest::gtest_main)
   gtest_discover_tests(test_threads DISCOVERY_TIMEOUT 60)
 endif()

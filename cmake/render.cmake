@@ -15,8 +15,16 @@ find_package(PNG REQUIRED)
 # (src/render/renderer_loader.cpp): libOSMesa pulls in LLVM, whose loading
 # and static constructors cost every process start ~0.1 s, so programs that
 # never render do not pay it. The white-box render tests link it directly.
-add_library(cartpole_render STATIC
+# Child programs (ffmpeg) started from an argument vector and fed from a
+# thread of their own: apart, so the ThreadSanitizer test links only this.
+add_library(cartpole_subprocess STATIC
   src/render/async_stdin_writer.cpp
+  src/render/subprocess.cpp
+)
+target_include_directories(cartpole_subprocess PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(cartpole_subprocess PRIVATE Threads::Threads)
+
+add_library(cartpole_render STATIC
   src/render/camera.cpp
   src/render/frame_sampler.cpp
   src/render/png_encode.cpp
@@ -26,12 +34,11 @@ add_library(cartpole_render STATIC
   src/render/renderer_loader.cpp
   src/render/run_colour.cpp
   src/render/run_loader.cpp
-  src/render/subprocess.cpp
   src/render/video_writer.cpp
   src/render/yuv420.cpp
 )
 target_link_libraries(cartpole_render
-  PUBLIC cartpole_core
+  PUBLIC cartpole_core cartpole_subprocess
   PRIVATE PkgConfig::STB PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 
 add_library(cartpole_render_gl STATIC
