@@ -2,10 +2,17 @@
 //   rollout/<plant>     run_rollout (sensor, controller, actuator, disturbance,
 //                       logging into the preallocated trajectory)
 //   bare/<plant>        the same plant and controller in a hand-written loop:
-//                       measure, update, step; nothing else
+//                       measure, update, step; nothing else (a constant
+//                       disturbance, 0.5 on the pole)
+//   bare_disturbed/<plant>  the bare loop with the scenario's own disturbance
+//                       (eq. 33, its random term drawn per period, on the pole
+//                       channel as in the default scenario): the physics the
+//                       rollout must do, without its sensor, actuator,
+//                       logging, lumped-Delta column and metrics
 //   rk4_floor           PaperPlant::step alone (the analytic RK4 floor)
 //   csv                 formatting the trajectory as CSV, per row
-// Compare rollout/X with bare/X in the same run: the target is <= 1.2x.
+// Compare rollout/X with bare/X (and bare_disturbed/X) in the same run: the
+// target is <= 1.2x.
 //   bench_rollout --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 #include <memory>
 #include <string>
@@ -16,6 +23,7 @@
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/plant/analytic_plants.h"
+#include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/reference.h"
 #include "cartpole/sim/rollout.h"
 #include "cartpole/sim/trajectory.h"
@@ -70,6 +78,34 @@ void BM_Bare(benchmark::State& state, const std::string& kind) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+void BM_BareDisturbed(benchmark::State& state, const std::string& kind) {
+  const Scenario s = scenario_on(kind);
+  auto plant = make_plant(s);
+  auto controller = make_controller(s);
+  const auto periods = static_cast<std::size_t>(s.sim.duration / s.sim.control_period);
+  const std::unique_ptr<Reference> reference = s.reference_entry().make(s.selected_reference_params());
+  const std::unique_ptr<Disturbance> disturbance =
+      s.disturbance_entry().make(s.selected_disturbance_params(), s.disturbance_seed);
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    plant->reset(s.initial);
+    for (std::size_t k = 0; k < periods; ++k) {
+      const double t = static_cast<double>(k) * s.sim.control_period;
+      const CartPoleState x = plant->state();
+      const Observation obs{t, x.x, x.x_dot, x.theta, x.theta_dot};
+      const ReferenceSample ref = reference->evaluate(t);
+      if (k == 0) controller->reset(obs, ref);
+      const double u = controller->update(obs, ref, s.sim.control_period);
+      disturbance->begin_control_period();
+      plant->step({u, disturbance->evaluate(x.theta, x.theta_dot, t)}, s.sim.dt);
+    }
+    benchmark::DoNotOptimize(plant->state().theta);
+    steps += periods;
+  }
+  state.counters["ns_per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void BM_Rk4Floor(benchmark::State& state) {
   PaperPlant plant(CartPoleParams{});
   plant.reset({0, 0, 0.3, -0.2});
@@ -97,6 +133,7 @@ void BM_Csv(benchmark::State& state) {
 
 BENCHMARK_CAPTURE(BM_Rollout, paper, "paper")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Bare, paper, "paper")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BareDisturbed, paper, "paper")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Rollout, bullet, "bullet")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Bare, bullet, "bullet")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Rk4Floor);

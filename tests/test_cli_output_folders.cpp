@@ -43,7 +43,8 @@ std::vector<std::string> leftovers(const std::string& dir) {
       if (stray(e.path().filename().string())) found.push_back(e.path().string());
     }
   }
-  const std::string mine = "." + fs::path(dir).filename().string() + ".";
+  std::string mine = ".";  // appended: GCC 12 warns falsely (-Wrestrict) on "." + name
+  mine += fs::path(dir).filename().string() + ".";
   for (const auto& e : fs::directory_iterator(fs::path(dir).parent_path())) {
     const std::string name = e.path().filename().string();
     if (name.rfind(mine, 0) == 0 && stray(name)) found.push_back(e.path().string());

@@ -43,6 +43,28 @@ TEST(NominalModel, ExactGainIsPaperGainOverTotalMass) {
   EXPECT_NEAR(paper.b(kPi / 2), 0.0, 1e-15);
 }
 
+TEST(NominalModel, TermsAreFAndBBitForBit) {
+  // terms() shares sin, cos and the denominator; the controllers' commands
+  // and the lumped-Delta column must not move by a bit for it.
+  for (NominalKind kind : {NominalKind::kPaper, NominalKind::kExact, NominalKind::kDoubleIntegrator}) {
+    const NominalModel model(kind, CartPoleParams{});
+    for (double theta : {0.0, 0.3, -1.2, 1.5707963267948966, 2.9}) {
+      for (double theta_dot : {0.0, -0.7, 4.0}) {
+        const NominalTerms t = model.terms(theta, theta_dot);
+        EXPECT_EQ(t.f, model.f(theta, theta_dot)) << theta << " " << theta_dot;
+        EXPECT_EQ(t.b, model.b(theta)) << theta;
+      }
+    }
+  }
+  // At theta = 0.3, theta_dot = -0.7 by hand (paper model, m_c = 1, m_p = 0.1, half length l = 0.25):
+  // f = (9.81 sin 0.3 - 0.1 0.25 0.49 cos 0.3 sin 0.3 / 1.1) / (0.25 (4/3 - 0.1 cos^2 0.3 / 1.1)).
+  const double s = std::sin(0.3), c = std::cos(0.3);
+  const double d = 0.25 * (4.0 / 3.0 - 0.1 * c * c / 1.1);
+  const NominalTerms paper = NominalModel(NominalKind::kPaper, CartPoleParams{}).terms(0.3, -0.7);
+  EXPECT_NEAR(paper.f, (9.81 * s - 0.1 * 0.25 * 0.49 * c * s / 1.1) / d, 1e-14);
+  EXPECT_NEAR(paper.b, c / d, 1e-14);
+}
+
 TEST(ExactModel, ThetaAccelerationEqualsFPlusTrueGainTimesForce) {
   const CartPoleParams p;
   const ExactModel model(p);

@@ -264,7 +264,10 @@ std::string audit_markdown(const nlohmann::ordered_json& doc) {
   md << "\n## Variants\n\n| variant | open choice | --set |\n|---|---|---|\n";
   for (const auto& v : doc["variants"]) {
     std::string sets;
-    for (const auto& o : v["overrides"]) sets += (sets.empty() ? "" : " ") + o.get<std::string>();
+    for (const auto& o : v["overrides"]) {
+      if (!sets.empty()) sets += ' ';
+      sets += o.get<std::string>();
+    }
     md << "| " << md_cell(v["name"].get<std::string>()) << " | "
        << md_cell(v["choice"].get<std::string>().empty() ? "(the project's defaults)" : v["choice"].get<std::string>())
        << " | " << md_cell(sets.empty() ? "—" : sets) << " |\n";

@@ -41,7 +41,10 @@ StagedDir::StagedDir(std::string target, const std::string& option)
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw_io_error(option_ + " " + target_ + ": cannot create " + parent.string(), ec.value());
-  const std::string stem = (parent / ("." + t.filename().string() + ".staging." + std::to_string(::getpid()) + ".")).string();
+  std::string hidden = ".";  // appended, not "." + name: GCC 12 warns falsely (-Wrestrict) on that form
+  hidden += t.filename().string();
+  hidden += ".staging." + std::to_string(::getpid()) + ".";
+  const std::string stem = (parent / hidden).string();
   for (unsigned n = 0;; ++n) {
     const std::string candidate = stem + std::to_string(n);
     if (::mkdir(candidate.c_str(), 0755) == 0) {

@@ -45,14 +45,14 @@ double AfotvsmcController::update(const Observation& obs, const ReferenceSample&
 
   // x2_dot over the last period: backward difference of the measurement; at
   // the first sample the model's prediction with u = 0.
-  const double x2_dot = has_previous_ ? (obs.theta_dot - previous_theta_dot_) / dt
-                                      : model_.f(obs.theta, obs.theta_dot);
+  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const double x2_dot = has_previous_ ? (obs.theta_dot - previous_theta_dot_) / dt : nominal.f;
   const double s_dot = x2_dot - ref.accel + lambda.accel + params_.k * (e2 + lambda.rate);
   const double sigma = s_dot + reaching;  // (5)
 
-  const double f = model_.f(obs.theta, obs.theta_dot);
+  const double f = nominal.f;
   bool regularized = false;
-  const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized);
+  const double b = regularized_gain(nominal.b, b_floor_, regularized);
   const double u_eq =
       f + lambda.accel + params_.k * (e2 + lambda.rate) - ref.accel + reaching;  // (7)
   telemetry_ = {s, sigma, rho_hat_};

@@ -70,9 +70,10 @@ void AftsmcDoController::reset(const Observation& first, const ReferenceSample&)
 
 double AftsmcDoController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
   const TrackingError e{obs.theta - ref.value, obs.theta_dot - ref.rate};  // (2)
-  const double f = model_.f(obs.theta, obs.theta_dot);
+  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const double f = nominal.f;
   bool regularized = false;
-  const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized);
+  const double b = regularized_gain(nominal.b, b_floor_, regularized);
   const double delta_hat = observer_.estimate(obs.theta_dot);  // (16)
 
   const double s = aftsmc_surface(params_, e);

@@ -47,8 +47,9 @@ double PidController::update(const Observation& obs, const ReferenceSample& ref,
                           : 0.0;
   const double e = obs.theta - (ref.value + theta_shift_);
   const double e_dot = obs.theta_dot - ref.rate;
-  const double f = model_.f(obs.theta, obs.theta_dot);
-  const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized_);
+  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const double f = nominal.f;
+  const double b = regularized_gain(nominal.b, b_floor_, regularized_);
   double u = pid_command(params_, f, b, e, e_dot, ref.accel, integral_);
   integral_used_ = integral_;
 

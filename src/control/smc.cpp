@@ -38,8 +38,9 @@ void SmcController::reset(const Observation&, const ReferenceSample&) {
 double SmcController::update(const Observation& obs, const ReferenceSample& ref, double) {
   const double e = obs.theta - ref.value;
   const double e_dot = obs.theta_dot - ref.rate;
-  const double f = model_.f(obs.theta, obs.theta_dot);
-  const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized_);
+  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const double f = nominal.f;
+  const double b = regularized_gain(nominal.b, b_floor_, regularized_);
   s_ = smc_surface(params_, e, e_dot);
   return smc_command(params_, f, b, e, e_dot, ref.accel);
 }

@@ -39,8 +39,9 @@ double SuperTwistingController::update(const Observation& obs, const ReferenceSa
   assert(dt > 0.0);
   const double e = obs.theta - ref.value;
   const double e_dot = obs.theta_dot - ref.rate;
-  const double f = model_.f(obs.theta, obs.theta_dot);
-  const double b = regularized_gain(model_.b(obs.theta), b_floor_, regularized_);
+  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const double f = nominal.f;
+  const double b = regularized_gain(nominal.b, b_floor_, regularized_);
   s_ = e_dot + params_.lambda * e;
   w_used_ = w_;
   const double u = super_twisting_command(params_, f, b, e, e_dot, ref.accel, w_);

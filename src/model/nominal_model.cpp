@@ -21,22 +21,34 @@ static double denominator(const CartPoleParams& p, double cos_t) {
   return p.half_length() * (4.0 / 3.0 - p.pole_mass * cos_t * cos_t / p.total_mass());
 }
 
+// g sin x1 - m_p l x2^2 cos x1 sin x1 / (m_c + m_p): the numerator of f in (32).
+static double f_numerator(const CartPoleParams& p, double sin_t, double cos_t, double theta_dot) {
+  return p.gravity * sin_t - p.pole_mass * p.half_length() * theta_dot * theta_dot * cos_t * sin_t / p.total_mass();
+}
+
+// b from cos x1 / denominator: the paper's (32), or the exact gain.
+static double gain(NominalKind kind, const CartPoleParams& p, double paper_b) {
+  return kind == NominalKind::kPaper ? paper_b : paper_b / p.total_mass();
+}
+
 double NominalModel::f(double theta, double theta_dot) const {
   if (kind_ == NominalKind::kDoubleIntegrator) return 0.0;
-  const double sin_t = std::sin(theta);
   const double cos_t = std::cos(theta);
-  const double numerator =
-      params_.gravity * sin_t -
-      params_.pole_mass * params_.half_length() * theta_dot * theta_dot * cos_t * sin_t /
-          params_.total_mass();
-  return numerator / denominator(params_, cos_t);  // (32)
+  return f_numerator(params_, std::sin(theta), cos_t, theta_dot) / denominator(params_, cos_t);  // (32)
 }
 
 double NominalModel::b(double theta) const {
   if (kind_ == NominalKind::kDoubleIntegrator) return 1.0;
   const double cos_t = std::cos(theta);
-  const double paper_b = cos_t / denominator(params_, cos_t);  // (32)
-  return kind_ == NominalKind::kPaper ? paper_b : paper_b / params_.total_mass();
+  return gain(kind_, params_, cos_t / denominator(params_, cos_t));  // (32)
+}
+
+NominalTerms NominalModel::terms(double theta, double theta_dot) const {
+  if (kind_ == NominalKind::kDoubleIntegrator) return {0.0, 1.0};
+  const double sin_t = std::sin(theta);
+  const double cos_t = std::cos(theta);
+  const double d = denominator(params_, cos_t);
+  return {f_numerator(params_, sin_t, cos_t, theta_dot) / d, gain(kind_, params_, cos_t / d)};  // (32)
 }
 
 }  // namespace cartpole

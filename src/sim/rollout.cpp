@@ -131,9 +131,10 @@ class RowPipeline {
       const double theta = tr_.get(row, Column::kTheta);
       const double theta_dot = tr_.get(row, Column::kThetaDot);
       const double accel = (theta_dot_next - theta_dot) / period_;
+      const NominalTerms nominal = model_.terms(theta, theta_dot);
       bool regularized = false;
-      const double b = regularized_gain(model_.b(theta), floor_, regularized);
-      tr_.set(row, Column::kDeltaLumped, accel - model_.f(theta, theta_dot) - b * tr_.get(row, Column::kUCommand));
+      const double b = regularized_gain(nominal.b, floor_, regularized);
+      tr_.set(row, Column::kDeltaLumped, accel - nominal.f - b * tr_.get(row, Column::kUCommand));
     }
     metrics_.add(tr_, row, t_next);
   }

@@ -21,6 +21,12 @@ namespace cartpole {
 // theory of Section III applies without a state-dependent gain.
 enum class NominalKind { kPaper, kExact, kDoubleIntegrator };
 
+// f(x) and b(x) at one state.
+struct NominalTerms {
+  double f = 0.0;  // [rad/s^2]
+  double b = 0.0;  // [rad/(s^2 N)]
+};
+
 [[nodiscard]] std::string_view to_string(NominalKind kind);
 
 class NominalModel {
@@ -33,6 +39,10 @@ class NominalModel {
   [[nodiscard]] double f(double theta, double theta_dot) const;
   // b(x) of eq. (32), or the exact gain [rad/(s^2 N)].
   [[nodiscard]] double b(double theta) const;
+  // Both, with sin x1, cos x1 and the denominator evaluated once (the
+  // controllers and the loop's lumped-Delta column need both each period);
+  // the same numbers as f() and b().
+  [[nodiscard]] NominalTerms terms(double theta, double theta_dot) const;
 
  private:
   NominalKind kind_;
