@@ -53,32 +53,9 @@ void BM_Rollout(benchmark::State& state, const std::string& kind) {
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_Bare(benchmark::State& state, const std::string& kind) {
-  const Scenario s = scenario_on(kind);
-  auto plant = make_plant(s);
-  auto controller = make_controller(s);
-  const auto periods = static_cast<std::size_t>(s.sim.duration / s.sim.control_period);
-  const std::unique_ptr<Reference> reference = s.reference_entry().make(s.selected_reference_params());
-  std::size_t steps = 0;
-  for (auto _ : state) {
-    plant->reset(s.initial);
-    for (std::size_t k = 0; k < periods; ++k) {
-      const double t = static_cast<double>(k) * s.sim.control_period;
-      const CartPoleState x = plant->state();
-      const Observation obs{t, x.x, x.x_dot, x.theta, x.theta_dot};
-      const ReferenceSample ref = reference->evaluate(t);
-      if (k == 0) controller->reset(obs, ref);
-      const double u = controller->update(obs, ref, s.sim.control_period);
-      plant->step({u, 0.5}, s.sim.dt);
-    }
-    benchmark::DoNotOptimize(plant->state().theta);
-    steps += periods;
-  }
-  state.counters["ns_per_step"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-}
-
-void BM_BareDisturbed(benchmark::State& state, const std::string& kind) {
+// The hand-written loop; with `disturbed`, the scenario's disturbance on
+// the pole channel, else a constant 0.5.
+void bare_loop(benchmark::State& state, const std::string& kind, bool disturbed) {
   const Scenario s = scenario_on(kind);
   auto plant = make_plant(s);
   auto controller = make_controller(s);
@@ -96,8 +73,12 @@ void BM_BareDisturbed(benchmark::State& state, const std::string& kind) {
       const ReferenceSample ref = reference->evaluate(t);
       if (k == 0) controller->reset(obs, ref);
       const double u = controller->update(obs, ref, s.sim.control_period);
-      disturbance->begin_control_period();
-      plant->step({u, disturbance->evaluate(x.theta, x.theta_dot, t)}, s.sim.dt);
+      double delta = 0.5;
+      if (disturbed) {
+        disturbance->begin_control_period();
+        delta = disturbance->evaluate(x.theta, x.theta_dot, t);
+      }
+      plant->step({u, delta}, s.sim.dt);
     }
     benchmark::DoNotOptimize(plant->state().theta);
     steps += periods;
@@ -105,6 +86,9 @@ void BM_BareDisturbed(benchmark::State& state, const std::string& kind) {
   state.counters["ns_per_step"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+void BM_Bare(benchmark::State& state, const std::string& kind) { bare_loop(state, kind, false); }
+void BM_BareDisturbed(benchmark::State& state, const std::string& kind) { bare_loop(state, kind, true); }
 
 void BM_Rk4Floor(benchmark::State& state) {
   PaperPlant plant(CartPoleParams{});
