@@ -27,8 +27,6 @@ std::string data_path(const CompareRunEntry& run) {
   return fs::path(run.dir).is_absolute() ? run.trajectory_path() : "../" + run.dir + "/trajectory.csv";
 }
 
-constexpr std::size_t kBlockRows = 4096;
-
 // What the figures need of each run's trajectory.csv (which columns have a
 // value, the last time), found in one pass a block of rows at a time: the
 // figures plot the files themselves, so no trajectory is held in memory.
@@ -61,7 +59,7 @@ class RunData {
     Trajectory block = reader.make_block();
     std::vector<bool> any(block.column_count(), false);
     Scan s;
-    while (const std::size_t n = reader.read(block, kBlockRows)) {
+    while (const std::size_t n = reader.read(block, kCsvBlockRows)) {
       for (std::size_t c = 0; c < block.column_count(); ++c) {
         for (std::size_t k = 0; k < n && !any[c]; ++k) any[c] = !std::isnan(block.column(c)[k]);
       }
@@ -259,15 +257,10 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
 // theta of two runs aligned by sample, and their difference, written a
 // block of rows at a time.
 void write_difference_data(const std::string& path, const DerivedData& d) {
-  TrajectoryCsvReader model(d.model_csv);
-  TrajectoryCsvReader engine(d.engine_csv);
-  Trajectory a = model.make_block();
-  Trajectory b = engine.make_block();
   AtomicFileWriter file(path);
   file.append("t,theta_model,theta_engine,theta_engine_minus_model\n");
   std::string text;
-  for (;;) {
-    const std::size_t n = std::min(model.read(a, kBlockRows), engine.read(b, kBlockRows));
+  read_in_lockstep(d.model_csv, d.engine_csv, [&](const Trajectory& a, const Trajectory& b, std::size_t n) {
     text.clear();
     for (std::size_t k = 0; k < n; ++k) {
       const double ta = a.get(k, Column::kTheta), tb = b.get(k, Column::kTheta);
@@ -275,8 +268,7 @@ void write_difference_data(const std::string& path, const DerivedData& d) {
               format_number(tb - ta) + "\n";
     }
     file.append(text);
-    if (n < kBlockRows) break;
-  }
+  });
   file.commit();
 }
 

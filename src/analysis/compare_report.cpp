@@ -205,7 +205,7 @@ std::optional<double> disturbance_rms(const CompareRunEntry& run, Column column)
   Trajectory block = reader.make_block();
   double sum = 0.0;
   std::size_t n = 0;
-  while (const std::size_t rows = reader.read(block, 4096)) {
+  while (const std::size_t rows = reader.read(block, kCsvBlockRows)) {
     for (std::size_t k = 0; k < rows; ++k) {
       const double d = block.get(k, column);
       if (block.get(k, Column::kT) >= 1.0 && !std::isnan(d)) {

@@ -40,16 +40,8 @@ struct ColumnDifferences {
 };
 
 ColumnDifferences column_differences(const std::string& csv_a, const std::string& csv_b) {
-  constexpr std::size_t kBlockRows = 4096;
-  TrajectoryCsvReader reader_a(csv_a);
-  TrajectoryCsvReader reader_b(csv_b);
-  Trajectory a = reader_a.make_block();
-  Trajectory b = reader_b.make_block();
   ColumnDifferences out;
-  for (;;) {
-    const std::size_t na = reader_a.read(a, kBlockRows);
-    const std::size_t nb = reader_b.read(b, kBlockRows);
-    const std::size_t n = std::min(na, nb);
+  read_in_lockstep(csv_a, csv_b, [&out](const Trajectory& a, const Trajectory& b, std::size_t n) {
     for (std::size_t i = 0; i < 3; ++i) {
       const Column c = ColumnDifferences::kColumns[i];
       for (std::size_t k = 0; k < n; ++k) {
@@ -58,8 +50,8 @@ ColumnDifferences column_differences(const std::string& csv_a, const std::string
         out.worst[i] = std::max(out.worst[i], std::abs(d));
       }
     }
-    if (n < kBlockRows) return out;
-  }
+  });
+  return out;
 }
 
 std::string format_value(const nlohmann::ordered_json& v) {

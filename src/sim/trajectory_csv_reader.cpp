@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <utility>
@@ -81,6 +82,21 @@ std::size_t TrajectoryCsvReader::read(Trajectory& block, std::size_t max_rows) {
     csv_detail::parse_csv_row(line, layout_, path_, line_number_, block, block.add_row());
   }
   return block.rows();
+}
+
+void read_in_lockstep(const std::string& csv_a, const std::string& csv_b,
+                      const std::function<void(const Trajectory&, const Trajectory&, std::size_t)>& visit) {
+  TrajectoryCsvReader reader_a(csv_a);
+  TrajectoryCsvReader reader_b(csv_b);
+  Trajectory a = reader_a.make_block();
+  Trajectory b = reader_b.make_block();
+  for (;;) {
+    const std::size_t na = reader_a.read(a, kCsvBlockRows);
+    const std::size_t nb = reader_b.read(b, kCsvBlockRows);
+    const std::size_t n = std::min(na, nb);
+    if (n > 0) visit(a, b, n);
+    if (n < kCsvBlockRows) return;
+  }
 }
 
 }  // namespace cartpole

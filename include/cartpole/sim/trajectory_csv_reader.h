@@ -8,11 +8,15 @@
 // its newline; each error is an InputError naming the file and line.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include "cartpole/sim/trajectory.h"
 
 namespace cartpole {
+
+// Rows per block for a pass over a file.
+inline constexpr std::size_t kCsvBlockRows = 4096;
 
 namespace csv_detail {
 // The header's columns: the signals it adds to the loop's columns, and for
@@ -56,5 +60,11 @@ class TrajectoryCsvReader {
   std::size_t line_number_ = 0;
   csv_detail::CsvLayout layout_;
 };
+
+// Reads two trajectory.csv files in lockstep, a block at a time, over the
+// rows both have: visit(a, b, n) sees rows [0, n) of each block, row k of a
+// beside row k of b. Throws InputError like the reader.
+void read_in_lockstep(const std::string& csv_a, const std::string& csv_b,
+                      const std::function<void(const Trajectory&, const Trajectory&, std::size_t)>& visit);
 
 }  // namespace cartpole
