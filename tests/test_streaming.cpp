@@ -99,6 +99,26 @@ TEST(Streaming, LogEveryKeepsEveryNthRowAndTheLastWithFullRateMetrics) {
   EXPECT_THROW(validate_scenario(s, "s"), InputError);
 }
 
+TEST(Streaming, ACsvFileFedOneLargeBlockIsTheInMemoryCsvByteForByte) {
+  // 2001 rows in one write(): the file formats and writes them a few
+  // hundred rows at a time, and the pieces join up exactly.
+  const RolloutResult whole = rollout(paper(2.0), {});
+  ASSERT_EQ(whole.trajectory.rows(), 2001u);
+  std::string expected;
+  write_trajectory_csv(whole.trajectory, expected);
+  const std::string path = ::testing::TempDir() + "/streaming_one_block.csv";
+  TrajectoryCsvFile csv(path);
+  csv.write(whole.trajectory, whole.trajectory.rows());
+  csv.commit();
+  EXPECT_EQ(read_file(path, kMaxDataInputBytes), expected);
+
+  // No rows at all: the header alone.
+  TrajectoryCsvFile empty(path);
+  empty.write(whole.trajectory, 0);
+  empty.commit();
+  EXPECT_EQ(read_file(path, kMaxDataInputBytes), expected.substr(0, expected.find('\n') + 1));
+}
+
 long peak_rss_kib() {
   std::ifstream status("/proc/self/status");
   std::string line;

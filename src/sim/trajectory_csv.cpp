@@ -57,22 +57,24 @@ void append_csv_header(const Trajectory& trajectory, std::string& out) {
 
 void append_csv_rows(const Trajectory& trajectory, std::size_t first, std::size_t count, std::string& out) {
   // The shortest round-trip form of a double has at most 24 characters;
-  // with its separator a field needs at most 25. Room for every row is made
-  // once, the digits go straight into it, and the rest is cut off.
+  // with its separator a field needs at most 25. Each row gets room for its
+  // widest form, its digits go straight into it, and the rest is cut off:
+  // only one row's worth of bytes is ever written beyond the text.
   constexpr std::size_t kMaxField = 25;
   const std::size_t columns = trajectory.column_count();
-  const std::size_t start = out.size();
-  out.resize(start + count * (columns * kMaxField + 1));
-  char* p = out.data() + start;
+  const std::size_t row_room = columns * kMaxField + 1;
   for (std::size_t r = first; r < first + count; ++r) {
+    const std::size_t start = out.size();
+    out.resize(start + row_room);
+    char* p = out.data() + start;
     for (std::size_t c = 0; c < columns; ++c) {
       if (c > 0) *p++ = ',';
       const double v = trajectory.column(c)[r];
       if (!std::isnan(v)) p = std::to_chars(p, p + kMaxField, v).ptr;
     }
     *p++ = '\n';
+    out.resize(static_cast<std::size_t>(p - out.data()));
   }
-  out.resize(static_cast<std::size_t>(p - out.data()));
 }
 
 void write_trajectory_csv(const Trajectory& trajectory, std::string& out) {

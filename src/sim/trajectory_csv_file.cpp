@@ -1,13 +1,24 @@
 #include "cartpole/sim/trajectory_csv_file.h"
 
+#include <algorithm>
+
 namespace cartpole {
 
 void TrajectoryCsvFile::write(const Trajectory& block, std::size_t count) {
-  text_.clear();
   if (!header_written_) append_csv_header(block, text_);
   header_written_ = true;
-  append_csv_rows(block, 0, count, text_);
-  file_.append(text_);
+  // Formatted and written kRowsPerWrite rows at a time: the text buffer
+  // stays the same few hundred kB from the first block to the last, so
+  // its pages are touched once, and it stays in cache.
+  for (std::size_t first = 0; first < count; first += kRowsPerWrite) {
+    append_csv_rows(block, first, std::min(kRowsPerWrite, count - first), text_);
+    file_.append(text_);
+    text_.clear();
+  }
+  if (!text_.empty()) {  // a header without rows
+    file_.append(text_);
+    text_.clear();
+  }
 }
 
 }  // namespace cartpole

@@ -84,8 +84,10 @@ struct RolloutOptions {
   const std::atomic<bool>* stop = nullptr;  // polled once per control period
   // Streaming: finished rows go to the sink in blocks of block_rows and are
   // dropped from memory. Null: the whole trajectory stays in the result.
+  // 512 rows of 24 columns are ~100 kB: their pages are touched once, in
+  // cache (each fresh page is a page fault, slow on a virtual machine).
   TrajectorySink* sink = nullptr;
-  std::size_t block_rows = 4096;
+  std::size_t block_rows = 512;
   std::size_t log_every = 1;  // keep every N-th period's row (log.every), and the last
 };
 

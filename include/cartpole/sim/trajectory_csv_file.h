@@ -1,8 +1,9 @@
 #pragma once
 // TrajectoryCsvFile: a streaming rollout's rows written to trajectory.csv as
-// they are finished, in blocks (one formatting pass and one write() per
-// block, not per row), published whole by commit() (base/atomic_file.h). The
-// bytes equal write_trajectory_csv of the whole trajectory.
+// they are finished: each block is formatted and written kRowsPerWrite rows
+// at a time (one write() per piece, not per row), and the file is published
+// whole by commit() (base/atomic_file.h). The bytes equal
+// write_trajectory_csv of the whole trajectory.
 
 #include <string>
 
@@ -21,6 +22,8 @@ class TrajectoryCsvFile final : public TrajectorySink {
   void commit() { file_.commit(); }
 
  private:
+  // ~360 bytes a row (24 columns): ~180 kB per write() call.
+  static constexpr std::size_t kRowsPerWrite = 512;
   AtomicFileWriter file_;
   std::string text_;  // one block's CSV, reused
   bool header_written_ = false;
