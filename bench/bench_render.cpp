@@ -1,7 +1,8 @@
 // Frame rates of the render pipeline, each export against a floor timed in
 // the same run: ffmpeg encoding its own generated source (testsrc2) of the
 // same size with the same encoder settings.
-//   RenderOnly/W/H    draw + read back (llvmpipe)
+//   RenderOnly/W/H/S  draw + read back (llvmpipe), S-sample MSAA (4 as the
+//                     renderer draws; 0 shows what multisampling costs)
 //   EncodePng/W/H     encode_png alone (libpng, kPngZlibLevel, kPngFilter), on
 //                     this thread, of one rendered frame; beside it the same
 //                     frame through Debian's precompiled stb_image_write:
@@ -12,7 +13,8 @@
 //                     vs ffmpeg -c:v png at the same zlib level and filter
 //   VideoExport/W/H   draw + VideoWriter (ffmpeg/libx264 over a pipe)
 //                     vs ffmpeg -c:v libx264 with VideoWriter's encoder arguments
-// Counters: fps (frames per wall-clock second), floor_fps (ffmpeg's) and
+// Counters: fps (frames per wall-clock second), cpu_ms_per_frame (RenderOnly:
+// CPU time of all threads per frame), floor_fps (ffmpeg's) and
 // ratio_vs_ffmpeg = fps / floor_fps. Without ffmpeg on PATH the exports are
 // skipped.
 
@@ -24,6 +26,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <sys/resource.h>
 
 #include <stb_image_write.h>
 
@@ -121,12 +125,27 @@ void report(benchmark::State& state, double fps, double floor_fps) {
   state.counters["ratio_vs_ffmpeg"] = floor_fps > 0.0 ? fps / floor_fps : 0.0;
 }
 
+// CPU time of the whole process (every thread: llvmpipe rasterizes on its
+// own) [ms]; steadier than wall time on a shared machine.
+double process_cpu_ms() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec); };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
 void RenderOnly(benchmark::State& state) {
-  const auto renderer = make_osmesa_renderer(setup_for(state));
+  SceneSetup setup = setup_for(state);
+  setup.msaa_samples = static_cast<int>(state.range(2));
+  const auto renderer = make_osmesa_renderer(setup);
+  renderer->render(frame_at(0));  // shaders compiled before the clock starts
   std::size_t k = 0;
+  const double cpu_start = process_cpu_ms();
   for (auto _ : state) benchmark::DoNotOptimize(renderer->render(frame_at(k++)).rgb.data());
+  const double cpu_ms = process_cpu_ms() - cpu_start;
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] = cpu_ms / static_cast<double>(state.iterations());
 }
 
 void EncodePng(benchmark::State& state) {
@@ -225,7 +244,13 @@ void VideoExport(benchmark::State& state) {
 }
 
 #define CARTPOLE_SIZES ->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)
-BENCHMARK(RenderOnly) CARTPOLE_SIZES->UseRealTime();
+// The third argument is the multisampling: 4 as rendered, 0 to show what it costs.
+BENCHMARK(RenderOnly)
+    ->Args({640, 480, 4})
+    ->Args({1280, 720, 4})
+    ->Args({1280, 720, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(EncodePng) CARTPOLE_SIZES->UseRealTime();
 BENCHMARK(EncodePngStbDefault) CARTPOLE_SIZES->UseRealTime();
 BENCHMARK(EncodePngStbFixedFilter) CARTPOLE_SIZES->UseRealTime();
