@@ -1,22 +1,32 @@
 #!/usr/bin/env bash
-# Builds (Release) and runs the benchmarks, then prints each export's frame
-# rate against its ffmpeg floor, timed in the same run.
-#   bash scripts/bench.sh                 # bench_render
-#   bash scripts/bench.sh render rollout  # bench_render, then bench_rollout
+# Builds (Release), runs the benchmarks and prints every performance target
+# (issue 13) with its floor timed in the same run and the ratio.
+#   bash scripts/bench.sh                  # render rollout bullet process
+#   bash scripts/bench.sh rollout process  # some of them
+#   bash scripts/bench.sh all paper        # all of them, then times scripts/paper.sh
 # Extra Google Benchmark flags go in BENCH_ARGS, e.g.
 #   BENCH_ARGS=--benchmark_repetitions=3 bash scripts/bench.sh
-# Output: build/bench/<name>.txt (console) and <name>.json.
+# Output: build/bench/<name>.txt (console), <name>.json, summary.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir="${CARTPOLE_BUILD_DIR:-build}"
 bash scripts/build.sh >/dev/null
 
-benches=("$@")
-[ "${#benches[@]}" -gt 0 ] || benches=(render)
+benches=()
+paper=0
+for arg in "$@"; do
+  case "$arg" in
+    all) benches+=(render rollout bullet process) ;;
+    paper) paper=1 ;;
+    *) benches+=("$arg") ;;
+  esac
+done
+[ "${#benches[@]}" -gt 0 ] || [ "$paper" -eq 1 ] || benches=(render rollout bullet process)
 out_dir="$build_dir/bench"
+rm -rf "$out_dir"
 mkdir -p "$out_dir"
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'); $(date)"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //'); load $(cut -d' ' -f1-3 /proc/loadavg); $(date -u)"
 for name in "${benches[@]}"; do
   binary="$build_dir/bench_$name"
   [ -x "$binary" ] || { echo "no benchmark $binary" >&2; exit 1; }
@@ -25,17 +35,13 @@ for name in "${benches[@]}"; do
     | tee "$out_dir/$name.txt"
 done
 
-# One line per benchmark with a frame rate: fps, and the floor and ratio when it has one.
+paper_seconds=()
+if [ "$paper" -eq 1 ]; then
+  start_ns=$(date +%s%N)
+  bash scripts/paper.sh >"$out_dir/paper.txt" 2>&1
+  elapsed_ms=$((($(date +%s%N) - start_ns) / 1000000))
+  paper_seconds=("$((elapsed_ms / 1000)).$(printf '%03d' $((elapsed_ms % 1000)))")
+fi
+
 echo
-printf '%-44s %10s %10s %8s\n' benchmark fps floor_fps ratio
-awk '/fps=/ {
-  fps = floor = ratio = "-"
-  for (i = 2; i <= NF; ++i) {
-    split($i, kv, "=")
-    sub(/\/s$/, "", kv[2])
-    if (kv[1] == "fps") fps = kv[2]
-    if (kv[1] == "floor_fps") floor = kv[2]
-    if (kv[1] == "ratio_vs_ffmpeg") ratio = kv[2]
-  }
-  printf "%-44s %10s %10s %8s\n", $1, fps, floor, ratio
-}' $(printf "$out_dir/%s.txt " "${benches[@]}")
+python3 bench/summary.py "$out_dir" "${paper_seconds[@]}" | tee "$out_dir/summary.md"
