@@ -31,7 +31,7 @@ target_link_libraries(cartpole_plant PUBLIC cartpole_model)
 
 file(GLOB CARTPOLE_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
 add_library(cartpole_sim STATIC ${CARTPOLE_SIM_SOURCES})
-target_link_libraries(cartpole_sim PUBLIC cartpole_control cartpole_plant)
+target_link_libraries(cartpole_sim PUBLIC cartpole_control cartpole_plant PRIVATE Threads::Threads)
 
 add_library(cartpole_scenario STATIC
   src/scenario/scenario.cpp

@@ -2,16 +2,21 @@
 // builds and runs under ThreadSanitizer: the sweep's worker pool (rollouts
 // on several threads, rows appended to the journal from each), the
 // fixed-time study's, and the renderer's stdin feeder (AsyncStdinWriter,
-// the thread that hands frames to ffmpeg). Each test also checks the result
-// against the same work on one thread.
+// the thread that hands frames to ffmpeg), and BackgroundSink (a run's rows
+// formatted and written on a thread of their own). Each test also checks
+// the result against the same work on one thread.
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "async_stdin_writer.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/plants.h"
+#include "cartpole/app/run_scenario.h"
 #include "cartpole/analysis/fixed_time_study.h"
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/sweep.h"
@@ -19,6 +24,9 @@
 #include "cartpole/analysis/sweep_journal.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/render/subprocess.h"
+#include "cartpole/sim/background_sink.h"
+#include "cartpole/sim/rollout.h"
+#include "cartpole/sim/trajectory_csv_file.h"
 #include "small_sweep.h"
 
 namespace cartpole::analysis {
@@ -130,6 +138,65 @@ TEST(Threads, StdinFeederStopsWhenTheChildGoesAway) {
   }
   EXPECT_TRUE(refused || !writer.drain());
   EXPECT_EQ(head.wait(), 0);
+}
+
+// A 1 s paper-plant rollout, streamed to `sink` in blocks of `block_rows`
+// when a sink is given.
+RolloutResult paper_rollout(TrajectorySink* sink, std::size_t block_rows) {
+  Scenario s = default_scenario();
+  s.sim.duration = 1.0;
+  resolve_truth(s);
+  const auto plant = make_plant(s);
+  const auto controller = make_controller(s);
+  RolloutOptions options;
+  options.sink = sink;
+  options.block_rows = block_rows;
+  return run_rollout(s, *plant, *controller, options);
+}
+
+TEST(Threads, BackgroundSinkWritesTheInMemoryCsvByteForByte) {
+  std::string expected;
+  write_trajectory_csv(paper_rollout(nullptr, 1).trajectory, expected);
+  const std::string path = fresh_dir("background_sink") + "/trajectory.csv";
+  TrajectoryCsvFile csv(path);
+  {
+    BackgroundSink background(csv);
+    paper_rollout(&background, 7);  // 143 hand-overs, the last one partial
+    background.finish();
+  }
+  csv.commit();
+  EXPECT_EQ(read_file(path, kMaxDataInputBytes), expected);
+}
+
+// Fails on its third block, as a full disk would.
+class FailingSink final : public TrajectorySink {
+ public:
+  void write(const Trajectory&, std::size_t) override {
+    if (++blocks == 3) throw std::runtime_error("disk full at block 3");
+  }
+  int blocks = 0;
+};
+
+TEST(Threads, BackgroundSinkPassesOnTheInnerSinksError) {
+  FailingSink failing;
+  try {
+    BackgroundSink background(failing);
+    paper_rollout(&background, 50);
+    background.finish();
+    FAIL() << "the error was swallowed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "disk full at block 3");
+  }
+  EXPECT_EQ(failing.blocks, 3);  // nothing is written after the failed block
+}
+
+TEST(Threads, BackgroundSinkDroppedMidRunStopsItsThread) {
+  DiscardRows discard;
+  BackgroundSink background(discard);
+  Trajectory block;
+  block.add_row();
+  background.write(block, 1);
+  // No finish(): the destructor joins the worker without waiting for more.
 }
 
 }  // namespace

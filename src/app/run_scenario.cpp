@@ -6,6 +6,7 @@
 #include "cartpole/app/provenance.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/sim/background_sink.h"
 #include "cartpole/sim/trajectory_csv_file.h"
 
 namespace cartpole {
@@ -66,7 +67,13 @@ RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, Trajec
 
 RunOutcome run_scenario_into(const Scenario& scenario, const std::string& dir, const std::atomic<bool>* stop) {
   TrajectoryCsvFile csv(dir + "/trajectory.csv");
-  RunOutcome outcome = run_scenario(scenario, stop, &csv);
+  RunOutcome outcome;
+  {
+    // The rows are formatted and written while the loop runs on.
+    BackgroundSink background(csv);
+    outcome = run_scenario(scenario, stop, &background);
+    background.finish();
+  }
   csv.commit();
   write_run_metadata(dir, outcome.scenario, outcome.summary);
   return outcome;
