@@ -1,6 +1,9 @@
 # Bullet ground truth and the URDF truth model.
 #   cartpole_truth   URDF -> CartPoleParams (urdfdom)
 #   cartpole_bullet  BulletPlant: the cart-pole as a double-precision btMultiBody
+#   cartpole_bullet_module  build/cartpole_bullet.so: BulletPlant and validate's
+#                    checks, loaded by app/bullet_module.cpp when first wanted,
+#                    so that programs which never use Bullet never load it
 # Debian's CMake FindBullet is float32 only; pkg-config's bullet-float64 adds
 # -DBT_USE_DOUBLE_PRECISION, and a float/double mix fails at link time.
 find_package(urdfdom REQUIRED)
@@ -10,9 +13,14 @@ add_library(cartpole_truth STATIC src/model/urdf_truth.cpp src/model/urdf_presca
 target_link_libraries(cartpole_truth PUBLIC cartpole_model PRIVATE urdfdom::urdfdom_model tinyxml)
 
 # Bullet stays out of the public header (pimpl), so it is a private dependency.
-add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp src/plant/end_stop_constraint.cpp
-            src/plant/bullet_version.cpp)
+add_library(cartpole_bullet STATIC src/plant/bullet_plant.cpp src/plant/end_stop_constraint.cpp)
 target_link_libraries(cartpole_bullet PUBLIC cartpole_plant PRIVATE PkgConfig::BULLET)
+
+add_library(cartpole_bullet_module MODULE src/engine/bullet_module.cpp
+            src/engine/validate_bullet.cpp src/engine/validate_engine_truth.cpp)
+target_link_libraries(cartpole_bullet_module PRIVATE cartpole_bullet cartpole_core)
+set_target_properties(cartpole_bullet_module PROPERTIES OUTPUT_NAME cartpole_bullet PREFIX ""
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(CARTPOLE_BUILD_TESTS)
   # The tests also drive raw btMultiBody objects to pin down Bullet's behaviour.

@@ -11,6 +11,7 @@ set(layer_scenario 4)
 set(layer_app 5)
 set(layer_analysis 6)
 set(layer_render 6)
+set(layer_engine 6)
 set(layer_cli 7)
 set(layer_python 7)
 

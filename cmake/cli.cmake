@@ -3,8 +3,15 @@
 # cartpole: the command-line program.
 file(GLOB CARTPOLE_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 add_library(cartpole_app STATIC ${CARTPOLE_APP_SOURCES})
-target_link_libraries(cartpole_app PUBLIC cartpole_core cartpole_bullet cartpole_truth)
+target_link_libraries(cartpole_app PUBLIC cartpole_core cartpole_truth)
 target_include_directories(cartpole_app PRIVATE ${PROJECT_BINARY_DIR}/generated)
+# Bullet's headers for its version (provenance), not its libraries: those
+# are in the Bullet module, loaded when a Bullet plant is first wanted.
+target_include_directories(cartpole_app PRIVATE ${BULLET_INCLUDE_DIRS})
+target_compile_options(cartpole_app PRIVATE ${BULLET_CFLAGS_OTHER})
+target_compile_definitions(cartpole_app PRIVATE
+                           CARTPOLE_BULLET_MODULE="$<TARGET_FILE:cartpole_bullet_module>")
+add_dependencies(cartpole_app cartpole_bullet_module)
 
 add_executable(cartpole
   src/cli/main.cpp

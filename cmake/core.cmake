@@ -12,6 +12,7 @@
 file(GLOB CARTPOLE_BASE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/base/*.cpp)
 add_library(cartpole_base STATIC ${CARTPOLE_BASE_SOURCES})
 target_include_directories(cartpole_base PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(cartpole_base PRIVATE ${CMAKE_DL_LIBS})  # module_loader.cpp
 target_compile_definitions(cartpole_base PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 add_library(cartpole_model STATIC
@@ -26,7 +27,7 @@ file(GLOB CARTPOLE_CONTROL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/c
 add_library(cartpole_control STATIC ${CARTPOLE_CONTROL_SOURCES})
 target_link_libraries(cartpole_control PUBLIC cartpole_model)
 
-add_library(cartpole_plant STATIC src/plant/analytic_plants.cpp)
+add_library(cartpole_plant STATIC src/plant/analytic_plants.cpp src/plant/bullet_params.cpp)
 target_link_libraries(cartpole_plant PUBLIC cartpole_model)
 
 file(GLOB CARTPOLE_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)

@@ -1,11 +1,15 @@
 // The program loads OSMesa (and with it LLVM's llvmpipe) only when it renders:
 // cartpole_gl.so is dlopened at the first frame (src/render/renderer_loader.cpp).
 // Linked directly, they cost every process start ~0.1 s and ~48 MiB of RSS.
+// Bullet likewise only when a Bullet plant or validate needs it:
+// cartpole_bullet.so (src/app/bullet_module.cpp), ~5 ms of every start.
 // Checked on the binary itself: its DT_NEEDED entries, read from the ELF
 // dynamic section.
 #include <elf.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -38,16 +42,41 @@ std::vector<std::string> needed_libraries(const std::string& path) {
   return needed;
 }
 
-TEST(Startup, TheProgramDoesNotLinkOsmesaOrLlvm) {
+TEST(Startup, TheProgramDoesNotLinkOsmesaLlvmOrBullet) {
   const std::vector<std::string> needed = needed_libraries(CARTPOLE_CLI_PATH);
-  ASSERT_FALSE(needed.empty());  // the reader works: Bullet and libstdc++ at least
-  bool bullet = false;
+  bool libstdcxx = false;
   for (const std::string& lib : needed) {
     EXPECT_EQ(lib.find("OSMesa"), std::string::npos) << lib;
     EXPECT_EQ(lib.find("LLVM"), std::string::npos) << lib;
-    bullet = bullet || lib.find("BulletDynamics") != std::string::npos;
+    EXPECT_EQ(lib.find("Bullet"), std::string::npos) << lib;
+    EXPECT_EQ(lib.find("LinearMath"), std::string::npos) << lib;
+    libstdcxx = libstdcxx || lib.find("libstdc++") != std::string::npos;
   }
-  EXPECT_TRUE(bullet);
+  EXPECT_TRUE(libstdcxx);  // the reader works
+}
+
+TEST(Startup, BulletRunsAndValidateStillWorkThroughTheModule) {
+  const std::string out = testing::fresh_dir("startup_bullet");
+  const auto run = testing::run_cli({"run", testing::kPaperScenario, "--plant", "bullet", "--set",
+                                     "sim.duration=0.2", "--out", out + "/run"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("on bullet: ok"), std::string::npos) << run.out;
+  const auto validate = testing::run_cli({"validate", "--duration", "1", "--out", out + "/validate"});
+  ASSERT_EQ(validate.exit_code, 0) << validate.err;
+}
+
+TEST(Startup, AMissingBulletModuleIsOneErrorLineAndNoRunFolder) {
+  const std::string out = testing::fresh_dir("startup_no_module") + "/run";
+  ::setenv("CARTPOLE_BULLET_MODULE", "/nonexistent/cartpole_bullet.so", 1);
+  const auto run = testing::run_cli({"run", testing::kPaperScenario, "--plant", "bullet", "--out", out});
+  const auto paper = testing::run_cli({"run", testing::kPaperScenario, "--plant", "paper", "--set",
+                                       "sim.duration=0.1", "--out", out + "-paper"});
+  ::unsetenv("CARTPOLE_BULLET_MODULE");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(run.err, "error: cannot load the Bullet module /nonexistent/cartpole_bullet.so: "
+                     "/nonexistent/cartpole_bullet.so: cannot open shared object file: No such file or directory\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(paper.exit_code, 0) << paper.err;  // the other plants never need it
 }
 
 TEST(Startup, RenderingStillWorksThroughTheModule) {

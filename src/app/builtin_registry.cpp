@@ -1,5 +1,6 @@
 #include "cartpole/app/builtin_registry.h"
 
+#include "cartpole/app/bullet_module.h"
 #include "cartpole/control/afotvsmc.h"
 #include "cartpole/control/aftsmc_do.h"
 #include "cartpole/control/lqr.h"
@@ -8,7 +9,6 @@
 #include "cartpole/control/smc.h"
 #include "cartpole/control/super_twisting.h"
 #include "cartpole/plant/analytic_plants.h"
-#include "cartpole/plant/bullet_plant.h"
 #include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/reference.h"
 

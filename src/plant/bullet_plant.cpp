@@ -383,22 +383,4 @@ Eigen::Vector3d BulletPlant::pole_tip_position() const {
   return {tip.x(), tip.y(), tip.z()};
 }
 
-void describe_params(BulletParams& p, ParamVisitor& v) {
-  visit_choice(v, "integrator", p.integrator, {"rk4", "euler"});
-}
-
-PlantEntry bullet_plant_entry() {
-  PlantEntry e;
-  e.name = "bullet";
-  e.description = "Bullet btMultiBody (prismatic cart, revolute pole), double precision: the ground truth";
-  e.label = "Bullet engine";
-  e.params = ParamSet(BulletParams{});
-  e.ground_truth = true;
-  e.make = [](const ParamSet& params, const TruthSpec& truth) -> std::unique_ptr<Plant> {
-    return std::make_unique<BulletPlant>(truth.params, truth.friction,
-                                         params.get<BulletParams>().integrator, truth.engine);
-  };
-  return e;
-}
-
 }  // namespace cartpole

@@ -4,11 +4,11 @@
 // environment overrides it, e.g. for a relocated build.
 #include <dlfcn.h>
 
-#include <cstdlib>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 
+#include "cartpole/base/module_loader.h"
 #include "cartpole/render/renderer.h"
 
 namespace cartpole {
@@ -23,15 +23,10 @@ MakeRenderer load_module() {
   static MakeRenderer make = nullptr;
   static std::string error;
   std::call_once(once, [] {
-    const char* from_env = std::getenv("CARTPOLE_GL_MODULE");
-    const std::string path = from_env != nullptr && *from_env != '\0' ? from_env : CARTPOLE_GL_MODULE;
-    void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (module == nullptr) {
-      error = "cannot load the renderer module " + path + ": " + ::dlerror();
-      return;
-    }
+    void* module = open_module("CARTPOLE_GL_MODULE", CARTPOLE_GL_MODULE, "renderer", error);
+    if (module == nullptr) return;
     make = reinterpret_cast<MakeRenderer>(::dlsym(module, "cartpole_gl_make_renderer"));
-    if (make == nullptr) error = "renderer module " + path + " has no cartpole_gl_make_renderer";
+    if (make == nullptr) error = "the renderer module has no cartpole_gl_make_renderer";
   });
   if (make == nullptr) throw std::runtime_error(error);
   return make;

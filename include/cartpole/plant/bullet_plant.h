@@ -62,7 +62,6 @@
 #include "cartpole/model/flexible_pole.h"
 #include "cartpole/plant/bullet_integrator.h"
 #include "cartpole/plant/plant.h"
-#include "cartpole/plant/plant_entry.h"
 #include "cartpole/plant/truth.h"
 
 namespace cartpole {
@@ -125,14 +124,5 @@ class BulletPlant final : public Plant {
   double spring_lead_;  // beta of model/flexible_pole.h for the integrator
   std::unique_ptr<Engine> engine_;
 };
-
-// [plant.bullet]
-struct BulletParams {
-  BulletIntegrator integrator = BulletIntegrator::kRk4;
-};
-void describe_params(BulletParams& p, ParamVisitor& v);
-
-// Registry entry "bullet": the ground truth.
-[[nodiscard]] PlantEntry bullet_plant_entry();
 
 }  // namespace cartpole

@@ -5,7 +5,5 @@ namespace cartpole {
 
 // BT_BULLET_VERSION of the headers, e.g. 324 for 3.24.
 [[nodiscard]] int bullet_header_version();
-// btGetVersion() of the linked library.
-[[nodiscard]] int bullet_library_version();
 
 }  // namespace cartpole

@@ -1,9 +1,6 @@
-#include "cartpole/app/validate.h"
-
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "cartpole/model/nominal_model.h"
 #include "cartpole/plant/analytic_plants.h"
@@ -104,38 +101,7 @@ void add_tip_mass_check(const CartPoleParams& truth, double dt, double duration,
 
 }  // namespace
 
-bool ValidationReport::passed() const {
-  for (const ValidationCheck& c : checks) {
-    if (!c.passed()) return false;
-  }
-  return true;
-}
-
-std::string ValidationReport::table() const {
-  std::ostringstream md;
-  md << "| check | measured | bound | unit | result |\n|---|---|---|---|---|\n";
-  char measured[32], bound[32];
-  for (const ValidationCheck& c : checks) {
-    std::snprintf(measured, sizeof measured, "%.3e", c.measured);
-    std::snprintf(bound, sizeof bound, "%.1e", c.bound);
-    md << "| " << c.name << " | " << measured << " | " << bound << " | " << c.unit << " | "
-       << (c.passed() ? "pass" : "FAIL") << " |\n";
-  }
-  return md.str();
-}
-
-nlohmann::ordered_json ValidationReport::json() const {
-  nlohmann::ordered_json j;
-  j["passed"] = passed();
-  j["checks"] = nlohmann::ordered_json::array();
-  for (const ValidationCheck& c : checks) {
-    j["checks"].push_back({{"name", c.name}, {"measured", c.measured}, {"bound", c.bound},
-                           {"unit", c.unit}, {"passed", c.passed()}});
-  }
-  return j;
-}
-
-ValidationReport validate_bullet(const CartPoleParams& truth, double dt, double duration) {
+ValidationReport run_bullet_validation(const CartPoleParams& truth, double dt, double duration) {
   ValidationReport report;
   BulletPlant bullet(truth, Friction{}, BulletIntegrator::kRk4);
   BulletPlant euler(truth, Friction{}, BulletIntegrator::kEuler);

@@ -1,7 +1,7 @@
 #pragma once
 // The engine-only truth checks of validate (docs/truth.md), each against an
 // independent computation: end stops, the flexible pole, pole-rail contact;
-// and the helpers validate.cpp shares with them.
+// and the helpers validate_bullet.cpp shares with them.
 
 #include <algorithm>
 #include <cmath>
@@ -60,5 +60,9 @@ class UpwardCrossings {
 void add_end_stop_checks(const CartPoleParams& truth, double dt, ValidationReport& report);
 void add_flexible_pole_checks(const CartPoleParams& truth, double dt, double duration, ValidationReport& report);
 void add_pole_contact_check(const CartPoleParams& truth, double dt, ValidationReport& report);
+
+// Every check of validate (app/validate.h): what validate_bullet runs, here
+// in the Bullet module (bullet_module.cpp).
+[[nodiscard]] ValidationReport run_bullet_validation(const CartPoleParams& truth, double dt, double duration);
 
 }  // namespace cartpole
