@@ -65,7 +65,8 @@ if(CARTPOLE_BUILD_TESTS)
   gtest_discover_tests(test_analysis DISCOVERY_TIMEOUT 60)
 
   # The threaded code alone (sweep and fixed-time workers, the renderer's
-  # stdin feeder): small enough for .ci/run to build under ThreadSanitizer.
+  # stdin feeder, a run's CSV writer): small enough for .ci/run to build
+  # under ThreadSanitizer.
   add_executable(test_threads tests/test_threads.cpp)
   target_include_directories(test_threads PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
   target_link_libraries(test_threads PRIVATE cartpole_studies cartpole_subprocess GTest::gtest_main)
