@@ -15,12 +15,19 @@ from pathlib import Path
 _UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
 
-def load(path):
-    """name -> benchmark entry; a repeated benchmark's median replaces its runs."""
+def load(path, errors=None):
+    """name -> benchmark entry; a repeated benchmark's median replaces its runs.
+
+    A benchmark that ended with an error is left out, its message appended to
+    `errors`."""
     if not path.exists():
         return {}
     entries = {}
     for b in json.loads(path.read_text())["benchmarks"]:
+        if b.get("error_occurred"):
+            if errors is not None:
+                errors.append(f"{path.name}: {b['run_name']}: {b.get('error_message', 'failed')}")
+            continue
         if b.get("run_type") == "aggregate":
             if b.get("aggregate_name") == "median":
                 entries[b["run_name"]] = b
@@ -37,9 +44,9 @@ def step_ns(entry):
     return entry["ns_per_step"] * 1e9  # an inverted rate: seconds per step
 
 
-def rows(directory, paper_seconds):
+def rows(directory, paper_seconds, errors):
     out = []
-    render = load(directory / "render.json")
+    render = load(directory / "render.json", errors)
     for size in ("640/480", "1280/720"):
         e = render.get(f"RenderOnly/{size}/4/real_time")
         if e:
@@ -53,7 +60,7 @@ def rows(directory, paper_seconds):
                 out.append((f"{label} {size.replace('/', 'x')} (fps)", f"{e['fps']:.1f}",
                             f"ffmpeg {e['floor_fps']:.1f}", f"{e['ratio_vs_ffmpeg']:.2f}", f">= {target}"))
 
-    rollout = load(directory / "rollout.json")
+    rollout = load(directory / "rollout.json", errors)
     for plant, target in (("paper", 1.2), ("bullet", 1.1)):
         loop, bare = rollout.get(f"BM_Rollout/{plant}"), rollout.get(f"BM_Bare/{plant}")
         if loop and bare:
@@ -69,13 +76,13 @@ def rows(directory, paper_seconds):
     if csv:
         out.append(("CSV formatting (ns per row)", f"{csv['ns_per_row'] * 1e9:.0f}", "-", "-", "<= 300"))
 
-    bullet = load(directory / "bullet.json")
+    bullet = load(directory / "bullet.json", errors)
     plant, raw = bullet.get("BM_BulletPlant/rk4:1"), bullet.get("BM_RawBullet/rk4:1")
     if plant and raw:
         out.append(("BulletPlant step vs raw Bullet step, RK4 (us)", f"{ms(plant) * 1e3:.2f}",
                     f"raw {ms(raw) * 1e3:.2f}", f"{ms(plant) / ms(raw):.2f}", "<= 1.1"))
 
-    process = load(directory / "process.json")
+    process = load(directory / "process.json", errors)
     run, help_, true = (process.get(f"BM_{n}/manual_time") for n in ("Run10s", "Help", "True"))
     if run and help_ and true:
         out.append(("10 s paper run, start to exit (ms)", f"{ms(run):.1f}",
@@ -90,11 +97,15 @@ def rows(directory, paper_seconds):
 def main(argv):
     directory = Path(argv[1])
     paper_seconds = float(argv[2]) if len(argv) > 2 else None
+    errors = []
     print("| target | measured | floor (same run) | ratio | target |")
     print("|---|---|---|---|---|")
-    for row in rows(directory, paper_seconds):
+    for row in rows(directory, paper_seconds, errors):
         print("| " + " | ".join(row) + " |")
+    for error in errors:
+        print(f"\nnot measured: {error}")
+    return 1 if errors else 0
 
 
 if __name__ == "__main__":
-    main(sys.argv)
+    sys.exit(main(sys.argv))
