@@ -11,6 +11,7 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/staged_dir.h"
+#include "cartpole/sim/background_sink.h"
 #include "cartpole/sim/trajectory_csv_file.h"
 #include "python_controller.h"
 
@@ -54,7 +55,13 @@ PyResult run_into(const PyScenario& s, const std::string& out, PythonController*
   PyResult result{{}, s.origin, out};
   if (python_controller != nullptr) {
     TrajectoryCsvFile csv(staged.path() + "/trajectory.csv");
-    result.outcome = run_with_python(s.scenario, *python_controller, &csv);
+    {
+      // Formatting and writing need no GIL: they overlap the loop, which
+      // holds it to call the controller.
+      BackgroundSink background(csv);
+      result.outcome = run_with_python(s.scenario, *python_controller, &background);
+      background.finish();
+    }
     csv.commit();
     write_run_metadata(staged.path(), result.outcome.scenario, result.outcome.summary);
   } else {
