@@ -65,16 +65,22 @@ RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, Trajec
   return outcome;
 }
 
-RunOutcome run_scenario_into(const Scenario& scenario, const std::string& dir, const std::atomic<bool>* stop) {
-  TrajectoryCsvFile csv(dir + "/trajectory.csv");
+RunOutcome run_into_csv(const std::string& path, const std::function<RunOutcome(TrajectorySink*)>& run) {
+  TrajectoryCsvFile csv(path);
   RunOutcome outcome;
   {
     // The rows are formatted and written while the loop runs on.
     BackgroundSink background(csv);
-    outcome = run_scenario(scenario, stop, &background);
+    outcome = run(&background);
     background.finish();
   }
   csv.commit();
+  return outcome;
+}
+
+RunOutcome run_scenario_into(const Scenario& scenario, const std::string& dir, const std::atomic<bool>* stop) {
+  RunOutcome outcome = run_into_csv(dir + "/trajectory.csv",
+                                    [&](TrajectorySink* sink) { return run_scenario(scenario, stop, sink); });
   write_run_metadata(dir, outcome.scenario, outcome.summary);
   return outcome;
 }

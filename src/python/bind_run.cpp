@@ -11,8 +11,6 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/staged_dir.h"
-#include "cartpole/sim/background_sink.h"
-#include "cartpole/sim/trajectory_csv_file.h"
 #include "python_controller.h"
 
 namespace py = pybind11;
@@ -54,15 +52,11 @@ PyResult run_into(const PyScenario& s, const std::string& out, PythonController*
   StagedDir staged(out, "out");
   PyResult result{{}, s.origin, out};
   if (python_controller != nullptr) {
-    TrajectoryCsvFile csv(staged.path() + "/trajectory.csv");
-    {
-      // Formatting and writing need no GIL: they overlap the loop, which
-      // holds it to call the controller.
-      BackgroundSink background(csv);
-      result.outcome = run_with_python(s.scenario, *python_controller, &background);
-      background.finish();
-    }
-    csv.commit();
+    // Formatting and writing need no GIL: they overlap the loop, which
+    // holds it to call the controller.
+    result.outcome = run_into_csv(staged.path() + "/trajectory.csv", [&](TrajectorySink* sink) {
+      return run_with_python(s.scenario, *python_controller, sink);
+    });
     write_run_metadata(staged.path(), result.outcome.scenario, result.outcome.summary);
   } else {
     py::gil_scoped_release release;

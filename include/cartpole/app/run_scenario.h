@@ -4,6 +4,7 @@
 // and sweep commands all go through here.
 
 #include <atomic>
+#include <functional>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -39,6 +40,11 @@ struct RunOutcome {
 // (e.g. a step Bullet cannot take).
 [[nodiscard]] RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop = nullptr,
                                       TrajectorySink* sink = nullptr, Controller* controller = nullptr);
+// Calls `run` with a sink that streams its rows into the CSV file `path`
+// (formatted and written on a thread of their own: sim/background_sink.h)
+// and publishes the file once `run` has returned.
+[[nodiscard]] RunOutcome run_into_csv(const std::string& path,
+                                      const std::function<RunOutcome(TrajectorySink*)>& run);
 // run_scenario with the rows streaming into `dir`/trajectory.csv, then the
 // folder's other files (run_output.h's write_run_metadata). `dir` exists: a
 // staging folder the caller publishes (base/staged_dir.h).
