@@ -6,7 +6,7 @@
 //   help         cartpole --help: the same binary's start-up and exit alone
 //   true         /bin/true: what starting any process costs on this machine
 // Counters: ms (mean per process); run_10s also ratio_vs_target = ms / 15.
-// scripts/bench.sh prints run_10s - help: the work beyond start-up.
+// scripts/bench.sh prints run_10s beside both floors.
 
 #include <benchmark/benchmark.h>
 

@@ -25,7 +25,7 @@ class TrajectoryCsvFile final : public TrajectorySink {
   // ~360 bytes a row (24 columns): ~180 kB per write() call.
   static constexpr std::size_t kRowsPerWrite = 512;
   AtomicFileWriter file_;
-  std::string text_;  // one block's CSV, reused
+  std::string text_;  // the CSV of up to kRowsPerWrite rows, reused
   bool header_written_ = false;
 };
 
