@@ -27,6 +27,7 @@ target_link_libraries(cartpole_subprocess PRIVATE Threads::Threads)
 add_library(cartpole_render STATIC
   src/render/camera.cpp
   src/render/frame_sampler.cpp
+  src/render/pixel_rect.cpp
   src/render/png_encode.cpp
   src/render/png_sequence_writer.cpp
   src/render/render_options.cpp
@@ -66,11 +67,13 @@ target_link_libraries(cartpole_render_cli PUBLIC cartpole_render cartpole_analys
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_render
     tests/test_render_cli.cpp
+    tests/test_render_edges.cpp
     tests/test_render_golden.cpp
     tests/test_render_options.cpp
     tests/test_render_options_note.cpp
     tests/test_render_osmesa.cpp
     tests/test_render_outputs.cpp
+    tests/test_render_pixel_rect.cpp
     tests/test_render_scene.cpp
     tests/test_render_support.cpp
     tests/test_render_text.cpp

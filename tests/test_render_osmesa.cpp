@@ -61,7 +61,9 @@ TEST(OsmesaTraps, OffscreenTargetImagesAreTopDown) {
   OsmesaContext context(8, 8);
   for (const int samples : {0, 4}) {
     OffscreenTarget target(8, 8, samples);
+    if (target.samples() > 0) target.bind_multisampled();
     draw_green_top_half();
+    if (target.samples() > 0) target.resolve({0, 0, 8, 8});
     Image image;
     target.read_rgb(image);
     ASSERT_EQ(image.rgb.size(), 8U * 8U * 3U);
@@ -111,14 +113,17 @@ TEST(OsmesaTraps, BlitIntoOsmesaRgbBufferIsSilentlyBlack) {
   bool resolved_ok = false;
   {
     OffscreenTarget target(w, h, 4);
+    target.bind_multisampled();
     glClearColor(0.0F, 0.0F, 1.0F, 1.0F);
     glClear(GL_COLOR_BUFFER_BIT);
+    target.resolve({0, 0, w, h});
     Image image;
     target.read_rgb(image);
     resolved_ok = image.pixel(5, 5)[2] == 255 && image.pixel(5, 5)[0] == 0;
 
-    // Same picture, blitted to the default framebuffer (OSMesa's buffer).
-    target.bind();
+    // Same picture, blitted from the multisampled FBO to the default
+    // framebuffer (OSMesa's buffer).
+    target.bind_multisampled();
     glClear(GL_COLOR_BUFFER_BIT);
     GLint draw_fbo = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fbo);

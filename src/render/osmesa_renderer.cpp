@@ -1,9 +1,22 @@
-// OsmesaRenderer: the Renderer on OSMesa. Per frame: for each viewport (one
-// in the overlay layout, one tile per run otherwise) draw sky, ground and
-// rail, the solid cart-pole, translucent ghosts (other runs, the reference
-// pole) and the 2-D overlay; then resolve the MSAA target and read it back.
+// OsmesaRenderer: the Renderer on OSMesa. Per frame, for each viewport (one
+// in the overlay layout, one tile per run otherwise):
+//   1. the scene single-sampled into the picture: sky, ground and rail, the
+//      solid cart-pole, translucent ghosts (other runs, the reference pole),
+//      noting the pixel rectangles that hold geometric edges (the rail, each
+//      post, each cart-pole: ScenePainter::edge_boxes projected);
+//   2. with MSAA, each of those rectangles again, multisampled, resolved
+//      over the same pixels of the picture;
+//   3. the 2-D overlay on the picture (it antialiases its own edges);
+// then the picture is read back. Inside the rectangles the frame is the
+// full-frame multisampled one; outside them multisampling changes nothing
+// but the ground's faint band boundaries (tests/test_render_edges.cpp).
+// Over the whole frame it cost about half of a 720p frame's CPU time on
+// llvmpipe (clearing, writing and resolving 4 samples per pixel); the
+// rectangles are ~10% of the frame (measured in the README's Performance
+// section).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -11,6 +24,7 @@
 #include "cartpole/render/camera.h"
 #include "cartpole/render/offscreen_target.h"
 #include "cartpole/render/osmesa_context.h"
+#include "cartpole/render/pixel_rect.h"
 #include "cartpole/render/renderer.h"
 #include "osmesa_renderer.h"
 #include "gl_headers.h"
@@ -24,9 +38,7 @@ namespace cartpole {
 
 namespace {
 
-struct Viewport {
-  int x = 0, y = 0, width = 0, height = 0;  // GL convention: y from the bottom [px]
-};
+using Viewport = PixelRect;
 
 // Tiles in a near-square grid, filled row by row from the top left.
 std::vector<Viewport> tile_viewports(int width, int height, std::size_t count) {
@@ -57,7 +69,8 @@ class OsmesaRenderer final : public Renderer {
         context_(setup.width, setup.height),
         target_(setup.width, setup.height, setup.msaa_samples),
         scene_(geometry_, shapes_),
-        overlay_(text_) {
+        overlay_(text_),
+        edge_rects_(setup.runs.size()) {
     if (setup.runs.empty()) throw std::invalid_argument("SceneSetup has no runs");
   }
 
@@ -79,18 +92,35 @@ class OsmesaRenderer final : public Renderer {
                                   " poses for " + std::to_string(setup_.runs.size()) + " runs");
     }
     context_.make_current();
-    target_.bind();
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(palette::kHorizon.r, palette::kHorizon.g, palette::kHorizon.b, 1.0F);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-
-    if (setup_.layout == Layout::kOverlay || setup_.runs.size() == 1) {
-      draw_viewport({0, 0, setup_.width, setup_.height}, frame, 0, true);
+    const bool overlay_all = setup_.layout == Layout::kOverlay || setup_.runs.size() == 1;
+    if (overlay_all) {
+      viewports_.assign(1, {0, 0, setup_.width, setup_.height});
     } else {
-      const auto tiles = tile_viewports(setup_.width, setup_.height, setup_.runs.size());
-      for (std::size_t i = 0; i < tiles.size(); ++i) draw_viewport(tiles[i], frame, i, false);
-      draw_separators(tiles);
+      viewports_ = tile_viewports(setup_.width, setup_.height, setup_.runs.size());
     }
+
+    target_.bind();
+    clear(nullptr);
+    for (std::size_t i = 0; i < viewports_.size(); ++i) {
+      edge_rects_[i].clear();
+      draw_scene(viewports_[i], viewports_[i], frame, i, overlay_all, &edge_rects_[i]);
+    }
+    if (target_.samples() > 0) {
+      target_.bind_multisampled();
+      for (std::size_t i = 0; i < viewports_.size(); ++i) {
+        for (const PixelRect& rect : merge_rects(edge_rects_[i])) {
+          clear(&rect);
+          draw_scene(viewports_[i], rect, frame, i, overlay_all, nullptr);
+          target_.resolve(rect);
+          target_.bind_multisampled();
+        }
+      }
+      target_.bind();
+    }
+    for (std::size_t i = 0; i < viewports_.size(); ++i) {
+      draw_overlay(viewports_[i], frame, i, overlay_all);
+    }
+    if (!overlay_all) draw_separators(viewports_);
     target_.read_rgb(image_);
     return image_;
   }
@@ -102,17 +132,20 @@ class OsmesaRenderer final : public Renderer {
     return m;
   }
 
-  // Draws run `primary` (and, if `overlay_all`, every other run as a ghost).
-  void draw_viewport(const Viewport& vp, const FrameState& frame, std::size_t primary,
-                     bool overlay_all) {
-    // No depth clear here: render() cleared the whole target, and tiles do
-    // not overlap. (A depth-only clear of the depth-stencil buffer had to
-    // keep the stencil, a masked pass over every sample.)
-    glViewport(vp.x, vp.y, vp.width, vp.height);
-    glScissor(vp.x, vp.y, vp.width, vp.height);
-    glEnable(GL_SCISSOR_TEST);
+  // Clears the bound framebuffer to the horizon colour, within `rect` if given.
+  static void clear(const PixelRect* rect) {
+    if (rect != nullptr) {
+      glScissor(rect->x, rect->y, rect->width, rect->height);
+      glEnable(GL_SCISSOR_TEST);
+    } else {
+      glDisable(GL_SCISSOR_TEST);
+    }
+    glClearColor(palette::kHorizon.r, palette::kHorizon.g, palette::kHorizon.b, 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
 
-    const RunPose& pose = frame.poses[primary];
+  View view_of(const Viewport& vp, const RunPose& pose, const FrameState& frame) const {
     View view;
     view.aspect = static_cast<double>(vp.width) / vp.height;
     view.framing = frame_camera(geometry_, max_pole_, view.aspect);
@@ -121,8 +154,27 @@ class OsmesaRenderer final : public Renderer {
     // 180-degree shutter: the exposure is half the frame interval.
     view.frame_step = frame.frame_step;
     view.ground_blur = follow ? 0.5 * std::fabs(pose.x_dot) * frame.frame_step : 0.0;
+    return view;
+  }
 
+  // The 3-D scene of run `primary` (and, if `overlay_all`, every other run
+  // as a ghost) in viewport `vp`, drawn within `clip`. With `edges`, also
+  // appends the pixel rectangles that hold its geometric edges.
+  void draw_scene(const Viewport& vp, const PixelRect& clip, const FrameState& frame,
+                  std::size_t primary, bool overlay_all, std::vector<PixelRect>* edges) {
+    // No depth clear here: the caller cleared, and tiles do not overlap.
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glScissor(clip.x, clip.y, clip.width, clip.height);
+    glEnable(GL_SCISSOR_TEST);
+
+    const RunPose& pose = frame.poses[primary];
+    const View view = view_of(vp, pose, frame);
     scene_.begin(view);
+    std::array<double, 16> projection{}, modelview{};
+    if (edges != nullptr) {
+      glGetDoublev(GL_PROJECTION_MATRIX, projection.data());
+      glGetDoublev(GL_MODELVIEW_MATRIX, modelview.data());
+    }
     scene_.cart_pole(view, pose, setup_.runs[primary].pole_length, Appearance{});
     if (overlay_all) {
       for (std::size_t i = 0; i < frame.poses.size(); ++i) {
@@ -135,7 +187,22 @@ class OsmesaRenderer final : public Renderer {
       }
     }
     scene_.reference_pole(view, pose.x, pose.theta_ref, setup_.runs[primary].pole_length);
+    if (edges != nullptr) {
+      for (const Box3& box : scene_.edge_boxes()) {
+        edges->push_back(project_box(box, projection, modelview, vp, 1));
+      }
+    }
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+  }
 
+  void draw_overlay(const Viewport& vp, const FrameState& frame, std::size_t primary,
+                    bool overlay_all) {
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glScissor(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    const RunPose& pose = frame.poses[primary];
+    const View view = view_of(vp, pose, frame);
     const float s = text_size_for(vp.height);
     overlay_.begin(vp.width, vp.height);
     overlay_.info_panel(setup_.runs[primary], pose, frame.t, s);
@@ -178,6 +245,8 @@ class OsmesaRenderer final : public Renderer {
   TextRenderer text_;
   ScenePainter scene_;
   OverlayPainter overlay_;
+  std::vector<Viewport> viewports_;
+  std::vector<std::vector<PixelRect>> edge_rects_;  // per viewport, reused from frame to frame
   Image image_;
 };
 

@@ -51,22 +51,44 @@ void OverlayPainter::begin(int width, int height) {
 
 void OverlayPainter::rounded_rect(float x, float y, float w, float h, float radius,
                                   const Rgba& c) {
+  // The outline is drawn single-sampled (the renderer multisamples only the
+  // scene's edges), so it carries its own antialiasing: a fan of full
+  // opacity to half a pixel inside the edge, and a one-pixel ring fading to
+  // transparent half a pixel outside it, the coverage of a pixel the edge
+  // crosses.
+  constexpr float kFringe = 0.5F;  // [px]
   radius = std::min({radius, 0.5F * w, 0.5F * h});
-  glColor4f(c.r, c.g, c.b, c.a);
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex2f(x + 0.5F * w, y + 0.5F * h);
   const float cx[4] = {x + w - radius, x + radius, x + radius, x + w - radius};
   const float cy[4] = {y + radius, y + radius, y + h - radius, y + h - radius};
   constexpr int kSteps = 6;
-  for (int corner = 0; corner < 4; ++corner) {
-    for (int i = 0; i <= kSteps; ++i) {
+  constexpr int kPoints = 4 * (kSteps + 1);
+  float nx[kPoints], ny[kPoints], px[kPoints], py[kPoints];
+  for (int corner = 0, n = 0; corner < 4; ++corner) {
+    for (int i = 0; i <= kSteps; ++i, ++n) {
       // Corners in screen order top-right, top-left, bottom-left, bottom-right.
       const double a = (corner * 90.0 + 90.0 * i / kSteps) * std::numbers::pi / 180.0;
-      glVertex2f(cx[corner] + radius * static_cast<float>(std::cos(a)),
-                 cy[corner] - radius * static_cast<float>(std::sin(a)));
+      nx[n] = static_cast<float>(std::cos(a));
+      ny[n] = -static_cast<float>(std::sin(a));
+      px[n] = cx[corner] + radius * nx[n];
+      py[n] = cy[corner] + radius * ny[n];
     }
   }
-  glVertex2f(x + w, y + radius);
+  glBegin(GL_TRIANGLE_FAN);
+  glColor4f(c.r, c.g, c.b, c.a);
+  glVertex2f(x + 0.5F * w, y + 0.5F * h);
+  for (int n = 0; n <= kPoints; ++n) {
+    const int k = n % kPoints;
+    glVertex2f(px[k] - kFringe * nx[k], py[k] - kFringe * ny[k]);
+  }
+  glEnd();
+  glBegin(GL_TRIANGLE_STRIP);
+  for (int n = 0; n <= kPoints; ++n) {
+    const int k = n % kPoints;
+    glColor4f(c.r, c.g, c.b, c.a);
+    glVertex2f(px[k] - kFringe * nx[k], py[k] - kFringe * ny[k]);
+    glColor4f(c.r, c.g, c.b, 0.0F);
+    glVertex2f(px[k] + kFringe * nx[k], py[k] + kFringe * ny[k]);
+  }
   glEnd();
 }
 

@@ -20,6 +20,7 @@ constexpr double kGroundExtent = 300.0;  // ground drawn to +-300 m around the c
 constexpr double kGroundFar = 200.0;     // and 200 m behind the rail [m]
 constexpr double kRailTickSpacing = 0.5; // [m]
 constexpr float kBandAlpha = 0.07F;      // darkening of the dark bands, before blur
+constexpr double kBoxMargin = 0.01;      // edge boxes are this much larger than the shapes [m]
 
 void colour(const Rgb& c, float alpha = 1.0F) { glColor4f(c.r, c.g, c.b, alpha); }
 
@@ -85,6 +86,7 @@ ScenePainter::ScenePainter(const SceneGeometry& geometry, const ShapeLibrary& sh
 ScenePainter::~ScenePainter() { glDeleteTextures(1, &ground_texture_); }
 
 void ScenePainter::begin(const View& view) {
+  edge_boxes_.clear();
   sky();
 
   const CameraFraming& f = view.framing;
@@ -132,6 +134,31 @@ void ScenePainter::begin(const View& view) {
 
   ground(view);
   rail(view);
+}
+
+// The body and trim, the wheels on the rail (with hubs and spokes in front)
+// and the pivot (axle, collar, cap) up to just in front of the pole plane.
+Box3 ScenePainter::cart_box(double x_rel) const {
+  const double r = g_.wheel_radius;
+  const double half_x = std::max({0.5 * g_.cart_width + 0.003, 0.34 * g_.cart_width + r,
+                                  1.9 * g_.pole_radius});
+  const double bottom = std::min(g_.cart_bottom, g_.rail_top);
+  const double top = std::max({g_.cart_bottom + g_.cart_height, g_.rail_top + 2.0 * r,
+                               g_.pivot_height + 1.9 * g_.pole_radius});
+  const double wheels = 0.5 * g_.cart_depth + 1.5 * g_.wheel_thickness + 0.01;
+  const double front = std::max(wheels, g_.pole_plane_z + 2.1 * g_.pole_radius);
+  return {{x_rel - half_x - kBoxMargin, bottom - kBoxMargin, -wheels - kBoxMargin},
+          {x_rel + half_x + kBoxMargin, top + kBoxMargin, front + kBoxMargin}};
+}
+
+// The capped cylinder of radius pole_radius from the pivot to the tip at
+// (-sin theta, cos theta) * pole_length from it.
+Box3 ScenePainter::pole_box(double x_rel, double theta, double pole_length) const {
+  const double tip_x = x_rel - pole_length * std::sin(theta);
+  const double tip_y = g_.pivot_height + pole_length * std::cos(theta);
+  const double m = g_.pole_radius + kBoxMargin;
+  return {{std::min(x_rel, tip_x) - m, std::min(g_.pivot_height, tip_y) - m, g_.pole_plane_z - m},
+          {std::max(x_rel, tip_x) + m, std::max(g_.pivot_height, tip_y) + m, g_.pole_plane_z + m}};
 }
 
 void ScenePainter::sky() {
@@ -231,6 +258,10 @@ void ScenePainter::rail(const View& view) {
   const double rail_y = g_.rail_top - 0.5 * g_.rail_thickness;
   colour(palette::kRail);
   shapes_.box(0.0, rail_y, 0.0, 2.0 * kGroundExtent, g_.rail_thickness, g_.rail_depth);
+  // The rail with the ticks on its front face.
+  edge_boxes_.push_back({{-kGroundExtent, g_.rail_top - g_.rail_thickness - kBoxMargin,
+                          -0.5 * g_.rail_depth - kBoxMargin},
+                         {kGroundExtent, g_.rail_top + kBoxMargin, 0.5 * g_.rail_depth + 0.003 + kBoxMargin}});
 
   // Supports every post_spacing metres, with a foot plate. A post of width
   // w that moves `blur` during the exposure is, box-filtered, a smear of
@@ -252,7 +283,17 @@ void ScenePainter::rail(const View& view) {
     const double x = k * g_.post_spacing - view.camera_x;
     shapes_.box(x, 0.5 * post_bottom_height, -0.02, blurred ? smear : post_width,
                 post_bottom_height, post_width);
-    shapes_.box(x, 0.006, -0.02, 0.16 + (blurred ? view.ground_blur : 0.0), 0.012, 0.16);
+    const double foot_width = 0.16 + (blurred ? view.ground_blur : 0.0);
+    shapes_.box(x, 0.006, -0.02, foot_width, 0.012, 0.16);
+    // The post's two sides (a blurred post is a wide translucent smear with
+    // nothing inside to smooth; its top meets the rail) and the foot, all
+    // 0.16 m deep around z = -0.02.
+    for (const double side : {x - 0.5 * smear, x + 0.5 * smear}) {
+      edge_boxes_.push_back({{side - kBoxMargin, -kBoxMargin, -0.10 - kBoxMargin},
+                             {side + kBoxMargin, post_bottom_height + kBoxMargin, 0.06 + kBoxMargin}});
+    }
+    edge_boxes_.push_back({{x - 0.5 * foot_width - kBoxMargin, -kBoxMargin, -0.10 - kBoxMargin},
+                           {x + 0.5 * foot_width + kBoxMargin, 0.012 + kBoxMargin, 0.06 + kBoxMargin}});
   }
   if (blurred) {
     glDepthMask(GL_TRUE);
@@ -306,6 +347,7 @@ void ScenePainter::cart_pole(const View& view, const RunPose& pose, double pole_
                              const Appearance& appearance) {
   const double x_rel = pose.x - view.camera_x;
   blur_ = 0.5 * std::fabs(pose.x_dot) * view.frame_step;
+  edge_boxes_.push_back(bounding(cart_box(x_rel), pole_box(x_rel, pose.theta, pole_length)));
   glEnable(GL_LIGHTING);
   if (appearance.ghost) {
     as_ghost(appearance.colour, appearance.alpha, [&] {
@@ -324,6 +366,7 @@ void ScenePainter::cart_pole(const View& view, const RunPose& pose, double pole_
 void ScenePainter::reference_pole(const View& view, double x, double theta_ref,
                                   double pole_length) {
   if (!std::isfinite(theta_ref)) return;
+  edge_boxes_.push_back(pole_box(x - view.camera_x, theta_ref, pole_length));
   glEnable(GL_LIGHTING);
   as_ghost(palette::kReference, palette::kReferenceAlpha,
            [&] { pole(x - view.camera_x, theta_ref, pole_length); });

@@ -22,7 +22,10 @@
 // the fog is linear in the colour.
 
 #include "cartpole/render/camera.h"
+#include <vector>
+
 #include "cartpole/render/frame_sampler.h"
+#include "cartpole/render/pixel_rect.h"
 #include "cartpole/render/scene.h"
 #include "gl_shapes.h"
 
@@ -58,6 +61,12 @@ class ScenePainter {
                  const Appearance& appearance);
   // A translucent pole at theta_ref [rad] on the cart at x [m] (skipped if NaN).
   void reference_pole(const View& view, double x, double theta_ref, double pole_length);
+  // Boxes around every geometric edge drawn since begin() (x relative to the
+  // camera) [m]: the rail with its ticks, each post with its foot, and each
+  // cart-pole or pole. Outside them are only the sky, the
+  // ground (its tiles come from a mipmapped texture) and the ground's band
+  // boundaries, a 7% shade step: multisampling changes nothing else.
+  [[nodiscard]] const std::vector<Box3>& edge_boxes() const { return edge_boxes_; }
 
  private:
   void sky();
@@ -69,8 +78,12 @@ class ScenePainter {
   template <typename Draw>
   void as_ghost(const Rgb& colour, float alpha, Draw draw);
 
+  [[nodiscard]] Box3 cart_box(double x_rel) const;
+  [[nodiscard]] Box3 pole_box(double x_rel, double theta, double pole_length) const;
+
   SceneGeometry g_;
   const ShapeLibrary& shapes_;
+  std::vector<Box3> edge_boxes_;
   unsigned ground_texture_ = 0;
   float ground_mean_[3] = {0.0F, 0.0F, 0.0F};  // average colour of the ground texture
   double blur_ = 0.0;  // distance the current cart rolls during one exposure [m]
