@@ -69,6 +69,6 @@ if(CARTPOLE_BUILD_TESTS)
   # under ThreadSanitizer.
   add_executable(test_threads tests/test_threads.cpp)
   target_include_directories(test_threads PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
-  target_link_libraries(test_threads PRIVATE cartpole_studies cartpole_subprocess GTest::gtest_main)
+  target_link_libraries(test_threads PRIVATE cartpole_analysis cartpole_subprocess GTest::gtest_main)
   gtest_discover_tests(test_threads DISCOVERY_TIMEOUT 60)
 endif()

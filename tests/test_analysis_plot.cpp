@@ -122,6 +122,38 @@ TEST(Plot, GnuplotErrorsAreReportedAndLeaveNoPng) {
   EXPECT_FALSE(fs::exists(dir + "/broken.png.tmp"));
 }
 
+// Figures drawn two gnuplots at a time: every good figure is drawn, the
+// broken one (second of four) costs only itself, outcomes keep the order.
+TEST(Plot, DrawAllDrawsInParallelAndKeepsEachFiguresOutcome) {
+  const Gnuplot gnuplot;
+  if (!gnuplot.available()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string dir = fresh_dir("draw_all");
+  write_file_atomically(dir + "/data.csv", "t,y\n0,0\n1,1\n2,4\n");
+  std::vector<Figure> figures(4);
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    figures[i].name = "figure" + std::to_string(i);
+    figures[i].panels.push_back({"", "t", "y", {}, {{"data.csv", "1:2", "y", "lines"}}});
+  }
+  figures[1].panels[0].settings = {"set nonsense"};
+  write_file_atomically(dir + "/figure1.png", "stale");
+  const std::vector<DrawOutcome> outcomes = gnuplot.draw_all(dir, figures, 2);
+  ASSERT_EQ(outcomes.size(), 4U);
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const std::string png = dir + "/figure" + std::to_string(i) + ".png";
+    EXPECT_EQ(outcomes[i].result.png, png);
+    if (i == 1) {
+      std::printf("%s\n", outcomes[i].error.c_str());
+      EXPECT_NE(outcomes[i].error.find("gnuplot failed on " + dir + "/figure1.gp"), std::string::npos);
+      EXPECT_FALSE(outcomes[i].result.rendered);
+      EXPECT_FALSE(fs::exists(png)) << "a failed figure leaves no PNG, not even an old one";
+    } else {
+      EXPECT_EQ(outcomes[i].error, "");
+      EXPECT_TRUE(outcomes[i].result.rendered);
+      EXPECT_GT(fs::file_size(png), 1000U);
+    }
+  }
+}
+
 TEST(Plot, WithoutGnuplotOnPathTheScriptIsStillWritten) {
   const char* old = std::getenv("PATH");
   const std::string saved = old ? old : "";

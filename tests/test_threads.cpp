@@ -3,8 +3,9 @@
 // on several threads, rows appended to the journal from each), the
 // fixed-time study's, and the renderer's stdin feeder (AsyncStdinWriter,
 // the thread that hands frames to ffmpeg), and BackgroundSink (a run's rows
-// formatted and written on a thread of their own). Each test also checks
-// the result against the same work on one thread.
+// formatted and written on a thread of their own), and Gnuplot::draw_all
+// (figures drawn by several gnuplot processes at once). Each test also
+// checks the result against the same work on one thread.
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/analysis/fixed_time_study.h"
 #include "cartpole/analysis/parallel.h"
+#include "cartpole/analysis/plot.h"
 #include "cartpole/analysis/sweep.h"
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/analysis/sweep_journal.h"
@@ -197,6 +199,29 @@ TEST(Threads, BackgroundSinkDroppedMidRunStopsItsThread) {
   block.add_row();
   background.write(block, 1);
   // No finish(): the destructor joins the worker without waiting for more.
+}
+
+TEST(Threads, DrawAllGivesTheSameFiguresOnThreeThreadsAsOnOne) {
+  const Gnuplot gnuplot;
+  if (!gnuplot.available()) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string one = fresh_dir("draw_one"), three = fresh_dir("draw_three");
+  std::string csv = "t,y\n";
+  for (int k = 0; k <= 50; ++k) csv += std::to_string(k) + "," + std::to_string(k * k % 17) + "\n";
+  std::vector<Figure> figures(6);
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    figures[i].name = "f" + std::to_string(i);
+    figures[i].panels.push_back({"", "t", "y", {}, {{"data.csv", "1:2", "y", "lines"}}});
+  }
+  for (const std::string& dir : {one, three}) write_file_atomically(dir + "/data.csv", csv);
+  const std::vector<DrawOutcome> serial = gnuplot.draw_all(one, figures, 1);
+  const std::vector<DrawOutcome> parallel = gnuplot.draw_all(three, figures, 3);
+  ASSERT_EQ(parallel.size(), serial.size());
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    EXPECT_EQ(parallel[i].error, "");
+    EXPECT_TRUE(parallel[i].result.rendered);
+    EXPECT_EQ(fs::path(parallel[i].result.png).filename(), fs::path(serial[i].result.png).filename());
+    EXPECT_EQ(fs::file_size(parallel[i].result.png), fs::file_size(serial[i].result.png));
+  }
 }
 
 }  // namespace

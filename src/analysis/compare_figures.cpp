@@ -6,6 +6,9 @@
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
@@ -325,20 +328,15 @@ CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
   fs::create_directories(result.folder);
   for (const DerivedData& d : plan.data) write_difference_data(result.folder + "/" + d.name, d);
   const Gnuplot gnuplot;
-  for (const CompareFigure& f : plan.figures) {
-    try {
-      result.drawn.push_back(gnuplot.draw(result.folder, f.figure));
-    } catch (const std::runtime_error& e) {
-      // One figure gnuplot cannot draw costs that figure, not the report.
-      DrawResult failed;
-      failed.script = result.folder + "/" + f.figure.name + ".gp";
-      failed.png = result.folder + "/" + f.figure.name + ".png";
-      std::error_code ignored;
-      fs::remove(failed.png, ignored);  // no stale PNG of an earlier compare
-      result.drawn.push_back(failed);
-      result.failed.push_back(e.what());
-      std::fprintf(stderr, "warning: %s\n", e.what());
+  std::vector<Figure> figures;
+  for (const CompareFigure& f : plan.figures) figures.push_back(f.figure);
+  for (DrawOutcome& o : gnuplot.draw_all(result.folder, figures, std::thread::hardware_concurrency())) {
+    // One figure gnuplot cannot draw costs that figure, not the report.
+    if (!o.error.empty()) {
+      result.failed.push_back(o.error);
+      std::fprintf(stderr, "warning: %s\n", o.error.c_str());
     }
+    result.drawn.push_back(std::move(o.result));
   }
   result.gnuplot_missing = !gnuplot.available();
   if (result.gnuplot_missing) std::fprintf(stderr, "note: %s\n", Gnuplot::missing_message().c_str());

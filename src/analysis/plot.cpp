@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cartpole/analysis/parallel.h"
+#include "cartpole/analysis/progress.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 
@@ -200,6 +202,26 @@ DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure) const {
   fs::rename(tmp, result.png);
   result.rendered = true;
   return result;
+}
+
+std::vector<DrawOutcome> Gnuplot::draw_all(const std::string& dir, const std::vector<Figure>& figures,
+                                           unsigned jobs) const {
+  std::vector<DrawOutcome> outcomes(figures.size());
+  ProgressLine quiet("figures", figures.size(), false);
+  // Each task catches its figure's error, so run_parallel never skips one.
+  run_parallel(figures.size(), jobs, [&](std::size_t i) {
+    DrawOutcome& o = outcomes[i];
+    try {
+      o.result = draw(dir, figures[i]);
+    } catch (const std::exception& e) {
+      o.result.script = dir + "/" + figures[i].name + ".gp";
+      o.result.png = dir + "/" + figures[i].name + ".png";
+      std::error_code ignored;
+      fs::remove(o.result.png, ignored);  // no stale PNG of an earlier run
+      o.error = e.what();
+    }
+  }, quiet);
+  return outcomes;
 }
 
 }  // namespace cartpole::analysis

@@ -5,6 +5,10 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/statistics.h"
@@ -401,7 +405,10 @@ SweepPlotsResult write_sweep_plots(const std::string& sweep_dir, const SweepTabl
   std::filesystem::create_directories(dir);
   for (const auto& [name, content] : out.data) write_file_atomically(dir + "/" + name, content);
   const Gnuplot gnuplot;
-  for (const Figure& f : out.figures) result.drawn.push_back(gnuplot.draw(dir, f));
+  for (DrawOutcome& o : gnuplot.draw_all(dir, out.figures, std::thread::hardware_concurrency())) {
+    if (!o.error.empty()) throw std::runtime_error(o.error);
+    result.drawn.push_back(std::move(o.result));
+  }
   result.gnuplot_missing = !gnuplot.available();
   return result;
 }

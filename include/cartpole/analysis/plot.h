@@ -61,6 +61,12 @@ struct DrawResult {
   bool rendered = false;  // false when gnuplot is not installed
 };
 
+// One figure of Gnuplot::draw_all: what draw() returned, or why it failed.
+struct DrawOutcome {
+  DrawResult result;  // script and png paths even when the figure failed
+  std::string error;  // empty when drawn (or when gnuplot is missing)
+};
+
 // Finds gnuplot on PATH once; draws figures.
 class Gnuplot {
  public:
@@ -71,6 +77,12 @@ class Gnuplot {
   // Writes <dir>/<name>.gp and, if gnuplot is available, <dir>/<name>.png.
   // Throws std::runtime_error with gnuplot's first error line if it fails.
   DrawResult draw(const std::string& dir, const Figure& figure) const;
+  // Draws every figure as draw() does, `jobs` gnuplot processes at a time
+  // (one gnuplot is single-threaded; a comparison has ~26 figures). A
+  // failing figure costs only itself: its PNG is absent and its outcome
+  // holds the error. Outcomes come in the order of `figures`.
+  [[nodiscard]] std::vector<DrawOutcome> draw_all(const std::string& dir, const std::vector<Figure>& figures,
+                                                  unsigned jobs) const;
 
  private:
   bool available_ = false;
