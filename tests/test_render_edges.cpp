@@ -2,7 +2,9 @@
 // only inside the rectangles that ScenePainter's edge boxes project to.
 // Each scene is drawn twice, into the whole multisampled FBO (resolved) and
 // single-sampled; every pixel that differs by more than the ground's band
-// step must lie in one of the rectangles.
+// step must lie in one of the rectangles. Then the renderer's own frames,
+// which put the two together: multisampling may change a pixel only next
+// to an edge of the single-sampled frame, so no seam of a rectangle shows.
 
 #include <gtest/gtest.h>
 
@@ -19,10 +21,12 @@
 #include "cartpole/render/offscreen_target.h"
 #include "cartpole/render/osmesa_context.h"
 #include "cartpole/render/pixel_rect.h"
+#include "cartpole/render/renderer.h"
 #include "gl_headers.h"
 #include "gl_shapes.h"
 #include "palette.h"
 #include "scene_painter.h"
+#include "test_render_support.h"
 
 namespace cartpole {
 namespace {
@@ -139,6 +143,60 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"hanging", pose(-3.1, -2.0, std::numbers::pi - 0.2, std::nan(""))},
                       Case{"ghost", pose(1.0, 0.5, 0.4, -0.2), true}),
     [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// Largest channel difference between the pixels at (c0, r0) and (c1, r1).
+int difference(const Image& a, int c0, int r0, const Image& b, int c1, int r1) {
+  int d = 0;
+  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a.pixel(c0, r0)[k] - b.pixel(c1, r1)[k]));
+  return d;
+}
+
+// One run (ghosts tint their inside differently with and without MSAA:
+// the EdgeRects case "ghost" covers them), the cart fast enough to smear
+// the posts, the pole leaning over the rail, the panels and the travel
+// bar: frames with 4x MSAA against the same frames without.
+TEST(RenderedFrames, MultisamplingChangesOnlyPixelsNextToAnEdge) {
+  SceneSetup setup = test::one_run_setup(kWidth, kHeight, kPole);
+  setup.runs[0].x_min = -80.0;
+  setup.runs[0].x_max = 0.0;
+  SceneSetup single = setup;
+  single.msaa_samples = 0;
+  setup.msaa_samples = 4;
+  const auto multi_renderer = make_osmesa_renderer(setup);
+  const auto single_renderer = make_osmesa_renderer(single);
+  for (const double t : {0.5, 2.0, 3.25}) {
+    FrameState frame;
+    frame.t = t;
+    frame.frame_step = 1.0 / 60.0;
+    RunPose p;
+    p.x = -20.0 * t;
+    p.x_dot = -40.0 * t;
+    p.theta = 1.1 + 0.3 * t;
+    p.theta_ref = std::nan("");
+    p.u = -20.0;
+    frame.poses = {p};
+    const Image a = single_renderer->render(frame);
+    const Image& b = multi_renderer->render(frame);
+    int changed = 0, seams = 0;
+    for (int row = 1; row + 1 < kHeight; ++row) {
+      for (int col = 1; col + 1 < kWidth; ++col) {
+        if (difference(a, col, row, b, col, row) <= kBandStep) continue;
+        ++changed;
+        int contrast = 0;  // of the single-sampled frame around the pixel
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) contrast = std::max(contrast, difference(a, col, row, a, col + dc, row + dr));
+        }
+        if (contrast <= kBandStep) {
+          if (seams < 5) std::printf("t %.2f: pixel (%d, %d) changed on a flat patch: %d %d %d -> %d %d %d\n", t, col, row, a.pixel(col, row)[0], a.pixel(col, row)[1], a.pixel(col, row)[2], b.pixel(col, row)[0], b.pixel(col, row)[1], b.pixel(col, row)[2]);
+          ++seams;
+        }
+      }
+    }
+    std::printf("t %.2f: %d pixels changed by MSAA, %d of them away from any edge\n", t, changed, seams);
+    EXPECT_GT(changed, 100);
+    EXPECT_EQ(seams, 0);
+  }
+}
 
 }  // namespace
 }  // namespace cartpole
