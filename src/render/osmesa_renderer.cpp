@@ -12,8 +12,9 @@
 // but the ground's faint band boundaries (tests/test_render_edges.cpp).
 // Over the whole frame it cost about half of a 720p frame's CPU time on
 // llvmpipe (clearing, writing and resolving 4 samples per pixel); the
-// rectangles are ~10% of the frame (measured in the README's Performance
-// section).
+// rectangles are ~14% of a paper video frame (README, Performance). Each
+// rectangle is resolved before the next is drawn: drawing all, then
+// resolving all, leaves seams on Mesa 22.3 (tests/test_render_edges.cpp).
 
 #include <algorithm>
 #include <array>
