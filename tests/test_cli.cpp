@@ -1,4 +1,5 @@
 // The cartpole program: exit codes, one-line errors, files written atomically.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -128,6 +129,26 @@ TEST(Cli, CompareWritesEveryRunAndTheTables) {
   const auto bad = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,mpc", "--out", fresh_dir("compare_bad")});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--controllers mpc: must be one of"), std::string::npos) << bad.err;
+}
+
+// compare --video writes three videos and reports them in this order: each
+// controller's model-vs-engine overlay, then the controllers side by side on
+// the engine plant.
+TEST(Cli, CompareVideosAreAllWrittenAndReportedInOrder) {
+  if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
+  const std::string out = fresh_dir("compare_video");
+  const auto r = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,afotvsmc", "--plants", "paper,exact",
+                          "--set", "sim.duration=0.3", "--video", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t at = 0;
+  for (const char* video : {"video-aftsmc-do-model-vs-engine", "video-afotvsmc-model-vs-engine",
+                            "video-controllers-exact"}) {
+    const std::string path = out + "/" + video + "/video.mp4";
+    EXPECT_GT(fs::exists(path) ? fs::file_size(path) : 0, 1000U) << path;
+    const std::size_t line = r.out.find("-> " + path, at);
+    ASSERT_NE(line, std::string::npos) << video << " reported out of order:\n" << r.out;
+    at = line;
+  }
 }
 
 TEST(Cli, ValidatePassesAndPrintsItsTable) {
