@@ -16,8 +16,7 @@ TEST(PixelRect, IntersectionAndBounding) {
   const PixelRect a{0, 0, 10, 10}, b{5, 6, 10, 10};
   EXPECT_EQ(intersection(a, b), (PixelRect{5, 6, 5, 4}));
   EXPECT_EQ(bounding(a, b), (PixelRect{0, 0, 15, 16}));
-  EXPECT_TRUE(overlap(a, b));
-  EXPECT_FALSE(overlap(a, PixelRect{10, 0, 5, 5})) << "touching edges share no pixel";
+  EXPECT_TRUE(intersection(a, PixelRect{10, 0, 5, 5}).empty()) << "touching edges share no pixel";
   EXPECT_TRUE(intersection(a, PixelRect{20, 20, 1, 1}).empty());
   EXPECT_EQ(bounding(PixelRect{}, b), b) << "an empty rectangle adds nothing";
 }

@@ -98,6 +98,14 @@ std::string first_error_line(const std::string& err) {
   return fallback.empty() ? "no message" : fallback;
 }
 
+// Where `figure`'s script and PNG go in `dir`; not rendered yet.
+DrawResult paths_of(const std::string& dir, const Figure& figure) {
+  DrawResult result;
+  result.script = dir + "/" + figure.name + ".gp";
+  result.png = dir + "/" + figure.name + ".png";
+  return result;
+}
+
 }  // namespace
 
 std::string gnuplot_quote(std::string_view text) {
@@ -184,9 +192,7 @@ std::string Gnuplot::missing_message() {
 
 DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure) const {
   fs::create_directories(dir);
-  DrawResult result;
-  result.script = dir + "/" + figure.name + ".gp";
-  result.png = dir + "/" + figure.name + ".png";
+  DrawResult result = paths_of(dir, figure);
   write_file_atomically(result.script, gnuplot_script(figure));
   if (!available_) return result;
   const std::string tmp_name = figure.name + ".png.tmp";
@@ -214,8 +220,7 @@ std::vector<DrawOutcome> Gnuplot::draw_all(const std::string& dir, const std::ve
     try {
       o.result = draw(dir, figures[i]);
     } catch (const std::exception& e) {
-      o.result.script = dir + "/" + figures[i].name + ".gp";
-      o.result.png = dir + "/" + figures[i].name + ".png";
+      o.result = paths_of(dir, figures[i]);
       std::error_code ignored;
       fs::remove(o.result.png, ignored);  // no stale PNG of an earlier run
       o.error = e.what();

@@ -32,8 +32,6 @@ PixelRect bounding(const PixelRect& a, const PixelRect& b) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-bool overlap(const PixelRect& a, const PixelRect& b) { return !intersection(a, b).empty(); }
-
 Box3 bounding(const Box3& a, const Box3& b) {
   Box3 out;
   for (std::size_t k = 0; k < 3; ++k) {

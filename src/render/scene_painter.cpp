@@ -279,21 +279,25 @@ void ScenePainter::rail(const View& view) {
   colour(palette::kPost, blurred ? post_alpha : 1.0F);
   const double first = std::floor((view.camera_x - half_view - 40.0) / g_.post_spacing);
   const double last = std::ceil((view.camera_x + half_view + 40.0) / g_.post_spacing);
+  const double drawn_width = blurred ? smear : post_width;
+  constexpr double kPostZ = -0.02;      // z of the posts' and feet's centres [m]
+  constexpr double kFootDepth = 0.16;   // the foot plate's side along z [m]
   for (double k = first; k <= last; k += 1.0) {
     const double x = k * g_.post_spacing - view.camera_x;
-    shapes_.box(x, 0.5 * post_bottom_height, -0.02, blurred ? smear : post_width,
-                post_bottom_height, post_width);
-    const double foot_width = 0.16 + (blurred ? view.ground_blur : 0.0);
-    shapes_.box(x, 0.006, -0.02, foot_width, 0.012, 0.16);
+    shapes_.box(x, 0.5 * post_bottom_height, kPostZ, drawn_width, post_bottom_height, post_width);
+    const double foot_width = kFootDepth + (blurred ? view.ground_blur : 0.0);
+    shapes_.box(x, 0.006, kPostZ, foot_width, 0.012, kFootDepth);
     // The post's two sides (a blurred post is a wide translucent smear with
     // nothing inside to smooth; its top meets the rail) and the foot, all
-    // 0.16 m deep around z = -0.02.
-    for (const double side : {x - 0.5 * smear, x + 0.5 * smear}) {
-      edge_boxes_.push_back({{side - kBoxMargin, -kBoxMargin, -0.10 - kBoxMargin},
-                             {side + kBoxMargin, post_bottom_height + kBoxMargin, 0.06 + kBoxMargin}});
+    // as deep as the foot.
+    const double back = kPostZ - 0.5 * kFootDepth - kBoxMargin;
+    const double front = kPostZ + 0.5 * kFootDepth + kBoxMargin;
+    for (const double side : {x - 0.5 * drawn_width, x + 0.5 * drawn_width}) {
+      edge_boxes_.push_back({{side - kBoxMargin, -kBoxMargin, back},
+                             {side + kBoxMargin, post_bottom_height + kBoxMargin, front}});
     }
-    edge_boxes_.push_back({{x - 0.5 * foot_width - kBoxMargin, -kBoxMargin, -0.10 - kBoxMargin},
-                           {x + 0.5 * foot_width + kBoxMargin, 0.012 + kBoxMargin, 0.06 + kBoxMargin}});
+    edge_boxes_.push_back({{x - 0.5 * foot_width - kBoxMargin, -kBoxMargin, back},
+                           {x + 0.5 * foot_width + kBoxMargin, 0.012 + kBoxMargin, front}});
   }
   if (blurred) {
     glDepthMask(GL_TRUE);

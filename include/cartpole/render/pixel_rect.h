@@ -5,7 +5,8 @@
 // Multisampling only changes pixels that a geometric edge crosses; the rest
 // shade once per pixel either way. The renderer therefore draws a frame
 // single-sampled and redraws, multisampled, only the rectangles that hold
-// edges (the rail band, each cart-pole), projected from boxes in the scene.
+// edges (the rail, each post, each cart-pole), projected from boxes in the
+// scene.
 
 #include <array>
 #include <vector>
@@ -23,7 +24,6 @@ struct PixelRect {
 [[nodiscard]] PixelRect intersection(const PixelRect& a, const PixelRect& b);
 // The smallest rectangle that holds both (an empty one adds nothing).
 [[nodiscard]] PixelRect bounding(const PixelRect& a, const PixelRect& b);
-[[nodiscard]] bool overlap(const PixelRect& a, const PixelRect& b);
 
 // An axis-aligned box [lo, hi] in a scene's coordinates [m].
 struct Box3 {
@@ -48,7 +48,7 @@ struct Box3 {
 // Replaces two rectangles by their bounding rectangle wherever that has no
 // more pixels than the two together (one pass then costs no more than two
 // did), until no pair qualifies; empty ones are dropped. Rectangles left
-// overlapping (a cart-pole on the long rail band) are drawn twice there,
+// overlapping (a cart-pole on the full-width rail) are drawn twice there,
 // with the same result.
 [[nodiscard]] std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects);
 
