@@ -52,6 +52,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_aftsmc_do.cpp
     tests/test_afotvsmc.cpp
     tests/test_metrics.cpp
+    tests/test_trajectory.cpp
     tests/test_linearization.cpp
     tests/test_riccati.cpp
     tests/test_lqr.cpp

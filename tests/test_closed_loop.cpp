@@ -1,5 +1,6 @@
 // Closed-loop outcomes on the analytic plants, with the numbers they judged.
 #include <cmath>
+#include <span>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -67,7 +68,7 @@ TEST(ClosedLoop, AftsmcDoDoesNotChatterSampleToSample) {
   const RolloutResult r = run_on_paper_plant(s);
   ASSERT_EQ(r.status, RolloutStatus::kOk);
   const auto& u = r.trajectory.column(Column::kU);
-  const auto& sigma = *r.trajectory.column_named("sigma");
+  const std::span<const double> sigma = r.trajectory.column_named("sigma").value();
   double second = 0.0, first = 0.0, max_step = 0.0, max_sigma = 0.0;
   for (std::size_t k = 2000; k < u.size(); ++k) {  // t >= 2 s
     second += std::pow(u[k] - 2 * u[k - 1] + u[k - 2], 2);

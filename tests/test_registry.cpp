@@ -4,6 +4,8 @@
 // telemetry as trajectory columns, without touching any other source file.
 #include <array>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -65,9 +67,9 @@ TEST(Registry, ATestControllerRunsThroughRunScenarioWithItsSignalsAsColumns) {
       "damper.toml", registry_with_damper());
   const RunOutcome o = run_scenario(s);
   ASSERT_EQ(o.result.status, RolloutStatus::kOk) << o.result.reason;
-  const std::vector<double>* force = o.result.trajectory.column_named("damping_force");
-  ASSERT_NE(force, nullptr);
-  const std::vector<double>& theta_dot = o.result.trajectory.column(Column::kThetaDotMeas);
+  const std::optional<std::span<const double>> force = o.result.trajectory.column_named("damping_force");
+  ASSERT_TRUE(force.has_value());
+  const std::span<const double> theta_dot = o.result.trajectory.column(Column::kThetaDotMeas);
   for (std::size_t k = 0; k < force->size(); k += 50) EXPECT_DOUBLE_EQ((*force)[k], -3.0 * theta_dot[k]);
   EXPECT_EQ(o.summary["controller"], "test-damper");
   EXPECT_EQ(o.summary["gains"]["gain"], 3.0);

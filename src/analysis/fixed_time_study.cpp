@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <span>
 
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/sweep.h"
@@ -30,8 +31,8 @@ class TimeInsideBand final : public TrajectorySink {
   void write(const Trajectory& block, std::size_t count) override {
     const std::optional<std::size_t> c = block.find(column_);
     if (!c) return;
-    const std::vector<double>& v = block.column(*c);
-    const std::vector<double>& t = block.column(Column::kT);
+    const std::span<const double> v = block.column(*c);
+    const std::span<const double> t = block.column(Column::kT);
     for (std::size_t k = 0; k < count; ++k) {
       if (!(std::abs(v[k]) <= band_)) {
         since_.reset();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <set>
+#include <span>
 
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/scenario_diff.h"
@@ -133,8 +134,8 @@ OverlayResult write_run_overlay(const OverlayOptions& o) {
     bool known = false;
     double t_end = 0.0;
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      const std::vector<double>* column = runs[i].column_named(signal);
-      if (column == nullptr) continue;
+      const std::optional<std::span<const double>> column = runs[i].column_named(signal);
+      if (!column) continue;
       known = true;
       bool any = false;
       for (double v : *column) any = any || !std::isnan(v);

@@ -2,6 +2,7 @@
 // streamed into a run folder (out=DIR) so that memory does not grow with the
 // duration; Result.save writes the run folder the CLI writes.
 #include <memory>
+#include <span>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -26,7 +27,7 @@ py::object to_python(const nlohmann::ordered_json& j) {
 py::dict trajectory_dict(const Trajectory& tr) {
   py::dict columns;
   for (std::size_t c = 0; c < tr.column_count(); ++c) {
-    const std::vector<double>& values = tr.column(c);
+    const std::span<const double> values = tr.column(c);
     columns[py::str(tr.column_name(c))] = py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
   }
   return columns;

@@ -2,6 +2,9 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <system_error>
 
@@ -15,7 +18,19 @@ namespace cartpole {
 Trajectory::Trajectory(const std::vector<std::string>& signal_names) {
   names_.assign(kBaseColumnNames.begin(), kBaseColumnNames.end());
   names_.insert(names_.end(), signal_names.begin(), signal_names.end());
-  columns_.resize(names_.size());
+}
+
+Trajectory::Trajectory(const Trajectory& other) : names_(other.names_) {
+  regrow(other.rows_);
+  rows_ = other.rows_;
+  for (std::size_t c = 0; c < names_.size(); ++c) {
+    std::copy_n(other.values_.get() + c * other.capacity_, rows_, values_.get() + c * capacity_);
+  }
+}
+
+Trajectory& Trajectory::operator=(const Trajectory& other) {
+  if (this != &other) *this = Trajectory(other);
+  return *this;
 }
 
 std::optional<std::size_t> Trajectory::find(std::string_view name) const {
@@ -25,27 +40,39 @@ std::optional<std::size_t> Trajectory::find(std::string_view name) const {
   return std::nullopt;
 }
 
-const std::vector<double>* Trajectory::column_named(std::string_view name) const {
+std::optional<std::span<const double>> Trajectory::column_named(std::string_view name) const {
   const std::optional<std::size_t> c = find(name);
-  return c ? &columns_[*c] : nullptr;
+  if (!c) return std::nullopt;
+  return column(*c);
+}
+
+void Trajectory::regrow(std::size_t capacity) {
+  // Not value-initialised: only the first rows_ of each column are ever read.
+  auto values = std::make_unique_for_overwrite<double[]>(capacity * names_.size());
+  for (std::size_t c = 0; c < names_.size(); ++c) {
+    std::copy_n(values_.get() + c * capacity_, rows_, values.get() + c * capacity);
+  }
+  values_ = std::move(values);
+  capacity_ = capacity;
 }
 
 void Trajectory::reserve(std::size_t rows) {
-  for (auto& c : columns_) c.reserve(rows);
+  if (rows > capacity_) regrow(rows);
 }
 
 std::size_t Trajectory::add_row() {
-  for (auto& c : columns_) c.push_back(std::numeric_limits<double>::quiet_NaN());
-  return columns_[0].size() - 1;
+  if (rows_ == capacity_) regrow(std::max<std::size_t>(64, 2 * capacity_));
+  for (std::size_t c = 0; c < names_.size(); ++c) {
+    values_[c * capacity_ + rows_] = std::numeric_limits<double>::quiet_NaN();
+  }
+  return rows_++;
 }
 
 void Trajectory::copy_row(std::size_t from, std::size_t to) {
-  for (auto& c : columns_) c[to] = c[from];
+  for (std::size_t c = 0; c < names_.size(); ++c) values_[c * capacity_ + to] = values_[c * capacity_ + from];
 }
 
-void Trajectory::truncate(std::size_t rows) {
-  for (auto& c : columns_) c.resize(rows);
-}
+void Trajectory::truncate(std::size_t rows) { rows_ = std::min(rows, rows_); }
 
 void append_csv_header(const Trajectory& trajectory, std::string& out) {
   for (std::size_t c = 0; c < trajectory.column_count(); ++c) {

@@ -1,14 +1,20 @@
 #pragma once
 // Trajectory: one row per control period, columns as in trajectory.csv: the
 // loop's own columns (Column), then the controller's telemetry signals,
-// named as the controller declares them. Stored column-wise and
-// preallocated by the rollout, so logging a sample is a store into reserved
-// memory: no allocation and no formatting in the loop. A value a plant or
-// controller does not have is NaN in memory and an empty field in the CSV.
+// named as the controller declares them. Stored column-wise in one block
+// (column c at c * capacity) that the rollout reserves up front, so logging
+// a sample is a store into reserved memory: no allocation and no formatting
+// in the loop, and one block of memory a rollout after the next reuses
+// instead of one vector per column (24 small blocks, which the allocator
+// hands back to the kernel and faults in again on every rollout). A value
+// a plant or controller does not have is NaN in memory and an empty field
+// in the CSV.
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +65,12 @@ class Trajectory {
   // The loop's columns followed by one column per signal name.
   explicit Trajectory(const std::vector<std::string>& signal_names);
 
+  Trajectory(const Trajectory& other);
+  Trajectory& operator=(const Trajectory& other);
+  Trajectory(Trajectory&&) noexcept = default;
+  Trajectory& operator=(Trajectory&&) noexcept = default;
+  ~Trajectory() = default;
+
   // Reserves room for `rows` samples.
   void reserve(std::size_t rows);
   // Appends a row of NaN values and returns its index.
@@ -67,25 +79,33 @@ class Trajectory {
   void copy_row(std::size_t from, std::size_t to);
   // Keeps the first `rows` rows (rows <= this->rows()); capacity is kept.
   void truncate(std::size_t rows);
-  void set(std::size_t row, Column c, double value) { column(c)[row] = value; }
-  void set(std::size_t row, std::size_t column_index, double value) { columns_[column_index][row] = value; }
-  [[nodiscard]] double get(std::size_t row, Column c) const { return column(c)[row]; }
-  [[nodiscard]] std::size_t rows() const { return columns_[0].size(); }
-  [[nodiscard]] std::size_t column_count() const { return columns_.size(); }
-  [[nodiscard]] const std::string& column_name(std::size_t index) const { return names_[index]; }
-  [[nodiscard]] const std::vector<double>& column(Column c) const {
-    return columns_[static_cast<std::size_t>(c)];
+  void set(std::size_t row, Column c, double value) { set(row, static_cast<std::size_t>(c), value); }
+  void set(std::size_t row, std::size_t column_index, double value) {
+    values_[column_index * capacity_ + row] = value;
   }
-  [[nodiscard]] std::vector<double>& column(Column c) { return columns_[static_cast<std::size_t>(c)]; }
-  [[nodiscard]] const std::vector<double>& column(std::size_t index) const { return columns_[index]; }
+  [[nodiscard]] double get(std::size_t row, Column c) const {
+    return values_[static_cast<std::size_t>(c) * capacity_ + row];
+  }
+  [[nodiscard]] std::size_t rows() const { return rows_; }
+  [[nodiscard]] std::size_t column_count() const { return names_.size(); }
+  [[nodiscard]] const std::string& column_name(std::size_t index) const { return names_[index]; }
+  [[nodiscard]] std::span<const double> column(Column c) const { return column(static_cast<std::size_t>(c)); }
+  [[nodiscard]] std::span<const double> column(std::size_t index) const {
+    return {values_.get() + index * capacity_, rows_};
+  }
   // The index of the column named `name`, if there is one.
   [[nodiscard]] std::optional<std::size_t> find(std::string_view name) const;
-  // The column named `name` (a loop column or a signal), or nullptr.
-  [[nodiscard]] const std::vector<double>* column_named(std::string_view name) const;
+  // The column named `name` (a loop column or a signal), if there is one.
+  [[nodiscard]] std::optional<std::span<const double>> column_named(std::string_view name) const;
 
  private:
+  // Moves the rows into a block of `capacity` rows a column.
+  void regrow(std::size_t capacity);
+
   std::vector<std::string> names_;
-  std::vector<std::vector<double>> columns_;
+  std::unique_ptr<double[]> values_;  // column c: values_[c * capacity_ + row], rows_ of them
+  std::size_t capacity_ = 0;
+  std::size_t rows_ = 0;
 };
 
 // Where a streaming rollout hands its finished rows (run_rollout with
