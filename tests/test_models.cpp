@@ -44,8 +44,9 @@ TEST(NominalModel, ExactGainIsPaperGainOverTotalMass) {
 }
 
 TEST(NominalModel, TermsAreFAndBBitForBit) {
-  // terms() shares sin, cos and the denominator; the controllers' commands
-  // and the lumped-Delta column must not move by a bit for it.
+  // terms() shares sin, cos and the denominator; the controllers' commands,
+  // the paper plant's RK4 stages and the lumped-Delta column must not move
+  // by a bit for it.
   for (NominalKind kind : {NominalKind::kPaper, NominalKind::kExact, NominalKind::kDoubleIntegrator}) {
     const NominalModel model(kind, CartPoleParams{});
     for (double theta : {0.0, 0.3, -1.2, 1.5707963267948966, 2.9}) {

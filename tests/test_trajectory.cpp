@@ -2,9 +2,11 @@
 // reserved rows, copying, truncating and copying rows keep every value of
 // every column; and a rollout-sized trajectory made after another reuses
 // the memory the first gave back instead of faulting in fresh pages.
+#include <array>
 #include <cmath>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,6 +53,23 @@ TEST(Trajectory, ANewRowIsNaNInEveryColumn) {
   Trajectory tr = filled(5, 5);
   const std::size_t r = tr.add_row();  // past the reserved rows
   for (std::size_t c = 0; c < tr.column_count(); ++c) EXPECT_TRUE(std::isnan(tr.column(c)[r])) << c;
+}
+
+TEST(Trajectory, AWholeRowLandsInColumnOrderAndTheSignalCountIsChecked) {
+  Trajectory tr({"sigma", "rho_hat"});
+  std::array<double, kBaseColumnCount> loop{};
+  for (std::size_t c = 0; c < kBaseColumnCount; ++c) loop[c] = value_at(0, c);
+  const std::array<double, 2> signals{value_at(0, kBaseColumnCount), value_at(0, kBaseColumnCount + 1)};
+  EXPECT_EQ(tr.add_row(loop, signals), 0u);
+  expect_values(tr, 1);
+  EXPECT_EQ(tr.get(0, Column::kBRegularized), value_at(0, static_cast<std::size_t>(Column::kBRegularized)));
+  try {
+    tr.add_row(loop, std::span<const double>(signals).first(1));
+    FAIL() << "one signal value for two signal columns was accepted";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "Trajectory::add_row: 1 signal values for 2 signal columns");
+  }
+  EXPECT_EQ(tr.rows(), 1u);
 }
 
 TEST(Trajectory, ACopyIsItsOwnAndEqual) {

@@ -36,9 +36,11 @@ void PaperPlant::reset(const CartPoleState& initial) {
 }
 
 void PaperPlant::step(const PlantInput& input, double dt) {
-  // theta_ddot = f + b u + Delta, eq. (32); RK4 with u and Delta held.
+  // theta_ddot = f + b u + Delta, eq. (32); RK4 with u and Delta held. f and
+  // b together share one sin and cos of the stage's angle.
   const auto accel = [&](double th, double th_dot) {
-    return model_.f(th, th_dot) + model_.b(th) * input.cart_force + input.pole_disturbance;
+    const NominalTerms terms = model_.terms(th, th_dot);
+    return terms.f + terms.b * input.cart_force + input.pole_disturbance;
   };
   const double k1v = accel(theta_, theta_dot_);
   const double k1p = theta_dot_;

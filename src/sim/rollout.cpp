@@ -43,27 +43,16 @@ std::string describe_u(double u, double bound) {
   return text;
 }
 
-// One row: the loop's columns, then the controller's signals.
+// One row: the loop's columns, then the controller's signals. The lumped
+// Delta is NaN until RowPipeline finishes the row.
 void log_row(Trajectory& tr, double t, const CartPoleState& s, const Observation& obs,
              const ReferenceSample& ref, double u, double u_command, double delta, bool regularized,
              std::span<const double> telemetry) {
-  const std::size_t r = tr.add_row();
-  tr.set(r, Column::kT, t);
-  tr.set(r, Column::kX, s.x);
-  tr.set(r, Column::kXDot, s.x_dot);
-  tr.set(r, Column::kTheta, s.theta);
-  tr.set(r, Column::kThetaDot, s.theta_dot);
-  tr.set(r, Column::kXMeas, obs.x);
-  tr.set(r, Column::kXDotMeas, obs.x_dot);
-  tr.set(r, Column::kThetaMeas, obs.theta);
-  tr.set(r, Column::kThetaDotMeas, obs.theta_dot);
-  tr.set(r, Column::kThetaRef, ref.value);
-  tr.set(r, Column::kThetaRefDot, ref.rate);
-  tr.set(r, Column::kU, u);
-  tr.set(r, Column::kUCommand, u_command);
-  tr.set(r, Column::kDelta, delta);
-  tr.set(r, Column::kBRegularized, regularized ? 1.0 : 0.0);
-  for (std::size_t i = 0; i < telemetry.size(); ++i) tr.set(r, kBaseColumnCount + i, telemetry[i]);
+  static_assert(kBaseColumnCount == 16, "the row below lists every loop column, in Column order");
+  constexpr double kPending = std::numeric_limits<double>::quiet_NaN();
+  tr.add_row({t, s.x, s.x_dot, s.theta, s.theta_dot, obs.x, obs.x_dot, obs.theta, obs.theta_dot, ref.value,
+              ref.rate, u, u_command, delta, kPending, regularized ? 1.0 : 0.0},
+             telemetry);
 }
 
 std::vector<std::string> signal_names(const Controller& controller) {

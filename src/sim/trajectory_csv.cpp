@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -60,10 +61,32 @@ void Trajectory::reserve(std::size_t rows) {
   if (rows > capacity_) regrow(rows);
 }
 
-std::size_t Trajectory::add_row() {
+double* Trajectory::next_row() {
   if (rows_ == capacity_) regrow(std::max<std::size_t>(64, 2 * capacity_));
-  for (std::size_t c = 0; c < names_.size(); ++c) {
-    values_[c * capacity_ + rows_] = std::numeric_limits<double>::quiet_NaN();
+  return values_.get() + rows_;
+}
+
+std::size_t Trajectory::add_row() {
+  double* value = next_row();
+  for (std::size_t c = 0; c < names_.size(); ++c, value += capacity_) {
+    *value = std::numeric_limits<double>::quiet_NaN();
+  }
+  return rows_++;
+}
+
+std::size_t Trajectory::add_row(const std::array<double, kBaseColumnCount>& loop, std::span<const double> signals) {
+  if (kBaseColumnCount + signals.size() != names_.size()) {
+    throw std::logic_error("Trajectory::add_row: " + std::to_string(signals.size()) + " signal values for " +
+                           std::to_string(names_.size() - kBaseColumnCount) + " signal columns");
+  }
+  double* value = next_row();
+  for (const double v : loop) {
+    *value = v;
+    value += capacity_;
+  }
+  for (const double v : signals) {
+    *value = v;
+    value += capacity_;
   }
   return rows_++;
 }

@@ -75,6 +75,10 @@ class Trajectory {
   void reserve(std::size_t rows);
   // Appends a row of NaN values and returns its index.
   std::size_t add_row();
+  // Appends a row: the loop's columns in Column order, then one value per
+  // signal (signals.size() == column_count() - kBaseColumnCount); returns
+  // its index. The rollout's way: one pass down the row, no NaN fill first.
+  std::size_t add_row(const std::array<double, kBaseColumnCount>& loop, std::span<const double> signals);
   // Copies row `from` over row `to` (every column).
   void copy_row(std::size_t from, std::size_t to);
   // Keeps the first `rows` rows (rows <= this->rows()); capacity is kept.
@@ -101,6 +105,8 @@ class Trajectory {
  private:
   // Moves the rows into a block of `capacity` rows a column.
   void regrow(std::size_t capacity);
+  // Room for one more row; its first value (column 0).
+  double* next_row();
 
   std::vector<std::string> names_;
   std::unique_ptr<double[]> values_;  // column c: values_[c * capacity_ + row], rows_ of them
