@@ -3,6 +3,7 @@
 // every column; and a rollout-sized trajectory made after another reuses
 // the memory the first gave back instead of faulting in fresh pages.
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <optional>
 #include <span>
@@ -102,6 +103,52 @@ TEST(Trajectory, ColumnNamedFindsLoopColumnsAndSignalsOnly) {
   ASSERT_TRUE(tr.column_named("theta").has_value());
   EXPECT_EQ((*tr.column_named("theta"))[3], value_at(3, static_cast<std::size_t>(Column::kTheta)));
   EXPECT_FALSE(tr.column_named("no_such_column").has_value());
+}
+
+// Each field, formatted on its own as the CSV promises: shortest round
+// trip, empty for NaN.
+std::string field(double v) {
+  if (std::isnan(v)) return "";
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
+
+TEST(TrajectoryCsv, FieldsThatRepeatTheirTwinAreTheSameTextAsFormattedAlone) {
+  // Rows where the measurements and the command repeat the truth and the
+  // force (their text is copied), where they differ, where they differ only
+  // in the sign of zero, and where the twin is NaN.
+  Trajectory tr({"sigma"});
+  const std::array<std::array<double, 4>, 4> rows{{{0.1, -2.5e-300, 1.0 / 3.0, 47.4},
+                                                   {0.0, 1e21, -0.0, 3.0},
+                                                   {NAN, 5.0, 0.25, NAN},
+                                                   {-1.5, 2.0, 7e-5, 1e-7}}};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto [x, theta, theta_dot, u] = rows[k];
+    const bool same = k != 1 && k != 3;
+    const double tiny = k == 3 ? 1e-12 : 0.0;
+    const std::size_t r = tr.add_row();
+    tr.set(r, Column::kX, x);
+    tr.set(r, Column::kTheta, theta);
+    tr.set(r, Column::kThetaDot, theta_dot);
+    tr.set(r, Column::kU, u);
+    tr.set(r, Column::kXMeas, same ? x : x + tiny);
+    tr.set(r, Column::kThetaMeas, k == 1 ? -theta : theta + tiny);
+    tr.set(r, Column::kThetaDotMeas, k == 1 ? 0.0 : theta_dot + tiny);  // row 1: 0 against -0
+    tr.set(r, Column::kUCommand, same ? u : u + 1.0);
+    tr.set(r, kBaseColumnCount, theta);  // a signal equal to theta is formatted, not copied
+  }
+  std::string expected;
+  append_csv_header(tr, expected);
+  for (std::size_t r = 0; r < tr.rows(); ++r) {
+    for (std::size_t c = 0; c < tr.column_count(); ++c) {
+      if (c > 0) expected += ',';
+      expected += field(tr.column(c)[r]);
+    }
+    expected += '\n';
+  }
+  std::string csv;
+  write_trajectory_csv(tr, csv);
+  EXPECT_EQ(csv, expected);  // row 1: theta_dot is -0, its measurement 0
 }
 
 long minor_faults() {

@@ -1,6 +1,9 @@
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -105,6 +108,28 @@ void append_csv_header(const Trajectory& trajectory, std::string& out) {
   out.push_back('\n');
 }
 
+namespace {
+
+// The loop column whose value a column most often repeats in its row: a
+// measurement equals the truth when the sensor is exact, the command the
+// applied force without an actuator model. Such a field's text is copied
+// from its twin's when the two values are the same bits (so -0 and 0 stay
+// apart), instead of being formatted twice: 5 of a paper row's 20 fields.
+constexpr std::size_t kNoTwin = kBaseColumnCount;
+constexpr std::array<std::size_t, kBaseColumnCount> kTwinOf = [] {
+  std::array<std::size_t, kBaseColumnCount> twin{};
+  twin.fill(kNoTwin);
+  const auto set = [&twin](Column c, Column of) { twin[static_cast<std::size_t>(c)] = static_cast<std::size_t>(of); };
+  set(Column::kXMeas, Column::kX);
+  set(Column::kXDotMeas, Column::kXDot);
+  set(Column::kThetaMeas, Column::kTheta);
+  set(Column::kThetaDotMeas, Column::kThetaDot);
+  set(Column::kUCommand, Column::kU);
+  return twin;
+}();
+
+}  // namespace
+
 void append_csv_rows(const Trajectory& trajectory, std::size_t first, std::size_t count, std::string& out) {
   // The shortest round-trip form of a double has at most 24 characters;
   // with its separator a field needs at most 25. Each row gets room for its
@@ -113,6 +138,8 @@ void append_csv_rows(const Trajectory& trajectory, std::size_t first, std::size_
   constexpr std::size_t kMaxField = 25;
   const std::size_t columns = trajectory.column_count();
   const std::size_t row_room = columns * kMaxField + 1;
+  // Where each loop column's text lies in the row being written.
+  std::array<std::string_view, kBaseColumnCount> text{};
   for (std::size_t r = first; r < first + count; ++r) {
     const std::size_t start = out.size();
     out.resize(start + row_room);
@@ -120,7 +147,17 @@ void append_csv_rows(const Trajectory& trajectory, std::size_t first, std::size_
     for (std::size_t c = 0; c < columns; ++c) {
       if (c > 0) *p++ = ',';
       const double v = trajectory.column(c)[r];
-      if (!std::isnan(v)) p = std::to_chars(p, p + kMaxField, v).ptr;
+      char* const field = p;
+      if (!std::isnan(v)) {
+        const std::size_t twin = c < kBaseColumnCount ? kTwinOf[c] : kNoTwin;
+        if (twin != kNoTwin &&
+            std::bit_cast<std::uint64_t>(v) == std::bit_cast<std::uint64_t>(trajectory.column(twin)[r])) {
+          p = std::copy(text[twin].begin(), text[twin].end(), p);
+        } else {
+          p = std::to_chars(p, p + kMaxField, v).ptr;
+        }
+      }
+      if (c < kBaseColumnCount) text[c] = std::string_view(field, static_cast<std::size_t>(p - field));
     }
     *p++ = '\n';
     out.resize(static_cast<std::size_t>(p - out.data()));
