@@ -4,11 +4,11 @@
 // named as the controller declares them. Stored column-wise in one block
 // (column c at c * capacity) that the rollout reserves up front, so logging
 // a sample is a store into reserved memory: no allocation and no formatting
-// in the loop, and one block of memory a rollout after the next reuses
-// instead of one vector per column (24 small blocks, which the allocator
-// hands back to the kernel and faults in again on every rollout). A value
-// a plant or controller does not have is NaN in memory and an empty field
-// in the CSV.
+// in the loop. One block, because glibc keeps it in its heap from one
+// rollout to the next; a small block per column it trims back to the
+// kernel at every free and faults in again (tests/test_trajectory.cpp).
+// A value a plant or controller does not have is NaN in memory and an
+// empty field in the CSV.
 
 #include <array>
 #include <cstddef>
