@@ -3,7 +3,10 @@
     python3 bench/summary.py build/bench [paper_seconds]
 
 Reads <dir>/{render,rollout,bullet,process}.json (whichever exist), takes
-each benchmark's median when it was repeated, and prints one Markdown row per
+each benchmark's fastest repetition when it was repeated (on a shared
+machine interference only adds time, and it comes and goes: the loop's
+repetitions fall into two modes ~1.4x apart, so a median of five can land
+in either), and prints one Markdown row per
 target: what was measured, its floor from the same run, the ratio, and the
 target. A missing benchmark file leaves its rows out.
 """
@@ -16,7 +19,7 @@ _UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
 
 def load(path, errors=None):
-    """name -> benchmark entry; a repeated benchmark's median replaces its runs.
+    """name -> benchmark entry; of a repeated benchmark, its fastest run.
 
     A benchmark that ended with an error is left out, its message appended to
     `errors`."""
@@ -29,9 +32,9 @@ def load(path, errors=None):
                 errors.append(f"{path.name}: {b['run_name']}: {b.get('error_message', 'failed')}")
             continue
         if b.get("run_type") == "aggregate":
-            if b.get("aggregate_name") == "median":
-                entries[b["run_name"]] = b
-        elif b["run_name"] not in entries or entries[b["run_name"]].get("run_type") != "aggregate":
+            continue
+        kept = entries.get(b["run_name"])
+        if kept is None or b["real_time"] < kept["real_time"]:
             entries[b["run_name"]] = b
     return entries
 

@@ -30,8 +30,14 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 for name in "${benches[@]}"; do
   binary="$build_dir/bench_$name"
   [ -x "$binary" ] || { echo "no benchmark $binary" >&2; exit 1; }
+  # The loop's benchmarks allocate and free a trajectory per rollout: run in
+  # a fixed order, what an earlier benchmark left in the heap would colour
+  # the later ones, so they are repeated in random order (bench/summary.py
+  # keeps the fastest repetition of each).
+  own_args=()
+  [ "$name" = rollout ] && own_args=(--benchmark_repetitions=5 --benchmark_enable_random_interleaving=true)
   # shellcheck disable=SC2086  # BENCH_ARGS is a list of flags
-  "$binary" --benchmark_out="$out_dir/$name.json" --benchmark_out_format=json ${BENCH_ARGS:-} \
+  "$binary" --benchmark_out="$out_dir/$name.json" --benchmark_out_format=json "${own_args[@]}" ${BENCH_ARGS:-} \
     | tee "$out_dir/$name.txt"
 done
 
