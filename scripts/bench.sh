@@ -35,7 +35,7 @@ for name in "${benches[@]}"; do
   # the later ones, so they are repeated in random order (bench/summary.py
   # keeps the fastest repetition of each).
   own_args=()
-  [ "$name" = rollout ] && own_args=(--benchmark_repetitions=5 --benchmark_enable_random_interleaving=true)
+  [ "$name" = rollout ] && own_args=(--benchmark_repetitions=9 --benchmark_enable_random_interleaving=true)
   # shellcheck disable=SC2086  # BENCH_ARGS is a list of flags
   "$binary" --benchmark_out="$out_dir/$name.json" --benchmark_out_format=json "${own_args[@]}" ${BENCH_ARGS:-} \
     | tee "$out_dir/$name.txt"
