@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
@@ -25,11 +26,10 @@ Trajectory::Trajectory(const std::vector<std::string>& signal_names) {
 }
 
 Trajectory::Trajectory(const Trajectory& other) : names_(other.names_) {
-  regrow(other.rows_);
+  capacity_ = other.rows_;
   rows_ = other.rows_;
-  for (std::size_t c = 0; c < names_.size(); ++c) {
-    std::copy_n(other.values_.get() + c * other.capacity_, rows_, values_.get() + c * capacity_);
-  }
+  values_ = std::make_unique_for_overwrite<double[]>(capacity_ * names_.size());
+  copy_rows(other.values_.get(), other.capacity_);
 }
 
 Trajectory& Trajectory::operator=(const Trajectory& other) {
@@ -50,14 +50,18 @@ std::optional<std::span<const double>> Trajectory::column_named(std::string_view
   return column(*c);
 }
 
+void Trajectory::copy_rows(const double* from, std::size_t from_capacity) {
+  for (std::size_t c = 0; c < names_.size(); ++c) {
+    std::copy_n(from + c * from_capacity, rows_, values_.get() + c * capacity_);
+  }
+}
+
 void Trajectory::regrow(std::size_t capacity) {
   // Not value-initialised: only the first rows_ of each column are ever read.
-  auto values = std::make_unique_for_overwrite<double[]>(capacity * names_.size());
-  for (std::size_t c = 0; c < names_.size(); ++c) {
-    std::copy_n(values_.get() + c * capacity_, rows_, values.get() + c * capacity);
-  }
-  values_ = std::move(values);
-  capacity_ = capacity;
+  std::unique_ptr<double[]> old =
+      std::exchange(values_, std::make_unique_for_overwrite<double[]>(capacity * names_.size()));
+  const std::size_t old_capacity = std::exchange(capacity_, capacity);
+  copy_rows(old.get(), old_capacity);
 }
 
 void Trajectory::reserve(std::size_t rows) {
@@ -119,7 +123,11 @@ constexpr std::size_t kNoTwin = kBaseColumnCount;
 constexpr std::array<std::size_t, kBaseColumnCount> kTwinOf = [] {
   std::array<std::size_t, kBaseColumnCount> twin{};
   twin.fill(kNoTwin);
-  const auto set = [&twin](Column c, Column of) { twin[static_cast<std::size_t>(c)] = static_cast<std::size_t>(of); };
+  const auto set = [&twin](Column c, Column of) {
+    // The twin's text must already be in the row: an earlier column.
+    if (of >= c) throw std::logic_error("kTwinOf: a twin after its column");
+    twin[static_cast<std::size_t>(c)] = static_cast<std::size_t>(of);
+  };
   set(Column::kXMeas, Column::kX);
   set(Column::kXDotMeas, Column::kXDot);
   set(Column::kThetaMeas, Column::kTheta);

@@ -105,6 +105,9 @@ class Trajectory {
  private:
   // Moves the rows into a block of `capacity` rows a column.
   void regrow(std::size_t capacity);
+  // Copies rows_ rows of every column from a block of `from_capacity` rows
+  // a column into values_.
+  void copy_rows(const double* from, std::size_t from_capacity);
   // Room for one more row; its first value (column 0).
   double* next_row();
 
