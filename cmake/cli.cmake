@@ -13,8 +13,12 @@ target_compile_definitions(cartpole_app PRIVATE
                            CARTPOLE_BULLET_MODULE="$<TARGET_FILE:cartpole_bullet_module>")
 add_dependencies(cartpole_app cartpole_bullet_module)
 
-add_executable(cartpole
-  src/cli/main.cpp
+# cartpole_cli: the subcommands (src/cli), each a body that takes its options
+# (commands.h), and the one file that parses them with CLI11
+# (command_line.cpp); the program is main.cpp around them. The render
+# command's tests (test_render) run it through the same command line.
+add_library(cartpole_cli STATIC
+  src/cli/command_line.cpp
   src/cli/run_command.cpp
   src/cli/sweep_command.cpp
   src/cli/merge_command.cpp
@@ -24,12 +28,18 @@ add_executable(cartpole
   src/cli/linearize_command.cpp
   src/cli/list_command.cpp
   src/cli/plot_command.cpp
+  src/cli/render_command.cpp
   src/cli/render_after_run.cpp
-  src/cli/stop_signal.cpp
+  src/cli/options_note.cpp
   src/cli/replay_command.cpp
   src/cli/audit_command.cpp
 )
-target_link_libraries(cartpole PRIVATE cartpole_app cartpole_analysis cartpole_render_cli CLI11::CLI11)
+target_include_directories(cartpole_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(cartpole_cli PUBLIC cartpole_app cartpole_analysis cartpole_render
+                                   PRIVATE CLI11::CLI11)
+
+add_executable(cartpole src/cli/main.cpp src/cli/stop_signal.cpp)
+target_link_libraries(cartpole PRIVATE cartpole_cli)
 set_target_properties(cartpole PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_dependencies(cartpole cartpole_gl)  # loaded at the first frame (cmake/render.cmake)
 

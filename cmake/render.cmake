@@ -58,12 +58,6 @@ target_link_libraries(cartpole_gl PRIVATE cartpole_render_gl)
 set_target_properties(cartpole_gl PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(cartpole_render PRIVATE CARTPOLE_GL_MODULE="$<TARGET_FILE:cartpole_gl>")
 
-# `cartpole render ...`: the CLI11 subcommand, kept apart so the library
-# does not depend on CLI11.
-add_library(cartpole_render_cli STATIC src/cli/render_command.cpp src/cli/options_note.cpp)
-target_include_directories(cartpole_render_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(cartpole_render_cli PUBLIC cartpole_render cartpole_analysis cartpole_app CLI11::CLI11)
-
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_render
     tests/test_render_cli.cpp
@@ -79,7 +73,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_render_text.cpp
     tests/test_render_yuv.cpp
   )
-  target_link_libraries(test_render PRIVATE cartpole_render_cli cartpole_render_gl PkgConfig::STB
+  target_link_libraries(test_render PRIVATE cartpole_cli cartpole_render_gl PkgConfig::STB
                                             GTest::gtest_main)
   add_dependencies(test_render cartpole_gl)
   # White-box tests of the text and overlay code use the private headers.

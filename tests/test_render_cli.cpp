@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "render_command.h"
+#include "command_line.h"
 #include "test_render_support.h"
 
 namespace cartpole {
@@ -15,25 +15,22 @@ namespace {
 
 struct CliResult {
   int exit_code = 0;
+  std::string out;
   std::string err;
 };
 
-// As main() does: parse, and turn CLI11's exceptions into an exit code.
+// As main() runs it: the program's whole command line, with its error lines
+// on stderr and its exit code.
 CliResult run_cli(std::vector<std::string> args) {
-  CLI::App app{"cartpole"};
-  app.require_subcommand(1);
-  cli::add_render_command(app);
   args.insert(args.begin(), "cartpole");
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   CliResult r;
+  ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    r.exit_code = app.exit(e);
-  }
+  r.exit_code = cli::run_command_line(static_cast<int>(argv.size()), argv.data(), nullptr);
   r.err = ::testing::internal::GetCapturedStderr();
+  r.out = ::testing::internal::GetCapturedStdout();
   return r;
 }
 
@@ -68,6 +65,30 @@ TEST(RenderCli, RendersFramesIntoTheOutFolder) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out + "/frames/frame_000007.png"));
   EXPECT_FALSE(std::filesystem::exists(out + "/video.mp4"));
+}
+
+// --t0 and --t1 are optional: given, they bound the window; absent, the
+// window is the whole trajectory.
+TEST(RenderCli, T0AndT1BoundTheWindowOnlyWhenGiven) {
+  test::TempDir tmp;
+  const std::string dir = tmp.path() + "/run";
+  test::write_run_dir(dir, test::constant_trajectory({}, 0.1));
+  const std::vector<std::string> common{"render", dir, "--frames", "--width", "96", "--height", "64"};
+  auto with = [&](std::vector<std::string> extra, const std::string& out) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), {"--out", tmp.path() + "/" + out});
+    return run_cli(args);
+  };
+  const CliResult whole = with({}, "whole");
+  EXPECT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_NE(whole.out.find("t = [0.000, 0.100] s"), std::string::npos) << whole.out;
+  const CliResult window = with({"--t0", "0.05"}, "late");
+  EXPECT_EQ(window.exit_code, 0) << window.err;
+  EXPECT_NE(window.out.find("t = [0.050, 0.100] s"), std::string::npos) << window.out;
+  const CliResult early = with({"--t1", "0.05"}, "early");
+  EXPECT_EQ(early.exit_code, 0) << early.err;
+  EXPECT_NE(early.out.find("t = [0.000, 0.050] s"), std::string::npos) << early.out;
 }
 
 }  // namespace

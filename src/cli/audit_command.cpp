@@ -1,7 +1,6 @@
 // cartpole audit SCENARIO [--plants P,Q,...] [--set KEY=VALUE]... [--jobs N] [--out DIR]
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -14,17 +13,7 @@
 
 namespace cartpole::cli {
 
-namespace {
-
-struct AuditOptions {
-  std::string scenario;
-  std::vector<std::string> plants{"exact", "bullet"};
-  std::vector<std::string> overrides;
-  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
-  std::string out;
-};
-
-int audit(const AuditOptions& o, const std::atomic<bool>* stop) {
+int audit_command(const AuditOptions& o, const std::atomic<bool>* stop) {
   analysis::AuditSpec spec;
   spec.scenario_path = o.scenario;
   spec.scenario = load_builtin_scenario(o.scenario);
@@ -50,23 +39,6 @@ int audit(const AuditOptions& o, const std::atomic<bool>* stop) {
   }
   std::printf("-> %s/audit.md, %s/audit.json\n", spec.out_dir.c_str(), spec.out_dir.c_str());
   return 0;
-}
-
-}  // namespace
-
-void add_audit_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
-  auto options = std::make_shared<AuditOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "audit", "Re-run AFTSMC-DO vs AFOTVSMC over the paper's open choices; say which claims survive them");
-  cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
-  const std::shared_ptr<const Registry> registry = builtin_registry();
-  cmd->add_option("--plants", options->plants, "Comma-separated plants: " + registry->plants.alternatives())
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  cmd->add_option("--jobs", options->jobs, "Parallel runs")->capture_default_str();
-  cmd->add_option("--out", options->out, "Output folder (default: a new renders/<scenario>/audit[-N])");
-  cmd->callback([options, &exit_code, stop]() { exit_code = audit(*options, stop); });
 }
 
 }  // namespace cartpole::cli

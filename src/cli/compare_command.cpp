@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,15 +18,6 @@
 namespace cartpole::cli {
 
 namespace {
-
-struct CompareOptions {
-  std::string scenario;
-  std::vector<std::string> controllers{"aftsmc-do", "afotvsmc"};
-  std::vector<std::string> plants{"paper", "exact", "bullet"};
-  std::vector<std::string> overrides;
-  std::string out;
-  RenderRequest render;
-};
 
 // The videos of a comparison: the controllers side by side on the engine
 // plant (Bullet when present, else the last plant listed), and for each
@@ -51,7 +41,9 @@ void render_compare(const CompareSpec& spec, const RenderRequest& request, const
   render_run_dirs(side_by_side, Layout::kTiles, request, spec.out_dir + "/video-controllers-" + engine, stop);
 }
 
-int compare(const CompareOptions& o, const std::atomic<bool>* stop) {
+}  // namespace
+
+int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   CompareSpec spec;
   spec.scenario_path = o.scenario;
   spec.scenario = load_builtin_scenario(o.scenario);
@@ -92,27 +84,6 @@ int compare(const CompareOptions& o, const std::atomic<bool>* stop) {
   std::printf("-> %s/compare.md, %s/report.md, %s/figures/\n", spec.out_dir.c_str(), spec.out_dir.c_str(),
               spec.out_dir.c_str());
   return result.all_ok ? 0 : 3;
-}
-
-}  // namespace
-
-void add_compare_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
-  auto options = std::make_shared<CompareOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "compare", "Run every controller on every plant with the same seed; write compare.json and compare.md");
-  cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
-  const std::shared_ptr<const Registry> registry = builtin_registry();
-  cmd->add_option("--controllers", options->controllers,
-                  "Comma-separated controllers: " + registry->controllers.alternatives())
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--plants", options->plants, "Comma-separated plants: " + registry->plants.alternatives())
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  cmd->add_option("--out", options->out, "Output folder (default: a new renders/<scenario>/compare[-N])");
-  add_render_flags(*cmd, options->render);
-  cmd->callback([options, &exit_code, stop]() { exit_code = compare(*options, stop); });
 }
 
 }  // namespace cartpole::cli

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -21,21 +20,7 @@
 
 namespace cartpole::cli {
 
-namespace {
-
-struct FixedTimeCliOptions {
-  std::string scenario;
-  std::vector<std::string> boxes;
-  std::string plant;
-  std::string controllers = "aftsmc-do";
-  std::vector<std::string> overrides;
-  std::int64_t points = 5;  // signed, so that --points -1 is refused, not 2^64 - 1
-  double s_band = 0.01;
-  unsigned jobs = 0;
-  std::string out;
-};
-
-int run(const FixedTimeCliOptions& c, const std::atomic<bool>* stop) {
+int fixed_time_command(const FixedTimeCliOptions& c, const std::atomic<bool>* stop) {
   std::optional<OutputFolder> folder;  // --out: claimed (locked) before any rollout
   if (!c.out.empty()) folder = claim_output_folder({c.out, "", "fixed-time"});
   analysis::FixedTimeOptions o;
@@ -93,24 +78,6 @@ int run(const FixedTimeCliOptions& c, const std::atomic<bool>* stop) {
   }
   std::printf("-> %s/fixed_time.md\n", out.c_str());
   return 0;
-}
-
-}  // namespace
-
-void add_fixed_time_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
-  auto o = std::make_shared<FixedTimeCliOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "fixed-time", "Worst settling time over growing boxes of initial conditions, against the fixed-time bound");
-  cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
-  cmd->add_option("--box", o->boxes, "Box THETA,THETA_DOT: |e1(0)| <= THETA rad, |e2(0)| <= THETA_DOT rad/s (repeatable)");
-  cmd->add_option("--plant", o->plant, builtin_registry()->plants.alternatives() + " (default: the scenario's)");
-  cmd->add_option("--controllers", o->controllers, "Comma-separated controllers: " + builtin_registry()->controllers.alternatives())->capture_default_str();
-  cmd->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  cmd->add_option("--points", o->points, "Initial conditions per axis and box (>= 2)")->capture_default_str();
-  cmd->add_option("--s-band", o->s_band, "|s| band for the measured reaching time [rad/s]")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores)");
-  cmd->add_option("--out", o->out, "Output folder (default renders/<scenario>/fixed-time-<plant>)");
-  cmd->callback([o, &exit_code, stop]() { exit_code = run(*o, stop); });
 }
 
 }  // namespace cartpole::cli

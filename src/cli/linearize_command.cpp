@@ -26,15 +26,6 @@ namespace cartpole::cli {
 
 namespace {
 
-struct LinearizeOptions {
-  std::string scenario;
-  std::vector<std::string> overrides;
-  std::string at;
-  double force = 0.0;
-  std::string plant;
-  bool json = false;
-};
-
 constexpr const char* kLegend =
     "state z = (x [m], x_dot [m/s], theta [rad], theta_dot [rad/s]), input u = cart force [N]; "
     "theta > 0 counter-clockwise, +F gives +theta_ddot near upright";
@@ -138,7 +129,9 @@ double max_abs_diff(const LinearModel& engine, const LinearModel& model) {
   return worst;
 }
 
-int run(const LinearizeOptions& o) {
+}  // namespace
+
+int linearize_command(const LinearizeOptions& o) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
@@ -221,23 +214,6 @@ int run(const LinearizeOptions& o) {
     }
   }
   return 0;
-}
-
-}  // namespace
-
-void add_linearize_command(CLI::App& app, int& exit_code) {
-  auto options = std::make_shared<LinearizeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "linearize", "Print the nominal model's A, B, ZOH Ad, Bd and eigenvalues at a point; --plant compares an engine");
-  cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
-  const std::shared_ptr<const Registry> registry = builtin_registry();
-  cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  cmd->add_option("--at", options->at, "Operating point x,x_dot,theta,theta_dot (default 0,0,0,0: upright)");
-  cmd->add_option("--force", options->force, "Operating cart force U [N] (default 0)");
-  cmd->add_option("--plant", options->plant,
-                  "Also measure the Jacobians on this plant: " + registry->plants.alternatives());
-  cmd->add_flag("--json", options->json, "Print one JSON object");
-  cmd->callback([options, &exit_code]() { exit_code = run(*options); });
 }
 
 }  // namespace cartpole::cli

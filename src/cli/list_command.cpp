@@ -2,7 +2,6 @@
 // Every registered component with its description, parameters (key,
 // default, unit, allowed range) and, for controllers, telemetry signals.
 #include <cstdio>
-#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,11 +13,6 @@
 namespace cartpole::cli {
 
 namespace {
-
-struct ListOptions {
-  std::string kind;
-  bool json = false;
-};
 
 nlohmann::ordered_json params_json(const ParamSet& params) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
@@ -64,7 +58,9 @@ void print_kind(const std::string& title, const nlohmann::ordered_json& kind) {
   }
 }
 
-int list(const ListOptions& o) {
+}  // namespace
+
+int list_command(const ListOptions& o) {
   const Registry& r = *builtin_registry();
   nlohmann::ordered_json all;
   all["controllers"] = kind_json(r.controllers);
@@ -85,17 +81,6 @@ int list(const ListOptions& o) {
   }
   for (const auto& [kind, entries] : shown.items()) print_kind(kind, entries);
   return 0;
-}
-
-}  // namespace
-
-void add_list_command(CLI::App& app, int& exit_code) {
-  auto options = std::make_shared<ListOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "list", "List the registered controllers, plants, references and disturbances with their parameters");
-  cmd->add_option("kind", options->kind, "controllers | plants | references | disturbances (default: all)");
-  cmd->add_flag("--json", options->json, "One JSON object keyed by kind, then by name");
-  cmd->callback([options, &exit_code]() { exit_code = list(*options); });
 }
 
 }  // namespace cartpole::cli

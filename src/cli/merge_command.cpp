@@ -1,7 +1,6 @@
 // cartpole merge DIR... --out DIR [--metric NAME] [--no-plots]
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,14 +42,9 @@ void refuse_shard_output(const std::string& out, const std::vector<std::string>&
   }
 }
 
-struct MergeOptions {
-  std::vector<std::string> dirs;
-  std::string out;
-  std::string metric = "settling_time";
-  bool no_plots = false;
-};
+}  // namespace
 
-int run(const MergeOptions& o) {
+int merge_command(const MergeOptions& o) {
   // Checked before anything is read or written.
   (void)analysis::metric_index(analysis::metric_names(), o.metric);
   check_output_path(o.out, "--out");
@@ -67,19 +61,6 @@ int run(const MergeOptions& o) {
   staged.publish();
   std::printf("merged %zu folders, %zu rollouts -> %s\n", o.dirs.size(), table.rows.size(), o.out.c_str());
   return 0;
-}
-
-}  // namespace
-
-void add_merge_command(CLI::App& app, int& exit_code) {
-  auto o = std::make_shared<MergeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "merge", "Combine the shard folders of one sweep into the sweep.csv and sweep.json of the whole sweep");
-  cmd->add_option("dirs", o->dirs, "Shard folders (each with sweep.csv and sweep.json)")->required();
-  cmd->add_option("--out", o->out, "Output folder")->required();
-  cmd->add_option("--metric", o->metric, "Metric of the Monte Carlo histogram/CDF plots")->capture_default_str();
-  cmd->add_flag("--no-plots", o->no_plots, "Do not draw the robustness plots");
-  cmd->callback([o, &exit_code]() { exit_code = run(*o); });
 }
 
 }  // namespace cartpole::cli

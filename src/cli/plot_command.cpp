@@ -1,6 +1,5 @@
 // cartpole plot RUN_DIR... [--signals theta,u,x] [--labels A,B] --out DIR
 #include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,16 +9,7 @@
 
 namespace cartpole::cli {
 
-namespace {
-
-struct PlotOptions {
-  std::vector<std::string> dirs;
-  std::vector<std::string> signals = {"theta", "u"};
-  std::vector<std::string> labels;
-  std::string out;
-};
-
-int run(const PlotOptions& o) {
+int plot_command(const PlotOptions& o) {
   check_output_dir(o.out, "--out");
   analysis::OverlayOptions overlay;
   overlay.run_dirs = o.dirs;
@@ -31,20 +21,6 @@ int run(const PlotOptions& o) {
   if (r.gnuplot_missing) std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
   std::printf("%zu figures -> %s\n", r.drawn.size(), o.out.c_str());
   return 0;
-}
-
-}  // namespace
-
-void add_plot_command(CLI::App& app, int& exit_code) {
-  auto o = std::make_shared<PlotOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "plot", "Overlay saved runs, one figure per signal; the legend names what differs between their scenarios");
-  cmd->add_option("dirs", o->dirs, "Run folders (each with trajectory.csv and scenario.toml)")->required();
-  cmd->add_option("--signals", o->signals, "Comma-separated trajectory.csv columns")->delimiter(',')->capture_default_str();
-  cmd->add_option("--labels", o->labels, "Comma-separated legend entries, one per run (default: the differences)")
-      ->delimiter(',');
-  cmd->add_option("--out", o->out, "Output folder")->required();
-  cmd->callback([o, &exit_code]() { exit_code = run(*o); });
 }
 
 }  // namespace cartpole::cli

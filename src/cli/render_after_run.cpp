@@ -8,11 +8,6 @@
 
 namespace cartpole::cli {
 
-void add_render_flags(CLI::App& cmd, RenderRequest& request) {
-  cmd.add_flag("--video", request.video, "Also render video.mp4 (H.264, 1280x720, 60 fps; needs ffmpeg)");
-  cmd.add_flag("--render", request.frames, "Also render PNG frames (frames/frame_000001.png ...)");
-}
-
 void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,
                      const RenderRequest& request, const std::string& out_dir,
                      const std::atomic<bool>* stop) {

@@ -6,8 +6,6 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "cartpole/render/render_options.h"
 
 namespace cartpole::cli {
@@ -18,8 +16,6 @@ struct RenderRequest {
   [[nodiscard]] bool any() const { return video || frames; }
 };
 
-// Adds --video and --render to a command.
-void add_render_flags(CLI::App& cmd, RenderRequest& request);
 // Renders `run_dirs` into `out_dir` and prints where the outputs went.
 // `stop` (may be null) ends the render early, keeping finished frames.
 void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,

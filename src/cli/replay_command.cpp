@@ -1,7 +1,6 @@
 // cartpole replay RUN_DIR: re-run a saved run; exit 0 when every file is
 // byte-identical, 4 naming the first differing file, line and column.
 #include <cstdio>
-#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -28,7 +27,9 @@ void note_other_build(const std::string& run_dir) {
   }
 }
 
-int replay(const std::string& run_dir) {
+}  // namespace
+
+int replay_command(const std::string& run_dir) {
   const ReplayResult r = replay_run(run_dir);
   if (r.identical) {
     std::printf("replay %s: identical (", run_dir.c_str());
@@ -41,16 +42,6 @@ int replay(const std::string& run_dir) {
                r.first.replayed.c_str());
   note_other_build(run_dir);
   return 4;
-}
-
-}  // namespace
-
-void add_replay_command(CLI::App& app, int& exit_code) {
-  auto dir = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand(
-      "replay", "Re-run a saved run from its scenario.toml; exit 0 if every file is byte-identical, else 4");
-  cmd->add_option("RUN_DIR", *dir, "Run folder written by `cartpole run`")->required();
-  cmd->callback([dir, &exit_code]() { exit_code = replay(*dir); });
 }
 
 }  // namespace cartpole::cli

@@ -1,7 +1,6 @@
 // cartpole run SCENARIO [--controller NAME] [--plant NAME] [--set KEY=VALUE]... [--out DIR]
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,18 +17,7 @@
 
 namespace cartpole::cli {
 
-namespace {
-
-struct RunOptions {
-  std::string scenario;
-  std::string controller;
-  std::string plant;
-  std::vector<std::string> overrides;
-  std::string out;
-  RenderRequest render;
-};
-
-int run(const RunOptions& o, const std::atomic<bool>* stop) {
+int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.controller.empty()) scenario.select_controller(o.controller);
@@ -73,22 +61,6 @@ int run(const RunOptions& o, const std::atomic<bool>* stop) {
               std::string(to_string(result.status)).c_str(), *result.stopped_at,
               result.reason.c_str(), out.c_str());
   return interrupted ? 0 : 3;  // interrupted: main exits 128 + the signal
-}
-
-}  // namespace
-
-void add_run_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
-  auto options = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "Run one rollout and write trajectory.csv, summary.json, scenario.toml");
-  cmd->add_option("scenario", options->scenario, "Scenario file (TOML)")->required();
-  const std::shared_ptr<const Registry> registry = builtin_registry();
-  cmd->add_option("--controller", options->controller, registry->controllers.alternatives());
-  cmd->add_option("--plant", options->plant, registry->plants.alternatives());
-  cmd->add_option("--set", options->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  cmd->add_option("--out", options->out,
-                  "Output folder, replaced as a whole (default: a new renders/<scenario>/<controller>-<plant>[-N])");
-  add_render_flags(*cmd, options->render);
-  cmd->callback([options, &exit_code, stop]() { exit_code = run(*options, stop); });
 }
 
 }  // namespace cartpole::cli

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -29,27 +28,6 @@
 #include "commands.h"
 
 namespace cartpole::cli {
-
-namespace {
-
-struct SweepOptions {
-  std::string scenario;
-  std::string controllers = "aftsmc-do,afotvsmc";
-  std::string plant;
-  std::vector<std::string> overrides;
-  std::vector<std::string> grid;
-  std::vector<std::string> random;
-  std::int64_t samples = 1;  // signed, so that --samples -1 is refused, not 2^64 - 1
-  std::string seed = "0";  // text, so that --seed -1 is refused, not taken as 2^64 - 1
-  unsigned jobs = 0;
-  std::string shard;
-  std::string metric = "settling_time";
-  bool no_plots = false;
-  std::string out;
-  bool resume = false;
-};
-
-}  // namespace
 
 // Draws a sweep folder's plots and says where they are (sweep and merge).
 // sweep.csv and sweep.json are on disk by now: a gnuplot failure is a
@@ -97,7 +75,9 @@ void remove_file(const std::string& path) {
   std::filesystem::remove(path, ec);
 }
 
-int run(const SweepOptions& o, const std::atomic<bool>* stop) {
+}  // namespace
+
+int sweep_command(const SweepOptions& o, const std::atomic<bool>* stop) {
   // Everything that needs no rollout is checked first: a bad option costs nothing.
   for (std::size_t at = 0; at <= o.metric.size();) {
     const std::size_t comma = std::min(o.metric.find(',', at), o.metric.size());
@@ -210,30 +190,6 @@ int run(const SweepOptions& o, const std::atomic<bool>* stop) {
               shard ? (" shard " + o.shard).c_str() : "", out.c_str());
   if (!o.no_plots && !shard) draw_sweep_plots(out, table, o.metric);
   return 0;
-}
-
-}  // namespace
-
-void add_sweep_command(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
-  auto o = std::make_shared<SweepOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "sweep", "Run a scenario over a grid and/or Monte Carlo samples of its keys; write sweep.csv and sweep.json");
-  cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
-  cmd->add_option("--controllers", o->controllers, "Comma-separated controllers: " + builtin_registry()->controllers.alternatives())->capture_default_str();
-  cmd->add_option("--plant", o->plant, builtin_registry()->plants.alternatives() + " (default: the scenario's)");
-  cmd->add_option("--set", o->overrides, "Override a scenario key for every rollout: KEY=VALUE (repeatable)");
-  cmd->add_option("--grid", o->grid, "Grid axis KEY=LO:HI:N, N points from LO to HI inclusive (repeatable)");
-  cmd->add_option("--random", o->random, "Random key KEY=uniform(LO,HI) or KEY=normal(MU,SD) (repeatable)");
-  cmd->add_option("--samples", o->samples, "Random samples per grid point")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the random samples")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Worker threads (default: the number of cores); results do not depend on it");
-  cmd->add_option("--shard", o->shard, "Run only slice K of N (rollouts with index % N == K - 1); merge them later");
-  cmd->add_option("--metric", o->metric, "Metrics (comma-separated) of the Monte Carlo histogram/CDF plots and of the 1-D grid plots")->capture_default_str();
-  cmd->add_flag("--no-plots", o->no_plots, "Do not draw the robustness plots");
-  cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/sweep[-N])");
-  cmd->add_flag("--resume", o->resume,
-                "Finish an interrupted sweep in --out (default: the newest default folder); same arguments");
-  cmd->callback([o, &exit_code, stop]() { exit_code = run(*o, stop); });
 }
 
 }  // namespace cartpole::cli

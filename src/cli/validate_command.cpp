@@ -1,7 +1,6 @@
 // cartpole validate [--dt DT] [--duration T] [--urdf FILE] [--out DIR]
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 
 #include "cartpole/app/builtin_registry.h"
@@ -15,16 +14,7 @@
 
 namespace cartpole::cli {
 
-namespace {
-
-struct ValidateOptions {
-  double dt = 1e-3;
-  double duration = 10.0;
-  std::string urdf;
-  std::string out;
-};
-
-int validate(const ValidateOptions& o) {
+int validate_command(const ValidateOptions& o) {
   if (!(o.dt > 0.0 && o.dt <= 0.01)) throw InputError("--dt must be in (0, 0.01] s");
   if (!(o.duration > 0.0 && o.duration <= 1000.0)) throw InputError("--duration must be in (0, 1000] s");
   Scenario scenario = default_scenario();
@@ -42,18 +32,6 @@ int validate(const ValidateOptions& o) {
     staged.publish();
   }
   return report.passed() ? 0 : 1;
-}
-
-}  // namespace
-
-void add_validate_command(CLI::App& app, int& exit_code) {
-  auto options = std::make_shared<ValidateOptions>();
-  CLI::App* cmd = app.add_subcommand("validate", "Check the Bullet plant against the exact equations; non-zero exit on failure");
-  cmd->add_option("--dt", options->dt, "Physics step [s]")->capture_default_str();
-  cmd->add_option("--duration", options->duration, "Length of each trajectory check [s]")->capture_default_str();
-  cmd->add_option("--urdf", options->urdf, "Truth URDF (default assets/cartpole.urdf)");
-  cmd->add_option("--out", options->out, "Also write validate.json and validate.md here");
-  cmd->callback([options, &exit_code]() { exit_code = validate(*options); });
 }
 
 }  // namespace cartpole::cli
