@@ -19,6 +19,7 @@ add_library(cartpole_model STATIC
   src/model/exact_model.cpp
   src/model/nominal_model.cpp
   src/model/linearization.cpp
+  src/model/eigenvalues.cpp
   src/model/flexible_pole.cpp
 )
 target_link_libraries(cartpole_model PUBLIC cartpole_base Eigen3::Eigen)

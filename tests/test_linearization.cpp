@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "cartpole/model/exact_model.h"
+#include "cartpole/model/eigenvalues.h"
 #include "cartpole/model/linearization.h"
 #include "cartpole/model/nominal_model.h"
 

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 
 #include "cartpole/control/riccati.h"
+#include "cartpole/model/eigenvalues.h"
 #include "cartpole/model/linearization.h"
 
 namespace cartpole {
@@ -75,7 +75,7 @@ TEST(Riccati, ResidualVanishesAtFiniteT) {
   const DareSolution s = solve_dare(d.A, d.B, d.Q, d.R);
   EXPECT_LT(dare_residual(d.A, d.B, d.Q, d.R, s.P).cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_LT((s.P - s.P.transpose()).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_GT(s.P.eigenvalues().real().minCoeff(), 0.0);
+  EXPECT_GT(eigenvalues(s.P).real().minCoeff(), 0.0);
   EXPECT_LT(s.spectral_radius, 1.0);
 }
 

@@ -18,6 +18,7 @@
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/model/eigenvalues.h"
 #include "cartpole/model/linearization.h"
 #include "cartpole/scenario/scenario.h"
 #include "commands.h"

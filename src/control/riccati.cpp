@@ -4,10 +4,10 @@
 #include <string>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "cartpole/base/number_format.h"
+#include "cartpole/model/eigenvalues.h"
 
 namespace cartpole {
 
@@ -50,7 +50,7 @@ DareSolution solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
     if (change <= options.tolerance) {
       const Eigen::MatrixXd K = dare_gain(A, B, R, h);
       const double radius =
-          (A - B * K).eigenvalues().cwiseAbs().maxCoeff();  // closed-loop spectral radius
+          eigenvalues(A - B * K).cwiseAbs().maxCoeff();  // closed-loop spectral radius
       if (!(radius < 1.0)) {
         throw RiccatiError("DARE: closed-loop spectral radius " + format_number(radius) +
                            " is not below 1 ((A, B) not stabilizable or (A, Q) not detectable)");

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
 
 namespace cartpole {
@@ -79,10 +78,6 @@ LinearModel discretize_zoh(const LinearModel& continuous, double period) {
   augmented.topRightCorner<4, 1>() = continuous.B * period;
   const Eigen::Matrix<double, 5, 5> phi = augmented.exp();
   return {phi.topLeftCorner<4, 4>(), phi.topRightCorner<4, 1>()};
-}
-
-Eigen::Vector4cd eigenvalues(const Eigen::Matrix4d& A) {
-  return Eigen::EigenSolver<Eigen::Matrix4d>(A, false).eigenvalues();
 }
 
 }  // namespace cartpole

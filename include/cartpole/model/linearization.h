@@ -70,7 +70,5 @@ struct LinearModel {
                                                 double u, double step);
 // Zero-order-hold discretization of a continuous model at period T [s] > 0.
 [[nodiscard]] LinearModel discretize_zoh(const LinearModel& continuous, double period);
-// Eigenvalues of A (continuous: [1/s]; discrete: multipliers per period).
-[[nodiscard]] Eigen::Vector4cd eigenvalues(const Eigen::Matrix4d& A);
 
 }  // namespace cartpole
