@@ -14,6 +14,7 @@
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/analysis/paper_claims.h"
+#include "cartpole/app/json_text.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
@@ -204,7 +205,7 @@ TEST(CompareReport, RunsWithZeroOrOneRowAndNullMetrics) {
   const std::string csv = dir + "/afotvsmc-paper/trajectory.csv";
   const std::string text = read_file(csv);
   write_file_atomically(csv, text.substr(0, text.find('\n') + 1));  // the header alone
-  auto doc = nlohmann::ordered_json::parse(read_file(dir + "/compare.json"));
+  auto doc = parse_ordered_json(read_file(dir + "/compare.json"));
   for (auto& [key, value] : doc["runs"][1]["metrics"].items()) value = nullptr;
   write_file_atomically(dir + "/compare.json", doc.dump(2));
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
 namespace cartpole {
@@ -32,7 +33,7 @@ TEST(Cli, RunWritesTheThreeFiles) {
   EXPECT_EQ(header,
             "t,x,x_dot,theta,theta_dot,x_meas,x_dot_meas,theta_meas,theta_dot_meas,theta_ref,theta_ref_dot,"
             "u,u_command,delta,delta_lumped,b_regularized,s,sigma,rho_hat,delta_hat");
-  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto summary = parse_json(slurp(out + "/summary.json"));
   EXPECT_EQ(summary["status"], "ok");
   EXPECT_EQ(summary["controller"], "aftsmc-do");
   EXPECT_EQ(summary["plant"], "paper");
@@ -84,7 +85,7 @@ TEST(Cli, DivergedRunExitsThreeWithSummary) {
   const std::string out = fresh_dir("diverged");
   const auto r = run_cli({"run", kPaper, "--set", "sim.max_abs_u=30", "--out", out});
   EXPECT_EQ(r.exit_code, 3);
-  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto summary = parse_json(slurp(out + "/summary.json"));
   EXPECT_EQ(summary["status"], "diverged");
   EXPECT_TRUE(summary["diverged_at"].is_number());
   EXPECT_NE(summary["reason"].get<std::string>().find("sim.max_abs_u"), std::string::npos);
@@ -120,7 +121,7 @@ TEST(Cli, CompareWritesEveryRunAndTheTables) {
   for (const char* dir : {"aftsmc-do-paper", "aftsmc-do-bullet", "afotvsmc-paper", "afotvsmc-bullet"}) {
     EXPECT_TRUE(fs::exists(out + "/" + dir + "/summary.json")) << dir;
   }
-  const auto doc = nlohmann::json::parse(slurp(out + "/compare.json"));
+  const auto doc = parse_json(slurp(out + "/compare.json"));
   EXPECT_EQ(doc["runs"].size(), 4u);
   ASSERT_EQ(doc["divergence"].size(), 2u);
   EXPECT_EQ(doc["divergence"][0]["reference_plant"], "paper");

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
 namespace cartpole {
@@ -59,7 +60,7 @@ TEST_P(Interrupt, ALongRunStopsWithAPartialSummary) {
   const auto [r, seconds] = stop_with(running, GetParam());
   EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
   EXPECT_LT(seconds, 1.0);
-  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto summary = parse_json(slurp(out + "/summary.json"));
   EXPECT_EQ(summary["status"], "interrupted");
   EXPECT_TRUE(summary["interrupted_at"].is_number());
   EXPECT_LT(summary["interrupted_at"].get<double>(), 2000.0);

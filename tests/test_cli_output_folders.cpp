@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
 namespace cartpole {
@@ -74,7 +75,7 @@ TEST(OutputFolders, TwoRunsIntoOneFolderOneWinsTheOtherExitsTwoNamingThePid) {
   EXPECT_EQ(first_result.exit_code, 0) << first_result.err;
   expect_one_error_line(second, "(pid " + std::to_string(first.pid) + ")");
   EXPECT_EQ(names_in(out), (std::set<std::string>{".cartpole-output", "scenario.toml", "summary.json", "trajectory.csv"}));
-  EXPECT_EQ(nlohmann::json::parse(slurp(out + "/summary.json"))["status"], "ok");
+  EXPECT_EQ(parse_json(slurp(out + "/summary.json"))["status"], "ok");
   EXPECT_TRUE(leftovers(out).empty()) << leftovers(out).front();
 }
 

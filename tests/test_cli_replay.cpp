@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
 namespace cartpole {
@@ -19,7 +20,7 @@ TEST(Replay, AnUntouchedRunReplaysAndAnEditedCellIsFound) {
   const std::string out = fresh_dir("replay");
   ASSERT_EQ(run_cli({"run", testing::kPaperScenario, "--plant", "bullet", "--set", "sim.duration=1", "--out", out})
                 .exit_code, 0);
-  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto summary = parse_json(slurp(out + "/summary.json"));
   for (const char* key : {"version", "scenario_hash", "bullet", "compiler", "platform"}) {
     EXPECT_TRUE(summary["provenance"].contains(key)) << key;
   }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
 namespace cartpole {
@@ -25,7 +26,7 @@ constexpr double kD0 = kL * (4.0 / 3.0 - kMp / kM);
 TEST(LinearizeCli, ExactModelAtUprightMatchesTheClosedForm) {
   const auto r = run_cli({"linearize", kPaper, "--set", "nominal.model=exact", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = parse_json(r.out);
   EXPECT_NEAR(j["A"][3][2].get<double>(), kG / kD0, 1e-9);
   EXPECT_NEAR(j["A"][3][2].get<double>(), 31.583414634, 1e-9);
   EXPECT_NEAR(j["B"][3].get<double>(), 1.0 / (kM * kD0), 1e-9);
@@ -76,7 +77,7 @@ TEST(LinearizeCli, ExactModelAtUprightMatchesTheClosedForm) {
 TEST(LinearizeCli, BulletJacobiansAgreeWithTheExactModel) {
   const auto r = run_cli({"linearize", kPaper, "--set", "nominal.model=exact", "--plant", "bullet", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = parse_json(r.out);
   EXPECT_EQ(j["plant"], "bullet");
   for (int r_ = 0; r_ < 4; ++r_) {
     for (int c = 0; c < 4; ++c) {
@@ -92,7 +93,7 @@ TEST(LinearizeCli, PaperModelGainDiffersFromTheEngine) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("engine minus model"), std::string::npos);
   EXPECT_NE(r.out.find("theta > 0 counter-clockwise"), std::string::npos);
-  const auto j = nlohmann::json::parse(run_cli({"linearize", kPaper, "--plant", "bullet", "--json"}).out);
+  const auto j = parse_json(run_cli({"linearize", kPaper, "--plant", "bullet", "--json"}).out);
   // The paper's b is M = 1.1 times the true gain: B[3] differs by 0.1 b_true.
   EXPECT_NEAR(j["B"][3].get<double>(), 1.0 / kD0, 1e-9);
   EXPECT_NEAR(j["engine_B"][3].get<double>(), 1.0 / (kM * kD0), 1e-5);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cli_runner.h"
 
@@ -16,7 +17,7 @@ using testing::run_cli;
 TEST(RegistryCli, ListJsonHelpAndErrorsNameEveryComponent) {
   const auto list = run_cli({"list", "--json"});
   ASSERT_EQ(list.exit_code, 0) << list.err;
-  const auto doc = nlohmann::json::parse(list.out);
+  const auto doc = parse_json(list.out);
   const auto run_help = run_cli({"run", "--help"});
   const auto bad = run_cli({"run", testing::kPaperScenario, "--controller", "mpc"});
   EXPECT_EQ(bad.exit_code, 2);

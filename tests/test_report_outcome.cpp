@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
 namespace cartpole::analysis {
@@ -23,7 +24,7 @@ TEST(ReportOutcome, ARunThatNeverSettlesSaysSo) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("never settled"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("settling never"), std::string::npos) << r.out;
-  const auto s = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto s = parse_json(slurp(out + "/summary.json"));
   EXPECT_EQ(s["status"], "ok");
   EXPECT_EQ(s["settled"], false);
   EXPECT_TRUE(s["metrics"]["settling_time"].is_null());
@@ -34,7 +35,7 @@ TEST(ReportOutcome, ARunThatSettlesSaysWhen) {
   const auto r = run_cli({"run", kPaper, "--set", "sim.duration=3", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": ok, settled at "), std::string::npos) << r.out;
-  const auto s = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto s = parse_json(slurp(out + "/summary.json"));
   EXPECT_EQ(s["settled"], true);
   EXPECT_TRUE(s["metrics"]["settling_time"].is_number());
 }
@@ -45,7 +46,7 @@ TEST(ReportOutcome, ASweepReportsSettledRateBesideCompletedRate) {
   const auto r = run_cli({"sweep", kPaper, "--controllers", "aftsmc-do,passive", "--plant", "paper", "--set",
                           "sim.duration=3", "--grid", "initial.theta=0.1:0.3:2", "--out", out, "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(slurp(out + "/sweep.json"));
+  const auto j = parse_json(slurp(out + "/sweep.json"));
   const auto& a = j["controllers"]["aftsmc-do"];
   const auto& p = j["controllers"]["passive"];
   EXPECT_EQ(a["completed_rate"], 1.0);

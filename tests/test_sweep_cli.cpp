@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
 namespace cartpole {
@@ -80,7 +81,7 @@ TEST(SweepCli, JobsAndShardsGiveTheSameBytes) {
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(slurp(merged + "/sweep.csv"), slurp(one + "/sweep.csv"));
   EXPECT_EQ(slurp(merged + "/sweep.json"), slurp(one + "/sweep.json"));
-  const auto j = nlohmann::json::parse(slurp(one + "/sweep.json"));
+  const auto j = parse_json(slurp(one + "/sweep.json"));
   EXPECT_EQ(j["sweep"]["rollouts"], 12);
   EXPECT_TRUE(j["shard"].is_null());
   EXPECT_EQ(j["controllers"]["aftsmc-do"]["count"], 6);
@@ -184,7 +185,7 @@ TEST(SweepCli, TrackLimitRowsAreCountedAndMergeByteIdentically) {
 
   const std::string csv = slurp(whole + "/sweep.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7) << csv;
-  const auto j = nlohmann::json::parse(slurp(whole + "/sweep.json"));
+  const auto j = parse_json(slurp(whole + "/sweep.json"));
   for (const char* c : {"aftsmc-do", "afotvsmc"}) {
     const auto& s = j["controllers"][c];
     EXPECT_EQ(s["count"], 3);
@@ -212,7 +213,7 @@ TEST(SweepCli, FixedTimeWritesItsFiles) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
   for (const char* f : {"fixed_time.csv", "fixed_time.json", "fixed_time.md"}) EXPECT_TRUE(fs::exists(out + "/" + f));
-  const auto j = nlohmann::json::parse(slurp(out + "/fixed_time.json"));
+  const auto j = parse_json(slurp(out + "/fixed_time.json"));
   EXPECT_EQ(j["boxes"].size(), 2u);
   EXPECT_NEAR(j["bound"]["reach_standard"].get<double>(), 1.0 + 1.0 / 1.2, 1e-12);
 }

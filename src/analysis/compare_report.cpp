@@ -13,6 +13,7 @@
 #include "cartpole/analysis/markdown.h"
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/json_text.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/analysis/sweep_spec.h"
@@ -68,7 +69,7 @@ const CompareRunEntry* setup_run(const CompareSet& set) {
 std::string gains_text(const CompareSet& set, const std::string& controller, const toml::table* scenario) {
   for (const CompareRunEntry& r : set.runs) {
     if (r.controller != controller || !fs::is_regular_file(r.run_dir + "/summary.json")) continue;
-    const auto summary = nlohmann::ordered_json::parse(read_file(r.run_dir + "/summary.json"), nullptr, false);
+    const auto summary = parse_ordered_json(read_file(r.run_dir + "/summary.json"), OnJsonError::kDiscarded);
     if (summary.is_discarded() || !summary.contains("gains") || !summary["gains"].is_object()) continue;
     std::string text;
     for (const auto& [name, value] : summary["gains"].items()) {

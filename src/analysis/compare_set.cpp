@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/errors.h"
@@ -63,7 +64,7 @@ CompareSet read_compare_set(const std::string& compare_dir) {
   CompareSet set;
   set.dir = compare_dir;
   try {
-    set.document = nlohmann::ordered_json::parse(read_file(path));
+    set.document = parse_ordered_json(read_file(path));
     for (const auto& run : set.document.at("runs")) {
       CompareRunEntry e;
       e.controller = run.at("controller").get<std::string>();

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cartpole/analysis/sweep_summary.h"
+#include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 
@@ -75,7 +76,7 @@ SweepTable read_sweep_dir(const std::string& dir) {
   SweepTable table;
   nlohmann::ordered_json j;
   try {
-    j = nlohmann::ordered_json::parse(read_file(json_path));
+    j = parse_ordered_json(read_file(json_path));
     table.sweep = j.at("sweep");
     (void)table.keys();
     (void)table.metrics();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
@@ -27,7 +28,7 @@ nlohmann::ordered_json gains_json(const ParamSet& params) {
   for (const KeyInfo& key : describe_keys(params)) {
     // A TOML value is valid JSON for numbers, booleans and quoted strings,
     // except nan and inf, which JSON has no spelling for.
-    const nlohmann::ordered_json value = nlohmann::ordered_json::parse(key.value, nullptr, false);
+    const nlohmann::ordered_json value = parse_ordered_json(key.value, OnJsonError::kDiscarded);
     j[key.key] = value.is_discarded() ? nlohmann::ordered_json(key.value) : value;
   }
   return j;

@@ -7,6 +7,7 @@
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_summary.h"
+#include "cartpole/app/json_text.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
@@ -34,7 +35,7 @@ void refuse_shard_output(const std::string& out, const std::vector<std::string>&
   const std::string json = out + "/sweep.json";
   if (!fs::is_regular_file(json, ec)) return;
   try {
-    if (!nlohmann::json::parse(read_file(json)).at("shard").is_null()) {
+    if (!parse_json(read_file(json)).at("shard").is_null()) {
       throw InputError("--out " + out + ": is a shard folder (sweep.json has a \"shard\"); choose a new folder");
     }
   } catch (const nlohmann::json::exception&) {

@@ -20,6 +20,7 @@
 #include "cartpole/analysis/sweep_journal.h"
 #include "cartpole/analysis/sweep_plots.h"
 #include "cartpole/analysis/sweep_summary.h"
+#include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
@@ -121,7 +122,7 @@ int sweep_command(const SweepOptions& o, const std::atomic<bool>* stop) {
     }
     nlohmann::ordered_json saved;
     try {
-      saved = nlohmann::ordered_json::parse(read_file(pending));
+      saved = parse_ordered_json(read_file(pending));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(pending + ": not valid JSON (" + e.what() + ")");
     }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
@@ -37,7 +38,7 @@ void read_summary(const fs::path& path, RunToRender& run) {
   if (!fs::exists(path)) return;  // labels fall back to the folder name
   nlohmann::json summary;
   try {
-    summary = nlohmann::json::parse(read_file(path.string()));
+    summary = parse_json(read_file(path.string()));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
   }
