@@ -1,7 +1,9 @@
-# cartpole_studies: many rollouts of one scenario, on worker threads:
-# parameter sweeps (grid, Monte Carlo, shards, the resumable journal) and the
-# fixed-time study, with their statistics and files.
+# cartpole_studies: the work done on worker threads: many rollouts of one
+# scenario (parameter sweeps: grid, Monte Carlo, shards, the resumable
+# journal; the fixed-time study), with their statistics and files, and the
+# gnuplot runner, which draws its figures on the same workers.
 add_library(cartpole_studies STATIC
+  src/analysis/plot.cpp
   src/analysis/statistics.cpp
   src/analysis/sample_stream.cpp
   src/analysis/sweep_spec.cpp
@@ -17,11 +19,10 @@ add_library(cartpole_studies STATIC
 )
 target_link_libraries(cartpole_studies PUBLIC cartpole_app cartpole_core Threads::Threads)
 
-# cartpole_analysis: what the studies and compares are shown as: gnuplot
+# cartpole_analysis: what the studies and compares are shown as: the
 # figures, the compare figures and report, the paper's claims, the audit.
 add_library(cartpole_analysis STATIC
   src/analysis/audit.cpp
-  src/analysis/plot.cpp
   src/analysis/compare_set.cpp
   src/analysis/compare_figures.cpp
   src/analysis/paper_claims.cpp
@@ -64,11 +65,11 @@ if(CARTPOLE_BUILD_TESTS)
   add_dependencies(test_analysis cartpole)
   gtest_discover_tests(test_analysis DISCOVERY_TIMEOUT 60)
 
-  # The threaded code alone (sweep and fixed-time workers, the renderer's
-  # stdin feeder, a run's CSV writer): small enough for .ci/run to build
-  # under ThreadSanitizer.
+  # The threaded code alone (sweep and fixed-time workers, gnuplot's
+  # figures, the renderer's stdin feeder, a run's CSV writer): small enough
+  # for .ci/run to build under ThreadSanitizer, without cartpole_analysis.
   add_executable(test_threads tests/test_threads.cpp)
   target_include_directories(test_threads PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
-  target_link_libraries(test_threads PRIVATE cartpole_analysis cartpole_subprocess GTest::gtest_main)
+  target_link_libraries(test_threads PRIVATE cartpole_studies cartpole_subprocess GTest::gtest_main)
   gtest_discover_tests(test_threads DISCOVERY_TIMEOUT 60)
 endif()
