@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -110,6 +111,29 @@ TEST_P(Interrupt, ARenderKeepsItsFinishedFrames) {
     EXPECT_TRUE(fs::exists(run + "/frames" + name)) << name;
   }
   expect_no_temporaries(root);
+}
+
+// compare renders its videos side by side: one signal stops every render in
+// flight, none starts after it, and no video is left half-written.
+TEST_P(Interrupt, ACompareStopsAllItsVideos) {
+  if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
+  const std::string out = fresh_dir("interrupt_compare_" + std::to_string(GetParam()));
+  const auto running = testing::start_cli({"compare", testing::kPaperScenario, "--plants", "paper,exact", "--set",
+                                           "sim.duration=8", "--video", "--out", out},
+                                          "int_compare");
+  const std::string first = out + "/video-aftsmc-do-model-vs-engine";
+  wait_until([&] { return fs::exists(first); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto [r, seconds] = stop_with(running, GetParam());
+  EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
+  EXPECT_LT(seconds, 1.0);
+  EXPECT_NE(r.out.find("(interrupted, no video): " + first), std::string::npos) << r.out;
+  for (const char* video : {"video-aftsmc-do-model-vs-engine", "video-afotvsmc-model-vs-engine",
+                            "video-controllers-exact"}) {
+    EXPECT_FALSE(fs::exists(out + "/" + video + "/video.mp4")) << video;
+  }
+  EXPECT_TRUE(fs::exists(out + "/compare.md"));
+  expect_no_temporaries(out);
 }
 
 INSTANTIATE_TEST_SUITE_P(IntAndTerm, Interrupt, ::testing::Values(SIGINT, SIGTERM));

@@ -21,12 +21,14 @@ namespace {
 
 // The videos of a comparison: the controllers side by side on the engine
 // plant (Bullet when present, else the last plant listed), and for each
-// controller the engine run solid with its other-plant runs as ghosts.
+// controller the engine run solid with its other-plant runs as ghosts;
+// rendered side by side (render_jobs), reported in this order.
 void render_compare(const CompareSpec& spec, const RenderRequest& request, const std::atomic<bool>* stop) {
   std::string engine = spec.plants.back();
   for (const std::string& p : spec.plants) {
     if (spec.scenario.registry->plants.at(p, "--plants").ground_truth) engine = p;
   }
+  std::vector<RenderJob> jobs;
   std::vector<std::string> side_by_side;
   for (const std::string& controller : spec.controllers) {
     side_by_side.push_back(spec.out_dir + "/" + controller + "-" + engine);
@@ -35,10 +37,10 @@ void render_compare(const CompareSpec& spec, const RenderRequest& request, const
     for (const std::string& p : spec.plants) {
       if (p != engine) model_vs_engine.push_back(spec.out_dir + "/" + controller + "-" + p);
     }
-    render_run_dirs(model_vs_engine, Layout::kOverlay, request,
-                    spec.out_dir + "/video-" + controller + "-model-vs-engine", stop);
+    jobs.push_back({model_vs_engine, Layout::kOverlay, spec.out_dir + "/video-" + controller + "-model-vs-engine"});
   }
-  render_run_dirs(side_by_side, Layout::kTiles, request, spec.out_dir + "/video-controllers-" + engine, stop);
+  jobs.push_back({side_by_side, Layout::kTiles, spec.out_dir + "/video-controllers-" + engine});
+  render_jobs(jobs, request, stop);
 }
 
 }  // namespace

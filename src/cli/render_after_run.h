@@ -16,10 +16,19 @@ struct RenderRequest {
   [[nodiscard]] bool any() const { return video || frames; }
 };
 
-// Renders `run_dirs` into `out_dir` and prints where the outputs went.
-// `stop` (may be null) ends the render early, keeping finished frames.
-void render_run_dirs(const std::vector<std::string>& run_dirs, Layout layout,
-                     const RenderRequest& request, const std::string& out_dir,
-                     const std::atomic<bool>* stop = nullptr);
+// One picture: these run folders, drawn with this layout, into out_dir.
+struct RenderJob {
+  std::vector<std::string> run_dirs;
+  Layout layout = Layout::kOverlay;
+  std::string out_dir;
+};
+
+// Renders the jobs, one per hardware thread at a time (each its own
+// renderer, on its own thread, and its own ffmpeg), then prints where each
+// one's outputs went, in the jobs' order. `stop` (may be null) ends every
+// render early, keeping finished frames. The runs are loaded first: a bad
+// run folder fails before any rendering starts.
+void render_jobs(const std::vector<RenderJob>& jobs, const RenderRequest& request,
+                 const std::atomic<bool>* stop = nullptr);
 
 }  // namespace cartpole::cli

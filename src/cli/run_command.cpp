@@ -37,7 +37,7 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
   const Metrics& metrics = outcome.metrics;
   const bool interrupted = result.status == RolloutStatus::kInterrupted;
   if (o.render.any() && result.samples >= 2 && !interrupted) {
-    render_run_dirs({staged.path()}, Layout::kOverlay, o.render, staged.path(), stop);
+    render_jobs({{{staged.path()}, Layout::kOverlay, staged.path()}}, o.render, stop);
   } else if (o.render.any() && !interrupted) {
     std::printf("nothing to render: the run stopped at its first sample\n");
   }
