@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "fresh_dir.h"
+
 namespace cartpole::testing {
 
 struct CliResult {
@@ -31,13 +33,6 @@ inline std::string slurp(const std::string& path) {
 // The shipped paper scenario.
 inline const std::string kPaperScenario = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
 
-// An empty (removed) path under the temp folder, unique to this process.
-inline std::string fresh_dir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("cartpole_test_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
 
 inline int line_count(const std::string& text) {
   int n = 0;

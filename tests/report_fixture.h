@@ -11,6 +11,7 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/atomic_file.h"
+#include "fresh_dir.h"
 
 namespace cartpole::analysis::testing {
 
@@ -20,8 +21,7 @@ inline std::string build_report_dir(const std::string& name, const std::vector<s
                                     const std::vector<std::string>& plants,
                                     const std::vector<std::string>& overrides) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("cartpole_report_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = ::cartpole::testing::fresh_dir("report_" + name);
   nlohmann::ordered_json doc;
   doc["scenario"] = "paper.toml";
   doc["seed"] = 0;

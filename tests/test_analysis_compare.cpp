@@ -20,6 +20,7 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
 #include "test_analysis_png.h"
+#include "fresh_dir.h"
 
 namespace cartpole::analysis {
 namespace {
@@ -33,8 +34,7 @@ const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.t
 std::string build_compare_dir(const std::string& name, const std::vector<std::string>& controllers,
                               const std::vector<std::string>& plants,
                               const std::vector<std::string>& overrides = {"sim.duration=1.5"}) {
-  const fs::path dir = fs::temp_directory_path() / ("cartpole_compare_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = ::cartpole::testing::fresh_dir("compare_" + name);
   nlohmann::ordered_json doc;
   doc["scenario"] = "paper.toml";
   doc["seed"] = 0;

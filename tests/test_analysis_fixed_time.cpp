@@ -11,6 +11,7 @@
 #include "cartpole/analysis/fixed_time_study.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "fresh_dir.h"
 
 namespace cartpole::analysis {
 namespace {
@@ -102,8 +103,7 @@ TEST(FixedTimeStudy, DoubleIntegratorSettlesWithinTheBoundFromSmallAndHugeBoxes)
   // A box 100 times larger costs well under 2 s more: fixed-time-like.
   EXPECT_LT(worst_large - worst_small, 2.0);
 
-  const fs::path dir = fs::temp_directory_path() / "cartpole_fixed_time";
-  fs::remove_all(dir);
+  const fs::path dir = ::cartpole::testing::fresh_dir("fixed_time");
   const bool drawn = write_fixed_time_outputs(dir.string(), st);
   for (const char* f : {"fixed_time.csv", "fixed_time.json", "fixed_time.md", "fixed_time.gp", "fixed_time_plot.csv"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;

@@ -13,6 +13,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "test_analysis_png.h"
+#include "fresh_dir.h"
 
 namespace cartpole::analysis {
 namespace {
@@ -20,8 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cartpole_plot_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = ::cartpole::testing::fresh_dir("plot_" + name);
   fs::create_directories(dir);
   return dir.string();
 }

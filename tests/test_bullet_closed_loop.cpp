@@ -9,6 +9,7 @@
 #include "cartpole/app/compare.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/app/validate.h"
+#include "fresh_dir.h"
 
 namespace cartpole {
 namespace {
@@ -68,7 +69,7 @@ TEST(BulletClosedLoop, ExactPlantAndBulletAgreeInClosedLoop) {
   spec.scenario_path = "defaults";
   spec.controllers = {"aftsmc-do", "afotvsmc"};
   spec.plants = {"paper", "exact", "bullet"};
-  spec.out_dir = (std::filesystem::temp_directory_path() / "cartpole_compare_test").string();
+  spec.out_dir = ::cartpole::testing::fresh_dir("compare_three_plants");
   const CompareResult r = run_compare(spec);
   ASSERT_TRUE(r.all_ok);
   for (const auto& d : r.document["divergence"]) {

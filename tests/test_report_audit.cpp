@@ -74,8 +74,7 @@ TEST(Audit, AShortAuditWritesEveryClaimForEveryPlantAndAValidTable) {
   apply_override(spec.scenario, "sim.duration=2");
   spec.scenario_path = "paper.toml";
   spec.plants = {"exact", "paper"};
-  spec.out_dir = (fs::temp_directory_path() / "cartpole_audit_short").string();
-  fs::remove_all(spec.out_dir);
+  spec.out_dir = ::cartpole::testing::fresh_dir("audit_short");
   spec.jobs = 2;
   ProgressLine progress("audit", audit_runs(spec), false);
   const nlohmann::ordered_json doc = run_audit(spec, progress);

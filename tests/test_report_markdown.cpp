@@ -76,8 +76,7 @@ TEST(ReportMarkdown, EveryTableOfTheFixedTimeReportIsWellFormed) {
   o.jobs = 2;
   ProgressLine quiet("test", 8, false);
   const FixedTimeStudy st = run_fixed_time_study(o, quiet);
-  const fs::path dir = fs::temp_directory_path() / "cartpole_report_md_fixed_time";
-  fs::remove_all(dir);
+  const fs::path dir = ::cartpole::testing::fresh_dir("report_md_fixed_time");
   (void)write_fixed_time_outputs(dir.string(), st);
   const std::string md = read_file((dir / "fixed_time.md").string());
   EXPECT_GE(table_count(md), 1u);

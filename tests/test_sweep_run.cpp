@@ -13,6 +13,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "small_sweep.h"
+#include "fresh_dir.h"
 
 namespace cartpole::analysis {
 namespace {
@@ -22,8 +23,7 @@ namespace fs = std::filesystem;
 const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cartpole_sweep_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = ::cartpole::testing::fresh_dir("sweep_" + name);
   return dir.string();
 }
 
