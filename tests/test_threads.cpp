@@ -6,10 +6,14 @@
 // formatted and written on a thread of their own), and Gnuplot::draw_all
 // (figures drawn by several gnuplot processes at once). Each test also
 // checks the result against the same work on one thread.
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -30,6 +34,7 @@
 #include "cartpole/sim/rollout.h"
 #include "cartpole/sim/trajectory_csv_file.h"
 #include "small_sweep.h"
+#include "fresh_dir.h"
 
 namespace cartpole::analysis {
 namespace {
@@ -39,8 +44,7 @@ namespace fs = std::filesystem;
 const std::string kPaper = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cartpole_threads_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = ::cartpole::testing::fresh_dir("threads_" + name);
   fs::create_directories(dir);
   return dir.string();
 }
@@ -140,6 +144,33 @@ TEST(Threads, StdinFeederStopsWhenTheChildGoesAway) {
   }
   EXPECT_TRUE(refused || !writer.drain());
   EXPECT_EQ(head.wait(), 0);
+}
+
+// A child that never reads: the feeder's thread blocks in its first write
+// and push() waits for room. Setting the stop token (from another thread,
+// as the signal handler does) makes that push() give up; kill() then ends
+// the child, which unblocks the write, so nothing waits for it.
+TEST(Threads, StdinFeederGivesUpWaitingOnceStopped) {
+  SpawnOptions options;
+  options.pipe_stdin = true;
+  Subprocess sleeper({"sleep", "30"}, options);
+  std::atomic<bool> stop{false};
+  const auto started = std::chrono::steady_clock::now();
+  {
+    AsyncStdinWriter writer(sleeper, 1, &stop);
+    constexpr std::size_t kBig = 1 << 20;  // far more than a pipe holds
+    ASSERT_TRUE(writer.push(kBig, [](std::uint8_t* p) { std::fill(p, p + kBig, std::uint8_t{7}); }));
+    std::thread stopper([&stop] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      stop.store(true);
+    });
+    EXPECT_FALSE(writer.push(kBig, [](std::uint8_t* p) { std::fill(p, p + kBig, std::uint8_t{8}); }));
+    stopper.join();
+    sleeper.kill();
+  }
+  EXPECT_EQ(sleeper.wait(), 128 + SIGKILL);
+  // Without the token this takes the child's 30 s.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 10.0);
 }
 
 // A 1 s paper-plant rollout, streamed to `sink` in blocks of `block_rows`

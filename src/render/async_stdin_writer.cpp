@@ -1,12 +1,13 @@
 #include "async_stdin_writer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <utility>
 
 namespace cartpole {
 
-AsyncStdinWriter::AsyncStdinWriter(Subprocess& child, std::size_t depth)
-    : child_(child), depth_(std::max<std::size_t>(1, depth)), thread_([this] { work(); }) {}
+AsyncStdinWriter::AsyncStdinWriter(Subprocess& child, std::size_t depth, const std::atomic<bool>* stop)
+    : child_(child), depth_(std::max<std::size_t>(1, depth)), stop_(stop), thread_([this] { work(); }) {}
 
 AsyncStdinWriter::~AsyncStdinWriter() {
   {
@@ -27,7 +28,12 @@ void AsyncStdinWriter::join() {
 
 bool AsyncStdinWriter::push(std::size_t size, const std::function<void(std::uint8_t*)>& fill) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() + (in_flight_ ? 1 : 0) < depth_ || failed_; });
+  const auto ready = [&] { return queue_.size() + (in_flight_ ? 1 : 0) < depth_ || failed_; };
+  // A signal handler sets `stop` without notifying: look at it every 10 ms.
+  while (!ready()) {
+    if (stop_ != nullptr && stop_->load()) return false;
+    changed_.wait_for(lock, std::chrono::milliseconds(10));
+  }
   if (failed_ || stopping_) return false;
   std::vector<std::uint8_t> buffer;
   if (!spare_.empty()) {

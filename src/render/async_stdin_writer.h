@@ -7,7 +7,10 @@
 //
 // A write that fails (the child closed its stdin) stops the thread; push()
 // and drain() then return false, and the caller reads the child's log.
+// With a stop token, a push() that waits for room gives up (false) once
+// the token is set, so a stop never waits for the child to catch up.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -23,8 +26,8 @@ namespace cartpole {
 
 class AsyncStdinWriter {
  public:
-  // `child` must outlive this object.
-  AsyncStdinWriter(Subprocess& child, std::size_t depth);
+  // `child` must outlive this object; so must `stop` (may be null).
+  AsyncStdinWriter(Subprocess& child, std::size_t depth, const std::atomic<bool>* stop = nullptr);
   // Stops the thread; buffers still waiting are dropped (one being
   // written is finished).
   ~AsyncStdinWriter();
@@ -33,7 +36,7 @@ class AsyncStdinWriter {
 
   // Queues `size` bytes that `fill` writes into the buffer it is given
   // (a reused one, so no allocation per frame). False if an earlier write
-  // failed.
+  // failed, or if `stop` was set while it waited for room.
   [[nodiscard]] bool push(std::size_t size, const std::function<void(std::uint8_t*)>& fill);
   // Waits until everything queued is written and stops the thread. False
   // if a write failed.
@@ -45,6 +48,7 @@ class AsyncStdinWriter {
 
   Subprocess& child_;
   std::size_t depth_;
+  const std::atomic<bool>* stop_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::vector<std::uint8_t>> queue_;  // waiting to be written

@@ -152,6 +152,7 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
     settings.fps = options.fps;
     settings.crf = options.video_crf;
     settings.ffmpeg_program = options.ffmpeg_program;
+    settings.stop = options.stop;
     report.video_path = (out / "video.mp4").string();
     video = std::make_unique<VideoWriter>(settings, report.video_path);
   }

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -102,6 +103,10 @@ bool Subprocess::write_stdin(const void* data, std::size_t size) {
 void Subprocess::close_stdin() {
   if (stdin_fd_ >= 0) close(stdin_fd_);
   stdin_fd_ = -1;
+}
+
+void Subprocess::kill() {
+  if (!waited_) ::kill(pid_, SIGKILL);  // not yet reaped: pid_ is still this child
 }
 
 int Subprocess::wait() {

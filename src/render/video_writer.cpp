@@ -78,7 +78,7 @@ VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
   options.stderr_path = log_path_;
   try {
     ffmpeg_ = std::make_unique<Subprocess>(ffmpeg_arguments(settings_, tmp_path_), options);
-    sender_ = std::make_unique<AsyncStdinWriter>(*ffmpeg_, kFramesInFlight);
+    sender_ = std::make_unique<AsyncStdinWriter>(*ffmpeg_, kFramesInFlight, settings_.stop);
   } catch (const SpawnError& e) {
     std::remove(log_path_.c_str());
     std::remove(tmp_path_.c_str());
@@ -96,9 +96,12 @@ VideoWriter::~VideoWriter() {
 }
 
 void VideoWriter::discard() {
+  // The video is thrown away: ffmpeg need not encode the frames it holds
+  // (its lookahead, ~0.5-1.5 s of CPU at 720p), and a frame still being
+  // sent fails at once instead of waiting for ffmpeg to read it.
+  if (ffmpeg_) ffmpeg_->kill();
   sender_.reset();
   if (ffmpeg_) {
-    ffmpeg_->close_stdin();
     ffmpeg_->wait();
     ffmpeg_.reset();
   }
@@ -120,6 +123,7 @@ void VideoWriter::write(const Image& frame) {
   }
   const bool queued = sender_->push(yuv420_size(frame.width, frame.height),
                                     [&](std::uint8_t* out) { rgb_to_yuv420(frame, out); });
+  if (!queued && settings_.stop != nullptr && settings_.stop->load()) return;  // interrupted: not a failure
   if (!queued) {
     sender_.reset();
     const int code = ffmpeg_->wait();

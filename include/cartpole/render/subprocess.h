@@ -47,6 +47,9 @@ class Subprocess {
   void close_stdin();
   // Closes stdin, waits; returns the exit code, or 128 + signal number.
   int wait();
+  // Ends the child at once (SIGKILL), for output that is thrown away;
+  // wait() then reaps it (128 + 9). No-op once it was waited for.
+  void kill();
 
  private:
   pid_t pid_ = -1;

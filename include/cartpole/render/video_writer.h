@@ -9,6 +9,7 @@
 //          -c:v libx264 -preset veryfast -crf C -pix_fmt yuv420p -f mp4 <path>.tmp
 // and its stderr goes to "<path>.log", quoted in the error if it fails.
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct VideoSettings {
   double fps = 60.0;  // [1/s]
   int crf = 18;       // x264 quality, 0..51 (lower is better)
   std::string ffmpeg_program = "ffmpeg";
+  // Set: write() stops waiting for ffmpeg and drops the frame; the caller
+  // then stops too and the video is discarded (may be null).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // ffmpeg's output arguments for `settings`, from "-an" to `output`: the
