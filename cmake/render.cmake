@@ -25,6 +25,7 @@ target_include_directories(cartpole_subprocess PUBLIC ${PROJECT_SOURCE_DIR}/incl
 target_link_libraries(cartpole_subprocess PRIVATE Threads::Threads)
 
 add_library(cartpole_render STATIC
+  src/render/backdrop.cpp
   src/render/camera.cpp
   src/render/frame_sampler.cpp
   src/render/pixel_rect.cpp
@@ -60,6 +61,7 @@ target_compile_definitions(cartpole_render PRIVATE CARTPOLE_GL_MODULE="$<TARGET_
 
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_render
+    tests/test_render_backdrop.cpp
     tests/test_render_cli.cpp
     tests/test_render_edges.cpp
     tests/test_render_golden.cpp

@@ -8,8 +8,15 @@
 //   mean d <= 0.5, and at most 0.5% of pixels with d > 16.
 // That absorbs rounding differences between llvmpipe builds (vector width,
 // LLVM version) but not the loss of anti-aliasing: the same scene rendered
-// without MSAA by the renderer that made the reference has mean d 0.93 and
-// 2.2% of pixels over 16.
+// without MSAA by the renderer that made the reference has mean d 0.68 and
+// 1.7% of pixels over 16.
+//
+// The reference was made again when the sky and the ground moved from GL
+// to the CPU (backdrop.h): against the previous renderer's frame of this
+// scene the new one has mean d 0.43 and no pixel over 16 (the ground one or
+// two levels darker in places, GL's 8-bit texture combine against the
+// CPU's rounding); against the previous reference, made by a renderer that
+// multisampled the whole frame, 0.54 (the earlier renderer: 0.40).
 //
 // CARTPOLE_UPDATE_GOLDEN=1 rewrites the reference instead of comparing.
 

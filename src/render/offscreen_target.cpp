@@ -50,11 +50,26 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
     glGenFramebuffers(1, &multisampled_fbo_);
     make_fbo(multisampled_fbo_, renderbuffers_ + 2, samples_, width, height, "multisampled");
   }
+  glGenTextures(1, &backdrop_texture_);
+  glBindTexture(GL_TEXTURE_2D, backdrop_texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &backdrop_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, backdrop_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, backdrop_texture_, 0);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error(format_printf("backdrop framebuffer is incomplete (status 0x%04x)", status));
+  }
   bind();
 }
 
 OffscreenTarget::~OffscreenTarget() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &backdrop_fbo_);
+  glDeleteTextures(1, &backdrop_texture_);
   if (multisampled_fbo_ != 0) glDeleteFramebuffers(1, &multisampled_fbo_);
   glDeleteFramebuffers(1, &picture_fbo_);
   glDeleteRenderbuffers(4, renderbuffers_);
@@ -77,6 +92,50 @@ void OffscreenTarget::resolve(const PixelRect& rect) {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, picture_fbo_);
   const int x1 = rect.x + rect.width, y1 = rect.y + rect.height;
   glBlitFramebuffer(rect.x, rect.y, x1, y1, rect.x, rect.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void OffscreenTarget::copy_backdrop(const unsigned char* rgba) {
+  glBindTexture(GL_TEXTURE_2D, backdrop_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, backdrop_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, picture_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  bind();
+}
+
+void OffscreenTarget::draw_backdrop(const PixelRect& rect) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, width_, 0.0, height_, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_FOG);
+  glDisable(GL_BLEND);
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, backdrop_texture_);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  const auto x0 = static_cast<GLfloat>(rect.x), y0 = static_cast<GLfloat>(rect.y);
+  const auto x1 = static_cast<GLfloat>(rect.x + rect.width), y1 = static_cast<GLfloat>(rect.y + rect.height);
+  const auto w = static_cast<GLfloat>(width_), h = static_cast<GLfloat>(height_);
+  glBegin(GL_QUADS);
+  glTexCoord2f(x0 / w, y0 / h);
+  glVertex2f(x0, y0);
+  glTexCoord2f(x1 / w, y0 / h);
+  glVertex2f(x1, y0);
+  glTexCoord2f(x1 / w, y1 / h);
+  glVertex2f(x1, y1);
+  glTexCoord2f(x0 / w, y1 / h);
+  glVertex2f(x0, y1);
+  glEnd();
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glDisable(GL_TEXTURE_2D);
 }
 
 void OffscreenTarget::read_rgb(Image& out) {

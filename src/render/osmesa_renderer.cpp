@@ -1,20 +1,22 @@
-// OsmesaRenderer: the Renderer on OSMesa. Per frame, for each viewport (one
-// in the overlay layout, one tile per run otherwise):
-//   1. the scene single-sampled into the picture: sky, ground and rail, the
-//      solid cart-pole, translucent ghosts (other runs, the reference pole),
+// OsmesaRenderer: the Renderer on OSMesa. Per frame:
+//   1. each viewport's Backdrop (sky and ground, computed on the CPU) into
+//      one RGBA image, copied into the picture;
+//   2. for each viewport (one in the overlay layout, one tile per run
+//      otherwise) the scene single-sampled on top: the rail, the solid
+//      cart-pole, translucent ghosts (other runs, the reference pole),
 //      noting the pixel rectangles that hold geometric edges (the rail, each
 //      post, each cart-pole: ScenePainter::edge_boxes projected);
-//   2. with MSAA, each of those rectangles again, multisampled, resolved
-//      over the same pixels of the picture;
-//   3. the 2-D overlay on the picture (it antialiases its own edges);
+//   3. with MSAA, each of those rectangles again, multisampled over the same
+//      backdrop, resolved over the same pixels of the picture;
+//   4. the 2-D overlay on the picture (it antialiases its own edges);
 // then the picture is read back. Inside the rectangles the frame is the
 // full-frame multisampled one; outside them multisampling changes nothing
-// but the ground's faint band boundaries (tests/test_render_edges.cpp).
-// Over the whole frame it cost about half of a 720p frame's CPU time on
-// llvmpipe (clearing, writing and resolving 4 samples per pixel); the
-// rectangles are ~14% of a paper video frame (README, Performance). Each
-// rectangle is resolved before the next is drawn: drawing all, then
-// resolving all, leaves seams on Mesa 22.3 (tests/test_render_edges.cpp).
+// (tests/test_render_edges.cpp). Over the whole frame it cost about half of
+// a 720p frame's CPU time on llvmpipe (clearing, writing and resolving 4
+// samples per pixel); the rectangles are ~14% of a paper video frame
+// (README, Performance). Each rectangle is resolved before the next is
+// drawn: drawing all, then resolving all, leaves seams on Mesa 22.3
+// (tests/test_render_edges.cpp).
 
 #include <algorithm>
 #include <array>
@@ -27,6 +29,7 @@
 #include "cartpole/render/osmesa_context.h"
 #include "cartpole/render/pixel_rect.h"
 #include "cartpole/render/renderer.h"
+#include "backdrop.h"
 #include "osmesa_renderer.h"
 #include "gl_headers.h"
 #include "gl_shapes.h"
@@ -73,6 +76,22 @@ class OsmesaRenderer final : public Renderer {
         overlay_(text_),
         edge_rects_(setup.runs.size()) {
     if (setup.runs.empty()) throw std::invalid_argument("SceneSetup has no runs");
+    overlay_all_ = setup_.layout == Layout::kOverlay || setup_.runs.size() == 1;
+    if (overlay_all_) {
+      viewports_.assign(1, {0, 0, setup_.width, setup_.height});
+    } else {
+      viewports_ = tile_viewports(setup_.width, setup_.height, setup_.runs.size());
+    }
+    for (const Viewport& vp : viewports_) {
+      const double aspect = static_cast<double>(vp.width) / vp.height;
+      backdrops_.emplace_back(geometry_, frame_camera(geometry_, max_pole_, aspect), vp.width,
+                              vp.height, vp.y);
+    }
+    // Grid cells without a tile keep the horizon colour.
+    backdrop_rgba_.resize(static_cast<std::size_t>(setup_.width) * setup_.height * 4);
+    const unsigned char horizon[4] = {unorm8(palette::kHorizon.r), unorm8(palette::kHorizon.g),
+                                      unorm8(palette::kHorizon.b), 255};
+    for (std::size_t i = 0; i < backdrop_rgba_.size(); ++i) backdrop_rgba_[i] = horizon[i % 4];
   }
 
   // GL objects are deleted in the context that made them: make it current
@@ -93,15 +112,18 @@ class OsmesaRenderer final : public Renderer {
                                   " poses for " + std::to_string(setup_.runs.size()) + " runs");
     }
     context_.make_current();
-    const bool overlay_all = setup_.layout == Layout::kOverlay || setup_.runs.size() == 1;
-    if (overlay_all) {
-      viewports_.assign(1, {0, 0, setup_.width, setup_.height});
-    } else {
-      viewports_ = tile_viewports(setup_.width, setup_.height, setup_.runs.size());
-    }
-
+    const bool overlay_all = overlay_all_;
     target_.bind();
-    clear(nullptr);
+    clear_depth(nullptr);
+    const std::size_t row_stride = static_cast<std::size_t>(setup_.width) * 4;
+    for (std::size_t i = 0; i < viewports_.size(); ++i) {
+      const Viewport& vp = viewports_[i];
+      const View view = view_of(vp, frame.poses[i], frame);
+      unsigned char* origin = backdrop_rgba_.data() + static_cast<std::size_t>(vp.y) * row_stride +
+                              static_cast<std::size_t>(vp.x) * 4;
+      backdrops_[i].paint(view.camera_x, view.ground_blur, origin, row_stride);
+    }
+    target_.copy_backdrop(backdrop_rgba_.data());
     for (std::size_t i = 0; i < viewports_.size(); ++i) {
       edge_rects_[i].clear();
       draw_scene(viewports_[i], viewports_[i], frame, i, overlay_all, &edge_rects_[i]);
@@ -110,7 +132,8 @@ class OsmesaRenderer final : public Renderer {
       target_.bind_multisampled();
       for (std::size_t i = 0; i < viewports_.size(); ++i) {
         for (const PixelRect& rect : merge_rects(edge_rects_[i])) {
-          clear(&rect);
+          clear_depth(&rect);
+          target_.draw_backdrop(rect);
           draw_scene(viewports_[i], rect, frame, i, overlay_all, nullptr);
           target_.resolve(rect);
           target_.bind_multisampled();
@@ -133,16 +156,20 @@ class OsmesaRenderer final : public Renderer {
     return m;
   }
 
-  // Clears the bound framebuffer to the horizon colour, within `rect` if given.
-  static void clear(const PixelRect* rect) {
+  static unsigned char unorm8(float value) {
+    return static_cast<unsigned char>(std::lround(std::clamp(value, 0.0F, 1.0F) * 255.0F));
+  }
+
+  // Clears depth and stencil of the bound framebuffer, within `rect` if
+  // given (the colour comes from the backdrop).
+  static void clear_depth(const PixelRect* rect) {
     if (rect != nullptr) {
       glScissor(rect->x, rect->y, rect->width, rect->height);
       glEnable(GL_SCISSOR_TEST);
     } else {
       glDisable(GL_SCISSOR_TEST);
     }
-    glClearColor(palette::kHorizon.r, palette::kHorizon.g, palette::kHorizon.b, 1.0F);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
   }
 
@@ -246,7 +273,10 @@ class OsmesaRenderer final : public Renderer {
   TextRenderer text_;
   ScenePainter scene_;
   OverlayPainter overlay_;
+  bool overlay_all_ = false;             // one viewport, every other run a ghost in it
   std::vector<Viewport> viewports_;
+  std::vector<Backdrop> backdrops_;      // one per viewport
+  std::vector<unsigned char> backdrop_rgba_;  // the whole frame's backdrop, rows bottom-up
   std::vector<std::vector<PixelRect>> edge_rects_;  // per viewport, reused from frame to frame
   Image image_;
 };

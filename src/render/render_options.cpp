@@ -29,7 +29,7 @@ void check_positive(const char* option, double value, double max, const char* un
 
 double frame_buffer_bytes(const RenderOptions& options) {
   const double pixels = static_cast<double>(options.width) * static_cast<double>(options.height);
-  return pixels * (11.0 + 8.0 * std::max(0, options.msaa_samples));
+  return pixels * (19.0 + 8.0 * std::max(0, options.msaa_samples));
 }
 
 void validate_render_options(const RenderOptions& options) {

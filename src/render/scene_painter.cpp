@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <numbers>
 #include <vector>
 
+#include "backdrop.h"
 #include "gl_headers.h"
 #include "palette.h"
 
@@ -13,49 +13,14 @@ namespace cartpole {
 
 namespace {
 
-constexpr int kGroundTexels = 512;       // texture side; one texture = one tile
-constexpr double kGroundTile = 1.0;      // tile period [m]
-constexpr double kGroundBand = 5.0;      // band width [m]; bands alternate, period 10 m
-constexpr double kGroundExtent = 300.0;  // ground drawn to +-300 m around the camera
-constexpr double kGroundFar = 200.0;     // and 200 m behind the rail [m]
+constexpr double kGroundExtent = 300.0;  // the rail runs +-300 m around the camera
+constexpr double kSceneDepth = 200.0;    // the far plane is this far behind the rail [m]
 constexpr double kRailTickSpacing = 0.5; // [m]
-constexpr float kBandAlpha = 0.07F;      // darkening of the dark bands, before blur
 constexpr double kBoxMargin = 0.01;      // edge boxes are this much larger than the shapes [m]
 
 void colour(const Rgb& c, float alpha = 1.0F) { glColor4f(c.r, c.g, c.b, alpha); }
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
-
-// Tile pattern: light base, thin lines every 1/4 tile, a darker tile edge.
-std::vector<std::uint8_t> ground_pattern(float mean[3]) {
-  std::vector<std::uint8_t> texels(kGroundTexels * kGroundTexels * 3);
-  const auto line_distance = [](int i, int period) {
-    const int r = i % period;
-    return std::min(r, period - r);
-  };
-  double sum[3] = {0.0, 0.0, 0.0};
-  for (int v = 0; v < kGroundTexels; ++v) {
-    for (int u = 0; u < kGroundTexels; ++u) {
-      Rgb c = palette::kGround;
-      if (line_distance(u, kGroundTexels / 4) < 2 || line_distance(v, kGroundTexels / 4) < 2) {
-        c = palette::kGroundMinor;
-      }
-      if (line_distance(u, kGroundTexels) < 4 || line_distance(v, kGroundTexels) < 4) {
-        c = palette::kGroundMajor;
-      }
-      std::uint8_t* p = &texels[(static_cast<std::size_t>(v) * kGroundTexels + u) * 3];
-      const float rgb[3] = {c.r, c.g, c.b};
-      for (int k = 0; k < 3; ++k) {
-        p[k] = static_cast<std::uint8_t>(std::lround(rgb[k] * 255.0F));
-        sum[k] += p[k];
-      }
-    }
-  }
-  for (int k = 0; k < 3; ++k) {
-    mean[k] = static_cast<float>(sum[k] / (255.0 * kGroundTexels * kGroundTexels));
-  }
-  return texels;
-}
 
 // Opacity of a pattern of `period` [m] blurred over `blur` [m].
 float pattern_contrast(double blur, double period) {
@@ -65,33 +30,14 @@ float pattern_contrast(double blur, double period) {
 }  // namespace
 
 ScenePainter::ScenePainter(const SceneGeometry& geometry, const ShapeLibrary& shapes)
-    : g_(geometry), shapes_(shapes) {
-  const std::vector<std::uint8_t> texels = ground_pattern(ground_mean_);
-  glGenTextures(1, &ground_texture_);
-  glBindTexture(GL_TEXTURE_2D, ground_texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, kGroundTexels, kGroundTexels, 0, GL_RGB,
-               GL_UNSIGNED_BYTE, texels.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  // No anisotropic filtering: llvmpipe supports it, but even 2x makes a
-  // 640x480 frame ~20x slower (measured: 3.5 ms -> 70 ms); trilinear plus
-  // the distance fog is enough for a ground seen at a grazing angle.
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
-
-ScenePainter::~ScenePainter() { glDeleteTextures(1, &ground_texture_); }
+    : g_(geometry), shapes_(shapes) {}
 
 void ScenePainter::begin(const View& view) {
   edge_boxes_.clear();
-  sky();
 
   const CameraFraming& f = view.framing;
   const double near_plane = 0.1;
-  const double far_plane = kGroundFar + f.distance + 50.0;
+  const double far_plane = kSceneDepth + f.distance + 50.0;
   const double top = near_plane * std::tan(0.5 * f.fov_y);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -106,8 +52,8 @@ void ScenePainter::begin(const View& view) {
   glEnable(GL_FOG);
   glFogi(GL_FOG_MODE, GL_LINEAR);
   glFogfv(GL_FOG_COLOR, fog_colour);
-  glFogf(GL_FOG_START, static_cast<GLfloat>(f.distance + 4.0));
-  glFogf(GL_FOG_END, static_cast<GLfloat>(f.distance + 90.0));
+  glFogf(GL_FOG_START, static_cast<GLfloat>(f.distance + kFogStart));
+  glFogf(GL_FOG_END, static_cast<GLfloat>(f.distance + kFogEnd));
 
   // Key light from the upper right front, a weak fill from the camera.
   const GLfloat key_position[4] = {0.45F, 0.9F, 0.65F, 0.0F};
@@ -131,8 +77,10 @@ void ScenePainter::begin(const View& view) {
   glShadeModel(GL_SMOOTH);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
 
-  ground(view);
   rail(view);
 }
 
@@ -159,96 +107,6 @@ Box3 ScenePainter::pole_box(double x_rel, double theta, double pole_length) cons
   const double m = g_.pole_radius + kBoxMargin;
   return {{std::min(x_rel, tip_x) - m, std::min(g_.pivot_height, tip_y) - m, g_.pole_plane_z - m},
           {std::max(x_rel, tip_x) + m, std::max(g_.pivot_height, tip_y) + m, g_.pole_plane_z + m}};
-}
-
-void ScenePainter::sky() {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_FOG);
-  // Only the upper half: the level camera puts the horizon at mid-height,
-  // and below it the frame is cleared to the horizon colour.
-  glBegin(GL_QUADS);
-  colour(palette::kHorizon);
-  glVertex2f(0.0F, 0.5F);
-  glVertex2f(1.0F, 0.5F);
-  colour(palette::kSkyTop);
-  glVertex2f(1.0F, 1.0F);
-  glVertex2f(0.0F, 1.0F);
-  glEnd();
-}
-
-void ScenePainter::ground(const View& view) {
-  // Drawn first, without depth: nothing in the scene is below it.
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  glDisable(GL_LIGHTING);
-  const double x0 = -kGroundExtent;
-  const double x1 = kGroundExtent;
-  const double z0 = -kGroundFar;
-  const double z1 = g_.pole_plane_z + view.framing.distance + 1.0;
-  // s = world x / tile, reduced by an integer to keep float precision.
-  const double s_offset = view.camera_x / kGroundTile - std::floor(view.camera_x / kGroundTile);
-
-  // out = shade * (w * texture + (1 - w) * mean), w = 1 - tile blur, shade
-  // = 1 on light bands and 1 - band alpha on dark ones, as one
-  // GL_INTERPOLATE per band kind: texture * P + K * (1 - P) with the
-  // primary colour P = shade * w and the constant K = shade * (1 - w) *
-  // mean / (1 - P).
-  const double w = pattern_contrast(view.ground_blur, kGroundTile);
-  const double band_alpha = kBandAlpha * pattern_contrast(view.ground_blur, 2.0 * kGroundBand);
-  glEnable(GL_TEXTURE_2D);
-  glBindTexture(GL_TEXTURE_2D, ground_texture_);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
-  glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_RGB, GL_TEXTURE);
-  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
-  glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_RGB, GL_CONSTANT);
-  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
-  glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_RGB, GL_PRIMARY_COLOR);
-  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_COLOR);
-  const auto vertex = [&](double x, double z) {
-    glTexCoord2d(x / kGroundTile + s_offset, z / kGroundTile);
-    glVertex3d(x, 0.0, z);
-  };
-  // Bands of kGroundBand [m] in world x; even ones are dark.
-  const double first = std::floor((view.camera_x + x0) / kGroundBand);
-  const double last = std::ceil((view.camera_x + x1) / kGroundBand);
-  for (const bool dark : {false, true}) {
-    const double shade = dark ? 1.0 - band_alpha : 1.0;
-    const double p = shade * w;
-    const double k = p < 1.0 ? shade * (1.0 - w) / (1.0 - p) : 0.0;
-    const GLfloat constant[4] = {static_cast<GLfloat>(k * ground_mean_[0]),
-                                 static_cast<GLfloat>(k * ground_mean_[1]),
-                                 static_cast<GLfloat>(k * ground_mean_[2]), 1.0F};
-    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
-    const auto grey = static_cast<GLfloat>(p);
-    glColor4f(grey, grey, grey, 1.0F);
-    glBegin(GL_QUADS);
-    for (double band = first; band < last; band += 1.0) {
-      if ((std::fmod(std::fabs(band), 2.0) < 0.5) != dark) continue;
-      const double a = std::max(x0, band * kGroundBand - view.camera_x);
-      const double b = std::min(x1, (band + 1.0) * kGroundBand - view.camera_x);
-      if (b <= a) continue;
-      vertex(a, z1);
-      vertex(b, z1);
-      vertex(b, z0);
-      vertex(a, z0);
-    }
-    glEnd();
-  }
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glDisable(GL_TEXTURE_2D);
-
-  glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
 }
 
 void ScenePainter::rail(const View& view) {

@@ -6,20 +6,8 @@
 // Positions are sent to GL relative to the camera's x (a floating origin),
 // so a cart 1 km down the rail is drawn with full float precision.
 //
-// Ground motion: the ground carries a 1 m tile pattern and 5 m bands that
-// pass under a following camera. When the camera moves more than a pattern
-// period during one exposure (the paper's cart reaches ~150 m/s), a still
-// frame of the pattern would alias (it can even seem to move backwards), so
-// each pattern fades by its exposure blur, as a box filter over the
-// exposure would: contrast * clamp(1 - blur / period, 0, 1).
-//
-// The ground is one pass with one texture (on llvmpipe every pass over half
-// the frame, and every texture sampled there, costs ~1 ms at 640x480): the
-// texture environment mixes the tile texture with its mean colour by the
-// tile blur and darkens the dark bands, drawn as strips with their own
-// constants. That equals the former three passes (texture, mean colour
-// blended over it, black bands blended over that), fog included, since
-// the fog is linear in the colour.
+// The sky and the ground are not drawn here: Backdrop (backdrop.h) computes
+// them on the CPU and the renderer copies them under the scene.
 
 #include "cartpole/render/camera.h"
 #include <vector>
@@ -50,11 +38,11 @@ struct Appearance {
 class ScenePainter {
  public:
   ScenePainter(const SceneGeometry& geometry, const ShapeLibrary& shapes);
-  ~ScenePainter();
   ScenePainter(const ScenePainter&) = delete;
   ScenePainter& operator=(const ScenePainter&) = delete;
 
-  // Sky, projection, lights, ground and rail. Call first for each viewport.
+  // Projection, lights, fog and the rail. Call first for each viewport, on
+  // top of the viewport's Backdrop.
   void begin(const View& view);
   // The cart at pose.x with its pole at pose.theta, of length pole_length [m].
   void cart_pole(const View& view, const RunPose& pose, double pole_length,
@@ -63,14 +51,11 @@ class ScenePainter {
   void reference_pole(const View& view, double x, double theta_ref, double pole_length);
   // Boxes around every geometric edge drawn since begin() (x relative to the
   // camera) [m]: the rail with its ticks, each post with its foot, and each
-  // cart-pole or pole. Outside them are only the sky, the
-  // ground (its tiles come from a mipmapped texture) and the ground's band
-  // boundaries, a 7% shade step: multisampling changes nothing else.
+  // cart-pole or pole. Outside them is only the Backdrop, which
+  // multisampling does not change.
   [[nodiscard]] const std::vector<Box3>& edge_boxes() const { return edge_boxes_; }
 
  private:
-  void sky();
-  void ground(const View& view);
   void rail(const View& view);
   void cart(double x_rel, double x_world, bool ghost);
   void pole(double x_rel, double theta, double pole_length);
@@ -84,8 +69,6 @@ class ScenePainter {
   SceneGeometry g_;
   const ShapeLibrary& shapes_;
   std::vector<Box3> edge_boxes_;
-  unsigned ground_texture_ = 0;
-  float ground_mean_[3] = {0.0F, 0.0F, 0.0F};  // average colour of the ground texture
   double blur_ = 0.0;  // distance the current cart rolls during one exposure [m]
 };
 

@@ -35,6 +35,15 @@ class OffscreenTarget {
   // Resolves `rect` of the multisampled FBO into the same pixels of the
   // picture (samples() > 0; one blit, which the scissor test clips).
   void resolve(const PixelRect& rect);
+  // Copies a whole-target RGBA8 image (rows bottom-up, tightly packed) into
+  // the picture's colour: an upload to the backdrop texture and a blit,
+  // both plain copies on llvmpipe (~0.1 ms for 1280x720; a textured quad
+  // over the frame costs ~5 ns a pixel).
+  void copy_backdrop(const unsigned char* rgba);
+  // Draws `rect` of the last backdrop into the bound framebuffer, texel for
+  // pixel (a quad; a blit into a multisampled FBO costs ~11 ns a pixel).
+  // Leaves depth test, lighting, fog and blending off.
+  void draw_backdrop(const PixelRect& rect);
   // Reads the picture: glReadPixels hands out GL's bottom row first, so the
   // rows are reversed in place after it.
   void read_rgb(Image& out);
@@ -47,6 +56,8 @@ class OffscreenTarget {
   unsigned picture_fbo_ = 0;
   unsigned multisampled_fbo_ = 0;          // 0 when samples_ == 0
   unsigned renderbuffers_[4] = {0, 0, 0, 0};  // picture colour, depth; multisampled colour, depth
+  unsigned backdrop_texture_ = 0;
+  unsigned backdrop_fbo_ = 0;
 };
 
 }  // namespace cartpole

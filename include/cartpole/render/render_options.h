@@ -49,11 +49,12 @@ inline constexpr int kMaxImageSide = 8192;
 // Most frames one render may produce (guards against a tiny --speed).
 inline constexpr double kMaxFrames = 1.0e6;
 
-// Memory budget of one frame's buffers: width x height x (11 + 8 x msaa)
+// Memory budget of one frame's buffers: width x height x (19 + 8 x msaa)
 // bytes (RGBA colour and depth, multisample colour and depth, the RGB
-// image) at most 1 GiB; the PNG queue adds at most two RGB frames per
-// encoder thread. E.g. 4096x4096 with 4x MSAA (688 MiB) is allowed,
-// 8192x8192 with 4x MSAA (2752 MiB) is not.
+// image, the backdrop's RGBA image and texture) at most 1 GiB; the PNG
+// queue adds at most two RGB frames per encoder thread. E.g. 4096x4096
+// with 4x MSAA (816 MiB) is allowed, 8192x8192 with 4x MSAA (3264 MiB) is
+// not.
 inline constexpr std::size_t kFrameMemoryBudget = std::size_t{1} << 30;
 [[nodiscard]] double frame_buffer_bytes(const RenderOptions& options);
 

@@ -1,0 +1,235 @@
+#include "backdrop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "palette.h"
+
+namespace cartpole {
+
+namespace {
+
+constexpr int kGroundTexels = 512;   // pattern side; one pattern = one tile
+constexpr double kGroundTile = 1.0;  // tile period [m]
+constexpr double kGroundBand = 5.0;  // band width [m]; bands alternate, period 10 m
+constexpr float kBandAlpha = 0.07F;  // darkening of the dark bands, before blur
+
+// A square RGB8 image, rows along v.
+struct Level {
+  int size = 0;
+  std::vector<std::uint8_t> rgb;
+};
+
+// Tile pattern: light base, thin lines every 1/4 tile, a darker tile edge.
+Level ground_pattern() {
+  Level level{kGroundTexels, std::vector<std::uint8_t>(kGroundTexels * kGroundTexels * 3)};
+  const auto line_distance = [](int i, int period) {
+    const int r = i % period;
+    return std::min(r, period - r);
+  };
+  for (int v = 0; v < kGroundTexels; ++v) {
+    for (int u = 0; u < kGroundTexels; ++u) {
+      Rgb c = palette::kGround;
+      if (line_distance(u, kGroundTexels / 4) < 2 || line_distance(v, kGroundTexels / 4) < 2) {
+        c = palette::kGroundMinor;
+      }
+      if (line_distance(u, kGroundTexels) < 4 || line_distance(v, kGroundTexels) < 4) {
+        c = palette::kGroundMajor;
+      }
+      std::uint8_t* p = &level.rgb[(static_cast<std::size_t>(v) * kGroundTexels + u) * 3];
+      const float rgb[3] = {c.r, c.g, c.b};
+      for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(rgb[k] * 255.0F));
+    }
+  }
+  return level;
+}
+
+// The mip chain down to 1x1, each texel the rounded mean of its 2x2 parents.
+std::vector<Level> mip_chain(Level base) {
+  std::vector<Level> levels{std::move(base)};
+  while (levels.back().size > 1) {
+    const Level& up = levels.back();
+    const int n = up.size / 2;
+    Level down{n, std::vector<std::uint8_t>(static_cast<std::size_t>(n) * n * 3)};
+    const auto at = [&](int u, int v, int k) {
+      return static_cast<int>(up.rgb[(static_cast<std::size_t>(v) * up.size + u) * 3 + k]);
+    };
+    for (int v = 0; v < n; ++v) {
+      for (int u = 0; u < n; ++u) {
+        for (int k = 0; k < 3; ++k) {
+          const int sum = at(2 * u, 2 * v, k) + at(2 * u + 1, 2 * v, k) + at(2 * u, 2 * v + 1, k) +
+                          at(2 * u + 1, 2 * v + 1, k);
+          down.rgb[(static_cast<std::size_t>(v) * n + u) * 3 + k] = static_cast<std::uint8_t>((sum + 2) / 4);
+        }
+      }
+    }
+    levels.push_back(std::move(down));
+  }
+  return levels;
+}
+
+// GL's bilinear sample of a level at (u, v) in tiles, repeating; rgb 0..255.
+void bilinear(const Level& level, double u, double v, double out[3]) {
+  const int n = level.size;
+  const double uu = u * n - 0.5, vv = v * n - 0.5;
+  const double fu = std::floor(uu), fv = std::floor(vv);
+  const double a = uu - fu, b = vv - fv;
+  const auto wrap = [n](double i) { return static_cast<int>(((static_cast<long long>(i) % n) + n) % n); };
+  const int u0 = wrap(fu), u1 = (u0 + 1) % n, v0 = wrap(fv), v1 = (v0 + 1) % n;
+  const auto texel = [&](int u_i, int v_i, int k) {
+    return static_cast<double>(level.rgb[(static_cast<std::size_t>(v_i) * n + u_i) * 3 + k]);
+  };
+  for (int k = 0; k < 3; ++k) {
+    const double bottom = (1.0 - a) * texel(u0, v0, k) + a * texel(u1, v0, k);
+    const double top = (1.0 - a) * texel(u0, v1, k) + a * texel(u1, v1, k);
+    out[k] = (1.0 - b) * bottom + b * top;
+  }
+}
+
+// Opacity of a pattern of `period` [m] blurred over `blur` [m].
+double pattern_contrast(double blur, double period) {
+  return std::clamp(1.0 - blur / period, 0.0, 1.0);
+}
+
+std::uint8_t to_unorm8(double value) {
+  return static_cast<std::uint8_t>(std::clamp(value + 0.5, 0.0, 255.0));
+}
+
+}  // namespace
+
+Backdrop::Backdrop(const SceneGeometry& geometry, const CameraFraming& framing, int width,
+                   int height, int y_origin)
+    : width_(width), height_(height), rows_(static_cast<std::size_t>(height)),
+      sky_(static_cast<std::size_t>(height) * 3) {
+  const std::vector<Level> levels = mip_chain(ground_pattern());
+  double sum[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < levels[0].rgb.size(); ++i) sum[i % 3] += levels[0].rgb[i];
+  for (int k = 0; k < 3; ++k) {
+    mean_[k] = static_cast<float>(sum[k] / (255.0 * kGroundTexels * kGroundTexels));
+  }
+
+  const double tan_half = std::tan(0.5 * framing.fov_y);
+  const double aspect = static_cast<double>(width) / height;
+  const double camera_z = geometry.pole_plane_z + framing.distance;
+  const double fog_start = framing.distance + kFogStart;
+  const double fog_end = framing.distance + kFogEnd;
+  const auto ndc_y = [height](int row) { return (2.0 * (row + 0.5)) / height - 1.0; };
+  const auto dist_of = [&](int row) { return framing.eye_height / (-ndc_y(row) * tan_half); };
+
+  for (int r = 0; r < height; ++r) {
+    // Sky above mid-height (an ortho quad from 0.5 to 1 of the viewport),
+    // the horizon colour below it.
+    const double y01 = (r + 0.5) / height;
+    const double s = y01 > 0.5 ? (y01 - 0.5) / 0.5 : 0.0;
+    const Rgb& h = palette::kHorizon;
+    const Rgb& t = palette::kSkyTop;
+    sky_[3 * r + 0] = static_cast<float>(255.0 * (h.r + s * (t.r - h.r)));
+    sky_[3 * r + 1] = static_cast<float>(255.0 * (h.g + s * (t.g - h.g)));
+    sky_[3 * r + 2] = static_cast<float>(255.0 * (h.b + s * (t.b - h.b)));
+    if (ndc_y(r) >= 0.0) continue;
+
+    GroundRow& row = rows_[r];
+    row.dist = dist_of(r);
+    row.fog = static_cast<float>(std::clamp((fog_end - row.dist) / (fog_end - fog_start), 0.0, 1.0));
+    if (row.fog <= 0.0F) continue;  // all horizon colour
+    row.x_per_ndc = tan_half * aspect * row.dist;
+
+    // Level of detail over this row's 2x2 quad (framebuffer rows 2k, 2k + 1).
+    const int quad_first = ((y_origin + r) & ~1) - y_origin;
+    const double dv_dy = std::fabs(dist_of(quad_first) - dist_of(quad_first + 1)) / kGroundTile;
+    const double du_dx = 2.0 * row.x_per_ndc / width / kGroundTile;
+    const double rho = std::max(dv_dy, du_dx) * kGroundTexels;
+    const double lod = std::log2(rho);
+    const int last = static_cast<int>(levels.size()) - 1;
+    int level = 0;
+    double mix = 0.0;
+    if (lod > 0.0) {
+      level = std::min(static_cast<int>(std::floor(lod)), last);
+      mix = level < last ? lod - level : 0.0;
+    }
+    // Both levels' bilinear samples are linear in u between the half-texels
+    // of the finer one: sampling there and interpolating is exact.
+    const double v = (camera_z - row.dist) / kGroundTile;
+    row.samples = std::max(2, 2 * levels[level].size);
+    row.offset = profiles_.size();
+    profiles_.resize(profiles_.size() + static_cast<std::size_t>(row.samples) * 3);
+    for (int m = 0; m < row.samples; ++m) {
+      const double u = static_cast<double>(m) / row.samples;
+      double fine[3], coarse[3] = {0.0, 0.0, 0.0};
+      bilinear(levels[level], u, v, fine);
+      if (mix > 0.0) bilinear(levels[level + 1], u, v, coarse);
+      for (int k = 0; k < 3; ++k) {
+        profiles_[row.offset + 3 * m + k] = static_cast<float>((1.0 - mix) * fine[k] + mix * coarse[k]);
+      }
+    }
+  }
+}
+
+void Backdrop::paint(double camera_x, double ground_blur, std::uint8_t* rgba,
+                     std::size_t row_stride) const {
+  // u = world x / tile, reduced by an integer to keep precision.
+  const double s_offset = camera_x / kGroundTile - std::floor(camera_x / kGroundTile);
+  const double w = pattern_contrast(ground_blur, kGroundTile);
+  const double band_alpha = kBandAlpha * pattern_contrast(ground_blur, 2.0 * kGroundBand);
+  const double horizon[3] = {255.0 * palette::kHorizon.r, 255.0 * palette::kHorizon.g,
+                             255.0 * palette::kHorizon.b};
+  const double ndc_step = 2.0 / width_;
+
+  for (int r = 0; r < height_; ++r) {
+    std::uint8_t* out = rgba + static_cast<std::size_t>(r) * row_stride;
+    const GroundRow& row = rows_[r];
+    if (row.samples == 0) {
+      const float* c = &sky_[3 * static_cast<std::size_t>(r)];
+      const std::uint8_t px[4] = {to_unorm8(c[0]), to_unorm8(c[1]), to_unorm8(c[2]), 255};
+      for (int i = 0; i < width_; ++i) std::copy(px, px + 4, out + 4 * i);
+      continue;
+    }
+    // out = scale[dark] * texel + offset[dark], per channel: the fog, the
+    // band's shade and the blur folded into one multiply-add.
+    float scale[2], offset[2][3];
+    for (const int dark : {0, 1}) {
+      const double shade = dark == 1 ? 1.0 - band_alpha : 1.0;
+      scale[dark] = static_cast<float>(row.fog * shade * w);
+      for (int k = 0; k < 3; ++k) {
+        offset[dark][k] = static_cast<float>(row.fog * shade * (1.0 - w) * 255.0 * mean_[k] +
+                                             (1.0 - row.fog) * horizon[k] + 0.5);
+      }
+    }
+    // Walk the row: m, the position in the profile [samples], and b, the
+    // position in bands, both advance by a constant step per pixel.
+    const float* profile = &profiles_[row.offset];
+    const double samples = row.samples;
+    const double x0 = (0.5 * ndc_step - 1.0) * row.x_per_ndc;  // centre of pixel 0, camera-relative [m]
+    const double dx = ndc_step * row.x_per_ndc;
+    const double u0 = x0 / kGroundTile + s_offset;
+    double m = (u0 - std::floor(u0)) * samples;
+    const double m_step = dx / kGroundTile * samples;
+    const double b0 = (camera_x + x0) / kGroundBand;
+    auto band = static_cast<long long>(std::floor(b0));
+    double b = b0 - static_cast<double>(band);
+    const double b_step = dx / kGroundBand;
+    for (int i = 0; i < width_; ++i) {
+      const int k0 = std::min(static_cast<int>(m), row.samples - 1);
+      const auto t = static_cast<float>(m - k0);
+      const int k1 = k0 + 1 == row.samples ? 0 : k0 + 1;
+      const int dark = (band & 1) == 0 ? 1 : 0;  // even bands are dark
+      const float* p0 = profile + 3 * k0;
+      const float* p1 = profile + 3 * k1;
+      for (int k = 0; k < 3; ++k) {
+        const float texel = p0[k] + t * (p1[k] - p0[k]);
+        out[4 * i + k] = static_cast<std::uint8_t>(scale[dark] * texel + offset[dark][k]);
+      }
+      out[4 * i + 3] = 255;
+      m += m_step;
+      while (m >= samples) m -= samples;
+      b += b_step;
+      while (b >= 1.0) {
+        b -= 1.0;
+        ++band;
+      }
+    }
+  }
+}
+
+}  // namespace cartpole
