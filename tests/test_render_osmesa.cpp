@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -14,7 +17,9 @@
 #include "cartpole/render/image.h"
 #include "cartpole/render/offscreen_target.h"
 #include "cartpole/render/osmesa_context.h"
+#include "cartpole/render/renderer.h"
 #include "cartpole/render/subprocess.h"
+#include "test_render_support.h"
 
 namespace cartpole {
 namespace {
@@ -152,6 +157,27 @@ TEST(OsmesaTraps, LibGlLinkedFirstIsCaughtAtContextCreation) {
   EXPECT_NE(r.out.find("raw: GL_RENDERER is null"), std::string::npos);
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("link it with -lOSMesa"), std::string::npos) << r.out;
+}
+
+
+// renderer_loader.cpp sets LP_NUM_THREADS=0 unless the user chose a value:
+// a frame is then rasterized on the rendering thread, and llvmpipe starts
+// no threads of its own (their names are "llvmpipe-N").
+TEST(RendererModule, LlvmpipeRasterizesOnTheRenderingThread) {
+  if (std::getenv("LP_NUM_THREADS") != nullptr) GTEST_SKIP() << "LP_NUM_THREADS is set by the user";
+  const auto renderer = make_osmesa_renderer(test::one_run_setup(64, 48, 0.5));
+  test::StateSpec state;
+  renderer->render(FrameState{0.0, 0.0, {test::pose_of(state)}});
+  ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");
+  int llvmpipe_threads = 0;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream comm(task.path() / "comm");
+    std::string name;
+    std::getline(comm, name);
+    if (name.rfind("llvmpipe", 0) == 0) ++llvmpipe_threads;
+  }
+  EXPECT_EQ(llvmpipe_threads, 0);
 }
 
 }  // namespace

@@ -2,7 +2,17 @@
 // it for a renderer. The module's path is fixed at build time
 // (CARTPOLE_GL_MODULE, the build tree); CARTPOLE_GL_MODULE in the
 // environment overrides it, e.g. for a relocated build.
+//
+// Before it loads the module it sets LP_NUM_THREADS=0, unless the user set
+// it: llvmpipe then rasterizes on the thread that renders instead of on
+// threads of its own. Every frame goes to an encoder that runs beside it
+// (ffmpeg, the PNG workers), and each compare video has its own renderer,
+// so the cores are busy anyway: on 2 cores llvmpipe's threads cost ~25%
+// more CPU a frame than they save (bench_render, README Performance). The
+// variable is read when llvmpipe starts, i.e. at the first context.
 #include <dlfcn.h>
+
+#include <cstdlib>
 
 #include <mutex>
 #include <stdexcept>
@@ -23,6 +33,9 @@ MakeRenderer load_module() {
   static MakeRenderer make = nullptr;
   static std::string error;
   std::call_once(once, [] {
+    // Inside call_once: the only thread here; the others that want a
+    // renderer wait for it.
+    ::setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     void* module = open_module("CARTPOLE_GL_MODULE", CARTPOLE_GL_MODULE, "renderer", error);
     if (module == nullptr) return;
     make = reinterpret_cast<MakeRenderer>(::dlsym(module, "cartpole_gl_make_renderer"));
