@@ -113,7 +113,11 @@ void OffscreenTarget::draw_backdrop(const PixelRect& rect) {
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glViewport(0, 0, width_, height_);
-  glDisable(GL_DEPTH_TEST);
+  // The quad lies on the far plane and always passes: it resets the depth
+  // as a clear would (the stencil is unused).
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glDepthMask(GL_TRUE);
   glDisable(GL_LIGHTING);
   glDisable(GL_FOG);
   glDisable(GL_BLEND);
@@ -125,14 +129,16 @@ void OffscreenTarget::draw_backdrop(const PixelRect& rect) {
   const auto w = static_cast<GLfloat>(width_), h = static_cast<GLfloat>(height_);
   glBegin(GL_QUADS);
   glTexCoord2f(x0 / w, y0 / h);
-  glVertex2f(x0, y0);
+  glVertex3f(x0, y0, -1.0F);  // eye z -1: window depth 1, the far plane
   glTexCoord2f(x1 / w, y0 / h);
-  glVertex2f(x1, y0);
+  glVertex3f(x1, y0, -1.0F);
   glTexCoord2f(x1 / w, y1 / h);
-  glVertex2f(x1, y1);
+  glVertex3f(x1, y1, -1.0F);
   glTexCoord2f(x0 / w, y1 / h);
-  glVertex2f(x0, y1);
+  glVertex3f(x0, y1, -1.0F);
   glEnd();
+  glDepthFunc(GL_LESS);
+  glDisable(GL_DEPTH_TEST);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glBindTexture(GL_TEXTURE_2D, 0);
   glDisable(GL_TEXTURE_2D);

@@ -6,17 +6,21 @@
 //      cart-pole, translucent ghosts (other runs, the reference pole),
 //      noting the pixel rectangles that hold geometric edges (the rail, each
 //      post, each cart-pole: ScenePainter::edge_boxes projected);
-//   3. with MSAA, each of those rectangles again, multisampled over the same
-//      backdrop, resolved over the same pixels of the picture;
+//   3. with MSAA, those rectangles again, multisampled: the backdrop under
+//      each (which also resets its depth), the scene once, scissored to
+//      their bounding box, then each rectangle resolved over the same
+//      pixels of the picture (the rest of the box is never resolved);
 //   4. the 2-D overlay on the picture (it antialiases its own edges);
 // then the picture is read back. Inside the rectangles the frame is the
 // full-frame multisampled one; outside them multisampling changes nothing
 // (tests/test_render_edges.cpp). Over the whole frame it cost about half of
 // a 720p frame's CPU time on llvmpipe (clearing, writing and resolving 4
-// samples per pixel); the rectangles are ~14% of a paper video frame
-// (README, Performance). Each rectangle is resolved before the next is
-// drawn: drawing all, then resolving all, leaves seams on Mesa 22.3
-// (tests/test_render_edges.cpp).
+// samples per pixel); the rectangles are ~12% of a paper video frame
+// (README, Performance). The scene was once drawn again for each
+// rectangle and resolved before the next was drawn (drawing each, then
+// resolving all, left seams on Mesa 22.3); drawn once over all of them it
+// shows none (RenderedFrames in tests/test_render_edges.cpp) and costs
+// 0.5 ms less a 720p frame.
 
 #include <algorithm>
 #include <array>
@@ -114,7 +118,7 @@ class OsmesaRenderer final : public Renderer {
     context_.make_current();
     const bool overlay_all = overlay_all_;
     target_.bind();
-    clear_depth(nullptr);
+    clear_depth();
     const std::size_t row_stride = static_cast<std::size_t>(setup_.width) * 4;
     for (std::size_t i = 0; i < viewports_.size(); ++i) {
       const Viewport& vp = viewports_[i];
@@ -131,13 +135,16 @@ class OsmesaRenderer final : public Renderer {
     if (target_.samples() > 0) {
       target_.bind_multisampled();
       for (std::size_t i = 0; i < viewports_.size(); ++i) {
-        for (const PixelRect& rect : merge_rects(edge_rects_[i])) {
-          clear_depth(&rect);
+        const std::vector<PixelRect> rects = merge_rects(edge_rects_[i]);
+        if (rects.empty()) continue;
+        PixelRect all = rects.front();
+        for (const PixelRect& rect : rects) {
           target_.draw_backdrop(rect);
-          draw_scene(viewports_[i], rect, frame, i, overlay_all, nullptr);
-          target_.resolve(rect);
-          target_.bind_multisampled();
+          all = bounding(all, rect);
         }
+        draw_scene(viewports_[i], all, frame, i, overlay_all, nullptr);
+        for (const PixelRect& rect : rects) target_.resolve(rect);
+        target_.bind_multisampled();
       }
       target_.bind();
     }
@@ -160,17 +167,11 @@ class OsmesaRenderer final : public Renderer {
     return static_cast<unsigned char>(std::lround(std::clamp(value, 0.0F, 1.0F) * 255.0F));
   }
 
-  // Clears depth and stencil of the bound framebuffer, within `rect` if
-  // given (the colour comes from the backdrop).
-  static void clear_depth(const PixelRect* rect) {
-    if (rect != nullptr) {
-      glScissor(rect->x, rect->y, rect->width, rect->height);
-      glEnable(GL_SCISSOR_TEST);
-    } else {
-      glDisable(GL_SCISSOR_TEST);
-    }
-    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  // Clears depth and stencil of the picture (the colour comes from the
+  // backdrop; a multisampled rectangle's depth is reset by its backdrop quad).
+  static void clear_depth() {
     glDisable(GL_SCISSOR_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   }
 
   View view_of(const Viewport& vp, const RunPose& pose, const FrameState& frame) const {

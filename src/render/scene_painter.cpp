@@ -135,11 +135,13 @@ void ScenePainter::rail(const View& view) {
     glDepthMask(GL_FALSE);
   }
   colour(palette::kPost, blurred ? post_alpha : 1.0F);
-  const double first = std::floor((view.camera_x - half_view - 40.0) / g_.post_spacing);
-  const double last = std::ceil((view.camera_x + half_view + 40.0) / g_.post_spacing);
-  const double drawn_width = blurred ? smear : post_width;
   constexpr double kPostZ = -0.02;      // z of the posts' and feet's centres [m]
   constexpr double kFootDepth = 0.16;   // the foot plate's side along z [m]
+  // Only the posts that can reach into the view (half_view has 1 m to spare).
+  const double drawn_width = blurred ? smear : post_width;
+  const double reach = half_view + 0.5 * std::max(drawn_width, kFootDepth + view.ground_blur);
+  const double first = std::floor((view.camera_x - reach) / g_.post_spacing);
+  const double last = std::ceil((view.camera_x + reach) / g_.post_spacing);
   for (double k = first; k <= last; k += 1.0) {
     const double x = k * g_.post_spacing - view.camera_x;
     shapes_.box(x, 0.5 * post_bottom_height, kPostZ, drawn_width, post_bottom_height, post_width);

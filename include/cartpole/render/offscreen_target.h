@@ -41,8 +41,9 @@ class OffscreenTarget {
   // over the frame costs ~5 ns a pixel).
   void copy_backdrop(const unsigned char* rgba);
   // Draws `rect` of the last backdrop into the bound framebuffer, texel for
-  // pixel (a quad; a blit into a multisampled FBO costs ~11 ns a pixel).
-  // Leaves depth test, lighting, fog and blending off.
+  // pixel, and resets its depth to the far plane: a quad in place of a
+  // scissored clear and a blit (a blit into a multisampled FBO costs ~11 ns
+  // a pixel). Leaves depth test, lighting, fog and blending off.
   void draw_backdrop(const PixelRect& rect);
   // Reads the picture: glReadPixels hands out GL's bottom row first, so the
   // rows are reversed in place after it.
