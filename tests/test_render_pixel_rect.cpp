@@ -78,5 +78,41 @@ TEST(PixelRect, MergesOnlyWhereOnePassCostsNoMoreThanTwo) {
   EXPECT_EQ(chain[0], (PixelRect{0, 0, 30, 10}));
 }
 
+// A cart-pole on the full-width rail strip: the cart-pole keeps what lies
+// above and below the rail, and loses the 150 x 20 pixels both cover.
+TEST(PixelRect, DisjointCoversTheSamePixelsOnce) {
+  const std::vector<PixelRect> rail_and_cart{{0, 290, 1280, 30}, {560, 300, 150, 300}};
+  const std::vector<PixelRect> pieces = disjoint(rail_and_cart);
+  ASSERT_EQ(pieces.size(), 2U);
+  EXPECT_EQ(pieces[0], (PixelRect{0, 290, 1280, 30}));
+  EXPECT_EQ(pieces[1], (PixelRect{560, 320, 150, 280}));  // above the rail
+
+  // A rectangle inside a larger one adds nothing; one across another's
+  // corner keeps an L of two pieces; empty ones are dropped.
+  EXPECT_EQ(disjoint({{0, 0, 100, 100}, {10, 10, 20, 20}, {}}).size(), 1U);
+  const std::vector<PixelRect> corner = disjoint({{0, 0, 10, 10}, {5, 5, 10, 10}});
+  ASSERT_EQ(corner.size(), 3U);
+  EXPECT_EQ(corner[1], (PixelRect{5, 10, 10, 5}));  // above the first
+  EXPECT_EQ(corner[2], (PixelRect{10, 5, 5, 5}));   // right of it
+
+  // Every pixel of the inputs once, and no other.
+  const std::vector<PixelRect> many{{0, 0, 40, 8}, {30, 2, 6, 30}, {10, 4, 30, 4}, {38, 6, 10, 10}};
+  int covered[64][64] = {};
+  for (const PixelRect& r : disjoint(many)) {
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      for (int x = r.x; x < r.x + r.width; ++x) ++covered[y][x];
+    }
+  }
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      bool inside = false;
+      for (const PixelRect& r : many) {
+        inside = inside || (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height);
+      }
+      EXPECT_EQ(covered[y][x], inside ? 1 : 0) << "pixel " << x << ", " << y;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cartpole

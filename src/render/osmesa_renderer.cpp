@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <span>
 #include <stdexcept>
 
 #include "cartpole/render/camera.h"
@@ -130,19 +131,15 @@ class OsmesaRenderer final : public Renderer {
     target_.copy_backdrop(backdrop_rgba_.data());
     for (std::size_t i = 0; i < viewports_.size(); ++i) {
       edge_rects_[i].clear();
-      draw_scene(viewports_[i], viewports_[i], frame, i, overlay_all, &edge_rects_[i]);
+      draw_scene(viewports_[i], std::span(&viewports_[i], 1), frame, i, overlay_all, &edge_rects_[i]);
     }
     if (target_.samples() > 0) {
       target_.bind_multisampled();
       for (std::size_t i = 0; i < viewports_.size(); ++i) {
-        const std::vector<PixelRect> rects = merge_rects(edge_rects_[i]);
+        const std::vector<PixelRect> rects = disjoint(merge_rects(edge_rects_[i]));
         if (rects.empty()) continue;
-        PixelRect all = rects.front();
-        for (const PixelRect& rect : rects) {
-          target_.draw_backdrop(rect);
-          all = bounding(all, rect);
-        }
-        draw_scene(viewports_[i], all, frame, i, overlay_all, nullptr);
+        for (const PixelRect& rect : rects) target_.draw_backdrop(rect);
+        draw_scene(viewports_[i], rects, frame, i, overlay_all, nullptr);
         for (const PixelRect& rect : rects) target_.resolve(rect);
         target_.bind_multisampled();
       }
@@ -187,13 +184,16 @@ class OsmesaRenderer final : public Renderer {
   }
 
   // The 3-D scene of run `primary` (and, if `overlay_all`, every other run
-  // as a ghost) in viewport `vp`, drawn within `clip`. With `edges`, also
-  // appends the pixel rectangles that hold its geometric edges.
-  void draw_scene(const Viewport& vp, const PixelRect& clip, const FrameState& frame,
+  // as a ghost) in viewport `vp`, drawn within `clips`: the posts once in
+  // each (a fast post is a translucent smear as wide as the ground moves in
+  // an exposure: drawn 4x multisampled over the rectangles' whole bounding
+  // box it cost ~2.6 ms of a 720p compare frame), the rest once within
+  // their bounding box. With `edges`, also appends the pixel rectangles
+  // that hold its geometric edges.
+  void draw_scene(const Viewport& vp, std::span<const PixelRect> clips, const FrameState& frame,
                   std::size_t primary, bool overlay_all, std::vector<PixelRect>* edges) {
     // No depth clear here: the caller cleared, and tiles do not overlap.
     glViewport(vp.x, vp.y, vp.width, vp.height);
-    glScissor(clip.x, clip.y, clip.width, clip.height);
     glEnable(GL_SCISSOR_TEST);
 
     const RunPose& pose = frame.poses[primary];
@@ -204,6 +204,14 @@ class OsmesaRenderer final : public Renderer {
       glGetDoublev(GL_PROJECTION_MATRIX, projection.data());
       glGetDoublev(GL_MODELVIEW_MATRIX, modelview.data());
     }
+    PixelRect all = clips.front();
+    for (const PixelRect& clip : clips) {
+      glScissor(clip.x, clip.y, clip.width, clip.height);
+      scene_.posts(view);
+      all = bounding(all, clip);
+    }
+    glScissor(all.x, all.y, all.width, all.height);
+    scene_.rail(view);
     scene_.cart_pole(view, pose, setup_.runs[primary].pole_length, Appearance{});
     if (overlay_all) {
       for (std::size_t i = 0; i < frame.poses.size(); ++i) {

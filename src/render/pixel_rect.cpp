@@ -100,4 +100,43 @@ std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects) {
   return rects;
 }
 
+namespace {
+
+// Appends to `out` the parts of `r` outside `cut`.
+void subtract(const PixelRect& r, const PixelRect& cut, std::vector<PixelRect>& out) {
+  const PixelRect common = intersection(r, cut);
+  if (common.empty()) {
+    out.push_back(r);
+    return;
+  }
+  const int r_top = r.y + r.height, c_top = common.y + common.height;
+  const PixelRect pieces[4] = {
+      {r.x, r.y, r.width, common.y - r.y},                                   // below
+      {r.x, c_top, r.width, r_top - c_top},                                  // above
+      {r.x, common.y, common.x - r.x, common.height},                        // left
+      {common.x + common.width, common.y, r.x + r.width - common.x - common.width, common.height},  // right
+  };
+  for (const PixelRect& piece : pieces) {
+    if (!piece.empty()) out.push_back(piece);
+  }
+}
+
+}  // namespace
+
+std::vector<PixelRect> disjoint(const std::vector<PixelRect>& rects) {
+  std::vector<PixelRect> out;
+  std::vector<PixelRect> pieces, next;
+  for (const PixelRect& r : rects) {
+    if (r.empty()) continue;
+    pieces.assign(1, r);
+    for (const PixelRect& earlier : out) {
+      next.clear();
+      for (const PixelRect& piece : pieces) subtract(piece, earlier, next);
+      pieces.swap(next);
+    }
+    out.insert(out.end(), pieces.begin(), pieces.end());
+  }
+  return out;
+}
+
 }  // namespace cartpole

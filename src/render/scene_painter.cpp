@@ -29,6 +29,11 @@ float pattern_contrast(double blur, double period) {
 
 }  // namespace
 
+// Half the width the camera sees at the posts' depth, with 1 m to spare [m].
+double ScenePainter::view_half_width(const View& view) const {
+  return view.framing.half_height * view.aspect * (1.0 + g_.pole_plane_z / view.framing.distance) + 1.0;
+}
+
 ScenePainter::ScenePainter(const SceneGeometry& geometry, const ShapeLibrary& shapes)
     : g_(geometry), shapes_(shapes) {}
 
@@ -80,8 +85,6 @@ void ScenePainter::begin(const View& view) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-
-  rail(view);
 }
 
 // The body and trim, the wheels on the rail (with hubs and spokes in front)
@@ -109,18 +112,9 @@ Box3 ScenePainter::pole_box(double x_rel, double theta, double pole_length) cons
           {std::max(x_rel, tip_x) + m, std::max(g_.pivot_height, tip_y) + m, g_.pole_plane_z + m}};
 }
 
-void ScenePainter::rail(const View& view) {
+void ScenePainter::posts(const View& view) {
   glEnable(GL_LIGHTING);
-  const double half_view = view.framing.half_height * view.aspect *
-                           (1.0 + g_.pole_plane_z / view.framing.distance) + 1.0;
-  const double rail_y = g_.rail_top - 0.5 * g_.rail_thickness;
-  colour(palette::kRail);
-  shapes_.box(0.0, rail_y, 0.0, 2.0 * kGroundExtent, g_.rail_thickness, g_.rail_depth);
-  // The rail with the ticks on its front face.
-  edge_boxes_.push_back({{-kGroundExtent, g_.rail_top - g_.rail_thickness - kBoxMargin,
-                          -0.5 * g_.rail_depth - kBoxMargin},
-                         {kGroundExtent, g_.rail_top + kBoxMargin, 0.5 * g_.rail_depth + 0.003 + kBoxMargin}});
-
+  const double half_view = view_half_width(view);
   // Supports every post_spacing metres, with a foot plate. A post of width
   // w that moves `blur` during the exposure is, box-filtered, a smear of
   // width w + blur at opacity w / (w + blur).
@@ -163,8 +157,20 @@ void ScenePainter::rail(const View& view) {
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
+}
+
+void ScenePainter::rail(const View& view) {
+  glEnable(GL_LIGHTING);
+  const double rail_y = g_.rail_top - 0.5 * g_.rail_thickness;
+  colour(palette::kRail);
+  shapes_.box(0.0, rail_y, 0.0, 2.0 * kGroundExtent, g_.rail_thickness, g_.rail_depth);
+  // The rail with the ticks on its front face.
+  edge_boxes_.push_back({{-kGroundExtent, g_.rail_top - g_.rail_thickness - kBoxMargin,
+                          -0.5 * g_.rail_depth - kBoxMargin},
+                         {kGroundExtent, g_.rail_top + kBoxMargin, 0.5 * g_.rail_depth + 0.003 + kBoxMargin}});
 
   // Tick marks on the rail's front face: the finest motion cue, faded by blur.
+  const double half_view = view_half_width(view);
   const float tick_alpha = pattern_contrast(view.ground_blur, kRailTickSpacing);
   if (tick_alpha > 0.0F) {
     glEnable(GL_BLEND);

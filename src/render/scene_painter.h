@@ -41,9 +41,14 @@ class ScenePainter {
   ScenePainter(const ScenePainter&) = delete;
   ScenePainter& operator=(const ScenePainter&) = delete;
 
-  // Projection, lights, fog and the rail. Call first for each viewport, on
-  // top of the viewport's Backdrop.
+  // Projection, lights and fog. Call first for each viewport, on top of the
+  // viewport's Backdrop; then posts() and rail() before the cart-poles.
   void begin(const View& view);
+  // The rail's supports every post_spacing metres, with their foot plates;
+  // smeared by the ground's blur (translucent, wide) when it is fast.
+  void posts(const View& view);
+  // The rail, with tick marks on its front face.
+  void rail(const View& view);
   // The cart at pose.x with its pole at pose.theta, of length pole_length [m].
   void cart_pole(const View& view, const RunPose& pose, double pole_length,
                  const Appearance& appearance);
@@ -56,7 +61,7 @@ class ScenePainter {
   [[nodiscard]] const std::vector<Box3>& edge_boxes() const { return edge_boxes_; }
 
  private:
-  void rail(const View& view);
+  [[nodiscard]] double view_half_width(const View& view) const;
   void cart(double x_rel, double x_world, bool ghost);
   void pole(double x_rel, double theta, double pole_length);
   void pivot(double x_rel);

@@ -6,7 +6,7 @@
 // shade once per pixel either way. The renderer therefore draws a frame
 // single-sampled and redraws, multisampled, only the rectangles that hold
 // edges (the rail, each post, each cart-pole), projected from boxes in the
-// scene.
+// scene, merged where that pays and then made disjoint.
 
 #include <array>
 #include <vector>
@@ -48,8 +48,14 @@ struct Box3 {
 // Replaces two rectangles by their bounding rectangle wherever that has no
 // more pixels than the two together (one pass then costs no more than two
 // did), until no pair qualifies; empty ones are dropped. Rectangles left
-// overlapping (a cart-pole on the full-width rail) are drawn twice there,
-// with the same result.
+// overlapping (a cart-pole on the full-width rail) stay so: disjoint()
+// splits them.
 [[nodiscard]] std::vector<PixelRect> merge_rects(std::vector<PixelRect> rects);
+
+// The same pixels as `rects`, in rectangles that do not overlap: each one
+// in turn loses what the earlier ones cover (up to four pieces: above,
+// below, left and right of each). A translucent primitive drawn once per
+// rectangle is then blended once per pixel.
+[[nodiscard]] std::vector<PixelRect> disjoint(const std::vector<PixelRect>& rects);
 
 }  // namespace cartpole
