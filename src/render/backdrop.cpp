@@ -92,6 +92,9 @@ double pattern_contrast(double blur, double period) {
   return std::clamp(1.0 - blur / period, 0.0, 1.0);
 }
 
+// A non-negative value in 32.32 fixed point.
+std::uint64_t to_fixed(double value) { return static_cast<std::uint64_t>(std::llround(value * 0x1p32)); }
+
 std::uint8_t to_unorm8(double value) {
   return static_cast<std::uint8_t>(std::clamp(value + 0.5, 0.0, 255.0));
 }
@@ -196,24 +199,27 @@ void Backdrop::paint(double camera_x, double ground_blur, std::uint8_t* rgba,
                                              (1.0 - row.fog) * horizon[k] + 0.5);
       }
     }
-    // Walk the row: m, the position in the profile [samples], and b, the
-    // position in bands, both advance by a constant step per pixel.
+    // Walk the row in 32.32 fixed point: m, the position in the profile
+    // [samples], and b, the position in bands, both advance by a constant
+    // step per pixel. samples is a power of two, so the integer part of m
+    // wraps with a mask, and the parity of b's is the band's.
     const float* profile = &profiles_[row.offset];
-    const double samples = row.samples;
+    const auto mask = static_cast<std::uint64_t>(row.samples - 1);
     const double x0 = (0.5 * ndc_step - 1.0) * row.x_per_ndc;  // centre of pixel 0, camera-relative [m]
     const double dx = ndc_step * row.x_per_ndc;
     const double u0 = x0 / kGroundTile + s_offset;
-    double m = (u0 - std::floor(u0)) * samples;
-    const double m_step = dx / kGroundTile * samples;
+    std::uint64_t m = to_fixed((u0 - std::floor(u0)) * row.samples);
+    const std::uint64_t m_step = to_fixed(dx / kGroundTile * row.samples);
     const double b0 = (camera_x + x0) / kGroundBand;
-    auto band = static_cast<long long>(std::floor(b0));
-    double b = b0 - static_cast<double>(band);
-    const double b_step = dx / kGroundBand;
+    const double band0 = std::floor(b0);
+    std::uint64_t b = (static_cast<std::uint64_t>(static_cast<long long>(band0) & 1) << 32) +
+                      to_fixed(b0 - band0);
+    const std::uint64_t b_step = to_fixed(dx / kGroundBand);
     for (int i = 0; i < width_; ++i) {
-      const int k0 = std::min(static_cast<int>(m), row.samples - 1);
-      const auto t = static_cast<float>(m - k0);
-      const int k1 = k0 + 1 == row.samples ? 0 : k0 + 1;
-      const int dark = (band & 1) == 0 ? 1 : 0;  // even bands are dark
+      const auto k0 = static_cast<std::size_t>((m >> 32) & mask);
+      const auto k1 = static_cast<std::size_t>(((m >> 32) + 1) & mask);
+      const float t = static_cast<float>(static_cast<std::uint32_t>(m)) * 0x1p-32F;
+      const std::size_t dark = ((b >> 32) & 1) == 0 ? 1 : 0;  // even bands are dark
       const float* p0 = profile + 3 * k0;
       const float* p1 = profile + 3 * k1;
       for (int k = 0; k < 3; ++k) {
@@ -222,12 +228,7 @@ void Backdrop::paint(double camera_x, double ground_blur, std::uint8_t* rgba,
       }
       out[4 * i + 3] = 255;
       m += m_step;
-      while (m >= samples) m -= samples;
       b += b_step;
-      while (b >= 1.0) {
-        b -= 1.0;
-        ++band;
-      }
     }
   }
 }
