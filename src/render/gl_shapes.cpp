@@ -10,9 +10,14 @@ namespace cartpole {
 
 namespace {
 
-constexpr int kCylinderSegments = 40;
-constexpr int kSphereSlices = 32;
-constexpr int kSphereStacks = 16;
+// Tessellation: the largest round shapes are the wheels (3.5 cm, 16 px
+// across at 720p) and the pivot cap (~7 px). A polygon of n sides is at
+// most r (1 - cos(pi / n)) inside its circle: 24 sides keep a 1080p wheel
+// within 0.2 px of round, 16 slices the cap within 0.2 px. 40 and 32x16
+// cost ~10% of a 720p compare frame more and changed nothing visible.
+constexpr int kCylinderSegments = 24;
+constexpr int kSphereSlices = 16;
+constexpr int kSphereStacks = 8;
 
 // Unit cube [-0.5, 0.5]^3.
 void emit_cube() {
