@@ -106,7 +106,7 @@ void OffscreenTarget::copy_backdrop(const unsigned char* rgba) {
   bind();
 }
 
-void OffscreenTarget::draw_backdrop(const PixelRect& rect) {
+void OffscreenTarget::draw_backdrop(std::span<const PixelRect> rects) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glOrtho(0.0, width_, 0.0, height_, -1.0, 1.0);
@@ -124,18 +124,20 @@ void OffscreenTarget::draw_backdrop(const PixelRect& rect) {
   glEnable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, backdrop_texture_);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  const auto x0 = static_cast<GLfloat>(rect.x), y0 = static_cast<GLfloat>(rect.y);
-  const auto x1 = static_cast<GLfloat>(rect.x + rect.width), y1 = static_cast<GLfloat>(rect.y + rect.height);
   const auto w = static_cast<GLfloat>(width_), h = static_cast<GLfloat>(height_);
-  glBegin(GL_QUADS);
-  glTexCoord2f(x0 / w, y0 / h);
-  glVertex3f(x0, y0, -1.0F);  // eye z -1: window depth 1, the far plane
-  glTexCoord2f(x1 / w, y0 / h);
-  glVertex3f(x1, y0, -1.0F);
-  glTexCoord2f(x1 / w, y1 / h);
-  glVertex3f(x1, y1, -1.0F);
-  glTexCoord2f(x0 / w, y1 / h);
-  glVertex3f(x0, y1, -1.0F);
+  glBegin(GL_QUADS);  // one draw for all: each costs ~0.1 ms on llvmpipe
+  for (const PixelRect& rect : rects) {
+    const auto x0 = static_cast<GLfloat>(rect.x), y0 = static_cast<GLfloat>(rect.y);
+    const auto x1 = static_cast<GLfloat>(rect.x + rect.width), y1 = static_cast<GLfloat>(rect.y + rect.height);
+    glTexCoord2f(x0 / w, y0 / h);
+    glVertex3f(x0, y0, -1.0F);  // eye z -1: window depth 1, the far plane
+    glTexCoord2f(x1 / w, y0 / h);
+    glVertex3f(x1, y0, -1.0F);
+    glTexCoord2f(x1 / w, y1 / h);
+    glVertex3f(x1, y1, -1.0F);
+    glTexCoord2f(x0 / w, y1 / h);
+    glVertex3f(x0, y1, -1.0F);
+  }
   glEnd();
   glDepthFunc(GL_LESS);
   glDisable(GL_DEPTH_TEST);

@@ -136,10 +136,12 @@ class OsmesaRenderer final : public Renderer {
     if (target_.samples() > 0) {
       target_.bind_multisampled();
       for (std::size_t i = 0; i < viewports_.size(); ++i) {
-        const std::vector<PixelRect> rects = disjoint(merge_rects(edge_rects_[i]));
+        const std::vector<PixelRect> rects = merge_rects(edge_rects_[i]);
         if (rects.empty()) continue;
-        for (const PixelRect& rect : rects) target_.draw_backdrop(rect);
-        draw_scene(viewports_[i], rects, frame, i, overlay_all, nullptr);
+        target_.draw_backdrop(rects);
+        // The posts are drawn once in each of these: translucent, they must
+        // not overlap.
+        draw_scene(viewports_[i], disjoint(rects), frame, i, overlay_all, nullptr);
         for (const PixelRect& rect : rects) target_.resolve(rect);
         target_.bind_multisampled();
       }

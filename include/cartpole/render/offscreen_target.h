@@ -13,6 +13,8 @@
 // buffer silently yields black for an RGB buffer, so the picture is always
 // an FBO of ours.
 
+#include <span>
+
 #include "cartpole/render/image.h"
 #include "cartpole/render/pixel_rect.h"
 
@@ -40,11 +42,11 @@ class OffscreenTarget {
   // both plain copies on llvmpipe (~0.1 ms for 1280x720; a textured quad
   // over the frame costs ~5 ns a pixel).
   void copy_backdrop(const unsigned char* rgba);
-  // Draws `rect` of the last backdrop into the bound framebuffer, texel for
-  // pixel, and resets its depth to the far plane: a quad in place of a
-  // scissored clear and a blit (a blit into a multisampled FBO costs ~11 ns
+  // Draws `rects` of the last backdrop into the bound framebuffer, texel
+  // for pixel, and resets their depth to the far plane: quads in place of
+  // scissored clears and blits (a blit into a multisampled FBO costs ~11 ns
   // a pixel). Leaves depth test, lighting, fog and blending off.
-  void draw_backdrop(const PixelRect& rect);
+  void draw_backdrop(std::span<const PixelRect> rects);
   // Reads the picture: glReadPixels hands out GL's bottom row first, so the
   // rows are reversed in place after it.
   void read_rgb(Image& out);
