@@ -153,5 +153,26 @@ TEST(Backdrop, GroundRepeatsEveryTenMetres) {
   EXPECT_TRUE(varies);
 }
 
+// An odd height puts a row's centre exactly on the horizon (row 23 of 47):
+// the ground row under it pairs with it in a 2x2 quad, at infinite depth.
+// Its level of detail is then the coarsest, and the horizon row is the
+// horizon colour.
+TEST(Backdrop, ARowOnTheHorizonOfAnOddHeightIsTheHorizonColour) {
+  constexpr int kOddHeight = 47;
+  const Backdrop backdrop(SceneGeometry{}, framing(), kWidth, kOddHeight, 0);
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kWidth) * kOddHeight * 4);
+  backdrop.paint(0.0, 0.0, rgba.data(), kWidth * 4);
+  const Rgb& h = palette::kHorizon;
+  const std::uint8_t* on_horizon = &rgba[23 * kWidth * 4];
+  EXPECT_EQ(on_horizon[0], std::lround(255.0F * h.r));
+  EXPECT_EQ(on_horizon[1], std::lround(255.0F * h.g));
+  EXPECT_EQ(on_horizon[2], std::lround(255.0F * h.b));
+  // Row 22: 78.9 m away, fog weight 0.175: between the mean ground colour and the horizon.
+  const std::uint8_t* below = &rgba[22 * kWidth * 4];
+  const double mean_red = 255.0 * backdrop.ground_mean()[0];
+  EXPECT_GE(below[0], std::lround(mean_red) - 8);
+  EXPECT_LE(below[0], std::lround(255.0F * h.r));
+}
+
 }  // namespace
 }  // namespace cartpole

@@ -143,13 +143,17 @@ Backdrop::Backdrop(const SceneGeometry& geometry, const CameraFraming& framing, 
     const double dv_dy = std::fabs(dist_of(quad_first) - dist_of(quad_first + 1)) / kGroundTile;
     const double du_dx = 2.0 * row.x_per_ndc / width / kGroundTile;
     const double rho = std::max(dv_dy, du_dx) * kGroundTexels;
+    // rho is infinite when the quad's other row lies on the horizon (an
+    // odd height): the coarsest level, as for any lod past it.
     const double lod = std::log2(rho);
     const int last = static_cast<int>(levels.size()) - 1;
     int level = 0;
     double mix = 0.0;
-    if (lod > 0.0) {
-      level = std::min(static_cast<int>(std::floor(lod)), last);
-      mix = level < last ? lod - level : 0.0;
+    if (lod >= static_cast<double>(last)) {
+      level = last;
+    } else if (lod > 0.0) {
+      level = static_cast<int>(lod);
+      mix = lod - level;
     }
     // Both levels' bilinear samples are linear in u between the half-texels
     // of the finer one: sampling there and interpolating is exact.
@@ -212,8 +216,9 @@ void Backdrop::paint(double camera_x, double ground_blur, std::uint8_t* rgba,
     const std::uint64_t m_step = to_fixed(dx / kGroundTile * row.samples);
     const double b0 = (camera_x + x0) / kGroundBand;
     const double band0 = std::floor(b0);
-    std::uint64_t b = (static_cast<std::uint64_t>(static_cast<long long>(band0) & 1) << 32) +
-                      to_fixed(b0 - band0);
+    // fmod, not a cast: a cart far down the rail is still a valid double.
+    const std::uint64_t odd = std::fabs(std::fmod(band0, 2.0)) == 1.0 ? 1 : 0;
+    std::uint64_t b = (odd << 32) + to_fixed(b0 - band0);
     const std::uint64_t b_step = to_fixed(dx / kGroundBand);
     for (int i = 0; i < width_; ++i) {
       const auto k0 = static_cast<std::size_t>((m >> 32) & mask);
