@@ -77,6 +77,66 @@ TEST(OsmesaTraps, OffscreenTargetImagesAreTopDown) {
   }
 }
 
+// The backdrop path (backdrop.h) relies on two copies being exact on
+// llvmpipe: upload-and-blit into the picture, and a texel-for-pixel quad
+// into the multisampled FBO that a resolve brings back unchanged (every
+// sample of a pixel gets the same texel). The quad also resets the depth:
+// a primitive drawn afterwards at any depth passes GL_LESS.
+TEST(OsmesaTraps, BackdropCopiesAreExactAndResetTheDepth) {
+  constexpr int kSide = 16;
+  OsmesaContext context(kSide, kSide);
+  std::vector<unsigned char> rgba(kSide * kSide * 4);
+  for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = static_cast<unsigned char>(i % 4 == 3 ? 255 : i * 37 + 11);
+  const auto expected = [&](int x, int row_from_top, int k) {
+    return rgba[(static_cast<std::size_t>(kSide - 1 - row_from_top) * kSide + x) * 4 + k];
+  };
+  OffscreenTarget target(kSide, kSide, 4);
+  ASSERT_GT(target.samples(), 0);
+  target.bind();
+  target.copy_backdrop(rgba.data());
+  Image copied;
+  target.read_rgb(copied);
+  for (int y = 0; y < kSide; ++y) {
+    for (int x = 0; x < kSide; ++x) {
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(copied.pixel(x, y)[k], expected(x, y, k)) << x << ", " << y;
+    }
+  }
+  // Into the multisampled FBO, over stale depth (a near quad drawn first),
+  // a rectangle of the backdrop; then a grey quad at mid depth inside it.
+  const PixelRect rect{4, 2, 8, 10};
+  target.bind_multisampled();
+  glClearDepth(0.0);
+  glClear(GL_DEPTH_BUFFER_BIT);  // depth 0: nothing would pass GL_LESS
+  glClearDepth(1.0);
+  const PixelRect rects[1] = {rect};
+  target.draw_backdrop(rects);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glColor3f(0.5F, 0.5F, 0.5F);
+  glBegin(GL_QUADS);  // draw_backdrop left an ortho projection of the target in pixels
+  glVertex3f(6.0F, 4.0F, 0.0F);
+  glVertex3f(8.0F, 4.0F, 0.0F);
+  glVertex3f(8.0F, 6.0F, 0.0F);
+  glVertex3f(6.0F, 6.0F, 0.0F);
+  glEnd();
+  glDisable(GL_DEPTH_TEST);
+  target.resolve(rect);
+  target.bind();
+  Image resolved;
+  target.read_rgb(resolved);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  for (int y = 0; y < kSide; ++y) {
+    for (int x = 0; x < kSide; ++x) {
+      const int gl_y = kSide - 1 - y;
+      const bool grey = x >= 6 && x < 8 && gl_y >= 4 && gl_y < 6;
+      for (int k = 0; k < 3; ++k) {
+        const int want = grey ? 128 : expected(x, y, k);
+        ASSERT_NEAR(resolved.pixel(x, y)[k], want, grey ? 1 : 0) << x << ", " << y << " channel " << k;
+      }
+    }
+  }
+}
+
 TEST(OsmesaTraps, ReadPixelsFromMultisampledFboIsAnError) {
   OsmesaContext context(8, 8);
   GLint max_samples = 0;

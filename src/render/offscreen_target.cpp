@@ -125,7 +125,7 @@ void OffscreenTarget::draw_backdrop(std::span<const PixelRect> rects) {
   glBindTexture(GL_TEXTURE_2D, backdrop_texture_);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   const auto w = static_cast<GLfloat>(width_), h = static_cast<GLfloat>(height_);
-  glBegin(GL_QUADS);  // one draw for all: each costs ~0.1 ms on llvmpipe
+  glBegin(GL_QUADS);  // one draw for all of them
   for (const PixelRect& rect : rects) {
     const auto x0 = static_cast<GLfloat>(rect.x), y0 = static_cast<GLfloat>(rect.y);
     const auto x1 = static_cast<GLfloat>(rect.x + rect.width), y1 = static_cast<GLfloat>(rect.y + rect.height);

@@ -7,9 +7,11 @@
 //      noting the pixel rectangles that hold geometric edges (the rail, each
 //      post, each cart-pole: ScenePainter::edge_boxes projected);
 //   3. with MSAA, those rectangles again, multisampled: the backdrop under
-//      each (which also resets its depth), the scene once, scissored to
-//      their bounding box, then each rectangle resolved over the same
-//      pixels of the picture (the rest of the box is never resolved);
+//      all of them in one draw (which also resets their depth), the posts
+//      inside each (made disjoint: a fast post is translucent), the rest of
+//      the scene once, scissored to their bounding box, then each rectangle
+//      resolved over the same pixels of the picture (the rest of the box is
+//      never resolved);
 //   4. the 2-D overlay on the picture (it antialiases its own edges);
 // then the picture is read back. Inside the rectangles the frame is the
 // full-frame multisampled one; outside them multisampling changes nothing

@@ -7,7 +7,9 @@
 // into it. With samples > 0 there is also a multisampled FBO of the same
 // size (bind_multisampled()); resolve(rect) averages a rectangle of it into
 // the picture, so a frame can be multisampled where its edges are and
-// single-sampled elsewhere (OsmesaRenderer). Verified traps
+// single-sampled elsewhere (OsmesaRenderer). copy_backdrop and
+// draw_backdrop put a CPU-computed image under the scene; both copies are
+// exact (tests/test_render_osmesa.cpp). Verified traps
 // (tests/test_render_osmesa.cpp): glReadPixels on a multisampled FBO is
 // GL_INVALID_OPERATION and returns nothing, and a blit into OSMesa's own
 // buffer silently yields black for an RGB buffer, so the picture is always
