@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "palette.h"
 
@@ -87,11 +88,6 @@ void bilinear(const Level& level, double u, double v, double out[3]) {
   }
 }
 
-// Opacity of a pattern of `period` [m] blurred over `blur` [m].
-double pattern_contrast(double blur, double period) {
-  return std::clamp(1.0 - blur / period, 0.0, 1.0);
-}
-
 // A non-negative value in 32.32 fixed point.
 std::uint64_t to_fixed(double value) { return static_cast<std::uint64_t>(std::llround(value * 0x1p32)); }
 
@@ -104,7 +100,7 @@ std::uint8_t to_unorm8(double value) {
 Backdrop::Backdrop(const SceneGeometry& geometry, const CameraFraming& framing, int width,
                    int height, int y_origin)
     : width_(width), height_(height), rows_(static_cast<std::size_t>(height)),
-      sky_(static_cast<std::size_t>(height) * 3) {
+      sky_(static_cast<std::size_t>(height)) {
   const std::vector<Level> levels = mip_chain(ground_pattern());
   double sum[3] = {0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < levels[0].rgb.size(); ++i) sum[i % 3] += levels[0].rgb[i];
@@ -127,16 +123,15 @@ Backdrop::Backdrop(const SceneGeometry& geometry, const CameraFraming& framing, 
     const double s = y01 > 0.5 ? (y01 - 0.5) / 0.5 : 0.0;
     const Rgb& h = palette::kHorizon;
     const Rgb& t = palette::kSkyTop;
-    sky_[3 * r + 0] = static_cast<float>(255.0 * (h.r + s * (t.r - h.r)));
-    sky_[3 * r + 1] = static_cast<float>(255.0 * (h.g + s * (t.g - h.g)));
-    sky_[3 * r + 2] = static_cast<float>(255.0 * (h.b + s * (t.b - h.b)));
+    sky_[r] = {to_unorm8(255.0 * (h.r + s * (t.r - h.r))), to_unorm8(255.0 * (h.g + s * (t.g - h.g))),
+               to_unorm8(255.0 * (h.b + s * (t.b - h.b))), 255};
     if (ndc_y(r) >= 0.0) continue;
 
     GroundRow& row = rows_[r];
-    row.dist = dist_of(r);
-    row.fog = static_cast<float>(std::clamp((fog_end - row.dist) / (fog_end - fog_start), 0.0, 1.0));
+    const double dist = dist_of(r);
+    row.fog = static_cast<float>(std::clamp((fog_end - dist) / (fog_end - fog_start), 0.0, 1.0));
     if (row.fog <= 0.0F) continue;  // all horizon colour
-    row.x_per_ndc = tan_half * aspect * row.dist;
+    row.x_per_ndc = tan_half * aspect * dist;
 
     // Level of detail over this row's 2x2 quad (framebuffer rows 2k, 2k + 1).
     const int quad_first = ((y_origin + r) & ~1) - y_origin;
@@ -157,7 +152,7 @@ Backdrop::Backdrop(const SceneGeometry& geometry, const CameraFraming& framing, 
     }
     // Both levels' bilinear samples are linear in u between the half-texels
     // of the finer one: sampling there and interpolating is exact.
-    const double v = (camera_z - row.dist) / kGroundTile;
+    const double v = (camera_z - dist) / kGroundTile;
     row.samples = std::max(2, 2 * levels[level].size);
     row.offset = profiles_.size();
     profiles_.resize(profiles_.size() + static_cast<std::size_t>(row.samples) * 3);
@@ -187,9 +182,8 @@ void Backdrop::paint(double camera_x, double ground_blur, std::uint8_t* rgba,
     std::uint8_t* out = rgba + static_cast<std::size_t>(r) * row_stride;
     const GroundRow& row = rows_[r];
     if (row.samples == 0) {
-      const float* c = &sky_[3 * static_cast<std::size_t>(r)];
-      const std::uint8_t px[4] = {to_unorm8(c[0]), to_unorm8(c[1]), to_unorm8(c[2]), 255};
-      for (int i = 0; i < width_; ++i) std::copy(px, px + 4, out + 4 * i);
+      const std::array<std::uint8_t, 4> px = sky_[static_cast<std::size_t>(r)];
+      for (int i = 0; i < width_; ++i) std::memcpy(out + 4 * i, px.data(), 4);
       continue;
     }
     // out = scale[dark] * texel + offset[dark], per channel: the fog, the

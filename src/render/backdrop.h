@@ -35,6 +35,8 @@
 // whenever tan(fov/2) aspect < 1: 0.48 for 16:9 at 30 degrees); bilinear at
 // the two nearest levels of a box-filtered mip chain, mixed by its fraction.
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -47,6 +49,12 @@ namespace cartpole {
 // distance to the pole plane to this far, where all is the horizon colour [m].
 inline constexpr double kFogStart = 4.0;
 inline constexpr double kFogEnd = 90.0;
+
+// Opacity of a pattern of `period` [m] blurred over `blur` [m]: the ground's
+// tiles and bands here, the rail's ticks in ScenePainter.
+inline double pattern_contrast(double blur, double period) {
+  return std::clamp(1.0 - blur / period, 0.0, 1.0);
+}
 
 class Backdrop {
  public:
@@ -67,7 +75,6 @@ class Backdrop {
  private:
   // One row of ground: where it is and its filtered profile along u.
   struct GroundRow {
-    double dist = 0.0;          // eye depth [m]
     double x_per_ndc = 0.0;     // world x at the right edge of the viewport, relative to the camera [m]
     float fog = 0.0F;           // weight of the ground colour against the horizon colour
     int samples = 0;            // profile samples per tile
@@ -77,7 +84,7 @@ class Backdrop {
   int width_ = 0;
   int height_ = 0;
   std::vector<GroundRow> rows_;    // one per ground row; sky rows have samples == 0
-  std::vector<float> sky_;         // rgb per row, 0..255 (ground rows: the horizon colour)
+  std::vector<std::array<std::uint8_t, 4>> sky_;  // RGBA per row (below the horizon: its colour)
   std::vector<float> profiles_;    // per ground row, samples x rgb, 0..255
   float mean_[3] = {0.0F, 0.0F, 0.0F};
 };

@@ -119,7 +119,6 @@ class OsmesaRenderer final : public Renderer {
                                   " poses for " + std::to_string(setup_.runs.size()) + " runs");
     }
     context_.make_current();
-    const bool overlay_all = overlay_all_;
     target_.bind();
     clear_depth();
     const std::size_t row_stride = static_cast<std::size_t>(setup_.width) * 4;
@@ -133,7 +132,7 @@ class OsmesaRenderer final : public Renderer {
     target_.copy_backdrop(backdrop_rgba_.data());
     for (std::size_t i = 0; i < viewports_.size(); ++i) {
       edge_rects_[i].clear();
-      draw_scene(viewports_[i], std::span(&viewports_[i], 1), frame, i, overlay_all, &edge_rects_[i]);
+      draw_scene(viewports_[i], std::span(&viewports_[i], 1), frame, i, &edge_rects_[i]);
     }
     if (target_.samples() > 0) {
       target_.bind_multisampled();
@@ -143,16 +142,16 @@ class OsmesaRenderer final : public Renderer {
         target_.draw_backdrop(rects);
         // The posts are drawn once in each of these: translucent, they must
         // not overlap.
-        draw_scene(viewports_[i], disjoint(rects), frame, i, overlay_all, nullptr);
+        draw_scene(viewports_[i], disjoint(rects), frame, i, nullptr);
         for (const PixelRect& rect : rects) target_.resolve(rect);
         target_.bind_multisampled();
       }
       target_.bind();
     }
     for (std::size_t i = 0; i < viewports_.size(); ++i) {
-      draw_overlay(viewports_[i], frame, i, overlay_all);
+      draw_overlay(viewports_[i], frame, i);
     }
-    if (!overlay_all) draw_separators(viewports_);
+    if (!overlay_all_) draw_separators(viewports_);
     target_.read_rgb(image_);
     return image_;
   }
@@ -187,7 +186,7 @@ class OsmesaRenderer final : public Renderer {
     return view;
   }
 
-  // The 3-D scene of run `primary` (and, if `overlay_all`, every other run
+  // The 3-D scene of run `primary` (and, in the overlay layout, every other run
   // as a ghost) in viewport `vp`, drawn within `clips`: the posts once in
   // each (a fast post is a translucent smear as wide as the ground moves in
   // an exposure: drawn 4x multisampled over the rectangles' whole bounding
@@ -195,7 +194,7 @@ class OsmesaRenderer final : public Renderer {
   // their bounding box. With `edges`, also appends the pixel rectangles
   // that hold its geometric edges.
   void draw_scene(const Viewport& vp, std::span<const PixelRect> clips, const FrameState& frame,
-                  std::size_t primary, bool overlay_all, std::vector<PixelRect>* edges) {
+                  std::size_t primary, std::vector<PixelRect>* edges) {
     // No depth clear here: the caller cleared, and tiles do not overlap.
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
@@ -217,7 +216,7 @@ class OsmesaRenderer final : public Renderer {
     glScissor(all.x, all.y, all.width, all.height);
     scene_.rail(view);
     scene_.cart_pole(view, pose, setup_.runs[primary].pole_length, Appearance{});
-    if (overlay_all) {
+    if (overlay_all_) {
       for (std::size_t i = 0; i < frame.poses.size(); ++i) {
         if (i == primary) continue;
         Appearance ghost;
@@ -237,8 +236,7 @@ class OsmesaRenderer final : public Renderer {
     glDisable(GL_SCISSOR_TEST);
   }
 
-  void draw_overlay(const Viewport& vp, const FrameState& frame, std::size_t primary,
-                    bool overlay_all) {
+  void draw_overlay(const Viewport& vp, const FrameState& frame, std::size_t primary) {
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glScissor(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
@@ -249,7 +247,7 @@ class OsmesaRenderer final : public Renderer {
     overlay_.info_panel(setup_.runs[primary], pose, frame.t, s);
     std::vector<RunStyle> bar_runs{setup_.runs[primary]};
     std::vector<RunPose> bar_poses{pose};
-    if (overlay_all && setup_.runs.size() > 1) {
+    if (overlay_all_ && setup_.runs.size() > 1) {
       overlay_.legend(setup_.runs, frame.poses, s);
       bar_runs = setup_.runs;
       bar_poses = frame.poses;

@@ -22,11 +22,6 @@ void colour(const Rgb& c, float alpha = 1.0F) { glColor4f(c.r, c.g, c.b, alpha);
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
-// Opacity of a pattern of `period` [m] blurred over `blur` [m].
-float pattern_contrast(double blur, double period) {
-  return static_cast<float>(std::clamp(1.0 - blur / period, 0.0, 1.0));
-}
-
 }  // namespace
 
 // Half the width the camera sees at the posts' depth, with 1 m to spare [m].
@@ -171,7 +166,7 @@ void ScenePainter::rail(const View& view) {
 
   // Tick marks on the rail's front face: the finest motion cue, faded by blur.
   const double half_view = view_half_width(view);
-  const float tick_alpha = pattern_contrast(view.ground_blur, kRailTickSpacing);
+  const auto tick_alpha = static_cast<float>(pattern_contrast(view.ground_blur, kRailTickSpacing));
   if (tick_alpha > 0.0F) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
