@@ -1,8 +1,12 @@
 // Metrics against hand-computed values on a small trajectory.
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "cartpole/sim/metric_table.h"
 #include "cartpole/sim/metrics.h"
 
 namespace cartpole {
@@ -42,6 +46,38 @@ TEST(Metrics, HandComputedSmallTrajectory) {
 TEST(Metrics, NeverSettlesWhenTheLastSampleIsOutside) {
   const Metrics m = compute_metrics(make({0.0, 0.0, 0.5}, {0, 0, 0}), 1.0, 0.02);
   EXPECT_FALSE(m.settling_time.has_value());
+}
+
+TEST(MetricTable, EachKeyOnceFoundByKeyAndInIdOrder) {
+  std::vector<std::string> seen;
+  for (std::size_t i = 0; i < metric_table().size(); ++i) {
+    const MetricInfo& m = metric_table()[i];
+    EXPECT_EQ(static_cast<std::size_t>(m.id), i) << m.key;
+    EXPECT_EQ(&metric_info(m.id), &m) << m.key;
+    EXPECT_EQ(find_metric(m.key), &m) << m.key;
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), m.key), 0) << m.key << " is listed twice";
+    seen.emplace_back(m.key);
+    EXPECT_NE(std::string(m.unit), "") << m.key;
+    EXPECT_NE(std::string(m.meaning), "") << m.key;
+    EXPECT_TRUE(m.lower_is_better) << m.key << ": the sweeps' worst is the maximum";
+  }
+  EXPECT_EQ(find_metric("settle_band"), nullptr);  // a setting beside the metrics, not one of them
+  EXPECT_EQ(find_metric(""), nullptr);
+}
+
+TEST(MetricTable, ValuesAreTheComputedMetricsEmptyWhereTheyDoNotApply) {
+  // A run planned for 10 s that stopped at t = 2: no tail (t >= 5), no estimate.
+  const Trajectory tr = make({0.4, -0.2, 0.01, -0.005, 0.001}, {1, -1, 2, 2, 0});
+  const Metrics m = compute_metrics(tr, 10.0, 0.02);
+  const auto value = [&m](MetricId id) { return metric_info(id).value(m); };
+  EXPECT_EQ(value(MetricId::kIae), m.iae);
+  EXPECT_EQ(value(MetricId::kSettlingTime), 1.0);
+  EXPECT_EQ(value(MetricId::kMaxAbsU), 2.0);
+  EXPECT_EQ(value(MetricId::kUTotalVariation), 7.0);
+  EXPECT_FALSE(value(MetricId::kRmsE1Tail).has_value());
+  EXPECT_FALSE(value(MetricId::kMaxAbsE1Tail).has_value());
+  EXPECT_FALSE(value(MetricId::kDeltaRmsError).has_value());
+  EXPECT_FALSE(value(MetricId::kLumpedDeltaRmsError).has_value());
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ TEST(ReportVerdicts, EffortIsEnergyTotalVariationAndPeak) {
 TEST(ReportVerdicts, EstimationIsJudgedAgainstTheNoiseFloor) {
   const double floor = 1.0 / std::sqrt(12.0);  // rand_scale 1
   ClaimInput in = input({{"lumped_delta_rms_error", 0.33}}, {});
-  in.estimation_key = "lumped_delta_rms_error";
+  in.estimation = MetricId::kLumpedDeltaRmsError;
   in.disturbance_rms = 1.2;
   in.estimation_floor = floor;
   // 0.33 / 1.2 = 0.275 > 0.2, but 0.33 / 0.2887 = 1.14 x the floor: as good as a causal observer gets.

@@ -12,6 +12,9 @@
 #include "cartpole/analysis/sweep_summary.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/app/run_output.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/sim/metric_table.h"
 #include "small_sweep.h"
 #include "fresh_dir.h"
 
@@ -125,6 +128,31 @@ TEST(Sweep, InvalidValuesGiveInvalidRowsNotAFailedSweep) {
   const std::string line = sweep_csv_line(rows[0]);
   SweepColumns columns{plan.spec.keys(), metric_names()};
   EXPECT_EQ(parse_sweep_csv_line(line, columns, "test").reason, rows[0].reason);
+}
+
+// A sweep row's metrics are summary.json's, key for key and value for value,
+// both read from the metric table.
+TEST(SweepRow, MetricsAreTheSummaryMetricsInTheirOrder) {
+  Metrics m;
+  m.iae = 0.25;
+  m.settling_time = 1.5;
+  m.max_abs_u = 12.0;  // tail metrics stay NaN: the run stopped before the tail
+  RolloutResult r;
+  const nlohmann::ordered_json summary = make_summary(default_scenario(), r, m);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : summary.at("metrics").items()) keys.push_back(key);
+  std::vector<std::string> expected = metric_names();
+  expected.insert(expected.end(), {"settle_band", "horizon"});
+  EXPECT_EQ(keys, expected);
+  const MetricValues values = metric_values(m);
+  ASSERT_EQ(values.size(), metric_names().size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const auto& json = summary["metrics"][metric_names()[i]];
+    EXPECT_EQ(values[i].has_value(), !json.is_null()) << metric_names()[i];
+    if (values[i]) EXPECT_EQ(*values[i], json.get<double>()) << metric_names()[i];
+  }
+  EXPECT_EQ(values[metric_index(metric_names(), metric_key(MetricId::kSettlingTime))], 1.5);
+  EXPECT_FALSE(values[metric_index(metric_names(), metric_key(MetricId::kRmsE1Tail))].has_value());
 }
 
 // Rows with hand-made settling times, to check sweep.json's statistics.

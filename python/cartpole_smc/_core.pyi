@@ -1,7 +1,7 @@
 """Type stubs of cartpole_smc._core (the pybind11 bindings)."""
 
 import os
-from typing import Any, Callable, Mapping, Optional, Protocol, Union
+from typing import Any, Callable, Mapping, Optional, Protocol, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -86,6 +86,16 @@ class Result:
     @property
     def dir(self) -> Optional[str]: ...
     def save(self, dir: str) -> None: ...
+
+class MetricInfo(TypedDict):
+    key: str
+    unit: str
+    meaning: str
+    lower_is_better: bool
+    computed: str
+    applies: str
+
+def metric_table() -> list[MetricInfo]: ...
 
 def run(scenario: Union[Scenario, str, "os.PathLike[str]"], controller: ControllerArg = None, plant: Optional[str] = None,
         overrides: Optional[Mapping[str, Value]] = None,

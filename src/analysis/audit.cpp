@@ -208,9 +208,8 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
       in.proposed_status = a.status;
       in.baseline = b.metrics;
       in.baseline_status = b.status;
-      const bool lumped = a.metrics.contains("lumped_delta_rms_error") && a.metrics["lumped_delta_rms_error"].is_number();
-      in.estimation_key = lumped ? "lumped_delta_rms_error" : "delta_rms_error";
-      in.disturbance_rms = lumped ? a.lumped_rms : a.delta_rms;
+      in.estimation = estimation_metric(a.metrics);
+      in.disturbance_rms = in.estimation == MetricId::kLumpedDeltaRmsError ? a.lumped_rms : a.delta_rms;
       in.estimation_floor = floor;
       for (const ClaimVerdict& v : evaluate_paper_claims(in)) {
         cells.push_back({variant.name, plant, v.claim, verdict_word(v), v.margin, v.evidence});

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -30,13 +29,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::map<std::string, std::string>& metric_units() {
-  static const std::map<std::string, std::string> units = {
-      {"iae", "rad s"},          {"ise", "rad^2 s"},          {"itae", "rad s^2"},
-      {"settling_time", "s"},    {"rms_e1_tail", "rad"},      {"max_abs_e1_tail", "rad"},
-      {"max_abs_u", "N"},        {"u_energy", "N^2 s"},       {"u_total_variation", "N"},
-      {"delta_rms_error", "rad/s^2"}, {"lumped_delta_rms_error", "rad/s^2"}, {"settle_band", "rad"}};
-  return units;
+// The unit of a summary.json metrics key: the table's, and settle_band's.
+std::optional<std::string> metric_unit(const std::string& key) {
+  if (const MetricInfo* m = find_metric(key)) return m->unit;
+  if (key == "settle_band") return "rad";
+  return std::nullopt;
 }
 
 std::string number(const nlohmann::ordered_json& v) {
@@ -137,8 +134,9 @@ void write_metrics(std::ostringstream& md, const CompareSet& set) {
   for (const CompareRunEntry& r : set.runs) md << ' ' << r.status << " |";
   md << "\n| settled |";
   for (const CompareRunEntry& r : set.runs) {
-    const bool settled = r.status == "ok" && r.metrics.is_object() && r.metrics.contains("settling_time") &&
-                         r.metrics["settling_time"].is_number();
+    const char* settling = metric_key(MetricId::kSettlingTime);
+    const bool settled =
+        r.status == "ok" && r.metrics.is_object() && r.metrics.contains(settling) && r.metrics[settling].is_number();
     md << ' ' << (settled ? "yes" : "**never**") << " |";
   }
   md << '\n';
@@ -150,8 +148,8 @@ void write_metrics(std::ostringstream& md, const CompareSet& set) {
     }
   }
   for (const std::string& key : keys) {
-    const auto unit = metric_units().find(key);
-    md << "| " << key << (unit != metric_units().end() ? " [" + unit->second + "]" : std::string()) << " |";
+    const std::optional<std::string> unit = metric_unit(key);
+    md << "| " << key << (unit ? " [" + *unit + "]" : std::string()) << " |";
     for (const CompareRunEntry& r : set.runs) {
       md << ' ' << (r.metrics.is_object() && r.metrics.contains(key) ? number(r.metrics[key]) : "—") << " |";
     }
@@ -187,8 +185,9 @@ void write_divergence(std::ostringstream& md, const CompareSet& set, const std::
                                                                               : std::string("—");
       };
       md << "| " << controller_label(p.controller) << " | " << p.reference_plant << " | " << p.engine_plant << " | "
-         << get("max_abs_theta_diff") << " | " << get("max_abs_x_diff") << " | " << delta("settling_time") << " | "
-         << delta("iae") << " | " << delta("rms_e1_tail") << " | " << delta("u_energy") << " |\n";
+         << get("max_abs_theta_diff") << " | " << get("max_abs_x_diff") << " | " << delta(metric_key(MetricId::kSettlingTime)) << " | "
+         << delta(metric_key(MetricId::kIae)) << " | " << delta(metric_key(MetricId::kRmsE1Tail)) << " | "
+         << delta(metric_key(MetricId::kUEnergy)) << " |\n";
     }
     md << '\n';
   } else {
@@ -227,7 +226,8 @@ void write_claims(std::ostringstream& md, const CompareSet& set, const toml::tab
      << kFloorFactor << " x the noise floor (the std of the held rand(1) term of (33), rand_scale/sqrt(12), which no "
         "causal observer predicts) where Δ has that term, else <= " << kEstimationRatio
      << " RMS(Δ), over t >= 1 s, with Δ the lumped uncertainty the observer (16) estimates (model error included) "
-        "where the summary has lumped_delta_rms_error.\n\n";
+        "where the summary has "
+     << metric_key(MetricId::kLumpedDeltaRmsError) << ".\n\n";
   bool any = false;
   for (const std::string& plant : set.plants) {
     const CompareRunEntry* a = set.find("aftsmc-do", plant);
@@ -239,10 +239,9 @@ void write_claims(std::ostringstream& md, const CompareSet& set, const toml::tab
     in.proposed_status = a->status;
     in.baseline = b->metrics;
     in.baseline_status = b->status;
-    const bool lumped = a->metrics.is_object() && a->metrics.contains("lumped_delta_rms_error") &&
-                        a->metrics["lumped_delta_rms_error"].is_number();
-    in.estimation_key = lumped ? "lumped_delta_rms_error" : "delta_rms_error";
-    in.disturbance_rms = disturbance_rms(*a, lumped ? Column::kDeltaLumped : Column::kDelta);
+    in.estimation = estimation_metric(a->metrics);
+    in.disturbance_rms =
+        disturbance_rms(*a, in.estimation == MetricId::kLumpedDeltaRmsError ? Column::kDeltaLumped : Column::kDelta);
     in.estimation_floor = estimation_floor(scenario);
     md << "### On the " << plant_label(plant) << "\n\n";
     for (const ClaimVerdict& v : evaluate_paper_claims(in)) {

@@ -13,6 +13,7 @@
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/number_format.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
 
@@ -68,8 +69,9 @@ nlohmann::ordered_json opt(const std::optional<double>& v) {
 }
 
 std::string csv_text(const FixedTimeStudy& st) {
-  std::string csv = "box,box_theta,box_theta_dot,controller,e1_0,e2_0,status,settling_time,s_time,ideal_s_time,"
-                    "max_abs_u,stopped_at\n";
+  std::string csv = std::string("box,box_theta,box_theta_dot,controller,e1_0,e2_0,status,") +
+                    metric_key(MetricId::kSettlingTime) + ",s_time,ideal_s_time," + metric_key(MetricId::kMaxAbsU) +
+                    ",stopped_at\n";
   const auto field = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string(); };
   for (const FixedTimeRun& r : st.runs) {
     const Box& b = st.boxes[r.box];
@@ -128,7 +130,7 @@ nlohmann::ordered_json study_json(const FixedTimeStudy& st) {
                                {"median_settling_time", opt(s.median_settling)},
                                {"worst_s_time", opt(s.worst_s_time)},
                                {"worst_ideal_s_time", opt(s.worst_ideal_s_time)},
-                               {"max_abs_u", s.max_abs_u}};
+                               {metric_key(MetricId::kMaxAbsU), s.max_abs_u}};
     }
     j["boxes"].push_back(box);
   }

@@ -13,12 +13,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A metric of a run: +inf for a run that did not finish or (settling time)
 // never settled; empty when the value is absent.
-std::optional<double> value(const nlohmann::ordered_json& metrics, const std::string& status, const char* key) {
+std::optional<double> value(const nlohmann::ordered_json& metrics, const std::string& status, MetricId id) {
   if (status != "ok") return kInf;
+  const char* key = metric_key(id);
   if (!metrics.is_object() || !metrics.contains(key)) return std::nullopt;
   const auto& v = metrics[key];
   if (v.is_number()) return v.get<double>();
-  if (v.is_null() && std::string(key) == "settling_time") return kInf;
+  if (v.is_null() && id == MetricId::kSettlingTime) return kInf;
   return std::nullopt;
 }
 
@@ -37,10 +38,11 @@ double relative_advantage(double a, double b) {
   return scale > 0.0 ? (b - a) / scale : 0.0;
 }
 
-ClaimVerdict lower(const ClaimInput& in, const char* claim, const char* measure, const char* key, const char* unit) {
+ClaimVerdict lower(const ClaimInput& in, const char* claim, const char* measure, MetricId id) {
   ClaimVerdict v{claim, measure, std::nullopt, "", false, std::nullopt};
-  const auto a = value(in.proposed, in.proposed_status, key);
-  const auto b = value(in.baseline, in.baseline_status, key);
+  const auto a = value(in.proposed, in.proposed_status, id);
+  const auto b = value(in.baseline, in.baseline_status, id);
+  const char* unit = metric_info(id).unit;
   v.evidence = std::string(measure) + ": AFTSMC-DO " + show(a, in.proposed_status, unit) + " vs AFOTVSMC " +
                show(b, in.baseline_status, unit);
   // Neither run finished (diverged, track_limit): neither is better.
@@ -63,9 +65,9 @@ ClaimVerdict lower(const ClaimInput& in, const char* claim, const char* measure,
 
 // Lower effort: no measure worse beyond the tolerance and at least one better.
 ClaimVerdict effort(const ClaimInput& in) {
-  const ClaimVerdict parts[] = {lower(in, "", "u energy", "u_energy", "N^2 s"),
-                                lower(in, "", "u total variation", "u_total_variation", "N"),
-                                lower(in, "", "max |u|", "max_abs_u", "N")};
+  const ClaimVerdict parts[] = {lower(in, "", "u energy", MetricId::kUEnergy),
+                                lower(in, "", "u total variation", MetricId::kUTotalVariation),
+                                lower(in, "", "max |u|", MetricId::kMaxAbsU)};
   ClaimVerdict v{"lower control effort", "u energy, total variation and max |u|", std::nullopt, "", false, std::nullopt};
   bool decidable = true, worse = false, better = false;
   for (const ClaimVerdict& p : parts) {
@@ -90,10 +92,11 @@ ClaimVerdict effort(const ClaimInput& in) {
 }
 
 ClaimVerdict estimation(const ClaimInput& in) {
-  const bool lumped = in.estimation_key == "lumped_delta_rms_error";
+  const bool lumped = in.estimation == MetricId::kLumpedDeltaRmsError;
   const char* what = lumped ? "lumped Delta" : "Delta";
-  ClaimVerdict est{"accurate disturbance estimation", in.estimation_key + " / RMS(" + what + ")", std::nullopt, "", false, std::nullopt};
-  const auto err = in.proposed_status == "ok" ? value(in.proposed, "ok", in.estimation_key.c_str())
+  ClaimVerdict est{"accurate disturbance estimation", std::string(metric_key(in.estimation)) + " / RMS(" + what + ")",
+                   std::nullopt, "", false, std::nullopt};
+  const auto err = in.proposed_status == "ok" ? value(in.proposed, "ok", in.estimation)
                                               : std::optional<double>(kInf);
   if (in.proposed_status != "ok") {
     est.evidence = "the AFTSMC-DO run " + in.proposed_status;
@@ -157,11 +160,17 @@ std::optional<double> estimation_floor(const toml::table* scenario) {
   return std::abs(*scale) / std::sqrt(12.0);
 }
 
+MetricId estimation_metric(const nlohmann::ordered_json& proposed_metrics) {
+  const char* lumped = metric_key(MetricId::kLumpedDeltaRmsError);
+  const bool has = proposed_metrics.is_object() && proposed_metrics.contains(lumped) && proposed_metrics[lumped].is_number();
+  return has ? MetricId::kLumpedDeltaRmsError : MetricId::kDeltaRmsError;
+}
+
 std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& in) {
   std::vector<ClaimVerdict> out;
-  out.push_back(lower(in, "faster convergence", "settling time", "settling_time", "s"));
-  out.push_back(lower(in, "lower steady-state error", "tail RMS of e1", "rms_e1_tail", "rad"));
-  out.push_back(lower(in, "better tracking under disturbance", "IAE", "iae", "rad s"));
+  out.push_back(lower(in, "faster convergence", "settling time", MetricId::kSettlingTime));
+  out.push_back(lower(in, "lower steady-state error", "tail RMS of e1", MetricId::kRmsE1Tail));
+  out.push_back(lower(in, "better tracking under disturbance", "IAE", MetricId::kIae));
   out.push_back(effort(in));
   out.push_back(estimation(in));
   return out;

@@ -5,6 +5,7 @@
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
 
@@ -72,8 +73,7 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::
   const std::string& controller = plan.controllers.at(index / points);
   row.controller = controller;
   row.parameters = plan.spec.point(index % points);
-  const std::vector<std::string> names = metric_names();
-  row.metrics.assign(names.size(), std::nullopt);
+  row.metrics.assign(metric_table().size(), std::nullopt);
 
   Scenario scenario = plan.base;
   scenario.select_controller(controller);
@@ -91,7 +91,7 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::
   DiscardRows discard;  // a sweep keeps metrics only: its memory does not grow with the duration
   const RunOutcome outcome = run_scenario(scenario, stop, &discard);
   row.status = std::string(to_string(outcome.result.status));
-  row.metrics = metric_values(outcome.summary.at("metrics"), names);
+  row.metrics = metric_values(outcome.metrics);
   row.stopped_at = outcome.result.stopped_at;
   row.duration = outcome.scenario.sim.duration;
   row.reason = outcome.result.reason;

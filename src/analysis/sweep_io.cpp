@@ -8,6 +8,7 @@
 #include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
 
@@ -50,7 +51,7 @@ std::string sweep_summary_text(const SweepTable& table) {
   };
   std::string out;
   for (const auto& [controller, s] : summary.items()) {
-    const auto& st = s["metrics"]["settling_time"];
+    const auto& st = s["metrics"][metric_key(MetricId::kSettlingTime)];
     char line[512];
     std::snprintf(line, sizeof line,
                   "%-10s %zu rollouts, %zu ok, %zu diverged, %zu track_limit, %zu invalid; completed %s, settled %s; "

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -14,6 +13,7 @@
 #include "cartpole/analysis/statistics.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/number_format.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
 
@@ -37,13 +37,11 @@ std::optional<double> row_value(const SweepRow& row, std::size_t metric, std::si
   return row.metrics[metric];
 }
 
+// " [unit]" of a metric of the table; none for one it does not know (a
+// sweep.csv written by another build).
 std::string metric_unit(const std::string& metric) {
-  static const std::map<std::string, std::string> units = {
-      {"iae", "rad s"},       {"ise", "rad^2 s"},    {"itae", "rad s^2"},  {"settling_time", "s"},
-      {"rms_e1_tail", "rad"}, {"max_abs_e1_tail", "rad"}, {"max_abs_u", "N"}, {"u_energy", "N^2 s"},
-      {"u_total_variation", "N"}, {"delta_rms_error", "rad/s^2"}, {"lumped_delta_rms_error", "rad/s^2"}};
-  const auto it = units.find(metric);
-  return it == units.end() ? std::string() : " [" + it->second + "]";
+  const MetricInfo* info = find_metric(metric);
+  return info == nullptr ? std::string() : " [" + std::string(info->unit) + "]";
 }
 
 struct Output {
@@ -78,7 +76,7 @@ constexpr std::size_t kMaxTics = 8;
 void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
   if (spec.grid.size() != 2 || spec.grid[0].n < 2 || spec.grid[1].n < 2) return;
   const std::vector<std::string> metrics = table.metrics();
-  const std::size_t settling = metric_index(metrics, "settling_time");
+  const std::size_t settling = metric_index(metrics, metric_key(MetricId::kSettlingTime));
   const std::size_t points = spec.points();
   const std::size_t cells = spec.grid_points();
   const double font = label_points(spec.grid[0].n, spec.grid[1].n);
@@ -173,7 +171,7 @@ std::string cell_name(const SweepSpec& spec, std::size_t cell) {
 void add_cell_distributions(const SweepTable& table, const SweepSpec& spec, const std::string& metric, Output& out) {
   const std::size_t cells = spec.grid_points();
   const std::size_t m = metric_index(table.metrics(), metric);
-  const std::size_t settling = metric_index(table.metrics(), "settling_time");
+  const std::size_t settling = metric_index(table.metrics(), metric_key(MetricId::kSettlingTime));
   const std::size_t points = spec.points();
   for (std::size_t c = 0; c < table.controllers().size(); ++c) {
     const std::string controller = table.controllers()[c];
@@ -212,7 +210,7 @@ void add_monte_carlo(const SweepTable& table, const SweepSpec& spec, const std::
   if (spec.random.empty()) return;
   const std::vector<std::string> metrics = table.metrics();
   const std::size_t m = metric_index(metrics, metric);
-  const std::size_t settling = metric_index(metrics, "settling_time");
+  const std::size_t settling = metric_index(metrics, metric_key(MetricId::kSettlingTime));
   const std::size_t points = spec.points();
   const std::size_t cells = spec.grid_points();
   if (cells > 1 && cells <= kMaxCellDistributions) add_cell_distributions(table, spec, metric, out);
@@ -292,7 +290,7 @@ void add_line_plot(const SweepTable& table, const SweepSpec& spec, const std::st
   if (spec.grid.size() != 1 || spec.grid[0].n < 2) return;
   const std::vector<std::string> metrics = table.metrics();
   const std::size_t m = metric_index(metrics, metric);
-  const std::size_t settling = metric_index(metrics, "settling_time");
+  const std::size_t settling = metric_index(metrics, metric_key(MetricId::kSettlingTime));
   const std::size_t points = spec.points();
   const GridAxis& axis = spec.grid[0];
   Figure f;

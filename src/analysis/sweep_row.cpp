@@ -6,9 +6,8 @@
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/rollout.h"
-#include "cartpole/app/builtin_registry.h"
-#include "cartpole/app/run_output.h"
 #include "cartpole/base/number_format.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
 
@@ -72,11 +71,8 @@ std::optional<double> parse_optional(const std::string& text, const std::string&
 }  // namespace
 
 std::vector<std::string> metric_names() {
-  const nlohmann::ordered_json summary = make_summary(default_scenario(), RolloutResult{}, Metrics{});
   std::vector<std::string> names;
-  for (const auto& [key, value] : summary.at("metrics").items()) {
-    if (key != "settle_band" && key != "horizon") names.push_back(key);  // settings, not outcomes
-  }
+  for (const MetricInfo& m : metric_table()) names.emplace_back(m.key);
   return names;
 }
 
@@ -88,12 +84,9 @@ std::size_t metric_index(const std::vector<std::string>& names, std::string_view
   throw InputError("unknown metric '" + std::string(name) + "'; the metrics are " + list);
 }
 
-MetricValues metric_values(const nlohmann::ordered_json& m, const std::vector<std::string>& names) {
+MetricValues metric_values(const Metrics& metrics) {
   MetricValues values;
-  for (const std::string& n : names) {
-    const auto it = m.find(n);
-    values.push_back(it != m.end() && it->is_number() ? std::optional<double>(it->get<double>()) : std::nullopt);
-  }
+  for (const MetricInfo& m : metric_table()) values.push_back(m.value(metrics));
   return values;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cartpole/analysis/statistics.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
 
@@ -28,7 +29,7 @@ nlohmann::ordered_json stats_of(const std::vector<double>& values) {
 nlohmann::ordered_json summarize_controller(const std::vector<SweepRow>& rows, const std::vector<std::string>& names,
                                             const std::string& controller) {
   std::size_t count = 0, ok = 0, diverged = 0, track_limit = 0, invalid = 0, never_settled = 0;
-  const std::size_t settling = metric_index(names, "settling_time");
+  const std::size_t settling = metric_index(names, metric_key(MetricId::kSettlingTime));
   std::vector<std::vector<double>> values(names.size());
   for (const SweepRow& row : rows) {
     if (row.controller != controller) continue;
@@ -88,7 +89,7 @@ nlohmann::ordered_json sweep_definitions() {
       {"median", "type-7 percentile at 0.5 (linear interpolation between closest ranks)"},
       {"p95", "type-7 percentile at 0.95"},
       {"worst", "maximum (every metric is lower-is-better)"},
-      {"settling_time", "over ok, diverged and track_limit rows; never settled, diverged or track_limit counts as "
+      {metric_key(MetricId::kSettlingTime), "over ok, diverged and track_limit rows; never settled, diverged or track_limit counts as "
                         "the run's duration"},
       {"other metrics", "over ok rows"},
       {"settling_time_cvar_0.9", "mean of the worst 10 % of capped settling times (Rockafellar-Uryasev CVaR)"},

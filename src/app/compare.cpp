@@ -11,16 +11,22 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
+#include "cartpole/sim/metric_table.h"
 #include "cartpole/sim/trajectory_csv_reader.h"
 
 namespace cartpole {
 
 namespace {
 
-constexpr const char* kMetricKeys[] = {"settling_time", "iae",        "ise",
-                                       "itae",          "rms_e1_tail", "max_abs_e1_tail",
-                                       "max_abs_u",     "u_energy",   "u_total_variation",
-                                       "delta_rms_error", "lumped_delta_rms_error"};
+// compare.json and compare.md list the settling time first, then the other
+// metrics in the table's order.
+std::vector<const char*> compare_metric_keys() {
+  std::vector<const char*> keys{metric_key(MetricId::kSettlingTime)};
+  for (const MetricInfo& m : metric_table()) {
+    if (m.id != MetricId::kSettlingTime) keys.push_back(m.key);
+  }
+  return keys;
+}
 
 std::string run_dir_name(const Scenario& s) { return s.controller.name + "-" + s.plant.name; }
 
@@ -81,7 +87,7 @@ nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::st
   nlohmann::ordered_json deltas;
   const auto& ma = reference.summary["metrics"];
   const auto& mb = engine.summary["metrics"];
-  for (const char* key : kMetricKeys) {
+  for (const char* key : compare_metric_keys()) {
     deltas[key] = ma[key].is_number() && mb[key].is_number()
                       ? nlohmann::ordered_json(mb[key].get<double>() - ma[key].get<double>())
                       : nlohmann::ordered_json(nullptr);
@@ -191,22 +197,25 @@ std::string compare_markdown(const nlohmann::ordered_json& doc) {
   md << "\n| status |";
   for (const auto& run : doc["runs"]) md << ' ' << run["status"].get<std::string>() << " |";
   md << '\n';
-  for (const char* key : kMetricKeys) {
+  for (const char* key : compare_metric_keys()) {
     md << "| " << key << " |";
     for (const auto& run : doc["runs"]) md << ' ' << format_value(run["metrics"][key]) << " |";
     md << '\n';
   }
   md << "\n## Model vs engine\n\n"
         "| controller | model | engine | max abs theta diff [rad] | max abs x diff [m] | max abs u diff [N] | "
-        "settling delta [s] | iae delta | rms_e1_tail delta | u_energy delta |\n"
+        "settling delta [s] | "
+     << metric_key(MetricId::kIae) << " delta | " << metric_key(MetricId::kRmsE1Tail) << " delta | "
+     << metric_key(MetricId::kUEnergy) << " delta |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& d : doc["divergence"]) {
     md << "| " << d["controller"].get<std::string>() << " | " << d["reference_plant"].get<std::string>()
        << " | " << d["engine_plant"].get<std::string>() << " | " << format_value(d["max_abs_theta_diff"])
        << " | " << format_value(d["max_abs_x_diff"]) << " | " << format_value(d["max_abs_u_diff"]) << " | "
-       << format_value(d["metric_deltas"]["settling_time"]) << " | " << format_value(d["metric_deltas"]["iae"])
-       << " | " << format_value(d["metric_deltas"]["rms_e1_tail"]) << " | "
-       << format_value(d["metric_deltas"]["u_energy"]) << " |\n";
+       << format_value(d["metric_deltas"][metric_key(MetricId::kSettlingTime)]) << " | "
+       << format_value(d["metric_deltas"][metric_key(MetricId::kIae)]) << " | "
+       << format_value(d["metric_deltas"][metric_key(MetricId::kRmsE1Tail)]) << " | "
+       << format_value(d["metric_deltas"][metric_key(MetricId::kUEnergy)]) << " |\n";
   }
   md << "\nDeltas are engine minus model. The paper plant has no cart, so x is compared only between plants "
         "that have one.\n";

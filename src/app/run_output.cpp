@@ -1,6 +1,5 @@
 #include "cartpole/app/run_output.h"
 
-#include <cmath>
 #include <filesystem>
 
 #include "cartpole/app/json_text.h"
@@ -8,6 +7,7 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole {
 
@@ -15,10 +15,6 @@ namespace {
 
 nlohmann::ordered_json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
-nlohmann::ordered_json number_or_null(double v) {
-  return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v);
 }
 
 }  // namespace
@@ -52,21 +48,11 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
   j["seed"] = s.disturbance_seed;
   j["duration"] = s.sim.duration;
   j["samples"] = r.samples;
-  j["metrics"] = {
-      {"iae", m.iae},
-      {"ise", m.ise},
-      {"itae", m.itae},
-      {"settling_time", optional_number(m.settling_time)},
-      {"rms_e1_tail", number_or_null(m.rms_e1_tail)},
-      {"max_abs_e1_tail", number_or_null(m.max_abs_e1_tail)},
-      {"max_abs_u", m.max_abs_u},
-      {"u_energy", m.u_energy},
-      {"u_total_variation", m.u_total_variation},
-      {"delta_rms_error", optional_number(m.delta_rms_error)},
-      {"lumped_delta_rms_error", optional_number(m.lumped_delta_rms_error)},
-      {"settle_band", s.metrics.settle_band},
-      {"horizon", m.horizon},
-  };
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+  for (const MetricInfo& info : metric_table()) metrics[info.key] = optional_number(info.value(m));
+  metrics["settle_band"] = s.metrics.settle_band;  // settings beside the metrics, not outcomes
+  metrics["horizon"] = m.horizon;
+  j["metrics"] = std::move(metrics);
   j["regularization"] = {
       {"what", "nominal |b(x)| raised to b_floor |b(0)| near |theta| = pi/2"},
       {"active_samples", r.regularization.active_samples},

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cartpole/render/render_options.h"
+#include "cartpole/sim/metric_table.h"
 #include "render_after_run.h"
 
 namespace cartpole::cli {
@@ -45,7 +46,7 @@ struct SweepOptions {
   std::string seed = "0";    // text, so that --seed -1 is refused, not taken as 2^64 - 1
   unsigned jobs = 0;
   std::string shard;
-  std::string metric = "settling_time";
+  std::string metric = metric_key(MetricId::kSettlingTime);
   bool no_plots = false;
   std::string out;
   bool resume = false;
@@ -56,7 +57,7 @@ int sweep_command(const SweepOptions& o, const std::atomic<bool>* stop);
 struct MergeOptions {
   std::vector<std::string> dirs;
   std::string out;
-  std::string metric = "settling_time";
+  std::string metric = metric_key(MetricId::kSettlingTime);
   bool no_plots = false;
 };
 int merge_command(const MergeOptions& o);

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -71,17 +70,13 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   (void)analysis::write_compare_figures(spec.out_dir);
   analysis::write_compare_report(spec.out_dir);
   if (o.render.any()) render_compare(spec, o.render, stop);
-  const auto number = [](const nlohmann::ordered_json& v) {
-    return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
-  };
-  for (const auto& run : result.document["runs"]) {
-    const auto& m = run["metrics"];
+  for (const RunOutcome& run : result.runs) {
+    const Metrics& m = run.metrics;
     std::printf("%-10s %-8s %-11s settling %-8s tail rms |e1| %-10.3g max |u| %.4g N\n",
-                run["controller"].get<std::string>().c_str(), run["plant"].get<std::string>().c_str(),
-                run["status"].get<std::string>().c_str(),
-                m["settling_time"].is_null() ? "never"
-                                             : std::to_string(m["settling_time"].get<double>()).substr(0, 6).c_str(),
-                number(m["rms_e1_tail"]), number(m["max_abs_u"]));
+                run.scenario.controller.name.c_str(), run.scenario.plant.name.c_str(),
+                std::string(to_string(run.result.status)).c_str(),
+                m.settling_time ? std::to_string(*m.settling_time).substr(0, 6).c_str() : "never", m.rms_e1_tail,
+                m.max_abs_u);
   }
   std::printf("-> %s/compare.md, %s/report.md, %s/figures/\n", spec.out_dir.c_str(), spec.out_dir.c_str(),
               spec.out_dir.c_str());

@@ -12,6 +12,7 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/staged_dir.h"
+#include "cartpole/sim/metric_table.h"
 #include "python_controller.h"
 
 namespace py = pybind11;
@@ -120,6 +121,25 @@ void bind_run(py::module_& m) {
         return "Result(" + std::string(to_string(r.outcome.result.status)) + ", " +
                std::to_string(r.outcome.result.samples) + " samples)";
       });
+
+  m.def(
+      "metric_table",
+      [] {
+        py::list table;
+        for (const MetricInfo& info : metric_table()) {
+          py::dict d;
+          d["key"] = info.key;
+          d["unit"] = info.unit;
+          d["meaning"] = info.meaning;
+          d["lower_is_better"] = info.lower_is_better;
+          d["computed"] = info.computed;
+          d["applies"] = info.applies;
+          table.append(d);
+        }
+        return table;
+      },
+      "The metrics of Result.metrics (summary.json), in its order: key, unit, meaning, lower_is_better, "
+      "computed (how) and applies (when it has a value; else None).");
 
   m.def("run", &run, py::arg("scenario"), py::arg("controller") = py::none(), py::arg("plant") = py::none(),
         py::arg("overrides") = py::none(), py::arg("out") = py::none(),

@@ -94,3 +94,15 @@ def test_trajectory_columns_are_float64_arrays():
 
 def test_cli_is_next_to_the_module():
     assert (BUILD / "cartpole").exists()
+
+
+def test_metric_table_lists_the_summary_metrics_in_their_order():
+    table = cp.metric_table()
+    result = cp.run(cp.load_scenario(PAPER, SHORT), plant="exact")
+    keys = [m["key"] for m in table]
+    assert keys == [k for k in result.metrics if k not in ("settle_band", "horizon")]
+    for m in table:
+        assert m["unit"] and m["meaning"] and m["computed"] and m["applies"], m["key"]
+        assert m["lower_is_better"] is True, m["key"]
+    units = {m["key"]: m["unit"] for m in table}
+    assert units["settling_time"] == "s" and units["iae"] == "rad s"

@@ -34,6 +34,8 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "cartpole/sim/metric_table.h"
+
 namespace cartpole::analysis {
 
 // delta_rms_error at most this fraction of RMS(Delta): at least 96 % of the
@@ -51,7 +53,7 @@ struct ClaimInput {
   std::string proposed_status;      // "ok", "diverged"
   nlohmann::ordered_json baseline;  // AFOTVSMC summary metrics
   std::string baseline_status;
-  std::string estimation_key = "delta_rms_error";  // or "lumped_delta_rms_error"
+  MetricId estimation = MetricId::kDeltaRmsError;  // or kLumpedDeltaRmsError (estimation_metric)
   std::optional<double> disturbance_rms;   // RMS of what that key compares against, t >= 1 s [rad/s^2]
   std::optional<double> estimation_floor;  // std of the unpredictable part of Delta [rad/s^2]
 };
@@ -70,6 +72,10 @@ struct ClaimVerdict {
 };
 
 [[nodiscard]] std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& input);
+
+// The estimation test's metric for a proposed run's summary metrics: the
+// lumped error where it has one, else the error against the injected Delta.
+[[nodiscard]] MetricId estimation_metric(const nlohmann::ordered_json& proposed_metrics);
 
 // The estimation floor of a scenario (its resolved TOML): rand_scale /
 // sqrt(12) for the paper's disturbance (33), else empty.

@@ -31,6 +31,6 @@ struct SweepPlotsResult {
 // separated (throws InputError if one is unknown).
 // Throws std::runtime_error if gnuplot fails.
 SweepPlotsResult write_sweep_plots(const std::string& sweep_dir, const SweepTable& table,
-                                   const std::string& metric = "settling_time");
+                                   const std::string& metric);
 
 }  // namespace cartpole::analysis

@@ -8,8 +8,9 @@
 // Numbers are written as the shortest decimal that parses back to the same
 // double, so a row read back equals the row written, bit for bit.
 //
-// The metrics are those of summary.json (run_output.h), in its order, without
-// settle_band (a setting, not a result); all are "lower is better".
+// The metrics are those of the metric table (sim/metric_table.h), in its
+// order: summary.json's, without settle_band and horizon (settings, not
+// results); all are "lower is better".
 
 #include <cstddef>
 #include <optional>
@@ -17,11 +18,11 @@
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "cartpole/sim/metrics.h"
 
 namespace cartpole::analysis {
 
-// The metric names of this build's summary.json.
+// The metric keys of this build (the metric table's).
 [[nodiscard]] std::vector<std::string> metric_names();
 // Index of `name` in `names`; throws InputError listing them if absent.
 [[nodiscard]] std::size_t metric_index(const std::vector<std::string>& names, std::string_view name);
@@ -32,9 +33,8 @@ inline constexpr std::string_view kInvalidStatus = "invalid";
 [[nodiscard]] bool is_sweep_status(std::string_view status);
 
 using MetricValues = std::vector<std::optional<double>>;
-// The values of `names` in a summary.json "metrics" object (null = empty).
-[[nodiscard]] MetricValues metric_values(const nlohmann::ordered_json& summary_metrics,
-                                         const std::vector<std::string>& names);
+// A run's metrics in the table's order (empty where one does not apply).
+[[nodiscard]] MetricValues metric_values(const Metrics& metrics);
 
 struct SweepRow {
   std::size_t index = 0;           // rollout index in the whole (unsharded) sweep

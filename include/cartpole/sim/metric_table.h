@@ -1,0 +1,54 @@
+#pragma once
+// The metrics of one run, each declared once: its key (summary.json's
+// "metrics" object, a sweep.csv column, compare.json, --metric NAME), its
+// unit, what it means, whether lower is better, how it is computed and when
+// it has a value. Everything that names a metric reads this table: the run
+// summary, sweeps and their plots, compare's tables, the report, the paper's
+// claims, the audit and the Python module (cartpole_smc.metric_table()).
+// Adding a metric is one entry here and its computation in metrics.cpp.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "cartpole/sim/metrics.h"
+
+namespace cartpole {
+
+// One per entry of metric_table(), in its order.
+enum class MetricId : std::size_t {
+  kIae,
+  kIse,
+  kItae,
+  kSettlingTime,
+  kRmsE1Tail,
+  kMaxAbsE1Tail,
+  kMaxAbsU,
+  kUEnergy,
+  kUTotalVariation,
+  kDeltaRmsError,
+  kLumpedDeltaRmsError,
+};
+
+struct MetricInfo {
+  MetricId id;
+  const char* key;        // e.g. settling_time
+  const char* unit;       // e.g. s
+  const char* meaning;    // one line
+  bool lower_is_better;
+  const char* computed;   // how, from the trajectory (metrics.h)
+  const char* applies;    // when it has a value (else null / an empty field)
+  // The value of a run's metrics; empty where the metric does not apply.
+  std::optional<double> (*value)(const Metrics&);
+};
+
+// Every metric, in summary.json order.
+[[nodiscard]] std::span<const MetricInfo> metric_table();
+[[nodiscard]] const MetricInfo& metric_info(MetricId id);
+// The key of a metric.
+[[nodiscard]] inline const char* metric_key(MetricId id) { return metric_info(id).key; }
+// The entry with this key, or null.
+[[nodiscard]] const MetricInfo* find_metric(std::string_view key);
+
+}  // namespace cartpole
