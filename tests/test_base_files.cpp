@@ -82,6 +82,46 @@ TEST(TomlNesting, CountsBracketsOutsideStringsAndComments) {
   }
 }
 
+// toml++ recurses once per part of a dotted key or header: 35,000 parts exhaust
+// the stack (SIGSEGV) as surely as 35,000 brackets, so every form counts.
+std::string dotted(std::size_t parts) {
+  std::string key = "a";
+  for (std::size_t i = 1; i < parts; ++i) key += ".a";
+  return key;
+}
+
+TEST(TomlNesting, EveryPartOfADottedKeyOrHeaderCountsALevel) {
+  for (const std::string& deep : {dotted(35000) + " = 1\n", "[" + dotted(35000) + "]\n", "[[" + dotted(35000) + "]]\n",
+                                  "x = {" + dotted(35000) + " = 1}\n", "x = [{y = 1}, {" + dotted(35000) + " = 2}]\n",
+                                  "[" + dotted(20) + "]\n" + dotted(20) + " = 1\n",  // header and key together
+                                  "[" + dotted(10) + "]\nk = {" + dotted(10) + " = [[{" + dotted(10) + " = 1}]]}\n"}) {
+    SCOPED_TRACE(deep.substr(0, 60));
+    EXPECT_THROW(check_toml_nesting(deep, "x"), InputError);
+  }
+  // 32 levels in all are allowed, 33 are not, however they are split.
+  EXPECT_NO_THROW(check_toml_nesting(dotted(32) + " = 1\n", "x"));
+  EXPECT_THROW(check_toml_nesting(dotted(33) + " = 1\n", "x"), InputError);
+  EXPECT_NO_THROW(check_toml_nesting("[" + dotted(16) + "]\n" + dotted(15) + " = [1]\n", "x"));
+  EXPECT_THROW(check_toml_nesting("[" + dotted(16) + "]\n" + dotted(15) + " = [[1]]\n", "x"), InputError);
+  // A later header starts again from the root; the line of the refusal is named.
+  EXPECT_NO_THROW(check_toml_nesting("[" + dotted(30) + "]\nk = 1\n[b]\n" + dotted(30) + " = 1\n", "x"));
+  try {
+    check_toml_nesting("[t]\n\n" + dotted(40) + " = 1\n", "f.toml");
+    ADD_FAILURE() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("f.toml:3: arrays and tables nested deeper than 32", 0), 0u) << e.what();
+  }
+}
+
+TEST(TomlNesting, DotsInValuesStringsAndQuotedKeysAreNotLevels) {
+  std::string floats = "x = [";
+  for (int i = 0; i < 1000; ++i) floats += "1.5, ";
+  EXPECT_NO_THROW(check_toml_nesting(floats + "2.5]\nt = 1979-05-27T07:32:00.999\n", "x"));
+  EXPECT_NO_THROW(check_toml_nesting("\"" + dotted(1000) + "\" = 1\n'" + dotted(1000) + "' = 2\n", "x"));
+  EXPECT_NO_THROW(check_toml_nesting("[\"" + dotted(1000) + "\".b]\ns = \"\"\"\n" + dotted(1000) + " = 1\n\"\"\"\n", "x"));
+  EXPECT_NO_THROW(check_toml_nesting("x = [\n  1.0,  # " + dotted(1000) + "\n  2.0,\n]\n" + dotted(30) + " = 1\n", "x"));
+}
+
 TEST(StagedDir, PublishReplacesTheWholeFolderAndAnAbandonedOneLeavesNothing) {
   const std::string root = scratch("staged");
   fs::create_directories(root + "/out");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,21 @@ TEST(CliInputs, DeeplyNestedTomlIsRefusedBeforeParsing) {
   const std::string quoted = fresh_dir("quoted") + ".toml";
   std::ofstream(quoted) << "# " << std::string(100, '[') << "\n[sim]\nplant = \"paper\"\n[controller]\nname = \"aftsmc-do\"\n";
   EXPECT_EQ(run_cli({"run", quoted, "--set", "sim.duration=1", "--out", fresh_dir("quoted_out")}).exit_code, 0);
+}
+
+// toml++ recursed once per part of a dotted key or header: 35,000 parts were a SIGSEGV.
+TEST(CliInputs, DeeplyDottedKeysAndHeadersAreRefusedNotACrash) {
+  std::string key = "a";
+  for (int i = 1; i < 35000; ++i) key += ".a";
+  const std::pair<std::string, std::string> cases[] = {
+      {key + " = 1\n", ":1: "}, {"[" + key + "]\n", ":1: "}, {"[sim]\nx = {" + key + " = 1}\n", ":2: "}};
+  for (const auto& [text, line] : cases) {
+    const std::string deep = fresh_dir("dotted") + ".toml";
+    std::ofstream(deep) << text;
+    const std::string out = fresh_dir("dotted_out");
+    expect_error(run_cli({"run", deep, "--out", out}), deep + line + "arrays and tables nested deeper than 32 levels");
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 class MalformedTrajectory : public ::testing::Test {

@@ -39,6 +39,20 @@ def test_missing_file_gives_the_cli_message(tmp_path):
     assert str(info.value) == expected
 
 
+@pytest.mark.parametrize("form", ["key", "header", "inline"])
+def test_a_deeply_dotted_scenario_gives_the_cli_message(tmp_path, form):
+    # toml++ recursed once per part: 35,000 parts crashed the interpreter.
+    key = ".".join(["a"] * 35000)
+    text = {"key": f"{key} = 1\n", "header": f"[{key}]\n", "inline": f"x = {{{key} = 1}}\n"}[form]
+    deep = tmp_path / "deep.toml"
+    deep.write_text(text)
+    expected = cli_error("run", deep, "--out", tmp_path / "out")
+    assert "nested deeper than 32" in expected
+    with pytest.raises(ValueError) as info:
+        cp.load_scenario(str(deep))
+    assert str(info.value) == expected
+
+
 def test_unknown_controller_and_plant(tmp_path):
     s = cp.load_scenario(PAPER)
     for option, name in (("--controller", "nope"), ("--plant", "nope")):

@@ -1,7 +1,9 @@
 #pragma once
-// A pre-scan of TOML text before it reaches the TOML library: brackets and
-// braces outside strings and comments may nest at most kMaxTomlNesting deep,
-// so that no input can exhaust the parser's stack.
+// A pre-scan of TOML text before it reaches the TOML library: tables and
+// arrays may nest at most kMaxTomlNesting deep, so that no input can exhaust
+// the parser's stack (toml++ recurses per level). Each part of a table header
+// or dotted key is a level, as is each array and inline table; brackets, braces
+// and dots inside strings and comments are not.
 
 #include <cstddef>
 #include <string>
