@@ -64,7 +64,14 @@ TEST(Sweep, MergedShardsGiveTheBytesOfTheWholeSweep) {
     ADD_FAILURE() << "missing shard accepted";
   } catch (const InputError& e) {
     std::printf("%s\n", e.what());
-    EXPECT_NE(std::string(e.what()).find("rollouts are missing (2, 5,"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("merge: shard 3/3 is missing (rerun it with --shard 3/3): 5 of 16 rollouts are missing (2, 5,"),
+              std::string::npos) << e.what();
+  }
+  try {
+    (void)merge_sweep_dirs({parts[1]});
+    ADD_FAILURE() << "missing shards accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("merge: shards 1/3, 3/3 are missing: 11 of 16 rollouts"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)merge_sweep_dirs({parts[0], parts[0], parts[1], parts[2]}), InputError);
   SweepSpec other_spec = plan.spec;

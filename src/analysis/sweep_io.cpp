@@ -111,11 +111,39 @@ SweepTable read_sweep_dir(const std::string& dir) {
   return table;
 }
 
+namespace {
+
+// "shard 3/4 is missing: " when every folder is a shard of the same N and
+// some K has none (so a failed array task is named, not only its rollouts);
+// empty otherwise.
+std::string missing_shards_text(const std::vector<std::optional<Shard>>& parts) {
+  if (parts.empty() || !parts[0]) return "";
+  const std::size_t n = parts[0]->n;
+  std::vector<char> seen(n, 0);
+  for (const std::optional<Shard>& s : parts) {
+    if (!s || s->n != n) return "";
+    seen[s->k - 1] = 1;
+  }
+  std::string list;
+  std::size_t count = 0;
+  for (std::size_t k = 1; k <= n; ++k) {
+    if (seen[k - 1]) continue;
+    list += (count++ ? ", " : "") + std::to_string(k) + "/" + std::to_string(n);
+  }
+  if (count == 0) return "";
+  return (count == 1 ? "shard " + list + " is missing (rerun it with --shard " + list + "): "
+                     : "shards " + list + " are missing: ");
+}
+
+}  // namespace
+
 SweepTable merge_sweep_dirs(const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw InputError("merge: give at least one sweep folder");
   SweepTable merged;
+  std::vector<std::optional<Shard>> shards;
   for (std::size_t d = 0; d < dirs.size(); ++d) {
     SweepTable part = read_sweep_dir(dirs[d]);
+    shards.push_back(part.shard);
     if (d == 0) {
       merged.sweep = part.sweep;
     } else if (part.sweep != merged.sweep) {
@@ -143,7 +171,7 @@ SweepTable merge_sweep_dirs(const std::vector<std::string>& dirs) {
     std::string list;
     for (std::size_t i = 0; i < missing.size() && i < 8; ++i) list += (i ? ", " : "") + std::to_string(missing[i]);
     if (missing.size() > 8) list += ", ...";
-    throw InputError("merge: " + std::to_string(missing.size()) + " of " + std::to_string(total) +
+    throw InputError("merge: " + missing_shards_text(shards) + std::to_string(missing.size()) + " of " + std::to_string(total) +
                      " rollouts are missing (" + list + "): is a shard folder left out?");
   }
   return merged;

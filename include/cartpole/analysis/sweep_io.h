@@ -42,7 +42,8 @@ void write_sweep_outputs(const std::string& dir, const SweepTable& table);
 // Reads a folder written by write_sweep_outputs. Throws InputError naming the file.
 [[nodiscard]] SweepTable read_sweep_dir(const std::string& dir);
 // Combines the folders of one sweep's shards. Throws InputError when they
-// belong to different sweeps, or when a rollout index is missing or repeated.
+// belong to different sweeps, or when a rollout index is missing (naming the
+// missing shards when the folders are shards of one N) or repeated.
 [[nodiscard]] SweepTable merge_sweep_dirs(const std::vector<std::string>& dirs);
 
 }  // namespace cartpole::analysis
