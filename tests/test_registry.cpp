@@ -14,6 +14,7 @@
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/scenario/scenario.h"
+#include "registry_names.h"
 
 namespace cartpole {
 namespace {
@@ -91,14 +92,15 @@ TEST(Registry, TheBuiltInRegistryDoesNotKnowTheTestController) {
 }
 
 // Every registered name selects, round-trips through scenario.toml and runs
-// a short rollout on the exact plant.
+// a short rollout on the exact plant, in scenarios parsed against `registry`.
 template <class Entry, class Select>
-void expect_each_selectable(const ComponentList<Entry>& list, const std::string& key, Select select) {
+void expect_each_selectable(const std::shared_ptr<const Registry>& registry, const ComponentList<Entry>& list,
+                            const std::string& key, Select select) {
   for (const Entry& entry : list.entries()) {
-    Scenario s = default_scenario();
+    Scenario s = make_scenario(registry);
     apply_override(s, key + "=" + entry.name);
     EXPECT_EQ(select(s), entry.name);
-    const Scenario back = parse_scenario(to_toml(s), "resolved.toml", builtin_registry());
+    const Scenario back = parse_scenario(to_toml(s), "resolved.toml", registry);
     EXPECT_EQ(select(back), entry.name) << key;
     apply_override(s, "sim.duration=0.05");
     const RunOutcome o = run_scenario(s);
@@ -106,24 +108,33 @@ void expect_each_selectable(const ComponentList<Entry>& list, const std::string&
   }
 }
 
-TEST(Registry, EveryRegisteredNameParsesRoundTripsAndRuns) {
-  const Registry& r = *builtin_registry();
-  EXPECT_EQ(r.controllers.entries().size(), 8u);
-  expect_each_selectable(r.controllers, "controller.name", [](const Scenario& s) { return s.controller.name; });
-  expect_each_selectable(r.plants, "sim.plant", [](const Scenario& s) { return s.plant.name; });
-  expect_each_selectable(r.references, "reference.kind", [](const Scenario& s) { return s.reference.name; });
-  expect_each_selectable(r.disturbances, "disturbance.kind", [](const Scenario& s) { return s.disturbance.name; });
+void expect_every_name_selectable(const std::shared_ptr<const Registry>& registry) {
+  const Registry& r = *registry;
+  expect_each_selectable(registry, r.controllers, "controller.name",
+                         [](const Scenario& s) { return s.controller.name; });
+  expect_each_selectable(registry, r.plants, "sim.plant", [](const Scenario& s) { return s.plant.name; });
+  expect_each_selectable(registry, r.references, "reference.kind",
+                         [](const Scenario& s) { return s.reference.name; });
+  expect_each_selectable(registry, r.disturbances, "disturbance.kind",
+                         [](const Scenario& s) { return s.disturbance.name; });
 }
 
-TEST(Registry, AnUnknownNameOrKeyListsTheRegisteredOnes) {
-  Scenario s = default_scenario();
+// An unknown controller name, from --controller and from a file, lists every
+// registered one; an unknown key lists the keys of its table.
+void expect_unknown_names_list_the_registered_ones(const std::shared_ptr<const Registry>& registry) {
+  const std::string one_of = test::must_be_one_of(registry->controllers);
+  Scenario s = make_scenario(registry);
   try {
     s.select_controller("mpc");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "--controller mpc: must be one of \"aftsmc-do\", \"afotvsmc\", \"passive\", \"open-loop\", "
-              "\"lqr\", \"pid\", \"smc\", \"super-twisting\"");
+    EXPECT_EQ(std::string(e.what()), "--controller mpc: " + one_of);
+  }
+  try {
+    (void)parse_scenario("[controller]\nname = \"mpc\"\n", "bad.toml", registry);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.toml: controller.name = \"mpc\": " + one_of);
   }
   try {
     apply_override(s, "controller.smc.lamda=3");
@@ -135,6 +146,23 @@ TEST(Registry, AnUnknownNameOrKeyListsTheRegisteredOnes) {
               0u)
         << e.what();
   }
+}
+
+TEST(Registry, EveryRegisteredNameParsesRoundTripsAndRuns) { expect_every_name_selectable(builtin_registry()); }
+
+TEST(Registry, AnUnknownNameOrKeyListsTheRegisteredOnes) {
+  expect_unknown_names_list_the_registered_ones(builtin_registry());
+}
+
+// Adding a controller (here one defined only in this file) keeps the
+// registry-wide checks true: they read the registry, not a list of their own.
+TEST(Registry, TheRegistryWideChecksHoldWithATestControllerAdded) {
+  const std::shared_ptr<const Registry> registry = registry_with_damper();
+  ASSERT_EQ(registry->controllers.entries().size(), builtin_registry()->controllers.entries().size() + 1);
+  EXPECT_EQ(registry->controllers.entries().back().name, "test-damper");
+  expect_every_name_selectable(registry);
+  expect_unknown_names_list_the_registered_ones(registry);
+  EXPECT_NE(test::must_be_one_of(registry->controllers).find(", \"test-damper\""), std::string::npos);
 }
 
 TEST(Registry, ADuplicateNameIsRefused) {

@@ -7,6 +7,7 @@
 #include "cartpole/control/aftsmc_do.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/base/errors.h"
+#include "registry_names.h"
 
 namespace cartpole {
 namespace {
@@ -72,8 +73,7 @@ TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
             "bad.toml: truth.cart_mass = -1.0: must be a finite number in (0, inf), or nan to take it "
             "from the URDF");
   EXPECT_EQ(error_of("[controller]\nname = \"mpc\"\n"),
-            "bad.toml: controller.name = \"mpc\": must be one of \"aftsmc-do\", \"afotvsmc\", "
-            "\"passive\", \"open-loop\", \"lqr\", \"pid\", \"smc\", \"super-twisting\"");
+            "bad.toml: controller.name = \"mpc\": " + test::must_be_one_of(builtin_registry()->controllers));
   EXPECT_EQ(error_of("[controller.aftsmc-do]\np = 1\nq = 2\n"),
             "bad.toml: controller.aftsmc-do.p = 1.0 must exceed controller.aftsmc-do.q = 2.0 (17)");
   EXPECT_EQ(error_of("[sim]\ndt = 0.001\ncontrol_period = 0.0015\n"),
@@ -107,8 +107,7 @@ TEST(Scenario, OverridesNameTheKeyAndTheRange) {
             "--set: sim.duration / sim.dt = 1e+10 physics steps: at most 1e8 per rollout");
   EXPECT_EQ(override_error("theta"), "--set theta: expected KEY=VALUE, e.g. sim.duration=5");
   EXPECT_EQ(override_error("sim.plant=mujoco"),
-            "--set sim.plant=mujoco: must be one of \"bullet\", \"paper\", \"exact\", "
-            "\"double-integrator\"");
+            "--set sim.plant=mujoco: " + test::must_be_one_of(builtin_registry()->plants));
   EXPECT_EQ(override_error("controller.aftsmc-do.rho_hat0=9"),
             "--set: controller.aftsmc-do.rho_hat0 = 9.0 must be below controller.aftsmc-do.rho_max = 5.0 (23)");
 }
