@@ -21,6 +21,7 @@ add_library(cartpole_model STATIC
   src/model/linearization.cpp
   src/model/eigenvalues.cpp
   src/model/flexible_pole.cpp
+  src/model/pole_body.cpp
 )
 target_link_libraries(cartpole_model PUBLIC cartpole_base Eigen3::Eigen)
 
@@ -28,7 +29,7 @@ file(GLOB CARTPOLE_CONTROL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/c
 add_library(cartpole_control STATIC ${CARTPOLE_CONTROL_SOURCES})
 target_link_libraries(cartpole_control PUBLIC cartpole_model)
 
-add_library(cartpole_plant STATIC src/plant/analytic_plants.cpp src/plant/bullet_params.cpp)
+add_library(cartpole_plant STATIC src/plant/analytic_plants.cpp src/plant/bullet_params.cpp src/plant/truth_rules.cpp)
 target_link_libraries(cartpole_plant PUBLIC cartpole_model)
 
 file(GLOB CARTPOLE_SIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sim/*.cpp)
@@ -48,6 +49,7 @@ target_link_libraries(cartpole_core INTERFACE cartpole_scenario nlohmann_json::n
 if(CARTPOLE_BUILD_TESTS)
   add_executable(test_core
     tests/test_models.cpp
+    tests/test_pole_body.cpp
     tests/test_reference_disturbance.cpp
     tests/test_observer.cpp
     tests/test_aftsmc_do.cpp

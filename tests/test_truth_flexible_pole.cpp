@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "cartpole/model/flexible_pole.h"
 #include "cartpole/plant/bullet_plant.h"
+#include "cartpole/plant/truth_rules.h"
 
 namespace cartpole {
 namespace {
@@ -20,7 +23,7 @@ const CartPoleParams kBody{1.0, 0.1, 0.5, 9.81};
 TEST(FlexiblePole, TwoSegmentsGiveTheHingedRodByHand) {
   // One spring joint at L/2 carrying a rod of m/2, length L/2:
   // M = (m/2)(L/2)^2/3 about the joint, k = omega^2 M.
-  const FlexiblePole pole = make_flexible_pole(0.1, 0.5, 0.0, {2, 10.0, 0.05});
+  const FlexiblePole pole = make_flexible_pole({0.1, 0.5, 0.0}, {2, 10.0, 0.05});
   const double inertia = 0.05 * 0.25 * 0.25 / 3.0;
   const double omega = 2.0 * kPi * 10.0;
   EXPECT_NEAR(pole.stiffness, omega * omega * inertia, 1e-15);
@@ -32,7 +35,7 @@ TEST(FlexiblePole, TheMassMatrixIsTheKineticEnergyOfTheBentPole) {
   // Three segments, tip mass: q^T M q / 2 against a numerical integral of
   // the transverse speed over the pole, for q_dot = (1, -2).
   const double m = 0.1, length = 0.6, tip = 0.03;
-  const Eigen::MatrixXd mm = clamped_bending_mass_matrix(m, length, tip, 3);
+  const Eigen::MatrixXd mm = clamped_bending_mass_matrix({m, length, tip}, 3);
   ASSERT_EQ(mm.rows(), 2);
   const double r2 = 0.2, r3 = 0.4, q2 = 1.0, q3 = -2.0;
   const auto speed = [&](double s) { return q2 * std::max(0.0, s - r2) + q3 * std::max(0.0, s - r3); };
@@ -48,14 +51,33 @@ TEST(FlexiblePole, TheMassMatrixIsTheKineticEnergyOfTheBentPole) {
 }
 
 TEST(FlexiblePole, TheResolvableFrequencyFallsWithTheStepAndTheSegments) {
-  EXPECT_TRUE(std::isinf(max_bending_hz(0.1, 0.5, 0.0, 1, 0.02, 1e-3)));
-  const double two = max_bending_hz(0.1, 0.5, 0.0, 2, 0.02, 1e-3);
+  EXPECT_TRUE(std::isinf(max_bending_hz({0.1, 0.5, 0.0}, 1, 0.02, 1e-3)));
+  const double two = max_bending_hz({0.1, 0.5, 0.0}, 2, 0.02, 1e-3);
   EXPECT_NEAR(two, 1.0 / (2.0 * kPi * 1e-3), 1e-9);  // one mode: omega dt <= 1
-  EXPECT_LT(max_bending_hz(0.1, 0.5, 0.0, 4, 0.02, 1e-3), max_bending_hz(0.1, 0.5, 0.0, 3, 0.02, 1e-3));
-  EXPECT_NEAR(max_bending_hz(0.1, 0.5, 0.0, 3, 0.02, 1e-4), 10.0 * max_bending_hz(0.1, 0.5, 0.0, 3, 0.02, 1e-3),
+  EXPECT_LT(max_bending_hz({0.1, 0.5, 0.0}, 4, 0.02, 1e-3), max_bending_hz({0.1, 0.5, 0.0}, 3, 0.02, 1e-3));
+  EXPECT_NEAR(max_bending_hz({0.1, 0.5, 0.0}, 3, 0.02, 1e-4), 10.0 * max_bending_hz({0.1, 0.5, 0.0}, 3, 0.02, 1e-3),
               1e-6);
-  EXPECT_THROW((void)make_flexible_pole(0.1, 0.5, 0.0, {2, 0.0, 0.02}), std::invalid_argument);
-  EXPECT_THROW((void)make_flexible_pole(0.1, 0.5, 0.0, {0, 5.0, 0.02}), std::invalid_argument);
+}
+
+TEST(FlexiblePole, ThePlantRefusesASpecTheTruthRulesRefuse) {
+  // The rules are checked once (plant/truth_rules.h); the plant throws
+  // their message.
+  EngineTruth no_bending;
+  no_bending.pole_segments = 2;
+  EngineTruth no_segments;
+  no_segments.pole_segments = 0;
+  no_segments.pole_bending_hz = 5.0;
+  for (const auto& [engine, message] :
+       {std::pair{no_bending, "truth.pole_bending_hz = 0.0 must be > 0 when truth.pole_segments = 2 > 1"},
+        std::pair{no_segments, "truth.pole_segments = 0 must be at least 1 (1 = a rigid pole)"}}) {
+    EXPECT_EQ(broken_truth_rule(kBody, engine), message);
+    try {
+      (void)BulletPlant(kBody, Friction{}, BulletIntegrator::kRk4, engine);
+      ADD_FAILURE() << message;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_STREQ(e.what(), message);
+    }
+  }
 }
 
 // Clamped (stiction on both joints), no gravity, every joint bent by 0.01

@@ -2,11 +2,13 @@
 // contact): their ranges, with one line naming the key and the bound, and
 // what the loop and the summary make of them.
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/bullet_module.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
@@ -49,6 +51,23 @@ TEST(TruthScenarioKeys, AResolvedTruthIsNotParsedAgain) {
   // Another file is read (and here, missing, refused).
   copy.truth.urdf = urdf + ".other";
   EXPECT_THROW(resolve_truth(copy), InputError);
+}
+
+TEST(TruthScenarioKeys, ABrokenRuleReadsTheSameFromTheScenarioAndFromThePlant) {
+  // truth.cart_static below truth.cart_coulomb: one rule, one message,
+  // whether a scenario or a hand-built plant breaks it.
+  const std::string message = "truth.cart_static = 1.0 N must be 0 or >= truth.cart_coulomb = 2.0 N";
+  Scenario s = with({"truth.cart_coulomb=2", "truth.cart_static=1"});
+  EXPECT_EQ(run_error(s), message);
+  EngineTruth engine;
+  engine.cart_coulomb = 2.0;
+  engine.cart_static = 1.0;
+  try {
+    (void)make_bullet_plant(CartPoleParams{}, Friction{}, BulletIntegrator::kRk4, engine);
+    ADD_FAILURE() << "built a plant with stiction below its dry friction";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
 }
 
 TEST(TruthScenarioKeys, ZeroSegmentsAreRefusedNamingTheKey) {

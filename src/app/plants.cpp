@@ -8,6 +8,7 @@
 #include "cartpole/base/number_format.h"
 #include "cartpole/model/flexible_pole.h"
 #include "cartpole/model/urdf_truth.h"
+#include "cartpole/plant/truth_rules.h"
 
 namespace cartpole {
 
@@ -32,18 +33,13 @@ bool has_unset(const TruthSpec& t) {
          (!t.urdf.empty() && t.urdf != t.resolved_from);
 }
 
-// The flexible pole's keys, once the body is known: at least one segment,
-// and a first bending mode that sim.dt resolves (model/flexible_pole.h).
-void check_flexible_pole(const Scenario& scenario) {
+// A flexible pole's first bending mode must be one that sim.dt resolves
+// (model/flexible_pole.h), once the truth keeps its rules.
+void check_bending_resolved(const Scenario& scenario) {
   const EngineTruth& e = scenario.truth.engine;
-  if (e.pole_segments < 1) throw InputError("truth.pole_segments = 0 must be at least 1 (1 = a rigid pole)");
   if (!e.is_flexible()) return;
-  if (!(e.pole_bending_hz > 0.0)) {
-    throw InputError("truth.pole_bending_hz = " + format_toml_float(e.pole_bending_hz) +
-                     " must be > 0 when truth.pole_segments = " + std::to_string(e.pole_segments) + " > 1");
-  }
   const CartPoleParams& p = scenario.truth.params;
-  const double limit = max_bending_hz(p.pole_mass, p.pole_length, e.tip_mass, static_cast<int>(e.pole_segments),
+  const double limit = max_bending_hz({p.pole_mass, p.pole_length, e.tip_mass}, static_cast<int>(e.pole_segments),
                                       e.pole_damping_ratio, scenario.sim.dt);
   if (e.pole_bending_hz > limit) {
     char bound[32];
@@ -73,12 +69,8 @@ void resolve_truth(Scenario& scenario) {
     if (t.engine.pole_segments == 1) t.engine.pole_segments = urdf.pole_segments;
     t.resolved_from = t.urdf;
   }
-  const EngineTruth& e = t.engine;
-  if (e.cart_static > 0.0 && e.cart_static < e.cart_coulomb) {
-    throw InputError("truth.cart_static = " + format_toml_float(e.cart_static) +
-                     " N must be 0 or >= truth.cart_coulomb = " + format_toml_float(e.cart_coulomb) + " N");
-  }
-  check_flexible_pole(scenario);
+  if (std::string broken = broken_truth_rule(t.params, t.engine); !broken.empty()) throw InputError(broken);
+  check_bending_resolved(scenario);
 }
 
 std::unique_ptr<Plant> make_plant(const Scenario& s) {

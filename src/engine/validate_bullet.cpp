@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cartpole/model/nominal_model.h"
+#include "cartpole/model/pole_body.h"
 #include "cartpole/plant/analytic_plants.h"
 #include "cartpole/plant/bullet_plant.h"
 #include "validate_engine_truth.h"
@@ -82,9 +83,9 @@ void add_tip_mass_check(const CartPoleParams& truth, double dt, double duration,
   EngineTruth tip;
   tip.tip_mass = 0.5 * truth.pole_mass;
   BulletPlant plant(truth, Friction{}, BulletIntegrator::kRk4, tip);
-  const double l = truth.half_length(), two_l = truth.pole_length;
-  const double s = truth.pole_mass * l + tip.tip_mass * two_l;
-  const double j = 4.0 / 3.0 * truth.pole_mass * l * l + tip.tip_mass * two_l * two_l;
+  const PoleBody pole{truth.pole_mass, truth.pole_length, tip.tip_mass};
+  const double s = pole.first_moment();
+  const double j = pole.hinge_inertia();
   const double period = 2.0 * pi / std::sqrt(s * truth.gravity / (j - s * s / (truth.total_mass() + tip.tip_mass)));
   const double phi0 = 0.01;
   plant.reset({0.0, 0.0, pi + phi0, 0.0});

@@ -87,7 +87,7 @@ void add_flexible_pole_checks(const CartPoleParams& truth, double dt, double dur
   flex.pole_segments = kSegments;
   flex.pole_damping_ratio = kDamping;
   flex.pole_bending_hz =
-      std::min(10.0, 0.5 * max_bending_hz(truth.pole_mass, truth.pole_length, 0.0, kSegments, kDamping, dt));
+      std::min(10.0, 0.5 * max_bending_hz({truth.pole_mass, truth.pole_length, 0.0}, kSegments, kDamping, dt));
   flex.cart_coulomb = flex.cart_static = kClamp;
   flex.pivot_coulomb = kClamp;
   BulletPlant clamped(weightless, Friction{}, BulletIntegrator::kRk4, flex);

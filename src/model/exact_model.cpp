@@ -7,32 +7,21 @@
 namespace cartpole {
 
 ExactModel::ExactModel(const CartPoleParams& params, const Friction& friction, double tip_mass)
-    : params_(params), friction_(friction), tip_mass_(tip_mass) {}
+    : params_(params), friction_(friction), pole_{params.pole_mass, params.pole_length, tip_mass} {}
 
-// Each tip term is added to the rod's, so m_t = 0 leaves the rod's bits.
-double ExactModel::pole_first_moment() const {
-  return params_.pole_mass * params_.half_length() + tip_mass_ * params_.pole_length;
-}
-
-double ExactModel::pole_pivot_inertia() const {
-  const double l = params_.half_length();
-  return (4.0 / 3.0) * params_.pole_mass * l * l + tip_mass_ * params_.pole_length * params_.pole_length;
-}
-
+// Each tip term is added to the rod's, so m_t = 0 leaves the rod's bits;
+// the cart's entry adds m_t to m_c + m_p.
 Eigen::Matrix2d ExactModel::mass_matrix(double theta) const {
-  const double coupling = -pole_first_moment() * std::cos(theta);
+  const double coupling = -pole_.first_moment() * std::cos(theta);
   Eigen::Matrix2d m;
-  m << params_.total_mass() + tip_mass_, coupling, coupling, pole_pivot_inertia();
+  m << params_.total_mass() + pole_.tip_mass, coupling, coupling, pole_.hinge_inertia();
   return m;
 }
 
 Eigen::Vector2d ExactModel::bias(const CartPoleState& s) const {
-  const double l = params_.half_length();
-  const double mp = params_.pole_mass;
-  const double g = params_.gravity;
   const double sin_t = std::sin(s.theta);
-  const double centrifugal = pole_first_moment() * sin_t * s.theta_dot * s.theta_dot;
-  return {centrifugal, -(mp * g * l + tip_mass_ * g * params_.pole_length) * sin_t};
+  const double centrifugal = pole_.first_moment() * sin_t * s.theta_dot * s.theta_dot;
+  return {centrifugal, -pole_.gravity_moment(params_.gravity) * sin_t};
 }
 
 CartPoleDerivative ExactModel::derivative(const CartPoleState& s,
@@ -59,10 +48,7 @@ double ExactModel::input_gain(double theta) const {
 double ExactModel::energy(const CartPoleState& s) const {
   const Eigen::Vector2d q_dot(s.x_dot, s.theta_dot);
   const double kinetic = 0.5 * q_dot.dot(mass_matrix(s.theta) * q_dot);
-  const double g = params_.gravity;
-  const double potential =
-      (params_.pole_mass * g * params_.half_length() + tip_mass_ * g * params_.pole_length) * std::cos(s.theta);
-  return kinetic + potential;
+  return kinetic + pole_.gravity_moment(params_.gravity) * std::cos(s.theta);
 }
 
 }  // namespace cartpole

@@ -23,6 +23,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
+#include "cartpole/plant/truth_rules.h"
 #include "end_stop_constraint.h"
 
 #ifndef BT_USE_DOUBLE_PRECISION
@@ -49,73 +50,26 @@ constexpr int kRailGroup = 4;
 // per segment (the shipped URDF draws the pole with it); no bounce.
 constexpr double kRailFriction = 0.3;
 
-// One pole segment: a thin uniform rod of mass m and length a along the
-// link's z axis, and at its far end a point mass m_t (the tip mass, last
-// segment only), merged into one rigid body as a fixed joint folded into its
-// parent: mass M = m + m_t, centre of mass d = (m a/2 + m_t a) / M from the
-// segment's joint, transverse inertia about that centre by the parallel-axis
-// theorem, m a^2/12 + m (d - a/2)^2 + m_t (a - d)^2; 0 about its own axis.
-struct SegmentLink {
-  double mass;
-  double com_distance;  // d [m]
-  btVector3 inertia;    // about the centre of mass, link frame [kg m^2]
-};
-
-SegmentLink segment_link(double mass, double length, double tip_mass) {
-  const double half = 0.5 * length;
-  const double rod = mass * length * length / 12.0;
-  if (tip_mass == 0.0) return {mass, half, btVector3(rod, rod, 0.0)};
-  const double total = mass + tip_mass;
-  const double d = (mass * half + tip_mass * length) / total;
-  const double transverse = rod + mass * (d - half) * (d - half) + tip_mass * (length - d) * (length - d);
-  return {total, d, btVector3(transverse, transverse, 0.0)};
-}
-
-// Segment i of n (0-based) of the pole.
-SegmentLink pole_segment(const FlexiblePole& pole, double tip_mass, int i) {
-  return segment_link(pole.segment_mass, pole.segment_length, i + 1 == pole.segments ? tip_mass : 0.0);
+// One pole segment (model/pole_body.h): a thin uniform rod along the link's
+// z axis and, on the last segment, the tip's point mass at its far end,
+// merged into one rigid body as a fixed joint folded into its parent. Its
+// link frame sits at the centre of mass, d from the segment's joint, with
+// the transverse inertia about it; 0 about its own axis.
+btVector3 link_inertia(const PoleBody& segment) {
+  const double transverse = segment.com_inertia();
+  return {transverse, transverse, 0.0};
 }
 
 // Bullet does not complain about a non-positive mass: it zeroes the joint's
-// inverse inertia and carries on with a wrong truth. Refuse it here.
-const CartPoleParams& checked(const CartPoleParams& p) {
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(p.cart_mass) || !positive(p.pole_mass) || !positive(p.pole_length) ||
-      !std::isfinite(p.gravity)) {
-    throw std::invalid_argument(
-        "BulletPlant: cart_mass = " + std::to_string(p.cart_mass) +
-        " kg, pole_mass = " + std::to_string(p.pole_mass) + " kg, pole_length = " +
-        std::to_string(p.pole_length) + " m, gravity = " + std::to_string(p.gravity) +
-        " m/s^2; allowed: masses and length finite and > 0, gravity finite");
-  }
-  return p;
-}
-
-const EngineTruth& checked(const EngineTruth& e) {
-  const auto ok = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  if (!ok(e.tip_mass)) {
-    throw std::invalid_argument("BulletPlant: tip_mass = " + std::to_string(e.tip_mass) +
-                                " kg; allowed: finite and >= 0");
-  }
-  if (!ok(e.cart_coulomb) || !ok(e.cart_static) || !ok(e.pivot_coulomb) ||
-      (e.cart_static > 0.0 && e.cart_static < e.cart_coulomb)) {
-    throw std::invalid_argument(
-        "BulletPlant: cart_coulomb = " + std::to_string(e.cart_coulomb) + " N, cart_static = " +
-        std::to_string(e.cart_static) + " N, pivot_coulomb = " + std::to_string(e.pivot_coulomb) +
-        " N m; allowed: finite and >= 0, cart_static 0 or >= cart_coulomb");
-  }
-  if (!ok(e.end_stop_half_length) || !(e.restitution >= 0.0 && e.restitution <= 1.0) ||
-      !(std::isfinite(e.pivot_height) && e.pivot_height > 0.0)) {
-    throw std::invalid_argument("BulletPlant: end_stop_half_length = " + std::to_string(e.end_stop_half_length) +
-                                " m, restitution = " + std::to_string(e.restitution) + ", pivot_height = " +
-                                std::to_string(e.pivot_height) +
-                                " m; allowed: half-length >= 0, restitution in [0, 1], pivot height > 0");
-  }
+// inverse inertia and carries on with a wrong truth. Refuse a truth that
+// breaks a rule (plant/truth_rules.h), with the rule's message.
+const EngineTruth& checked(const CartPoleParams& p, const EngineTruth& e) {
+  if (std::string broken = broken_truth_rule(p, e); !broken.empty()) throw std::invalid_argument(broken);
   return e;
 }
 
 FlexiblePole make_pole(const CartPoleParams& p, const EngineTruth& e) {
-  return make_flexible_pole(p.pole_mass, p.pole_length, e.tip_mass,
+  return make_flexible_pole({p.pole_mass, p.pole_length, e.tip_mass},
                             {static_cast<int>(std::min<std::uint64_t>(e.pole_segments, 1u << 16)),
                              e.pole_bending_hz, e.pole_damping_ratio});
 }
@@ -172,11 +126,11 @@ BulletPlant::Engine::Engine(const CartPoleParams& truth, BulletIntegrator integr
   // Segment 0 on the pivot; segment i on a joint at the far end of i - 1.
   double parent_com_to_end = 0.0;
   for (int i = 0; i < pole.segments; ++i) {
-    const SegmentLink link = pole_segment(pole, engine.tip_mass, i);
-    body.setupRevolute(kPivotLink + i, link.mass, link.inertia, kCartLink + i, btQuaternion::getIdentity(),
-                       btVector3(0, -1, 0), btVector3(0, 0, parent_com_to_end), btVector3(0, 0, link.com_distance),
+    const PoleBody link = pole.segment(i);
+    body.setupRevolute(kPivotLink + i, link.mass(), link_inertia(link), kCartLink + i, btQuaternion::getIdentity(),
+                       btVector3(0, -1, 0), btVector3(0, 0, parent_com_to_end), btVector3(0, 0, link.com_distance()),
                        true);
-    parent_com_to_end = pole.segment_length - link.com_distance;
+    parent_com_to_end = link.length - link.com_distance();
   }
   body.finalizeMultiDof();
   body.setLinearDamping(0.0);
@@ -215,13 +169,13 @@ void BulletPlant::Engine::add_link_colliders(const EngineTruth& engine, const Fl
     int group = 0;
     int mask = 0;
     if (link >= kPivotLink && engine.pole_contact) {
-      const SegmentLink segment = pole_segment(pole, engine.tip_mass, link - kPivotLink);
+      const PoleBody segment = pole.segment(link - kPivotLink);
       // A capsule over the segment's length, its centre a/2 from the joint,
       // in the link frame (the centre of mass, d from the joint).
-      auto capsule = std::make_unique<btCapsuleShapeZ>(kPoleRadius, pole.segment_length);
+      auto capsule = std::make_unique<btCapsuleShapeZ>(kPoleRadius, segment.length);
       auto compound = std::make_unique<btCompoundShape>();
       compound->addChildShape(btTransform(btQuaternion::getIdentity(),
-                                          btVector3(0, 0, 0.5 * pole.segment_length - segment.com_distance)),
+                                          btVector3(0, 0, 0.5 * segment.length - segment.com_distance())),
                               capsule.get());
       collider->setCollisionShape(compound.get());
       collider->setFriction(kRailFriction);
@@ -257,7 +211,7 @@ void BulletPlant::Engine::add_rail(const EngineTruth& engine) {
 
 BulletPlant::BulletPlant(const CartPoleParams& truth, const Friction& friction, BulletIntegrator integrator,
                          const EngineTruth& engine)
-    : model_(checked(truth), friction, checked(engine).tip_mass),
+    : model_(truth, friction, checked(truth, engine).tip_mass),
       friction_(friction),
       dry_(engine),
       pole_(make_pole(truth, engine)),
@@ -377,9 +331,9 @@ Eigen::Vector3d BulletPlant::pole_tip_position() const {
   // The last segment's link frame sits at its centre of mass, d from its
   // joint; the tip is a from the joint.
   const int last = pole_.segments - 1;
-  const double d = pole_segment(pole_, dry_.tip_mass, last).com_distance;
+  const PoleBody segment = pole_.segment(last);
   const btVector3 tip =
-      engine_->body.localPosToWorld(kPivotLink + last, btVector3(0, 0, pole_.segment_length - d));
+      engine_->body.localPosToWorld(kPivotLink + last, btVector3(0, 0, segment.length - segment.com_distance()));
   return {tip.x(), tip.y(), tip.z()};
 }
 

@@ -11,8 +11,8 @@
 // paper's f of eq. (32) and b_true = b_paper / (m_c + m_p).
 //
 // With a point mass m_t at the tip (truth.tip_mass, engine truth), the pole
-// is a rigid body of mass M = m_p + m_t, first moment about the pivot
-// S = m_p l + m_t 2l and pivot inertia J = (4/3) m_p l^2 + m_t (2l)^2:
+// is a rigid body (model/pole_body.h) of mass M = m_p + m_t, first moment
+// about the pivot S = m_p l + m_t 2l and pivot inertia J = (4/3) m_p l^2 + m_t (2l)^2:
 //   M = [ m_c+M         -S cos(theta) ]    h = [ S sin(theta) theta_dot^2 ]
 //       [ -S cos(theta)   J           ]        [ -S g sin(theta)          ]
 // (m_t = 0 gives the rod's expressions bit for bit.)
@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "cartpole/model/cartpole_params.h"
+#include "cartpole/model/pole_body.h"
 
 namespace cartpole {
 
@@ -56,11 +57,9 @@ class ExactModel {
 
   [[nodiscard]] const CartPoleParams& params() const { return params_; }
   // m_t [kg]; 0 = the uniform rod alone.
-  [[nodiscard]] double tip_mass() const { return tip_mass_; }
+  [[nodiscard]] double tip_mass() const { return pole_.tip_mass; }
   // The pole with its tip mass: M [kg], S [kg m], J about the pivot [kg m^2].
-  [[nodiscard]] double pole_mass_total() const { return params_.pole_mass + tip_mass_; }
-  [[nodiscard]] double pole_first_moment() const;
-  [[nodiscard]] double pole_pivot_inertia() const;
+  [[nodiscard]] const PoleBody& pole() const { return pole_; }
 
   // Joint-space inertia M(theta) [kg, kg m, kg m^2].
   [[nodiscard]] Eigen::Matrix2d mass_matrix(double theta) const;
@@ -81,7 +80,7 @@ class ExactModel {
  private:
   CartPoleParams params_;
   Friction friction_;
-  double tip_mass_;
+  PoleBody pole_;
 };
 
 }  // namespace cartpole

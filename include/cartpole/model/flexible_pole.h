@@ -34,6 +34,8 @@
 
 #include <Eigen/Core>
 
+#include "cartpole/model/pole_body.h"
+
 namespace cartpole {
 
 struct FlexiblePoleSpec {
@@ -44,26 +46,28 @@ struct FlexiblePoleSpec {
 
 // The segment chain of one pole.
 struct FlexiblePole {
+  PoleBody body;  // the whole pole: m_p, L, m_t
   int segments = 1;
-  double segment_length = 0.0;  // a [m]
-  double segment_mass = 0.0;    // m_p / N [kg]
   double stiffness = 0.0;       // k [N m/rad]
   double damping = 0.0;         // c [N m s/rad]
   double omega_first = 0.0;     // omega_1 [rad/s]
   double omega_highest = 0.0;   // omega_max [rad/s]
+
+  // Segment i (0-based): {m_p / N, a, m_t on the last one only}.
+  [[nodiscard]] PoleBody segment(int i) const { return body.segment(i, segments); }
+  // a = L / N [m].
+  [[nodiscard]] double segment_length() const { return segment(0).length; }
 };
 
 // M of the header for N segments (size N - 1; empty for N = 1) [kg m^2].
-[[nodiscard]] Eigen::MatrixXd clamped_bending_mass_matrix(double pole_mass, double pole_length, double tip_mass,
-                                                          int segments);
-// Throws std::invalid_argument unless segments >= 1, masses and length are
-// finite and > 0 (tip_mass >= 0), and, for N > 1, bending_hz is finite and
-// > 0 and damping_ratio finite and >= 0.
-[[nodiscard]] FlexiblePole make_flexible_pole(double pole_mass, double pole_length, double tip_mass,
-                                              const FlexiblePoleSpec& spec);
+[[nodiscard]] Eigen::MatrixXd clamped_bending_mass_matrix(const PoleBody& body, int segments);
+// The body and spec must keep the truth's rules (plant/truth_rules.h, the
+// one place they are checked): segments >= 1, masses and length finite and
+// > 0, tip mass >= 0 and, for N > 1, bending_hz finite and > 0 and
+// damping_ratio in [0, 1].
+[[nodiscard]] FlexiblePole make_flexible_pole(const PoleBody& body, const FlexiblePoleSpec& spec);
 // The largest f_1 [Hz] that a step of dt [s] resolves (header, "Time step");
 // +infinity for a rigid pole.
-[[nodiscard]] double max_bending_hz(double pole_mass, double pole_length, double tip_mass, int segments,
-                                    double damping_ratio, double dt);
+[[nodiscard]] double max_bending_hz(const PoleBody& body, int segments, double damping_ratio, double dt);
 
 }  // namespace cartpole
