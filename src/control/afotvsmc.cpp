@@ -21,7 +21,7 @@ Lambda afotvsmc_lambda(double t, double t_f, double e1_0, double e2_0) {
 }
 
 AfotvsmcController::AfotvsmcController(const AfotvsmcParams& params, const NominalModel& model)
-    : params_(params), model_(model), b_floor_(params.b_floor * std::abs(model.b(0.0))) {}
+    : NominalController(model, params.b_floor), params_(params) {}
 
 void AfotvsmcController::reset(const Observation& first, const ReferenceSample& reference) {
   t0_ = first.t;
@@ -31,7 +31,7 @@ void AfotvsmcController::reset(const Observation& first, const ReferenceSample& 
   rho_hat_ = params_.rho_hat0;
   has_previous_ = false;
   telemetry_.fill(std::numeric_limits<double>::quiet_NaN());
-  regularized_ = false;
+  clear_regularized();
 }
 
 double AfotvsmcController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
@@ -45,18 +45,16 @@ double AfotvsmcController::update(const Observation& obs, const ReferenceSample&
 
   // x2_dot over the last period: backward difference of the measurement; at
   // the first sample the model's prediction with u = 0.
-  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const ModelInputs nominal = model_inputs(obs);  // f and the floored b of (32)
   const double x2_dot = has_previous_ ? (obs.theta_dot - previous_theta_dot_) / dt : nominal.f;
   const double s_dot = x2_dot - ref.accel + lambda.accel + params_.k * (e2 + lambda.rate);
   const double sigma = s_dot + reaching;  // (5)
 
   const double f = nominal.f;
-  bool regularized = false;
-  const double b = regularized_gain(nominal.b, b_floor_, regularized);
+  const double b = nominal.b;
   const double u_eq =
       f + lambda.accel + params_.k * (e2 + lambda.rate) - ref.accel + reaching;  // (7)
   telemetry_ = {s, sigma, rho_hat_};
-  regularized_ = regularized;
 
   u_sw_ += dt * (params_.a + rho_hat_) * sign(sigma);                  // (8)
   if (std::abs(sigma) > params_.nu) rho_hat_ += dt * std::abs(sigma) / params_.chi;  // (9)

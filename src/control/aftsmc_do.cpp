@@ -52,9 +52,8 @@ double adapt_rho_hat(const AftsmcDoParams& p, double rho_hat, double sigma, doub
 }
 
 AftsmcDoController::AftsmcDoController(const AftsmcDoParams& params, const NominalModel& model)
-    : params_(params),
-      model_(model),
-      b_floor_(params.b_floor * std::abs(model.b(0.0))),
+    : NominalController(model, params.b_floor),
+      params_(params),
       observer_(params.tau) {}
 
 void AftsmcDoController::reset(const Observation& first, const ReferenceSample&) {
@@ -65,15 +64,14 @@ void AftsmcDoController::reset(const Observation& first, const ReferenceSample&)
   s_dot_hat_ = 0.0;
   has_previous_ = false;
   telemetry_.fill(std::numeric_limits<double>::quiet_NaN());
-  regularized_ = false;
+  clear_regularized();
 }
 
 double AftsmcDoController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
   const TrackingError e{obs.theta - ref.value, obs.theta_dot - ref.rate};  // (2)
-  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const ModelInputs nominal = model_inputs(obs);  // f and the floored b of (32)
   const double f = nominal.f;
-  bool regularized = false;
-  const double b = regularized_gain(nominal.b, b_floor_, regularized);
+  const double b = nominal.b;
   const double delta_hat = observer_.estimate(obs.theta_dot);  // (16)
 
   const double s = aftsmc_surface(params_, e);
@@ -83,7 +81,6 @@ double AftsmcDoController::update(const Observation& obs, const ReferenceSample&
   const double u = aftsmc_command(params_, f, b, e, ref, sigma, rho_hat_, delta_hat);
 
   telemetry_ = {s, sigma, rho_hat_, delta_hat};
-  regularized_ = regularized;
   observer_.advance(f + b * u, delta_hat, dt);
   rho_hat_ = adapt_rho_hat(params_, rho_hat_, sigma, dt);  // (25)
   previous_delta_hat_ = delta_hat;

@@ -30,13 +30,13 @@ double pid_command(const PidParams& p, double f, double b, double e, double e_do
 }
 
 PidController::PidController(const PidParams& params, const NominalModel& model)
-    : params_(params), model_(model), b_floor_(params.b_floor * std::abs(model.b(0.0))) {}
+    : NominalController(model, params.b_floor), params_(params) {}
 
 void PidController::reset(const Observation&, const ReferenceSample&) {
   integral_ = 0.0;
   integral_used_ = 0.0;
   theta_shift_ = 0.0;
-  regularized_ = false;
+  clear_regularized();
 }
 
 double PidController::update(const Observation& obs, const ReferenceSample& ref, double dt) {
@@ -47,9 +47,9 @@ double PidController::update(const Observation& obs, const ReferenceSample& ref,
                           : 0.0;
   const double e = obs.theta - (ref.value + theta_shift_);
   const double e_dot = obs.theta_dot - ref.rate;
-  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const ModelInputs nominal = model_inputs(obs);  // f and the floored b of (32)
   const double f = nominal.f;
-  const double b = regularized_gain(nominal.b, b_floor_, regularized_);
+  const double b = nominal.b;
   double u = pid_command(params_, f, b, e, e_dot, ref.accel, integral_);
   integral_used_ = integral_;
 

@@ -28,19 +28,19 @@ double smc_command(const SmcParams& p, double f, double b, double e, double e_do
 }
 
 SmcController::SmcController(const SmcParams& params, const NominalModel& model)
-    : params_(params), model_(model), b_floor_(params.b_floor * std::abs(model.b(0.0))) {}
+    : NominalController(model, params.b_floor), params_(params) {}
 
 void SmcController::reset(const Observation&, const ReferenceSample&) {
   s_ = 0.0;
-  regularized_ = false;
+  clear_regularized();
 }
 
 double SmcController::update(const Observation& obs, const ReferenceSample& ref, double) {
   const double e = obs.theta - ref.value;
   const double e_dot = obs.theta_dot - ref.rate;
-  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const ModelInputs nominal = model_inputs(obs);  // f and the floored b of (32)
   const double f = nominal.f;
-  const double b = regularized_gain(nominal.b, b_floor_, regularized_);
+  const double b = nominal.b;
   s_ = smc_surface(params_, e, e_dot);
   return smc_command(params_, f, b, e, e_dot, ref.accel);
 }

@@ -25,13 +25,13 @@ double super_twisting_command(const SuperTwistingParams& p, double f, double b, 
 
 SuperTwistingController::SuperTwistingController(const SuperTwistingParams& params,
                                                  const NominalModel& model)
-    : params_(params), model_(model), b_floor_(params.b_floor * std::abs(model.b(0.0))) {}
+    : NominalController(model, params.b_floor), params_(params) {}
 
 void SuperTwistingController::reset(const Observation&, const ReferenceSample&) {
   w_ = 0.0;
   s_ = 0.0;
   w_used_ = 0.0;
-  regularized_ = false;
+  clear_regularized();
 }
 
 double SuperTwistingController::update(const Observation& obs, const ReferenceSample& ref,
@@ -39,9 +39,9 @@ double SuperTwistingController::update(const Observation& obs, const ReferenceSa
   assert(dt > 0.0);
   const double e = obs.theta - ref.value;
   const double e_dot = obs.theta_dot - ref.rate;
-  const NominalTerms nominal = model_.terms(obs.theta, obs.theta_dot);  // f and b of (32)
+  const ModelInputs nominal = model_inputs(obs);  // f and the floored b of (32)
   const double f = nominal.f;
-  const double b = regularized_gain(nominal.b, b_floor_, regularized_);
+  const double b = nominal.b;
   s_ = e_dot + params_.lambda * e;
   w_used_ = w_;
   const double u = super_twisting_command(params_, f, b, e, e_dot, ref.accel, w_);

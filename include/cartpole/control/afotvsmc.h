@@ -22,8 +22,8 @@
 #include <array>
 #include <string_view>
 
-#include "cartpole/control/controller.h"
 #include "cartpole/control/controller_entry.h"
+#include "cartpole/control/nominal_controller.h"
 #include "cartpole/model/nominal_model.h"
 
 namespace cartpole {
@@ -53,7 +53,7 @@ struct Lambda {
 // The quartic lambda above for initial errors e1(0), e2(0).
 [[nodiscard]] Lambda afotvsmc_lambda(double t, double t_f, double e1_0, double e2_0);
 
-class AfotvsmcController final : public Controller {
+class AfotvsmcController final : public NominalController {
  public:
   AfotvsmcController(const AfotvsmcParams& params, const NominalModel& model);
   [[nodiscard]] std::string_view name() const override { return "afotvsmc"; }
@@ -68,14 +68,9 @@ class AfotvsmcController final : public Controller {
   }};
   [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
   void telemetry(std::span<double> values) const override;
-  [[nodiscard]] const NominalModel* nominal_model() const override { return &model_; }
-  [[nodiscard]] double b_floor() const override { return b_floor_; }
-  [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
   AfotvsmcParams params_;
-  NominalModel model_;
-  double b_floor_;  // absolute |b| floor [rad/(s^2 N)]
   double t0_ = 0.0;
   double e1_0_ = 0.0;
   double e2_0_ = 0.0;
@@ -84,7 +79,6 @@ class AfotvsmcController final : public Controller {
   double previous_theta_dot_ = 0.0;
   bool has_previous_ = false;
   std::array<double, kSignals.size()> telemetry_{};
-  bool regularized_ = false;
 };
 
 // Registry entry "afotvsmc".

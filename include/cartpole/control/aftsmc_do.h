@@ -35,8 +35,8 @@
 #include <array>
 #include <string_view>
 
-#include "cartpole/control/controller.h"
 #include "cartpole/control/controller_entry.h"
+#include "cartpole/control/nominal_controller.h"
 #include "cartpole/control/disturbance_observer.h"
 #include "cartpole/model/nominal_model.h"
 
@@ -93,7 +93,7 @@ struct TrackingError {
 [[nodiscard]] double adapt_rho_hat(const AftsmcDoParams& p, double rho_hat, double sigma,
                                    double period);
 
-class AftsmcDoController final : public Controller {
+class AftsmcDoController final : public NominalController {
  public:
   AftsmcDoController(const AftsmcDoParams& params, const NominalModel& model);
   [[nodiscard]] std::string_view name() const override { return "aftsmc-do"; }
@@ -109,9 +109,6 @@ class AftsmcDoController final : public Controller {
   }};
   [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
   void telemetry(std::span<double> values) const override;
-  [[nodiscard]] const NominalModel* nominal_model() const override { return &model_; }
-  [[nodiscard]] double b_floor() const override { return b_floor_; }
-  [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
   // sigma of (19) by the chosen estimator (header).
@@ -120,8 +117,6 @@ class AftsmcDoController final : public Controller {
   double lowpass_sigma(double s, double dt);
 
   AftsmcDoParams params_;
-  NominalModel model_;
-  double b_floor_;  // absolute |b| floor [rad/(s^2 N)]
   DisturbanceObserver observer_;
   double rho_hat_ = 0.0;
   double previous_delta_hat_ = 0.0;
@@ -129,7 +124,6 @@ class AftsmcDoController final : public Controller {
   double s_dot_hat_ = 0.0;  // lowpass estimator's state
   bool has_previous_ = false;
   std::array<double, kSignals.size()> telemetry_{};
-  bool regularized_ = false;
 };
 
 // Registry entry "aftsmc-do".

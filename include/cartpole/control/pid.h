@@ -43,8 +43,8 @@
 #include <string_view>
 
 #include "cartpole/base/params.h"
-#include "cartpole/control/controller.h"
 #include "cartpole/control/controller_entry.h"
+#include "cartpole/control/nominal_controller.h"
 #include "cartpole/model/nominal_model.h"
 
 namespace cartpole {
@@ -73,7 +73,7 @@ void describe_params(PidParams& params, ParamVisitor& visitor);
 [[nodiscard]] double pid_command(const PidParams& p, double f, double b, double e, double e_dot,
                                  double theta_d_ddot, double integral);
 
-class PidController final : public Controller {
+class PidController final : public NominalController {
  public:
   static constexpr std::array<SignalSpec, 2> kSignals{{
       {"integral", "rad s", "I = int (theta - theta_d') dt used by this command"},
@@ -87,18 +87,12 @@ class PidController final : public Controller {
                               double dt) override;
   [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
   void telemetry(std::span<double> values) const override;
-  [[nodiscard]] const NominalModel* nominal_model() const override { return &model_; }
-  [[nodiscard]] double b_floor() const override { return b_floor_; }
-  [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
   PidParams params_;
-  NominalModel model_;
-  double b_floor_;  // absolute |b| floor [rad/(s^2 N)]
   double integral_ = 0.0;
   double integral_used_ = 0.0;
   double theta_shift_ = 0.0;
-  bool regularized_ = false;
 };
 
 [[nodiscard]] ControllerEntry pid_entry();

@@ -22,8 +22,8 @@
 #include <string_view>
 
 #include "cartpole/base/params.h"
-#include "cartpole/control/controller.h"
 #include "cartpole/control/controller_entry.h"
+#include "cartpole/control/nominal_controller.h"
 #include "cartpole/model/nominal_model.h"
 
 namespace cartpole {
@@ -48,7 +48,7 @@ void describe_params(SmcParams& params, ParamVisitor& visitor);
 [[nodiscard]] double smc_command(const SmcParams& p, double f, double b, double e, double e_dot,
                                  double theta_d_ddot);
 
-class SmcController final : public Controller {
+class SmcController final : public NominalController {
  public:
   static constexpr std::array<SignalSpec, 1> kSignals{{
       {"s", "rad/s", "sliding surface s = e_dot + lambda e"},
@@ -61,16 +61,10 @@ class SmcController final : public Controller {
                               double dt) override;
   [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
   void telemetry(std::span<double> values) const override { values[0] = s_; }
-  [[nodiscard]] const NominalModel* nominal_model() const override { return &model_; }
-  [[nodiscard]] double b_floor() const override { return b_floor_; }
-  [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
   SmcParams params_;
-  NominalModel model_;
-  double b_floor_;  // absolute |b| floor [rad/(s^2 N)]
   double s_ = 0.0;
-  bool regularized_ = false;
 };
 
 [[nodiscard]] ControllerEntry smc_entry();

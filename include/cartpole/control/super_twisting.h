@@ -33,8 +33,8 @@
 #include <string_view>
 
 #include "cartpole/base/params.h"
-#include "cartpole/control/controller.h"
 #include "cartpole/control/controller_entry.h"
+#include "cartpole/control/nominal_controller.h"
 #include "cartpole/model/nominal_model.h"
 
 namespace cartpole {
@@ -59,7 +59,7 @@ void describe_params(SuperTwistingParams& params, ParamVisitor& visitor);
                                             double e, double e_dot, double theta_d_ddot,
                                             double w);
 
-class SuperTwistingController final : public Controller {
+class SuperTwistingController final : public NominalController {
  public:
   static constexpr std::array<SignalSpec, 2> kSignals{{
       {"s", "rad/s", "sliding surface s = e_dot + lambda e"},
@@ -73,18 +73,12 @@ class SuperTwistingController final : public Controller {
                               double dt) override;
   [[nodiscard]] std::span<const SignalSpec> signals() const override { return kSignals; }
   void telemetry(std::span<double> values) const override;
-  [[nodiscard]] const NominalModel* nominal_model() const override { return &model_; }
-  [[nodiscard]] double b_floor() const override { return b_floor_; }
-  [[nodiscard]] bool b_regularized() const override { return regularized_; }
 
  private:
   SuperTwistingParams params_;
-  NominalModel model_;
-  double b_floor_;  // absolute |b| floor [rad/(s^2 N)]
   double w_ = 0.0;
   double s_ = 0.0;
   double w_used_ = 0.0;
-  bool regularized_ = false;
 };
 
 [[nodiscard]] ControllerEntry super_twisting_entry();
