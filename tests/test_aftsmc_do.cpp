@@ -24,12 +24,33 @@ RandomCase draw(std::mt19937_64& rng) {
           {1.0 + 0.5 * u(rng), 0.5 * u(rng), 3.0 * u(rng)}};
 }
 
-// s_dot of (18) when the nominal plant x2_dot = f + b u + Delta is driven by u.
-double s_dot_under(const AftsmcDoParams& p, const NominalModel& m, const RandomCase& c, double u) {
-  const TrackingError e{c.theta - c.ref.value, c.theta_dot - c.ref.rate};
-  const double x2_dot = m.f(c.theta, c.theta_dot) + m.b(c.theta) * u + c.delta;
-  return x2_dot - c.ref.accel + aftsmc_surface_rate_terms(p, e);
+// s(h) of (17) along the nominal plant x2_dot = f + b u + Delta driven by u
+// held from the case's state at t = 0, the reference moving with its rate and
+// acceleration: one RK4 step of (x1, x2) over h (h < 0 steps back).
+double surface_after(const AftsmcDoParams& p, const NominalModel& m, const RandomCase& c, double u, double h) {
+  const auto accel = [&](double x1, double x2) { return m.f(x1, x2) + m.b(x1) * u + c.delta; };
+  const double x1 = c.theta, x2 = c.theta_dot;
+  const double k1x = x2, k1v = accel(x1, x2);
+  const double k2x = x2 + 0.5 * h * k1v, k2v = accel(x1 + 0.5 * h * k1x, x2 + 0.5 * h * k1v);
+  const double k3x = x2 + 0.5 * h * k2v, k3v = accel(x1 + 0.5 * h * k2x, x2 + 0.5 * h * k2v);
+  const double k4x = x2 + h * k3v, k4v = accel(x1 + h * k3x, x2 + h * k3v);
+  const double x1_h = x1 + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+  const double x2_h = x2 + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  const double xd = c.ref.value + c.ref.rate * h + 0.5 * c.ref.accel * h * h;
+  const double xd_dot = c.ref.rate + c.ref.accel * h;
+  return aftsmc_surface(p, {x1_h - xd, x2_h - xd_dot});
 }
+
+// s_dot at t = 0 when the plant is driven by u: the central difference of
+// s(t) along the trajectory, independent of (18).
+double s_dot_under(const AftsmcDoParams& p, const NominalModel& m, const RandomCase& c, double u) {
+  constexpr double kH = 1e-6;  // [s]
+  return (surface_after(p, m, c, u, kH) - surface_after(p, m, c, u, -kH)) / (2.0 * kH);
+}
+
+// The tolerance of a central difference of s over +-1e-6 s (rounding of s
+// over 2e-6 s dominates).
+double fd_tolerance(double s_dot) { return 1e-6 * (1.0 + std::abs(s_dot)); }
 
 double expected_s_dot(const AftsmcDoParams& p, const RandomCase& c) {
   const double s = aftsmc_surface(p, {c.theta - c.ref.value, c.theta_dot - c.ref.rate});
@@ -46,7 +67,8 @@ TEST(AftsmcDo, CorrectedLawGivesTheClosedLoopOfTheProof) {
     const TrackingError e{c.theta - c.ref.value, c.theta_dot - c.ref.rate};
     const double u = aftsmc_command(p, model.f(c.theta, c.theta_dot), model.b(c.theta), e, c.ref,
                                     c.sigma, c.rho_hat, c.delta_hat);
-    ASSERT_NEAR(s_dot_under(p, model, c, u), expected_s_dot(p, c), 1e-9) << "case " << i;
+    const double expected = expected_s_dot(p, c);
+    ASSERT_NEAR(s_dot_under(p, model, c, u), expected, fd_tolerance(expected)) << "case " << i;
   }
 }
 
@@ -84,7 +106,7 @@ TEST(AftsmcDo, PrintedLawDoublesTheFeedForwardInsteadOfCancellingIt) {
   const double s = aftsmc_surface(p, e);
   const double expected = -2.0 * c.ref.accel + 2.0 * aftsmc_surface_rate_terms(p, e) -
                           aftsmc_reaching_terms(p, s);
-  EXPECT_NEAR(s_dot_under(p, model, c, u), expected, 1e-12);
+  EXPECT_NEAR(s_dot_under(p, model, c, u), expected, fd_tolerance(expected));
 }
 
 TEST(AftsmcDo, SurfaceUsesTheOddPowerOfE1) {

@@ -1,5 +1,6 @@
 // Models against hand-computed values and physics invariants.
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -141,21 +142,25 @@ TEST(ExactPlant, ViscousFrictionDissipatesEnergy) {
 }
 
 TEST(PaperPlant, MatchesEquation32UnderConstantInput) {
-  // Small-step RK4 of eq. (32) against a much finer reference integration.
-  PaperPlant coarse(CartPoleParams{});
-  PaperPlant fine(CartPoleParams{});
-  coarse.reset({0, 0, 0.2, 0.0});
-  fine.reset({0, 0, 0.2, 0.0});
-  for (int i = 0; i < 100; ++i) coarse.step({-1.0, 0.3}, 1e-3);
-  for (int i = 0; i < 1000; ++i) fine.step({-1.0, 0.3}, 1e-4);
-  EXPECT_NEAR(coarse.state().theta, fine.state().theta, 1e-11);
-  EXPECT_TRUE(std::isnan(coarse.state().x));
-  // Initial acceleration check: f(0.2, 0) + b(0.2)(-1) + 0.3.
-  const NominalModel paper(NominalKind::kPaper, CartPoleParams{});
-  PaperPlant one(CartPoleParams{});
-  one.reset({0, 0, 0.2, 0.0});
-  one.step({-1.0, 0.3}, 1e-6);
-  EXPECT_NEAR(one.state().theta_dot / 1e-6, paper.f(0.2, 0) - paper.b(0.2) + 0.3, 1e-4);
+  // theta_ddot = f + b u + Delta of eq. (32), by hand for m_c = 1, m_p = 0.1,
+  // l = 0.25, g = 9.81 at theta = 0.2 (cos = 0.98006658, sin = 0.19866933),
+  // u = -1 N, Delta = 0.3:
+  //   D = l (4/3 - m_p cos^2 / (m_c + m_p)) = 0.25 (1.33333333 - 0.08732095) = 0.31150310
+  //   b = cos / D = 3.14624989
+  //   theta_dot = 0:   f = g sin / D = 1.94894613 / D = 6.25658675
+  //   theta_dot = 1.5: f = (1.94894613 - m_p l 2.25 cos sin / 1.1) / D
+  //                      = (1.94894613 - 0.00995694) / D = 6.22462328
+  // One RK4 step of 1e-6 s from rest in theta_dot gives theta_ddot to O(dt).
+  for (const auto& [theta_dot, theta_ddot] : {std::pair{0.0, 6.25658675 - 3.14624989 + 0.3},
+                                             std::pair{1.5, 6.22462328 - 3.14624989 + 0.3}}) {
+    PaperPlant plant(CartPoleParams{});
+    plant.reset({0, 0, 0.2, theta_dot});
+    constexpr double kDt = 1e-6;
+    plant.step({-1.0, 0.3}, kDt);
+    EXPECT_NEAR((plant.state().theta_dot - theta_dot) / kDt, theta_ddot, 1e-4) << theta_dot;
+    EXPECT_NEAR(plant.state().theta, 0.2 + theta_dot * kDt + 0.5 * theta_ddot * kDt * kDt, 1e-15);
+    EXPECT_TRUE(std::isnan(plant.state().x));
+  }
 }
 
 }  // namespace

@@ -31,7 +31,32 @@ void expect_input_error(const std::function<void()>& f, std::initializer_list<co
   }
 }
 
-TEST(RenderOptions, DefaultsAreValid) { EXPECT_NO_THROW(validate_render_options({})); }
+TEST(RenderOptions, DefaultsAndTheEdgesOfEachRangeAreValid) {
+  // The defaults: 1280x720, 60 fps, 4x MSAA, a video; their frame buffers
+  // take 1280 x 720 x (19 + 8 x 4) = 47001600 bytes, under the 1 GiB budget.
+  const RenderOptions defaults;
+  EXPECT_EQ(defaults.width, 1280);
+  EXPECT_EQ(defaults.height, 720);
+  EXPECT_TRUE(defaults.write_video);
+  EXPECT_EQ(frame_buffer_bytes(defaults), 47001600.0);
+  EXPECT_NO_THROW(validate_render_options(defaults));
+  // Each range is closed where the header says it is.
+  const auto valid = [](auto change) {
+    RenderOptions o;
+    change(o);
+    validate_render_options(o);
+  };
+  EXPECT_NO_THROW(valid([](RenderOptions& o) { o.width = o.height = 16; }));
+  EXPECT_NO_THROW(valid([](RenderOptions& o) { o.fps = o.speed = 1000.0; }));
+  EXPECT_NO_THROW(valid([](RenderOptions& o) { o.msaa_samples = 16; }));
+  EXPECT_NO_THROW(valid([](RenderOptions& o) { o.msaa_samples = 0; }));
+  EXPECT_NO_THROW(valid([](RenderOptions& o) { o.video_crf = 51; }));
+  EXPECT_NO_THROW(valid([](RenderOptions& o) { o.png_threads = 64; }));
+  // The header's examples of the budget: 4096x4096 with 4x MSAA (816 MiB) is
+  // allowed, 8192x8192 with 4x MSAA (3264 MiB) is not.
+  EXPECT_NO_THROW(valid([](RenderOptions& o) { o.width = o.height = 4096; }));
+  expect_input_error([&] { valid([](RenderOptions& o) { o.width = o.height = 8192; }); }, {"3264 MiB", "1024 MiB"});
+}
 
 TEST(RenderOptions, BadValuesNameTheOptionAndRange) {
   const auto with = [](auto change) {

@@ -8,9 +8,12 @@
 // checks the result against the same work on one thread.
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -223,13 +226,76 @@ TEST(Threads, BackgroundSinkPassesOnTheInnerSinksError) {
   EXPECT_EQ(failing.blocks, 3);  // nothing is written after the failed block
 }
 
+// An inner sink whose writes wait at a gate the test opens, counting the
+// writes begun and finished.
+class GatedSink final : public TrajectorySink {
+ public:
+  void write(const Trajectory&, std::size_t count) override {
+    std::unique_lock lock(mutex_);
+    ++begun_;
+    rows_ += count;
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return open_; });
+    ++finished_;
+  }
+  void wait_until_begun(int writes) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return begun_ >= writes; });
+  }
+  void open() {
+    const std::lock_guard lock(mutex_);
+    open_ = true;
+    changed_.notify_all();
+  }
+  [[nodiscard]] int begun() {
+    const std::lock_guard lock(mutex_);
+    return begun_;
+  }
+  [[nodiscard]] int finished() {
+    const std::lock_guard lock(mutex_);
+    return finished_;
+  }
+  [[nodiscard]] std::size_t rows() {
+    const std::lock_guard lock(mutex_);
+    return rows_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool open_ = false;
+  int begun_ = 0;
+  int finished_ = 0;
+  std::size_t rows_ = 0;
+};
+
 TEST(Threads, BackgroundSinkDroppedMidRunStopsItsThread) {
-  DiscardRows discard;
-  BackgroundSink background(discard);
+  // The worker is inside the inner sink's write of block 1 and block 2
+  // waits when the sink is dropped without finish(): the destructor joins
+  // the worker, so once it returns no write is still running, and nothing
+  // more is written after it.
+  GatedSink inner;
+  auto background = std::make_unique<BackgroundSink>(inner);
   Trajectory block;
   block.add_row();
-  background.write(block, 1);
-  // No finish(): the destructor joins the worker without waiting for more.
+  background->write(block, 1);
+  inner.wait_until_begun(1);
+  background->write(block, 1);
+  std::atomic<bool> dropping{false};
+  std::thread opener([&] {
+    while (!dropping.load()) std::this_thread::yield();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // lets the destructor start waiting
+    inner.open();
+  });
+  dropping = true;
+  background.reset();
+  EXPECT_EQ(inner.begun(), inner.finished());  // joined, not detached
+  const int written = inner.begun();
+  EXPECT_GE(written, 1);
+  EXPECT_LE(written, 2);  // block 2 dropped, or taken before the stop
+  EXPECT_EQ(inner.rows(), static_cast<std::size_t>(written));
+  opener.join();
+  EXPECT_EQ(inner.begun(), written);
 }
 
 TEST(Threads, DrawAllGivesTheSameFiguresOnThreeThreadsAsOnOne) {
