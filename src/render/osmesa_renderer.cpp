@@ -18,7 +18,7 @@
 // (tests/test_render_edges.cpp). Over the whole frame it cost about half of
 // a 720p frame's CPU time on llvmpipe (clearing, writing and resolving 4
 // samples per pixel); the rectangles are ~12% of a paper video frame
-// (README, Performance). The scene was once drawn again for each
+// (docs/performance.md). The scene was once drawn again for each
 // rectangle and resolved before the next was drawn (drawing each, then
 // resolving all, left seams on Mesa 22.3); drawn once over all of them it
 // shows none (RenderedFrames in tests/test_render_edges.cpp) and costs
