@@ -1,7 +1,5 @@
 #include "simulator.h"
 
-#include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "cartpole/app/plants.h"
@@ -34,21 +32,15 @@ const Observation& Simulator::reset(std::optional<std::uint64_t> seed) {
 
 const Observation& Simulator::step(double u) {
   if (done_) throw std::logic_error("the episode is done (" + std::string(to_string(status_)) + "): call reset()");
-  if (!std::isfinite(u) || std::abs(u) > config_.max_abs_u) {
-    char text[160];
-    if (std::isfinite(u)) {
-      std::snprintf(text, sizeof text, "|u| = %.6g N exceeds sim.max_abs_u = %.6g N", std::abs(u), config_.max_abs_u);
-    } else {
-      std::snprintf(text, sizeof text, "controller output u is %s", std::isnan(u) ? "NaN" : "infinite");
-    }
+  if (const StepCheck command = stepper_->check_command(u); command.stops()) {
     done_ = true;
-    status_ = RolloutStatus::kDiverged;
-    reason_ = text;
+    status_ = command.status;
+    reason_ = command.reason;
     return stepper_->sample().obs;
   }
   (void)stepper_->apply(u);
   const StepCheck check = stepper_->advance();
-  if (check.status != RolloutStatus::kOk) {
+  if (check.stops()) {
     done_ = true;
     status_ = check.status;
     reason_ = check.reason;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -33,14 +32,11 @@ std::string_view to_string(RolloutStatus status) {
 
 namespace {
 
-std::string describe_u(double u, double bound) {
-  char text[160];
-  if (std::isfinite(u)) {
-    std::snprintf(text, sizeof text, "|u| = %.6g N exceeds sim.max_abs_u = %.6g N", std::abs(u), bound);
-  } else {
-    std::snprintf(text, sizeof text, "controller output u is %s", std::isnan(u) ? "NaN" : "infinite");
-  }
-  return text;
+// The run stops where `check` says, for its reason.
+void stop_at(RolloutResult& result, const StepCheck& check) {
+  result.status = check.status;
+  result.stopped_at = check.t;
+  result.reason = check.reason;
 }
 
 // One row: the loop's columns, then the controller's signals. The lumped
@@ -159,7 +155,7 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   if (options.log_every == 0 || options.block_rows == 0) {
     throw std::invalid_argument("run_rollout: log_every and block_rows must be >= 1");
   }
-  Stepper stepper(config, plant, reference, disturbance);
+  Stepper stepper(config, plant, reference, disturbance, options.stop);
   const std::size_t logged = stepper.periods() / options.log_every + 2;
   result.trajectory.reserve(options.sink != nullptr ? std::min(logged, options.block_rows + 2) : logged);
   RowPipeline rows(config, controller, result.trajectory, options);
@@ -167,10 +163,8 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   for (;;) {
     const StepSample& sample = stepper.sample();
     const double t = sample.t;
-    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
-      result.status = RolloutStatus::kInterrupted;
-      result.stopped_at = t;
-      result.reason = "interrupted by a signal";
+    if (const StepCheck stop = stepper.check_stop(); stop.stops()) {
+      stop_at(result, stop);
       break;
     }
     const CartPoleState& state = sample.state;
@@ -179,12 +173,10 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
     controller.telemetry(telemetry);
     const bool regularized = controller.b_regularized();
 
-    if (!std::isfinite(u_command) || std::abs(u_command) > config.max_abs_u) {
+    if (const StepCheck command = stepper.check_command(u_command); command.stops()) {
       // The failing sample is logged with its state and command; no force
       // was applied (u empty), so nothing after it is simulated.
-      result.status = RolloutStatus::kDiverged;
-      result.stopped_at = t;
-      result.reason = describe_u(u_command, config.max_abs_u);
+      stop_at(result, command);
       log_row(result.trajectory, t, state, sample.obs, sample.ref, std::numeric_limits<double>::quiet_NaN(),
               u_command, stepper.delta_at_sample(), regularized, telemetry);
       rows.on_new_row();
@@ -204,11 +196,8 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
     rows.on_new_row();
     if (stepper.at_last_sample()) break;
 
-    const StepCheck check = stepper.advance();
-    if (check.status != RolloutStatus::kOk) {
-      result.status = check.status;
-      result.stopped_at = check.t;
-      result.reason = check.reason;
+    if (const StepCheck next = stepper.advance(); next.stops()) {
+      stop_at(result, next);
       break;
     }
   }

@@ -26,12 +26,13 @@ PlantInput disturbed_input(DisturbanceChannel channel, const Plant& plant, doubl
 
 }  // namespace
 
-Stepper::Stepper(const RolloutConfig& config, Plant& plant, const Reference& reference,
-                 Disturbance& disturbance)
+Stepper::Stepper(const RolloutConfig& config, Plant& plant, const Reference& reference, Disturbance& disturbance,
+                 const std::atomic<bool>* stop)
     : config_(config),
       plant_(plant),
       reference_(reference),
       disturbance_(disturbance),
+      stop_(stop),
       periods_(static_cast<std::size_t>(std::llround(config.duration / config.control_period))),
       substeps_(static_cast<std::size_t>(std::llround(config.control_period / config.dt))),
       gain_floor_(0.02 * std::abs(plant.input_gain(0.0))),
@@ -51,6 +52,31 @@ void Stepper::measure() {
 
 double Stepper::delta_at_sample() const {
   return disturbance_.evaluate(sample_.state.theta, sample_.state.theta_dot, sample_.t);
+}
+
+StepCheck Stepper::check_stop() const {
+  StepCheck check;
+  check.t = sample_.t;
+  if (stop_ != nullptr && stop_->load(std::memory_order_relaxed)) {
+    check.status = RolloutStatus::kInterrupted;
+    check.reason = "interrupted by a signal";
+  }
+  return check;
+}
+
+StepCheck Stepper::check_command(double u) const {
+  StepCheck check;
+  check.t = sample_.t;
+  if (std::isfinite(u) && std::abs(u) <= config_.max_abs_u) return check;
+  char text[160];
+  if (std::isfinite(u)) {
+    std::snprintf(text, sizeof text, "|u| = %.6g N exceeds sim.max_abs_u = %.6g N", std::abs(u), config_.max_abs_u);
+  } else {
+    std::snprintf(text, sizeof text, "controller output u is %s", std::isnan(u) ? "NaN" : "infinite");
+  }
+  check.status = RolloutStatus::kDiverged;
+  check.reason = text;
+  return check;
 }
 
 PeriodRecord Stepper::apply(double u_command) {
