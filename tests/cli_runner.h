@@ -3,10 +3,12 @@
 // and captures its exit code, stdout and stderr, for CLI tests.
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,7 +23,23 @@ struct CliResult {
   int exit_code = -1;
   std::string out;
   std::string err;
+  bool killed_by_test = false;  // still running after kPatience, so SIGKILLed (wait_cli)
 };
+
+// How long a test waits for a program or for a file it makes: far more than
+// any of them takes on a loaded machine, so that only a hang reaches it.
+inline constexpr std::chrono::seconds kPatience{120};
+
+// Polls `ready` every 5 ms until it holds or kPatience has passed; whether it held.
+template <typename Ready>
+bool wait_until(Ready ready) {
+  const auto deadline = std::chrono::steady_clock::now() + kPatience;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    usleep(5000);
+  }
+  return true;
+}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -99,13 +117,20 @@ inline RunningCli start_cli(const std::vector<std::string>& args, const std::str
   return running;
 }
 
-// Waits for it; exit code, or 128 + the signal that killed it.
+// Waits for it, at most kPatience: one still running then is SIGKILLed and
+// marked killed_by_test. Exit code, or 128 + the signal that killed it.
 inline CliResult wait_cli(const RunningCli& running) {
   CliResult result;
   int status = 0;
-  if (running.pid > 0 && waitpid(running.pid, &status, 0) == running.pid) {
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  pid_t waited = -1;
+  if (running.pid > 0) {
+    result.killed_by_test = !wait_until([&] { return (waited = waitpid(running.pid, &status, WNOHANG)) != 0; });
+    if (result.killed_by_test) {
+      kill(running.pid, SIGKILL);
+      waited = waitpid(running.pid, &status, 0);
+    }
   }
+  if (waited == running.pid) result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   result.out = slurp(running.out_path);
   result.err = slurp(running.err_path);
   return result;

@@ -3,12 +3,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
-#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -63,13 +61,12 @@ void expect_one_error_line(const testing::CliResult& r, const std::string& needl
 TEST(OutputFolders, TwoRunsIntoOneFolderOneWinsTheOtherExitsTwoNamingThePid) {
   const std::string root = fresh_dir("race");
   const std::string out = root + "/run";
-  // Long enough (Bullet, 30 s) that the second starts while the first holds the lock.
-  const std::vector<std::string> args = {"run", kPaper, "--plant", "bullet", "--set", "sim.duration=30", "--out", out};
+  // Long enough (Bullet, 300 s: seconds of work) that the second starts while the
+  // first holds the lock, however slowly either starts on a loaded machine.
+  const std::vector<std::string> args = {"run", kPaper, "--plant", "bullet", "--set", "sim.duration=300", "--out", out};
   const testing::RunningCli first = testing::start_cli(args, "race1");
   const std::string lock = root + "/.run.lock";
-  for (int i = 0; i < 200 && (!fs::exists(lock) || slurp(lock).empty()); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  ASSERT_TRUE(testing::wait_until([&] { return fs::exists(lock) && !slurp(lock).empty(); }));
   const testing::CliResult second = run_cli(args);
   const testing::CliResult first_result = testing::wait_cli(first);
   EXPECT_EQ(first_result.exit_code, 0) << first_result.err;

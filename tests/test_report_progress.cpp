@@ -24,23 +24,28 @@ std::string contents(std::FILE* f) {
 TEST(ReportProgress, LogModeWritesALineAtMostEveryInterval) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);
+  // A loaded machine may run the loop late or slowly: the bounds below hold
+  // for any schedule, since they count the intervals that actually elapsed.
+  std::size_t intervals = 0;
   {
-    ProgressLine p("sweep", 1000, ProgressMode::kLog, f, std::chrono::milliseconds(100));
     const auto start = std::chrono::steady_clock::now();
+    ProgressLine p("sweep", 1000, ProgressMode::kLog, f, std::chrono::milliseconds(100));
     std::size_t done = 0;
     while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(450)) {
       p.update(++done % 1000);
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
+    p.update(++done % 1000);  // 450 ms or more after the start: a line is due if none was written
     p.finish(1000);
+    intervals = static_cast<std::size_t>((std::chrono::steady_clock::now() - start) / std::chrono::milliseconds(100));
   }
   const std::string text = contents(f);
   std::fclose(f);
   EXPECT_EQ(text.find('\r'), std::string::npos) << text;
   std::size_t lines = 0;
   for (char c : text) lines += c == '\n';
-  EXPECT_GE(lines, 3u) << text;  // up to 4 intervals, then the final line
-  EXPECT_LE(lines, 5u) << text;
+  EXPECT_GE(lines, 2u) << text;  // at least one interval's line, then the final line
+  EXPECT_LE(lines, intervals + 1) << text;  // at most one a full interval
   EXPECT_NE(text.find("sweep: 1000/1000 rollouts"), std::string::npos) << text;
   EXPECT_NE(text.find("rollouts/s"), std::string::npos) << text;
   EXPECT_NE(text.find("left\n"), std::string::npos) << text;

@@ -2,11 +2,9 @@
 // resumed ends with the bytes of an uninterrupted sweep.
 #include <signal.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -61,9 +59,10 @@ void expect_same_as_reference(const std::string& dir) {
 // Starts the sweep, SIGKILLs it once the journal holds `rows` rollouts.
 void kill_after(const std::string& out, int rows) {
   const testing::RunningCli running = testing::start_cli(sweep_args(out), "kill");
-  for (int i = 0; i < 4000 && journal_rows(out) < rows; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const bool reached = testing::wait_until([&] { return journal_rows(out) >= rows; });
   kill(running.pid, SIGKILL);
   const auto r = testing::wait_cli(running);
+  ASSERT_TRUE(reached) << "the journal never held " << rows << " rollouts";
   ASSERT_EQ(r.exit_code, 128 + SIGKILL) << "the sweep ended before it was killed";
   EXPECT_FALSE(fs::exists(out + "/sweep.csv"));
 }

@@ -155,7 +155,6 @@ TEST(Threads, StdinFeederGivesUpWaitingOnceStopped) {
   options.pipe_stdin = true;
   Subprocess sleeper({"sleep", "30"}, options);
   std::atomic<bool> stop{false};
-  const auto started = std::chrono::steady_clock::now();
   {
     AsyncStdinWriter writer(sleeper, 1, &stop);
     constexpr std::size_t kBig = 1 << 20;  // far more than a pipe holds
@@ -168,9 +167,9 @@ TEST(Threads, StdinFeederGivesUpWaitingOnceStopped) {
     stopper.join();
     sleeper.kill();
   }
+  // Without the token push() waits until the child's 30 s are over and it
+  // exits by itself (0): the kill that ends it shows push() gave up first.
   EXPECT_EQ(sleeper.wait(), 128 + SIGKILL);
-  // Without the token this takes the child's 30 s.
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 10.0);
 }
 
 // A 1 s paper-plant rollout, streamed to `sink` in blocks of `block_rows`
