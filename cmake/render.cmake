@@ -31,9 +31,11 @@ add_library(cartpole_render STATIC
   src/render/pixel_rect.cpp
   src/render/png_encode.cpp
   src/render/png_sequence_writer.cpp
+  src/render/pole_shape.cpp
   src/render/render_options.cpp
   src/render/render_runs.cpp
   src/render/renderer_loader.cpp
+  src/render/rig.cpp
   src/render/run_colour.cpp
   src/render/run_loader.cpp
   src/render/video_writer.cpp
@@ -50,6 +52,7 @@ add_library(cartpole_render_gl STATIC
   src/render/osmesa_context.cpp
   src/render/osmesa_renderer.cpp
   src/render/overlay_painter.cpp
+  src/render/rig_painter.cpp
   src/render/scene_painter.cpp
 )
 target_link_libraries(cartpole_render_gl PUBLIC cartpole_render PkgConfig::OSMESA PRIVATE PkgConfig::STB)
@@ -70,6 +73,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_render_osmesa.cpp
     tests/test_render_outputs.cpp
     tests/test_render_pixel_rect.cpp
+    tests/test_render_rig.cpp
     tests/test_render_scene.cpp
     tests/test_render_support.cpp
     tests/test_render_text.cpp

@@ -16,10 +16,12 @@ namespace cartpole::cli {
 namespace {
 
 constexpr const char* kSetHelp = "Override a scenario key: KEY=VALUE (repeatable)";
+constexpr const char* kNoNoteHelp = "Leave out the frames' note of the run's non-default truth, actuator, sensor and track options";
 
 void add_render_flags(CLI::App& cmd, RenderRequest& request) {
   cmd.add_flag("--video", request.video, "Also render video.mp4 (H.264, 1280x720, 60 fps; needs ffmpeg)");
   cmd.add_flag("--render", request.frames, "Also render PNG frames (frames/frame_000001.png ...)");
+  cmd.add_flag("--no-note", request.no_note, kNoNoteHelp);
 }
 
 void add_run(CLI::App& app, const Registry& registry, int& exit_code, const std::atomic<bool>* stop) {
@@ -181,6 +183,7 @@ void add_render(CLI::App& app, int& exit_code, const std::atomic<bool>* stop) {
   cmd->add_option("RUN_DIR", o->run_dirs, "Run folders written by `cartpole run`")->required();
   cmd->add_flag("--video", o->video, "Write video.mp4 (H.264; needs ffmpeg). Default if no --frames");
   cmd->add_flag("--frames", o->frames, "Write frames/frame_000001.png ...");
+  cmd->add_flag("--no-note", o->no_note, kNoNoteHelp);
   cmd->add_option("--width", o->render.width, "Image width [px], 16..8192, even for video")->capture_default_str();
   cmd->add_option("--height", o->render.height, "Image height [px], 16..8192, even for video")->capture_default_str();
   cmd->add_option("--fps", o->render.fps, "Output frames per second, (0, 1000]")->capture_default_str();

@@ -143,6 +143,7 @@ struct RenderCommandOptions {
   std::vector<std::string> run_dirs;
   bool video = false;
   bool frames = false;
+  bool no_note = false;  // --no-note: no options note in the frames
   std::string layout = "overlay";
   std::string camera = "follow";
   std::string out;

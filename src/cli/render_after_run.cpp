@@ -27,7 +27,7 @@ LoadedJob load_job(const RenderJob& job, const RenderRequest& request, const std
   loaded.options.layout = job.layout;
   loaded.options.stop = stop;
   for (const std::string& dir : job.run_dirs) loaded.runs.push_back(load_run(dir));
-  loaded.options.options_note = options_note(job.run_dirs.front());
+  if (!request.no_note) loaded.options.options_note = options_note(job.run_dirs.front());
   loaded.out_dir = job.out_dir;
   return loaded;
 }

@@ -13,6 +13,7 @@ namespace cartpole::cli {
 struct RenderRequest {
   bool video = false;   // --video: video.mp4
   bool frames = false;  // --render: frames/frame_000001.png ...
+  bool no_note = false; // --no-note: no options note in the frames
   [[nodiscard]] bool any() const { return video || frames; }
 };
 

@@ -40,7 +40,7 @@ int render_command(const RenderCommandOptions& o, const std::atomic<bool>* stop)
 
   std::vector<RunToRender> runs;
   for (const std::string& dir : o.run_dirs) runs.push_back(load_run(dir));
-  options.options_note = options_note(o.run_dirs.front());
+  if (!o.no_note) options.options_note = options_note(o.run_dirs.front());
   const std::string out = o.out.empty() ? default_out(o.run_dirs) : o.out;
   std::optional<analysis::ProgressLine> progress;  // the frame count is known at the first frame
   options.on_frame = [&progress](std::size_t done, std::size_t total) {

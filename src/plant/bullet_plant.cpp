@@ -337,6 +337,14 @@ double BulletPlant::bending_angle(int joint) const {
   return engine_->body.getJointPos(kPivotLink + 1 + joint);
 }
 
+std::size_t BulletPlant::bending_joints() const { return static_cast<std::size_t>(pole_.segments - 1); }
+
+void BulletPlant::bending(std::span<double> angles) const {
+  for (std::size_t joint = 0; joint < angles.size(); ++joint) {
+    angles[joint] = engine_->body.getJointPos(kPivotLink + 1 + static_cast<int>(joint));
+  }
+}
+
 double BulletPlant::kinetic_energy() const {
   const btMultiBody& body = engine_->body;
   const auto n = static_cast<std::size_t>(body.getNumLinks()) + 1;  // [0] = the base

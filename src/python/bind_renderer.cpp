@@ -70,6 +70,11 @@ RunToRender to_run(const py::handle& item) {
     run.status = std::string(to_string(r.outcome.result.status));
     const double length = r.outcome.scenario.truth.params.pole_length;
     run.pole_length = std::isfinite(length) && length > 0.0 ? length : kDefaultPoleLength;
+    const Scenario& scenario = r.outcome.scenario;
+    run.rig.half_length = scenario.track.half_length;
+    run.rig.bumpers = scenario.track.end_stop == EndStop::kBumper;
+    const double tip = scenario.truth.engine.tip_mass;
+    run.rig.tip_mass = std::isfinite(tip) && tip > 0.0 ? tip : 0.0;
     run.trajectory = r.trajectory();
     return run;
   }

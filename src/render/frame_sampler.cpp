@@ -1,6 +1,7 @@
 #include "cartpole/render/frame_sampler.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 
 #include "cartpole/base/errors.h"
@@ -55,7 +56,17 @@ double lerp(double a, double b, double w) { return a + (b - a) * w; }
 
 }  // namespace
 
-RunPose sample_pose(const Trajectory& trajectory, double t) {
+std::vector<std::size_t> bending_columns(const Trajectory& trajectory) {
+  std::vector<std::size_t> columns;
+  while (columns.size() < kMaxPoleBends) {
+    const std::optional<std::size_t> column = trajectory.find(bending_column_name(columns.size()));
+    if (!column) break;
+    columns.push_back(*column);
+  }
+  return columns;
+}
+
+RunPose sample_pose(const Trajectory& trajectory, double t, std::span<const std::size_t> bends) {
   const auto& times = trajectory.column(Column::kT);
   const std::size_t n = times.size();
   // Rows i, i + 1 bracket t; w is the weight of row i + 1.
@@ -83,6 +94,12 @@ RunPose sample_pose(const Trajectory& trajectory, double t) {
   pose.theta_ref = value(Column::kThetaRef);
   pose.u = value(Column::kU);
   pose.ended = t > times.back();
+  pose.bends = std::min(bends.size(), kMaxPoleBends);
+  for (std::size_t b = 0; b < pose.bends; ++b) {
+    const auto column = trajectory.column(bends[b]);
+    pose.bend[b] = lerp(column[i], column[j], w);
+    if (!std::isfinite(pose.bend[b])) pose.bend[b] = 0.0;
+  }
   return pose;
 }
 

@@ -43,6 +43,7 @@
 #include "gl_text.h"
 #include "overlay_painter.h"
 #include "palette.h"
+#include "rig_painter.h"
 #include "scene_painter.h"
 
 namespace cartpole {
@@ -80,6 +81,7 @@ class OsmesaRenderer final : public Renderer {
         context_(setup.width, setup.height),
         target_(setup.width, setup.height, setup.msaa_samples),
         scene_(geometry_, shapes_),
+        rig_(geometry_, shapes_),
         overlay_(text_),
         edge_rects_(setup.runs.size()) {
     if (setup.runs.empty()) throw std::invalid_argument("SceneSetup has no runs");
@@ -152,6 +154,7 @@ class OsmesaRenderer final : public Renderer {
       draw_overlay(viewports_[i], frame, i);
     }
     if (!overlay_all_) draw_separators(viewports_);
+    draw_note();
     target_.read_rgb(image_);
     return image_;
   }
@@ -215,7 +218,9 @@ class OsmesaRenderer final : public Renderer {
     }
     glScissor(all.x, all.y, all.width, all.height);
     scene_.rail(view);
-    scene_.cart_pole(view, pose, setup_.runs[primary].pole_length, Appearance{});
+    const RunStyle& style = setup_.runs[primary];
+    rig_.track_ends(view, style.rig, frame.t);
+    scene_.cart_pole(view, pose, style.pole_length, Appearance{}, style.rig.tip_mass);
     if (overlay_all_) {
       for (std::size_t i = 0; i < frame.poses.size(); ++i) {
         if (i == primary) continue;
@@ -223,13 +228,13 @@ class OsmesaRenderer final : public Renderer {
         ghost.ghost = true;
         ghost.colour = setup_.runs[i].colour;
         ghost.alpha = 0.45F;
-        scene_.cart_pole(view, frame.poses[i], setup_.runs[i].pole_length, ghost);
+        scene_.cart_pole(view, frame.poses[i], setup_.runs[i].pole_length, ghost, setup_.runs[i].rig.tip_mass);
       }
     }
     scene_.reference_pole(view, pose.x, pose.theta_ref, setup_.runs[primary].pole_length);
     if (edges != nullptr) {
-      for (const Box3& box : scene_.edge_boxes()) {
-        edges->push_back(project_box(box, projection, modelview, vp, 1));
+      for (const std::vector<Box3>* boxes : {&scene_.edge_boxes(), &rig_.edge_boxes()}) {
+        for (const Box3& box : *boxes) edges->push_back(project_box(box, projection, modelview, vp, 1));
       }
     }
     glDisable(GL_BLEND);
@@ -255,9 +260,19 @@ class OsmesaRenderer final : public Renderer {
     const double half_width = view.framing.half_height * view.aspect;
     overlay_.travel_bar(bar_runs, bar_poses, view.camera_x - half_width,
                         view.camera_x + half_width, s);
-    if (!setup_.options_note.empty()) overlay_.corner_note(setup_.options_note, s);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
+  }
+
+  // The options note, once per frame over the whole frame (in the tiles
+  // layout over the bottom-left tile, above its travel bar), sized to it.
+  void draw_note() {
+    if (setup_.options_note.empty()) return;
+    glViewport(0, 0, setup_.width, setup_.height);
+    overlay_.begin(setup_.width, setup_.height);
+    const float s = text_size_for(overlay_all_ ? setup_.height : viewports_.back().height);
+    overlay_.corner_note(setup_.options_note, s);
+    glDisable(GL_BLEND);
   }
 
   void draw_separators(const std::vector<Viewport>& tiles) {
@@ -283,6 +298,7 @@ class OsmesaRenderer final : public Renderer {
   ShapeLibrary shapes_;
   TextRenderer text_;
   ScenePainter scene_;
+  RigPainter rig_;
   OverlayPainter overlay_;
   bool overlay_all_ = false;             // one viewport, every other run a ghost in it
   std::vector<Viewport> viewports_;

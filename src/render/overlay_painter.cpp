@@ -259,7 +259,7 @@ void OverlayPainter::travel_bar(const std::vector<RunStyle>& runs,
 void OverlayPainter::corner_note(const std::string& note, float s) {
   // Above the travel bar's place (kept free whether or not the bar shows),
   // wrapped at ", " into as many lines as the viewport's width needs.
-  const float size = 0.8F * s;
+  const float size = std::max(kMinNoteTextPx, 0.8F * s);
   const float margin = std::round(0.8F * s);
   const float pad = std::round(0.5F * s);
   const float room = static_cast<float>(width_) - 2.0F * margin - 2.0F * pad;

@@ -14,6 +14,9 @@
 
 namespace cartpole {
 
+// The smallest size of the options note's text [px].
+inline constexpr float kMinNoteTextPx = 12.0F;
+
 class OverlayPainter {
  public:
   explicit OverlayPainter(TextRenderer& text) : text_(text) {}
@@ -29,7 +32,8 @@ class OverlayPainter {
   // the span the camera shows ([view_x0, view_x1] m).
   void travel_bar(const std::vector<RunStyle>& runs, const std::vector<RunPose>& poses,
                   double view_x0, double view_x1, float text_size);
-  // One muted line of text in the bottom-left corner, above the travel bar.
+  // Muted text in the bottom-left corner, above the travel bar, wrapped at
+  // ", " to the viewport's width; 0.8 text_size, at least kMinNoteTextPx.
   void corner_note(const std::string& text, float text_size);
   // A line of `thickness` px (tile separators).
   void line(float x0, float y0, float x1, float y1, float thickness, const Rgb& colour);

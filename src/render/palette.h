@@ -22,6 +22,12 @@ inline constexpr Rgb kPole{0.96F, 0.47F, 0.10F};       // orange; tests find the
 inline constexpr Rgb kPivot{0.92F, 0.92F, 0.94F};
 inline constexpr Rgb kPivotCentre{0.20F, 0.21F, 0.24F};
 inline constexpr Rgb kReference{0.20F, 0.58F, 0.96F};  // ghost pole at theta_ref
+inline constexpr Rgb kTipMass{0.30F, 0.32F, 0.36F};    // steel ball at the pole's tip
+// The track's ends (rig_painter.h): tests find the end stops by their yellow.
+inline constexpr Rgb kEndStop{0.95F, 0.78F, 0.08F};    // a bumper's bracket, safety yellow
+inline constexpr Rgb kBumper{0.14F, 0.14F, 0.15F};     // its rubber pad
+inline constexpr Rgb kTrackLimit{0.80F, 0.16F, 0.24F}; // the limit where a run ends (no bumper)
+inline constexpr Rgb kImpactFlash{1.0F, 0.15F, 0.45F}; // a stop just hit (not the pole's orange)
 inline constexpr float kReferenceAlpha = 0.40F;
 
 // Overlay

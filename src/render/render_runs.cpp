@@ -66,6 +66,8 @@ SceneSetup make_scene_setup(const std::vector<RunToRender>& runs, const RenderOp
     style.title = run.controller.empty() ? run.name : run.controller;
     style.subtitle = run.plant;
     style.pole_length = run.pole_length;
+    style.rig = run.rig;
+    if (style.rig.bumpers) style.rig.impacts = find_impacts(run.trajectory, style.rig.half_length);
     style.colour = run_colour(i);
     style.has_cart_position = has_cart_position(run.trajectory);
     const Trajectory& tr = run.trajectory;
@@ -107,6 +109,8 @@ std::size_t render_each_frame(const std::vector<RunToRender>& runs, const Render
   // In an overlay a run without a cart (the paper plant) rides on the solid
   // run's cart, so its pole is compared where the eye is, not left at x = 0.
   std::vector<bool> rides_on_first(runs.size(), false);
+  std::vector<std::vector<std::size_t>> bends(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) bends[i] = bending_columns(runs[i].trajectory);
   for (std::size_t i = 1; i < runs.size(); ++i) {
     rides_on_first[i] = options.layout == Layout::kOverlay && !has_cart_position(runs[i].trajectory);
   }
@@ -118,7 +122,7 @@ std::size_t render_each_frame(const std::vector<RunToRender>& runs, const Render
     if (options.stop != nullptr && options.stop->load()) break;
     frame.t = clock.time(k);
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      frame.poses[i] = sample_pose(runs[i].trajectory, frame.t);
+      frame.poses[i] = sample_pose(runs[i].trajectory, frame.t, bends[i]);
       if (rides_on_first[i]) {
         frame.poses[i].x = frame.poses[0].x;
         frame.poses[i].x_dot = frame.poses[0].x_dot;

@@ -48,9 +48,21 @@ void read_summary(const fs::path& path, RunToRender& run) {
   if (auto status = label_field(summary, "status")) run.status = *status;
 }
 
-// truth.pole_length from scenario.toml; NaN (meaning "from the URDF") or
-// absent keeps the default.
-void read_pole_length(const fs::path& path, RunToRender& run) {
+// A number of scenario.toml's table; NaN (meaning "from the URDF") or
+// absent gives nothing.
+std::optional<double> number_at(const toml::table& table, const fs::path& path, const char* section,
+                                const char* key, const char* unit) {
+  const toml::node_view node = table[section][key];
+  if (!node) return std::nullopt;
+  const std::optional<double> value = node.value<double>();
+  if (!value) throw InputError(path.string() + ": " + section + "." + key + " must be a number in " + unit);
+  if (std::isnan(*value)) return std::nullopt;
+  return value;
+}
+
+// truth.pole_length, truth.tip_mass, track.half_length and track.end_stop
+// from scenario.toml; what is absent keeps its default.
+void read_rig(const fs::path& path, RunToRender& run) {
   if (!fs::exists(path)) return;
   toml::table table;
   try {
@@ -60,16 +72,33 @@ void read_pole_length(const fs::path& path, RunToRender& run) {
   } catch (const toml::parse_error& e) {
     throw InputError(path.string() + ": not valid TOML (" + std::string(e.description()) + ")");
   }
-  const toml::node_view node = table["truth"]["pole_length"];
-  if (!node) return;
-  const std::optional<double> value = node.value<double>();
-  if (!value) throw InputError(path.string() + ": truth.pole_length must be a number in m");
-  if (std::isnan(*value)) return;
-  if (!(*value > 0.0) || !(*value < 100.0)) {
-    throw InputError(path.string() + ": truth.pole_length must be in (0, 100) m, got " +
-                     format_number(*value));
+  if (const auto length = number_at(table, path, "truth", "pole_length", "m")) {
+    if (!(*length > 0.0) || !(*length < 100.0)) {
+      throw InputError(path.string() + ": truth.pole_length must be in (0, 100) m, got " + format_number(*length));
+    }
+    run.pole_length = *length;
   }
-  run.pole_length = *value;
+  if (const auto tip = number_at(table, path, "truth", "tip_mass", "kg")) {
+    if (!(*tip >= 0.0) || !std::isfinite(*tip)) {
+      throw InputError(path.string() + ": truth.tip_mass must be a finite mass >= 0 kg, got " + format_number(*tip));
+    }
+    run.rig.tip_mass = *tip;
+  }
+  if (const auto half = number_at(table, path, "track", "half_length", "m")) {
+    if (!(*half >= 0.0) || !std::isfinite(*half)) {
+      throw InputError(path.string() + ": track.half_length must be a finite length >= 0 m, got " +
+                       format_number(*half));
+    }
+    run.rig.half_length = *half;
+  }
+  const toml::node_view end_stop = table["track"]["end_stop"];
+  if (end_stop) {
+    const std::optional<std::string> kind = end_stop.value<std::string>();
+    if (!kind || (*kind != "stop" && *kind != "bumper")) {
+      throw InputError(path.string() + ": track.end_stop must be \"stop\" or \"bumper\"");
+    }
+    run.rig.bumpers = *kind == "bumper";
+  }
 }
 
 }  // namespace
@@ -118,7 +147,7 @@ RunToRender load_run(const std::string& run_dir) {
   run.trajectory = read_trajectory_csv(csv.string());
   validate_run_trajectory(run.trajectory, csv.string());
   read_summary(dir / "summary.json", run);
-  read_pole_length(dir / "scenario.toml", run);
+  read_rig(dir / "scenario.toml", run);
   return run;
 }
 

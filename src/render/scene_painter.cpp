@@ -97,14 +97,20 @@ Box3 ScenePainter::cart_box(double x_rel) const {
           {x_rel + half_x + kBoxMargin, top + kBoxMargin, front + kBoxMargin}};
 }
 
-// The capped cylinder of radius pole_radius from the pivot to the tip at
-// (-sin theta, cos theta) * pole_length from it.
-Box3 ScenePainter::pole_box(double x_rel, double theta, double pole_length) const {
-  const double tip_x = x_rel - pole_length * std::sin(theta);
-  const double tip_y = g_.pivot_height + pole_length * std::cos(theta);
-  const double m = g_.pole_radius + kBoxMargin;
-  return {{std::min(x_rel, tip_x) - m, std::min(g_.pivot_height, tip_y) - m, g_.pole_plane_z - m},
-          {std::max(x_rel, tip_x) + m, std::max(g_.pivot_height, tip_y) + m, g_.pole_plane_z + m}};
+// The capped cylinders of radius pole_radius from the pivot through each
+// segment's end to the tip, and the tip's ball of radius tip_radius.
+Box3 ScenePainter::pole_box(double x_rel, const PoleShape& shape, double tip_radius) const {
+  double lo_x = x_rel, hi_x = x_rel, lo_y = g_.pivot_height, hi_y = g_.pivot_height;
+  for (std::size_t k = 1; k <= shape.segments; ++k) {
+    const double x = x_rel + shape.joint_x(k);
+    const double y = g_.pivot_height + shape.joint_y(k);
+    lo_x = std::min(lo_x, x);
+    hi_x = std::max(hi_x, x);
+    lo_y = std::min(lo_y, y);
+    hi_y = std::max(hi_y, y);
+  }
+  const double m = std::max(g_.pole_radius, tip_radius) + kBoxMargin;
+  return {{lo_x - m, lo_y - m, g_.pole_plane_z - m}, {hi_x + m, hi_y + m, g_.pole_plane_z + m}};
 }
 
 void ScenePainter::posts(const View& view) {
@@ -209,32 +215,37 @@ void ScenePainter::as_ghost(const Rgb& c, float alpha, Draw draw) {
 }
 
 void ScenePainter::cart_pole(const View& view, const RunPose& pose, double pole_length,
-                             const Appearance& appearance) {
+                             const Appearance& appearance, double tip_mass) {
   const double x_rel = pose.x - view.camera_x;
+  const PoleShape shape = pole_shape(pose, pole_length);
+  const double tip = tip_radius(tip_mass);
   blur_ = 0.5 * std::fabs(pose.x_dot) * view.frame_step;
-  edge_boxes_.push_back(bounding(cart_box(x_rel), pole_box(x_rel, pose.theta, pole_length)));
+  edge_boxes_.push_back(bounding(cart_box(x_rel), pole_box(x_rel, shape, tip)));
   glEnable(GL_LIGHTING);
   if (appearance.ghost) {
     as_ghost(appearance.colour, appearance.alpha, [&] {
       cart(x_rel, pose.x, true);
-      pole(x_rel, pose.theta, pole_length);
+      pole(x_rel, shape);
+      tip_ball(x_rel, shape, tip);
       pivot(x_rel);
     });
     return;
   }
   cart(x_rel, pose.x, false);
   colour(palette::kPole);
-  pole(x_rel, pose.theta, pole_length);
+  pole(x_rel, shape);
+  colour(palette::kTipMass);
+  tip_ball(x_rel, shape, tip);
   pivot(x_rel);
 }
 
 void ScenePainter::reference_pole(const View& view, double x, double theta_ref,
                                   double pole_length) {
   if (!std::isfinite(theta_ref)) return;
-  edge_boxes_.push_back(pole_box(x - view.camera_x, theta_ref, pole_length));
+  const PoleShape shape = rigid_pole(theta_ref, pole_length);
+  edge_boxes_.push_back(pole_box(x - view.camera_x, shape, 0.0));
   glEnable(GL_LIGHTING);
-  as_ghost(palette::kReference, palette::kReferenceAlpha,
-           [&] { pole(x - view.camera_x, theta_ref, pole_length); });
+  as_ghost(palette::kReference, palette::kReferenceAlpha, [&] { pole(x - view.camera_x, shape); });
 }
 
 void ScenePainter::cart(double x_rel, double x_world, bool ghost) {
@@ -278,14 +289,35 @@ void ScenePainter::cart(double x_rel, double x_world, bool ghost) {
   }
 }
 
-void ScenePainter::pole(double x_rel, double theta, double pole_length) {
-  // Rotating +y by theta counter-clockwise about +z puts the tip at
-  // (-sin theta, cos theta) * 2l: the project's convention.
-  glPushMatrix();
-  glTranslated(x_rel, g_.pivot_height, g_.pole_plane_z);
-  glRotated(degrees(theta), 0.0, 0.0, 1.0);
-  shapes_.cylinder_y(g_.pole_radius, pole_length);
-  glPopMatrix();
+void ScenePainter::pole(double x_rel, const PoleShape& shape) {
+  // Rotating +y by an angle counter-clockwise about +z puts a segment's end
+  // at (-sin, cos) * its length: the project's convention. A bent pole's
+  // segments meet in a ball of the pole's radius, so the joints stay closed.
+  for (std::size_t k = 0; k < shape.segments; ++k) {
+    const double jx = x_rel + shape.joint_x(k);
+    const double jy = g_.pivot_height + shape.joint_y(k);
+    if (k > 0) shapes_.sphere(jx, jy, g_.pole_plane_z, g_.pole_radius);
+    glPushMatrix();
+    glTranslated(jx, jy, g_.pole_plane_z);
+    glRotated(degrees(shape.angle[k]), 0.0, 0.0, 1.0);
+    shapes_.cylinder_y(g_.pole_radius, shape.segment_length);
+    glPopMatrix();
+  }
+}
+
+// A tip mass is drawn as a steel ball of its mass, at least 1.8 times the
+// pole's (exaggerated) radius so that a few grams still show; none: 0.
+double ScenePainter::tip_radius(double tip_mass) const {
+  if (!(tip_mass > 0.0)) return 0.0;
+  constexpr double kSteelDensity = 7850.0;  // [kg/m^3]
+  const double physical = std::cbrt(3.0 * tip_mass / (4.0 * std::numbers::pi * kSteelDensity));
+  return std::max(1.8 * g_.pole_radius, physical);
+}
+
+void ScenePainter::tip_ball(double x_rel, const PoleShape& shape, double radius) {
+  if (!(radius > 0.0)) return;
+  shapes_.sphere(x_rel + shape.joint_x(shape.segments), g_.pivot_height + shape.joint_y(shape.segments),
+                 g_.pole_plane_z, radius);
 }
 
 void ScenePainter::pivot(double x_rel) {

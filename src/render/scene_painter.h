@@ -16,6 +16,7 @@
 #include "cartpole/render/pixel_rect.h"
 #include "cartpole/render/scene.h"
 #include "gl_shapes.h"
+#include "pole_shape.h"
 
 namespace cartpole {
 
@@ -49,9 +50,10 @@ class ScenePainter {
   void posts(const View& view);
   // The rail, with tick marks on its front face.
   void rail(const View& view);
-  // The cart at pose.x with its pole at pose.theta, of length pole_length [m].
+  // The cart at pose.x with its pole at pose.theta, of length pole_length
+  // [m], bent by pose.bend; with tip_mass > 0 [kg] a ball at its tip.
   void cart_pole(const View& view, const RunPose& pose, double pole_length,
-                 const Appearance& appearance);
+                 const Appearance& appearance, double tip_mass = 0.0);
   // A translucent pole at theta_ref [rad] on the cart at x [m] (skipped if NaN).
   void reference_pole(const View& view, double x, double theta_ref, double pole_length);
   // Boxes around every geometric edge drawn since begin() (x relative to the
@@ -63,13 +65,15 @@ class ScenePainter {
  private:
   [[nodiscard]] double view_half_width(const View& view) const;
   void cart(double x_rel, double x_world, bool ghost);
-  void pole(double x_rel, double theta, double pole_length);
+  void pole(double x_rel, const PoleShape& shape);
+  void tip_ball(double x_rel, const PoleShape& shape, double radius);
+  [[nodiscard]] double tip_radius(double tip_mass) const;
   void pivot(double x_rel);
   template <typename Draw>
   void as_ghost(const Rgb& colour, float alpha, Draw draw);
 
   [[nodiscard]] Box3 cart_box(double x_rel) const;
-  [[nodiscard]] Box3 pole_box(double x_rel, double theta, double pole_length) const;
+  [[nodiscard]] Box3 pole_box(double x_rel, const PoleShape& shape, double tip_radius) const;
 
   SceneGeometry g_;
   const ShapeLibrary& shapes_;

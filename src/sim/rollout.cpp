@@ -43,7 +43,8 @@ std::string describe_u(double u, double bound) {
   return text;
 }
 
-// One row: the loop's columns, then the controller's signals. The lumped
+// One row: the loop's columns, then the controller's signals and the
+// plant's bending joints. The lumped
 // Delta is NaN until RowPipeline finishes the row.
 void log_row(Trajectory& tr, double t, const CartPoleState& s, const Observation& obs,
              const ReferenceSample& ref, double u, double u_command, double delta, bool regularized,
@@ -55,9 +56,10 @@ void log_row(Trajectory& tr, double t, const CartPoleState& s, const Observation
              telemetry);
 }
 
-std::vector<std::string> signal_names(const Controller& controller) {
+std::vector<std::string> signal_names(const Controller& controller, const Plant& plant) {
   std::vector<std::string> names;
   for (const SignalSpec& signal : controller.signals()) names.emplace_back(signal.name);
+  for (std::size_t joint = 0; joint < plant.bending_joints(); ++joint) names.push_back(bending_column_name(joint));
   return names;
 }
 
@@ -154,8 +156,11 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
                           const Reference& reference, Disturbance& disturbance, const RolloutOptions& options) {
   const double period = config.control_period;
   RolloutResult result;
-  result.trajectory = Trajectory(signal_names(controller));
-  std::vector<double> telemetry(controller.signals().size());
+  result.trajectory = Trajectory(signal_names(controller, plant));
+  // The controller's signals, then the plant's bending joints.
+  std::vector<double> telemetry(controller.signals().size() + plant.bending_joints());
+  const std::span<double> controller_signals = std::span(telemetry).first(controller.signals().size());
+  const std::span<double> bending = std::span(telemetry).subspan(controller.signals().size());
   if (options.log_every == 0 || options.block_rows == 0) {
     throw std::invalid_argument("run_rollout: log_every and block_rows must be >= 1");
   }
@@ -176,7 +181,8 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
     const CartPoleState& state = sample.state;
     if (sample.k == 0) controller.reset(sample.obs, sample.ref);
     const double u_command = controller.update(sample.obs, sample.ref, period);
-    controller.telemetry(telemetry);
+    controller.telemetry(controller_signals);
+    plant.bending(bending);
     const bool regularized = controller.b_regularized();
 
     if (!std::isfinite(u_command) || std::abs(u_command) > config.max_abs_u) {

@@ -20,6 +20,8 @@
 
 namespace cartpole {
 
+std::string bending_column_name(std::size_t joint) { return "bend_" + std::to_string(joint + 1); }
+
 Trajectory::Trajectory(const std::vector<std::string>& signal_names) {
   names_.assign(kBaseColumnNames.begin(), kBaseColumnNames.end());
   names_.insert(names_.end(), signal_names.begin(), signal_names.end());

@@ -103,6 +103,8 @@ class BulletPlant final : public Plant {
   // reset() straightens the pole, set_bending_angle() bends it (at rest),
   // for experiments on the bending modes.
   [[nodiscard]] double bending_angle(int joint) const;
+  [[nodiscard]] std::size_t bending_joints() const override;
+  void bending(std::span<double> angles) const override;
   void set_bending_angle(int joint, double angle);
   // Kinetic energy of the whole body, from Bullet's own link velocities
   // (sum of m v^2/2 + omega^T I omega/2), and the potential energy of the

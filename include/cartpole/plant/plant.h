@@ -5,6 +5,7 @@
 // interchangeable.
 
 #include <cstddef>
+#include <span>
 #include <string_view>
 
 #include "cartpole/model/exact_model.h"
@@ -43,6 +44,13 @@ class Plant {
   // the loop then lets the run go on at the track's half-length.
   [[nodiscard]] virtual bool has_end_stops() const { return false; }
   [[nodiscard]] virtual ImpactLog impacts() const { return {}; }
+  // The pole's shape beyond theta: the relative angles of a flexible pole's
+  // bending joints, pivot outwards (docs/truth.md, Flexible pole), logged
+  // as the trajectory columns bend_1 ... after the controller's signals so
+  // a video can draw the pole bent. 0 joints for a rigid pole.
+  [[nodiscard]] virtual std::size_t bending_joints() const { return 0; }
+  // Writes bending_joints() angles [rad] of the current state.
+  virtual void bending(std::span<double> /*angles*/) const {}
 };
 
 }  // namespace cartpole

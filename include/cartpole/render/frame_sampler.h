@@ -9,7 +9,10 @@
 // Between logged rows the state is interpolated linearly in t; outside the
 // logged time it holds the first/last row.
 
+#include <array>
 #include <cstddef>
+#include <span>
+#include <vector>
 
 #include "cartpole/render/render_options.h"
 #include "cartpole/sim/trajectory.h"
@@ -30,6 +33,9 @@ struct FrameClock {
 [[nodiscard]] FrameClock make_frame_clock(const RenderOptions& options, double data_t0,
                                           double data_t1);
 
+// Most bending joints a pose holds: truth.pole_segments is at most 32.
+inline constexpr std::size_t kMaxPoleBends = 31;
+
 // The state of one run at one frame time.
 struct RunPose {
   double x = 0.0;          // cart position [m] (0 when not logged)
@@ -38,9 +44,19 @@ struct RunPose {
   double theta_ref = 0.0;  // reference [rad]; NaN when not logged
   double u = 0.0;          // applied force [N]; NaN when not logged
   bool ended = false;      // the frame time is after the run's last row
+  // A flexible pole's bending joints, pivot outwards: each segment turns by
+  // bend[i] from the one before it (bending_column_name) [rad].
+  std::array<double, kMaxPoleBends> bend{};
+  std::size_t bends = 0;   // joints in bend (0: a rigid pole)
 };
 
+// The trajectory's bending columns bend_1, bend_2, ... while they follow on
+// (at most kMaxPoleBends).
+[[nodiscard]] std::vector<std::size_t> bending_columns(const Trajectory& trajectory);
+
 // Interpolates the trajectory (t strictly increasing, at least one row) at t [s].
-[[nodiscard]] RunPose sample_pose(const Trajectory& trajectory, double t);
+// With `bends` (bending_columns), the pose has those joints' angles too.
+[[nodiscard]] RunPose sample_pose(const Trajectory& trajectory, double t,
+                                  std::span<const std::size_t> bends = {});
 
 }  // namespace cartpole

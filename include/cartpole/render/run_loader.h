@@ -1,11 +1,13 @@
 #pragma once
 // A saved rollout as the renderer needs it. In: a run directory holding
 // trajectory.csv (required), summary.json (fields "controller", "plant") and
-// scenario.toml (truth.pole_length, optional). Out: the trajectory, labels and
-// the true pole length.
+// scenario.toml (truth.pole_length, truth.tip_mass, track.half_length,
+// track.end_stop; optional). Out: the trajectory, labels, the true pole
+// length and what else of the rig a video draws (rig.h).
 
 #include <string>
 
+#include "cartpole/render/rig.h"
 #include "cartpole/sim/trajectory.h"
 
 namespace cartpole {
@@ -16,6 +18,7 @@ struct RunToRender {
   std::string plant;       // summary.json "plant", e.g. "bullet"
   std::string status;      // summary.json "status", e.g. "ok", "diverged"; may be empty
   double pole_length = 0.5;  // full pole length 2l of the truth [m]
+  RigLook rig;               // track ends and tip mass; impacts are found when rendering
   Trajectory trajectory;     // t strictly increasing; t, theta finite; x finite or all NaN
 };
 
@@ -28,7 +31,7 @@ inline constexpr double kDefaultPoleLength = 0.5;
 
 // Loads a run directory. Throws InputError naming the file (and key or row)
 // when trajectory.csv is missing or malformed, summary.json is not JSON, or
-// truth.pole_length is not a positive length.
+// truth.pole_length is not a positive length, or a rig key is malformed.
 [[nodiscard]] RunToRender load_run(const std::string& run_dir);
 
 // Checks what the renderer relies on: at least one row, t finite and strictly

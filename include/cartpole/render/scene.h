@@ -8,6 +8,7 @@
 
 #include "cartpole/render/frame_sampler.h"
 #include "cartpole/render/render_options.h"
+#include "cartpole/render/rig.h"
 
 namespace cartpole {
 
@@ -25,6 +26,7 @@ struct RunStyle {
   double x_max = 0.0;
   double t_end = 0.0;     // time of the run's last logged row [s]
   std::string end_note;   // why it ended, e.g. "diverged" (shown once the run has ended)
+  RigLook rig;            // track ends, impacts, tip mass (its track is drawn in its own view)
 };
 
 struct SceneSetup {
@@ -35,8 +37,9 @@ struct SceneSetup {
   CameraMode camera = CameraMode::kFollow;
   double fixed_camera_x = 0.0;  // [m], for CameraMode::kFixed
   std::vector<RunStyle> runs;   // at least one; runs[0] is the solid one in kOverlay
-  // One line in the bottom-left corner naming the run's non-default truth,
-  // actuator, sensor and track options ("truth.cart_coulomb = 1 N, ..."); empty: none.
+  // A note in the frame's bottom-left corner, once per frame whatever the
+  // layout, naming the run's non-default truth, actuator, sensor and track
+  // options ("truth.cart_coulomb = 1 N, ..."); empty: none.
   std::string options_note;
 };
 

@@ -56,6 +56,10 @@ inline constexpr std::array<std::string_view, kBaseColumnCount> kBaseColumnNames
   return kBaseColumnNames[static_cast<std::size_t>(c)];
 }
 
+// The column of a flexible pole's bending joint `joint` (0 = the one
+// nearest the pivot): "bend_1", "bend_2", ... (Plant::bending) [rad].
+[[nodiscard]] std::string bending_column_name(std::size_t joint);
+
 class Trajectory {
  public:
   // The loop's columns only. Not explicit: aggregates holding a Trajectory
