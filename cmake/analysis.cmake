@@ -31,6 +31,7 @@ add_library(cartpole_analysis STATIC
   src/analysis/compare_report.cpp
   src/analysis/run_overlay.cpp
   src/analysis/sweep_plots.cpp
+  src/analysis/axis_text.cpp
   src/analysis/fixed_time_outputs.cpp
 )
 target_link_libraries(cartpole_analysis PUBLIC cartpole_studies)

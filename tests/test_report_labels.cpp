@@ -5,6 +5,7 @@
 
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
+#include "cartpole/base/atomic_file.h"
 #include "report_fixture.h"
 #include "test_analysis_png.h"
 
@@ -84,6 +85,44 @@ TEST(ReportLabels, CartFiguresWithTrackLimitsAndTheSaturationLimit) {
 #endif
   }
   EXPECT_TRUE(has(compare_report_markdown(dir), "](figures/fig_x_exact.png)"));
+}
+
+}  // namespace
+}  // namespace cartpole::analysis
+
+namespace cartpole::analysis {
+namespace {
+
+TEST(ReportLabels, StatusesAreShownAsSpeltAndFig6ShowsTheLumpedDeltaBesideThePapers) {
+  // A 5 cm track: both runs end as track_limit on the exact plant.
+  const std::string dir = build_report_dir("labels_escaped", {"aftsmc-do", "afotvsmc"}, {"paper", "exact"},
+                                           {"sim.duration=1", "track.half_length=0.05"});
+  const ComparePlan plan = plan_compare_figures(read_compare_set(dir));
+  const CompareFigure* theta = find_figure(plan, "fig2_theta_exact");
+  ASSERT_NE(theta, nullptr);
+  EXPECT_TRUE(has(titles(*theta), "AFTSMC-DO (track\\_limit)")) << titles(*theta);
+  const CompareFigure* delta = find_figure(plan, "fig6_delta_paper");
+  ASSERT_NE(delta, nullptr);
+  EXPECT_TRUE(has(titles(*delta), "paper's Δ (33), AFTSMC-DO run")) << titles(*delta);
+  EXPECT_TRUE(has(titles(*delta), "lumped Δ (the verdict's), AFTSMC-DO")) << titles(*delta);
+  EXPECT_TRUE(has(titles(*delta), "estimate (16), AFTSMC-DO")) << titles(*delta);
+  const CompareFiguresResult r = write_compare_figures(dir);
+  if (r.gnuplot_missing) GTEST_SKIP() << "gnuplot is not installed";
+  ASSERT_TRUE(r.failed.empty()) << r.failed.front();
+  // Every figure has its SVG and PDF twins beside the PNG, and the legend stands outside the axes.
+  for (const DrawResult& d : r.drawn) {
+    EXPECT_TRUE(d.rendered) << d.png;
+    const std::string svg = read_file(d.svg);
+    EXPECT_TRUE(has(svg, "<svg") && has(svg, "</svg>")) << d.svg;
+    EXPECT_EQ(read_file(d.pdf).rfind("%PDF-", 0), 0U) << d.pdf;
+    EXPECT_TRUE(has(read_file(d.script), "set rmargin at screen 0.74")) << d.script;
+  }
+  // The SVG shows the status as spelt: no subscript where the underscore was.
+  std::string theta_svg;
+  for (const DrawResult& d : r.drawn) {
+    if (has(d.svg, "fig2_theta_exact")) theta_svg = read_file(d.svg);
+  }
+  EXPECT_TRUE(has(theta_svg, "AFTSMC-DO (track_limit)")) << "the legend text in the SVG";
 }
 
 }  // namespace

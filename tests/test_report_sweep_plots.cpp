@@ -107,3 +107,76 @@ TEST(ReportSweepPlots, AnUnknownMetricInTheListIsRefused) {
 
 }  // namespace
 }  // namespace cartpole::analysis
+
+namespace cartpole::analysis {
+namespace {
+
+// The number after "set cbrange [0:" in a heat map's script.
+double cbrange_top(const std::string& script) {
+  const std::size_t at = script.find("set cbrange [0:");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(script.substr(at + 15));
+}
+
+// The largest worst_settling_time of a heat map's data file.
+double worst_in(const std::string& csv) {
+  double top = 0.0;
+  std::size_t line = csv.find('\n') + 1;
+  while (line < csv.size()) {
+    const std::size_t end = csv.find('\n', line);
+    const std::string row = csv.substr(line, end - line);
+    const std::string last = row.substr(row.rfind(',') + 1);
+    if (last != "NaN") top = std::max(top, std::stod(last));
+    line = end + 1;
+  }
+  return top;
+}
+
+TEST(ReportSweepPlots, TheHeatMapsOfOneSweepShareOneColourRangeAndHaveUnitsAndTwins) {
+  const std::string out = fresh_dir("heat_shared");
+  // AFTSMC-DO settles in about a second; passive never does (its cells are
+  // the duration): one colour scale over both, the larger one's.
+  ASSERT_EQ(run_cli({"sweep", cartpole::testing::kPaperScenario, "--controllers", "aftsmc-do,passive", "--plant",
+                     "paper", "--set", "sim.duration=2", "--grid", "initial.theta=0.1:0.3:2", "--grid",
+                     "truth.pole_mass=0.09:0.11:2", "--out", out})
+                .exit_code,
+            0);
+  const std::string a = read_file(out + "/plots/heatmap_settling_time_aftsmc-do.gp");
+  const std::string b = read_file(out + "/plots/heatmap_settling_time_passive.gp");
+  const double worst_a = worst_in(read_file(out + "/plots/heatmap_settling_time_aftsmc-do.csv"));
+  const double worst_b = worst_in(read_file(out + "/plots/heatmap_settling_time_passive.csv"));
+  ASSERT_LT(worst_a, worst_b);
+  EXPECT_DOUBLE_EQ(cbrange_top(a), worst_b) << a;
+  EXPECT_DOUBLE_EQ(cbrange_top(b), worst_b) << b;
+  // Axes in the keys' units, the key's underscore shown as it is.
+  EXPECT_TRUE(has(a, "set xlabel 'initial.theta [rad]'")) << a;
+  EXPECT_TRUE(has(a, "set ylabel 'truth.pole\\_mass [kg]'")) << a;
+  if (!fs::exists(out + "/plots/heatmap_settling_time_passive.png")) GTEST_SKIP() << "gnuplot is not installed";
+  for (const char* ext : {"svg", "pdf"}) {
+    const std::string twin = read_file(out + "/plots/heatmap_settling_time_passive." + ext);
+    EXPECT_TRUE(std::string(ext) == "svg" ? has(twin, "<svg") && has(twin, "</svg>") : twin.rfind("%PDF-", 0) == 0)
+        << ext;
+    EXPECT_FALSE(fs::exists(out + "/plots/heatmap_settling_time_passive." + ext + ".tmp"));
+  }
+}
+
+TEST(ReportSweepPlots, AControllerWithoutTheMetricIsListedNotDropped) {
+  const std::string out = fresh_dir("line_missing");
+  // passive has no disturbance estimate: no delta_rms_error in any run.
+  ASSERT_EQ(run_cli({"sweep", cartpole::testing::kPaperScenario, "--controllers", "aftsmc-do,passive", "--plant",
+                     "paper", "--set", "sim.duration=1", "--grid", "initial.theta=0.1:0.3:3", "--metric",
+                     "delta_rms_error", "--out", out})
+                .exit_code,
+            0);
+  const std::string script = read_file(out + "/plots/line_delta_rms_error.gp");
+  EXPECT_TRUE(has(script, "AFTSMC-DO median")) << script;
+  EXPECT_TRUE(has(script, "NaN with points pt 2 ps 1.6 lw 2 lc rgb")) << script;
+  EXPECT_TRUE(has(script, "title 'PASSIVE: no delta\\_rms\\_error in any run'")) << script;
+  EXPECT_TRUE(has(script, "set xlabel 'initial.theta [rad]'")) << script;
+  EXPECT_TRUE(has(script, "set ylabel 'delta\\_rms\\_error [rad/s^2]")) << script;
+  if (!fs::exists(out + "/plots/line_delta_rms_error.png")) GTEST_SKIP() << "gnuplot is not installed";
+  EXPECT_GT(fs::file_size(out + "/plots/line_delta_rms_error.svg"), 1000U);
+}
+
+}  // namespace
+}  // namespace cartpole::analysis

@@ -98,9 +98,14 @@ std::optional<double> settle_band_of(const CompareRunEntry& r) {
   return std::nullopt;
 }
 
+// " (track_limit)" for a run that stopped, shown as it is spelt.
 std::string status_note(const CompareRunEntry& r) {
-  return r.status == "ok" ? std::string() : " (" + r.status + ")";
+  return r.status == "ok" ? std::string() : " (" + gnuplot_plain(r.status) + ")";
 }
+
+// A controller's or a plant's name as legend or title text.
+std::string controller_text(const std::string& controller) { return gnuplot_plain(controller_label(controller)); }
+std::string plant_text(const std::string& plant) { return gnuplot_plain(plant_label(plant)); }
 
 // Two dashed lines at +-limit across the panel, drawn as series (so the
 // y range includes them), one legend entry.
@@ -138,12 +143,12 @@ CompareFigure signal_figure(const CompareSet& set, RunData& data, const std::str
   f.group = plant;
   f.caption = caption;
   f.figure.name = stem + "_" + plant;
-  f.figure.title = title + ", " + plant_label(plant);
+  f.figure.title = title + ", " + plant_text(plant);
   PlotPanel panel = time_panel(ylabel, duration);
   std::size_t order = 0;
   for (const CompareRunEntry* r : runs_on(set, plant)) {
     if (!data.has(*r, column)) continue;
-    panel.series.push_back({data_path(*r), data.using_time(*r, column), controller_label(r->controller) + status_note(*r),
+    panel.series.push_back({data_path(*r), data.using_time(*r, column), controller_text(r->controller) + status_note(*r),
                             style(colour_of(r->controller, order++), 2.0)});
   }
   f.figure.panels.push_back(panel);
@@ -178,7 +183,7 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
   error.group = plant;
   error.caption = "Tracking error |e_1| = |θ - θ_d| on a log scale, with the settle band" + on;
   error.figure.name = "fig2e_error_" + plant;
-  error.figure.title = "Tracking error |e_1(t)|, " + plant_label(plant);
+  error.figure.title = "Tracking error |e_1(t)|, " + plant_text(plant);
   PlotPanel ep = time_panel("|θ - θ_d| [rad]", duration);
   ep.settings.push_back("set logscale y");
   ep.settings.push_back("set format y '10^{%T}'");
@@ -189,7 +194,7 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
     const std::string u = std::to_string(csv_column(file, Column::kT)) + ":(abs(column(" +
                           std::to_string(csv_column(file, Column::kTheta)) + ") - column(" +
                           std::to_string(csv_column(file, Column::kThetaRef)) + ")) + 1e-12)";
-    ep.series.push_back({data_path(*r), u, controller_label(r->controller) + status_note(*r),
+    ep.series.push_back({data_path(*r), u, controller_text(r->controller) + status_note(*r),
                          style(colour_of(r->controller, order++), 1.5)});
   }
   const std::optional<double> band = settle_band_of(first);
@@ -230,28 +235,39 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
                                    column_name(Column::kXDot), "Cart velocity dx/dt" + on, duration));
   }
 
-  // Fig. 6: the estimate of each controller that has one, over the true Delta.
+  // Fig. 6: the estimate of each controller that has one, over the paper's
+  // Delta (33) (the disturbance injected) and over the lumped Delta the
+  // verdict on the estimate is judged against (what the controller's
+  // nominal model misses: on a model plant Delta (33) itself, on Bullet it
+  // adds the model error), each labelled.
   CompareFigure delta;
   delta.group = plant;
   delta.figure.name = "fig6_delta_" + plant;
-  delta.figure.title = "Fig. 6: disturbance Δ and its estimate, " + plant_label(plant);
+  delta.figure.title = "Fig. 6: disturbance Δ and its estimate, " + plant_text(plant);
   PlotPanel dp = time_panel("Δ, estimate of Δ [rad/s^2]", duration);
   const CompareRunEntry* truth_run = nullptr;
   order = 0;
-  std::vector<PlotSeries> estimates;
+  std::vector<PlotSeries> estimates, lumped;
   for (const CompareRunEntry* r : runs) {
     const std::string colour = colour_of(r->controller, order++);
     if (!data.has(*r, "delta_hat")) continue;
     if (truth_run == nullptr) truth_run = r;
     estimates.push_back({data_path(*r), data.using_time(*r, "delta_hat"),
-                         "estimate (16), " + controller_label(r->controller), style(colour, 2.0)});
+                         "estimate (16), " + controller_text(r->controller), style(colour, 2.0)});
+    if (data.has(*r, column_name(Column::kDeltaLumped))) {
+      lumped.push_back({data_path(*r), data.using_time(*r, column_name(Column::kDeltaLumped)),
+                        "lumped Δ (the verdict's), " + controller_text(r->controller),
+                        "lines lw 0.8 dt 3 lc rgb '" + colour + "'"});
+    }
   }
   if (truth_run != nullptr && data.has(*truth_run, column_name(Column::kDelta))) {
     dp.series.push_back({data_path(*truth_run), data.using_time(*truth_run, column_name(Column::kDelta)),
-                         std::string(truth_run->info.disturbance_kind == "paper" ? "true Δ (33), " : "true Δ, ") + controller_label(truth_run->controller) + " run",
+                         std::string(truth_run->info.disturbance_kind == "paper" ? "paper's Δ (33), " : "injected Δ, ") +
+                             controller_text(truth_run->controller) + " run",
                          "lines lw 0.6 lc rgb '#a0a0a0'"});
   }
-  delta.caption = "Fig. 6, disturbance estimate against the true Δ" + on;
+  delta.caption = "Fig. 6, disturbance estimate against the paper's Δ (33) and the lumped Δ its verdict uses" + on;
+  dp.series.insert(dp.series.end(), lumped.begin(), lumped.end());
   dp.series.insert(dp.series.end(), estimates.begin(), estimates.end());
   delta.figure.panels.push_back(dp);
   if (!estimates.empty()) add_figure(plan, delta);  // the true Δ alone is no Fig. 6
@@ -289,20 +305,21 @@ void add_pair_figures(const CompareSet& set, RunData& data, ComparePlan& plan) {
     f.caption = controller_label(pair.controller) + ": θ on the " + plant_label(pair.reference_plant) + " and on " +
                 plant_label(pair.engine_plant) + ", and their difference";
     f.figure.name = name;
-    f.figure.title = controller_label(pair.controller) + ": " + plant_label(pair.reference_plant) + " vs " +
-                     plant_label(pair.engine_plant);
+    f.figure.title = controller_text(pair.controller) + ": " + plant_text(pair.reference_plant) + " vs " +
+                     plant_text(pair.engine_plant);
     f.figure.height = 800;
     const std::string colour = colour_of(pair.controller, 0);
     PlotPanel top = time_panel("θ [rad]", duration);
     top.title = "pole angle on both plants";
     top.series.push_back({data_path(*model), data.using_time(*model, column_name(Column::kTheta)),
-                          plant_label(pair.reference_plant) + status_note(*model), style(colour, 2.0)});
+                          plant_text(pair.reference_plant) + status_note(*model), style(colour, 2.0)});
     top.series.push_back({data_path(*engine), data.using_time(*engine, column_name(Column::kTheta)),
-                          plant_label(pair.engine_plant) + status_note(*engine), style("#ff7f0e", 2.0, 2)});
+                          plant_text(pair.engine_plant) + status_note(*engine), style("#ff7f0e", 2.0, 2)});
     top.series.push_back({data_path(*model), data.using_time(*model, column_name(Column::kThetaRef)),
                           "reference " + model->info.reference_label,
                           "lines lw 1 dt 3 lc rgb '#000000'"});
-    PlotPanel bottom = time_panel("θ_{" + pair.engine_plant + "} - θ_{" + pair.reference_plant + "} [rad]", duration);
+    PlotPanel bottom = time_panel("θ_{" + gnuplot_plain(pair.engine_plant) + "} - θ_{" + gnuplot_plain(pair.reference_plant) + "} [rad]",
+                                  duration);
     bottom.title = "difference, engine minus model";
     bottom.series.push_back({name + ".csv", "1:4", "difference", style("#444444", 1.5)});
     f.figure.panels = {top, bottom};

@@ -161,7 +161,7 @@ Figure plot_figure(const FixedTimeStudy& st, std::string& data) {
   p.xlabel = "box of initial errors |e_1(0)| ≤ Θ, |e_2(0)| ≤ Ω";
   p.ylabel = "time [s]";
   p.settings = {"set xrange [-0.3:" + format_number(static_cast<double>(st.boxes.size()) - 0.7) + "]",
-                "set yrange [0:*]", "set key outside right top box", "set xtics rotate by -20"};
+                "set yrange [0:*]", "set xtics rotate by -20"};
   for (std::size_t c = 0; c < st.controllers.size(); ++c) {
     const std::string col = controller_colour(st.controllers[c], c);
     const int settle_col = 3 + 2 * static_cast<int>(c);

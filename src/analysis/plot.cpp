@@ -18,6 +18,7 @@
 #include "cartpole/analysis/progress.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
 
@@ -98,12 +99,19 @@ std::string first_error_line(const std::string& err) {
   return fallback.empty() ? "no message" : fallback;
 }
 
-// Where `figure`'s script and PNG go in `dir`; not rendered yet.
+// Where `figure`'s script and pictures go in `dir`; not rendered yet.
 DrawResult paths_of(const std::string& dir, const Figure& figure) {
   DrawResult result;
   result.script = dir + "/" + figure.name + ".gp";
   result.png = dir + "/" + figure.name + ".png";
+  result.svg = dir + "/" + figure.name + ".svg";
+  result.pdf = dir + "/" + figure.name + ".pdf";
   return result;
+}
+
+// The variable of the script that names the output of `format`.
+std::string output_variable(std::string_view format) {
+  return format == "png" ? "outfile" : std::string(format) + "file";
 }
 
 }  // namespace
@@ -117,20 +125,46 @@ std::string gnuplot_quote(std::string_view text) {
   return out + "'";
 }
 
+std::string gnuplot_plain(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 std::string gnuplot_script(const Figure& f) {
+  const std::string w = std::to_string(f.width), h = std::to_string(f.height);
+  const std::string look = " enhanced font 'DejaVu Sans,12' linewidth 1.2";
   std::string s;
   s += "# " + f.name + ".gp, written by cartpole. Redraw: cd to this folder, then gnuplot " + f.name + ".gp\n";
-  s += "# Data files are read as they are; restyle freely.\n";
-  s += "if (!exists(\"outfile\")) outfile = " + gnuplot_quote(f.name + ".png") + "\n";
-  s += "set terminal pngcairo size " + std::to_string(f.width) + "," + std::to_string(f.height) +
-       " enhanced font 'DejaVu Sans,12' linewidth 1.2\n";
-  s += "set output outfile\n";
+  s += "# Data files are read as they are; restyle freely. One picture, in each of `formats`.\n";
+  for (const char* format : kFigureFormats) {
+    const std::string var = output_variable(format);
+    s += "if (!exists(\"" + var + "\")) " + var + " = " + gnuplot_quote(f.name + "." + format) + "\n";
+  }
+  s += "if (!exists(\"formats\")) formats = 'png svg pdf'\n";
+  s += "do for [format in formats] {\n";
+  s += "reset\n";
+  s += "if (format eq 'png') { set terminal pngcairo size " + w + "," + h + look + "; set output outfile }\n";
+  s += "if (format eq 'svg') { set terminal svg size " + w + "," + h + " dynamic" + look +
+       " background rgb 'white'; set output svgfile }\n";
+  // pdfcairo sizes are inches: the PNG's pixels at 72 an inch keep its proportions.
+  s += "if (format eq 'pdf') { set terminal pdfcairo size " + w + "/72.0," + h + "/72.0" + look +
+       "; set output pdffile }\n";
   if (f.csv) {
     s += "set datafile separator ','\n";
     s += "set datafile columnheaders\n";
   }
   s += "set grid lc rgb '#d9d9d9' lw 1\n";
-  s += "set key top right opaque box lc rgb '#bbbbbb'\n";
+  if (f.legend_column) {
+    const std::string column = format_number(kLegendColumn);
+    s += "set rmargin at screen " + column + "\n";
+    s += "set key at screen " + format_number(kLegendColumn + 0.015) + ", graph 1 left top Left reverse samplen 2\n";
+  } else {
+    s += "set key top right opaque box lc rgb '#bbbbbb'\n";
+  }
   s += "set tics nomirror out\n";
   s += "set border 3 lw 1\n";
   const bool multi = f.panels.size() > 1;
@@ -151,14 +185,20 @@ std::string gnuplot_script(const Figure& f) {
     s += "plot";
     for (std::size_t i = 0; i < panel.series.size(); ++i) {
       const PlotSeries& series = panel.series[i];
-      s += (i == 0 ? " " : ", \\\n     ") + gnuplot_quote(series.file) + " using " + series.using_spec +
-           " with " + series.style + " title " + gnuplot_quote(series.title);
+      s += i == 0 ? " " : ", \\\n     ";
+      if (series.file.empty()) {
+        s += "NaN with " + series.style + " title " + gnuplot_quote(series.title);
+        continue;
+      }
+      s += gnuplot_quote(series.file) + " using " + series.using_spec + " with " + series.style + " title " +
+           gnuplot_quote(series.title);
     }
     if (panel.series.empty()) s += " NaN notitle";
     s += "\n";
   }
   if (multi) s += "unset multiplot\n";
   s += "unset output\n";
+  s += "}\n";
   return s;
 }
 
@@ -195,17 +235,24 @@ DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure) const {
   DrawResult result = paths_of(dir, figure);
   write_file_atomically(result.script, gnuplot_script(figure));
   if (!available_) return result;
-  const std::string tmp_name = figure.name + ".png.tmp";
-  const std::string tmp = dir + "/" + tmp_name;
-  const ProcessResult run =
-      run_program({"gnuplot", "-e", "outfile=" + gnuplot_quote(tmp_name), figure.name + ".gp"}, dir);
-  if (run.exit_code != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
+  std::vector<std::string> args = {"gnuplot"};
+  std::vector<std::pair<std::string, std::string>> outputs;  // temporary, final
+  for (const char* format : kFigureFormats) {
+    const std::string tmp_name = figure.name + "." + format + ".tmp";
+    args.insert(args.end(), {"-e", output_variable(format) + "=" + gnuplot_quote(tmp_name)});
+    outputs.emplace_back(dir + "/" + tmp_name, dir + "/" + figure.name + "." + format);
+  }
+  args.push_back(figure.name + ".gp");
+  const ProcessResult run = run_program(args, dir);
+  bool complete = run.exit_code == 0;
+  for (const auto& [tmp, final_path] : outputs) complete = complete && fs::exists(tmp) && fs::file_size(tmp) > 0;
+  if (!complete) {
     std::error_code ignored;
-    fs::remove(tmp, ignored);
+    for (const auto& [tmp, final_path] : outputs) fs::remove(tmp, ignored);
     throw std::runtime_error("gnuplot failed on " + result.script + " (exit " + std::to_string(run.exit_code) +
                              "): " + first_error_line(run.err));
   }
-  fs::rename(tmp, result.png);
+  for (const auto& [tmp, final_path] : outputs) fs::rename(tmp, final_path);
   result.rendered = true;
   return result;
 }
@@ -222,7 +269,9 @@ std::vector<DrawOutcome> Gnuplot::draw_all(const std::string& dir, const std::ve
     } catch (const std::exception& e) {
       o.result = paths_of(dir, figures[i]);
       std::error_code ignored;
-      fs::remove(o.result.png, ignored);  // no stale PNG of an earlier run
+      for (const std::string* stale : {&o.result.png, &o.result.svg, &o.result.pdf}) {
+        fs::remove(*stale, ignored);  // no stale picture of an earlier run
+      }
       o.error = e.what();
     }
   }, quiet);

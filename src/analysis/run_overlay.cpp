@@ -20,16 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// gnuplot enhanced text: '_' and friends literally.
-std::string plain(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 std::string unquoted(const std::string& toml) {
   return toml.size() >= 2 && toml.front() == '"' && toml.back() == '"' ? toml.substr(1, toml.size() - 2) : toml;
 }
@@ -126,10 +116,10 @@ OverlayResult write_run_overlay(const OverlayOptions& o) {
   for (const std::string& signal : o.signals) {
     Figure f;
     f.name = "overlay_" + signal;
-    f.title = plain(signal) + "(t) of " + std::to_string(o.run_dirs.size()) + " saved runs";
+    f.title = gnuplot_plain(signal) + "(t) of " + std::to_string(o.run_dirs.size()) + " saved runs";
     PlotPanel p;
     p.xlabel = "time t [s]";
-    p.ylabel = plain(signal);
+    p.ylabel = gnuplot_plain(signal);
     p.settings = {"set grid", "set key outside bottom center horizontal maxrows 4"};
     bool known = false;
     double t_end = 0.0;
@@ -145,7 +135,7 @@ OverlayResult write_run_overlay(const OverlayOptions& o) {
       if (!time.empty()) t_end = std::max(t_end, time.back());
       p.series.push_back({path,
                           std::to_string(csv_column(path, Column::kT)) + ":" + std::to_string(csv_column(path, signal)),
-                          plain(result.labels[i]), "lines lw 2 lc rgb '" + colour(i) + "'"});
+                          gnuplot_plain(result.labels[i]), "lines lw 2 lc rgb '" + colour(i) + "'"});
     }
     if (!known) {
       throw InputError("--signals " + signal + ": not a column of the runs' trajectory.csv (e.g. theta, theta_dot, x, "

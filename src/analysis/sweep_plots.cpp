@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "cartpole/analysis/axis_text.h"
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/statistics.h"
 #include "cartpole/base/atomic_file.h"
@@ -19,15 +20,8 @@ namespace cartpole::analysis {
 
 namespace {
 
-// Escapes gnuplot enhanced-text markup in a scenario key (e.g. rho_max).
-std::string plain(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') out += '\\';
-    out += c;
-  }
-  return out;
-}
+// A scenario key as an axis or legend text: escaped, with its unit.
+std::string key_text(const std::string& key) { return gnuplot_plain(key) + key_unit(key); }
 
 // The value a row contributes for `metric`: the capped settling time, or the
 // metric of an ok row.
@@ -82,15 +76,23 @@ void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
   const std::size_t points = spec.points();
   const std::size_t cells = spec.grid_points();
   const double font = label_points(spec.grid[0].n, spec.grid[1].n);
+  // Per controller the worst settling time of each cell; one colour range
+  // over all of them, so that side by side the same colour is the same time.
+  std::vector<std::vector<double>> worst_of(table.controllers().size(),
+                                            std::vector<double>(cells, std::numeric_limits<double>::quiet_NaN()));
+  double top = 0.0;
+  for (const SweepRow& row : table.rows) {
+    const std::size_t c = row.index / points;
+    if (c >= worst_of.size()) continue;
+    const std::size_t cell = (row.index % points) / spec.samples;
+    const std::optional<double> v = row.capped_settling_time(settling);
+    if (v && !(worst_of[c][cell] >= *v)) worst_of[c][cell] = *v;
+    if (v) top = std::max(top, *v);
+  }
+  const std::string cbrange = "set cbrange [0:" + format_number(top > 0.0 ? top : 1.0) + "]";
   for (std::size_t c = 0; c < table.controllers().size(); ++c) {
     const std::string controller = table.controllers()[c];
-    std::vector<double> worst(cells, std::numeric_limits<double>::quiet_NaN());
-    for (const SweepRow& row : table.rows) {
-      if (row.index / points != c) continue;
-      const std::size_t cell = (row.index % points) / spec.samples;
-      const std::optional<double> v = row.capped_settling_time(settling);
-      if (v && !(worst[cell] >= *v)) worst[cell] = *v;
-    }
+    const std::vector<double>& worst = worst_of[c];
     std::string csv = table.keys()[0] + "," + table.keys()[1] + ",worst_settling_time\n";
     for (std::size_t cell = 0; cell < cells; ++cell) {
       const double x = spec.grid[0].value(cell / spec.grid[1].n);
@@ -103,9 +105,10 @@ void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
               (spec.samples > 1 ? " (worst of " + std::to_string(spec.samples) + " samples per cell)" : "");
     f.width = kHeatmapWidth;
     f.height = kHeatmapHeight;
+    f.legend_column = false;  // no legend; the colour box stands right of the cells
     PlotPanel p;
-    p.xlabel = plain(spec.grid[0].key);
-    p.ylabel = plain(spec.grid[1].key);
+    p.xlabel = key_text(spec.grid[0].key);
+    p.ylabel = key_text(spec.grid[1].key);
     const double dx = (spec.grid[0].hi - spec.grid[0].lo) / static_cast<double>(spec.grid[0].n - 1);
     const double dy = (spec.grid[1].hi - spec.grid[1].lo) / static_cast<double>(spec.grid[1].n - 1);
     p.settings = {"set view map",
@@ -113,7 +116,7 @@ void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
                   "set yrange [" + format_number(spec.grid[1].lo - dy / 2) + ":" + format_number(spec.grid[1].hi + dy / 2) + "]",
                   "set cblabel 'settling time [s] (never settled or diverged = duration)'",
                   "set palette defined (0 '#ffffcc', 0.35 '#fed976', 0.6 '#fd8d3c', 0.8 '#e31a1c', 1 '#800026')",
-                  "set cbrange [0:*]",
+                  cbrange,
                   "set grid front",
                   "unset key"};
     for (std::size_t a = 0; a < 2; ++a) {  // tics on grid values, at most kMaxTics of them
@@ -128,9 +131,7 @@ void add_heatmaps(const SweepTable& table, const SweepSpec& spec, Output& out) {
     p.series.push_back({f.name + ".csv", "1:2:3", "settling time", "image"});
     if (font > 0.0) {
       // Dark text on the light cells, white on the dark (the upper 40 % of
-      // the colour range), so every label reads against its cell.
-      double top = 0.0;
-      for (double v : worst) top = std::isnan(v) ? top : std::max(top, v);
+      // the shared colour range), so every label reads against its cell.
       const std::string split = format_number(0.6 * top);
       const std::string size = "font '," + std::to_string(static_cast<int>(font)) + "'";
       p.series.push_back({f.name + ".csv", "1:2:($3 <= " + split + " ? sprintf('%.3g', $3) : '')", "",
@@ -163,7 +164,7 @@ std::string cell_name(const SweepSpec& spec, std::size_t cell) {
     rest /= spec.grid[a].n;
   }
   for (std::size_t a = 0; a < spec.grid.size(); ++a) {
-    name += (a ? ", " : "") + plain(spec.grid[a].key) + " = " + format_number(spec.grid[a].value(index[a]));
+    name += (a ? ", " : "") + gnuplot_plain(spec.grid[a].key) + " = " + format_number(spec.grid[a].value(index[a]));
   }
   return name;
 }
@@ -184,12 +185,12 @@ void add_cell_distributions(const SweepTable& table, const SweepSpec& spec, cons
     }
     Figure f;
     f.name = "mc_cells_" + metric + "_" + controller;
-    f.title = controller_label(controller) + ": " + plain(metric) + ", " + std::to_string(spec.samples) +
+    f.title = controller_label(controller) + ": " + gnuplot_plain(metric) + ", " + std::to_string(spec.samples) +
               " Monte Carlo samples per grid cell";
     PlotPanel e;
-    e.xlabel = plain(metric) + metric_unit(metric);
+    e.xlabel = gnuplot_plain(metric) + metric_unit(metric);
     e.ylabel = "fraction of the cell's runs ≤ value";
-    e.settings = {"set yrange [0:1.02]", "set key bottom right opaque box"};
+    e.settings = {"set yrange [0:1.02]"};
     for (std::size_t cell = 0; cell < cells; ++cell) {
       std::vector<double>& v = values[cell];
       if (v.empty()) continue;
@@ -223,11 +224,11 @@ void add_monte_carlo(const SweepTable& table, const SweepSpec& spec, const std::
                 : "";
   Figure overlay;
   overlay.name = "cdf_" + metric;
-  overlay.title = "Empirical CDF of " + plain(metric) + " over " + std::to_string(points) + " sampled scenarios" + pooled;
+  overlay.title = "Empirical CDF of " + gnuplot_plain(metric) + " over " + std::to_string(points) + " sampled scenarios" + pooled;
   PlotPanel all;
-  all.xlabel = plain(metric) + metric_unit(metric);
+  all.xlabel = gnuplot_plain(metric) + metric_unit(metric);
   all.ylabel = "fraction of runs ≤ value";
-  all.settings = {"set yrange [0:1.02]", "set key bottom right opaque box"};
+  all.settings = {"set yrange [0:1.02]"};
   for (std::size_t c = 0; c < table.controllers().size(); ++c) {
     const std::string controller = table.controllers()[c];
     std::vector<double> values;
@@ -259,21 +260,21 @@ void add_monte_carlo(const SweepTable& table, const SweepSpec& spec, const std::
 
     Figure f;
     f.name = "mc_" + metric + "_" + controller;
-    f.title = controller_label(controller) + ": " + plain(metric) + " over " + std::to_string(values.size()) +
+    f.title = controller_label(controller) + ": " + gnuplot_plain(metric) + " over " + std::to_string(values.size()) +
               " Monte Carlo runs" + pooled;
     f.height = 800;
     PlotPanel h;
     h.title = "histogram";
-    h.xlabel = plain(metric) + metric_unit(metric);
+    h.xlabel = gnuplot_plain(metric) + metric_unit(metric);
     h.ylabel = "runs";
     h.settings = {"set style fill solid 0.6 border lc rgb '#333333'", "set boxwidth " + format_number(width * 0.9),
-                  "set yrange [0:*]", "set key top left opaque box"};
+                  "set yrange [0:*]"};
     h.series.push_back({hist_name, "1:2", controller_label(controller), "boxes lc rgb '" + colour + "'"});
     PlotPanel e;
     e.title = "empirical CDF";
     e.xlabel = h.xlabel;
     e.ylabel = "fraction of runs ≤ value";
-    e.settings = {"set yrange [0:1.02]", "set key bottom right opaque box"};
+    e.settings = {"set yrange [0:1.02]"};
     e.series.push_back({cdf_name, "1:2", controller_label(controller), "steps lw 2 lc rgb '" + colour + "'"});
     f.panels = {h, e};
     out.figures.push_back(f);
@@ -297,14 +298,14 @@ void add_line_plot(const SweepTable& table, const SweepSpec& spec, const std::st
   const GridAxis& axis = spec.grid[0];
   Figure f;
   f.name = "line_" + metric;
-  f.title = plain(metric) + " against " + plain(axis.key) +
+  f.title = gnuplot_plain(metric) + " against " + gnuplot_plain(axis.key) +
             (spec.samples > 1 ? " (median and p5-p95 of " + std::to_string(spec.samples) + " samples per point)" : "");
   PlotPanel p;
-  p.xlabel = plain(axis.key);
-  p.ylabel = plain(metric) + metric_unit(metric) +
+  p.xlabel = key_text(axis.key);
+  p.ylabel = gnuplot_plain(metric) + metric_unit(metric) +
              (m == settling ? " (never settled or stopped = duration)" : std::string());
-  p.settings = {"set key outside right top", "set grid"};
-  std::vector<PlotSeries> bands, lines, marks;
+  p.settings = {"set grid"};
+  std::vector<PlotSeries> bands, lines, marks, missing;
   for (std::size_t c = 0; c < table.controllers().size(); ++c) {
     const std::string controller = table.controllers()[c];
     const std::string colour = controller_colour(controller, c);
@@ -346,7 +347,15 @@ void add_line_plot(const SweepTable& table, const SweepSpec& spec, const std::st
         ++n_failed;
       }
     }
-    if (!any) continue;
+    if (!any) {
+      // No value at any point (every run stopped, or the controller has no
+      // such metric, e.g. no estimate of Δ):
+      // listed in the legend as such rather than left out.
+      missing.push_back({"", "", gnuplot_plain(controller_label(controller)) + ": no " + gnuplot_plain(metric) +
+                                     " in any run",
+                         "points pt 2 ps 1.6 lw 2 lc rgb '" + colour + "'"});
+      continue;
+    }
     const std::string stem = f.name + "_" + controller;
     out.data.emplace_back(stem + ".csv", csv);
     const std::string label = controller_label(controller);
@@ -370,6 +379,7 @@ void add_line_plot(const SweepTable& table, const SweepSpec& spec, const std::st
   p.series = bands;
   p.series.insert(p.series.end(), lines.begin(), lines.end());
   p.series.insert(p.series.end(), marks.begin(), marks.end());
+  p.series.insert(p.series.end(), missing.begin(), missing.end());
   f.panels.push_back(p);
   out.figures.push_back(f);
 }

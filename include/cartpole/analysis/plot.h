@@ -1,15 +1,25 @@
 #pragma once
 // gnuplot figures: a Figure describes panels of line series read from CSV
 // files; gnuplot_script() turns it into a script and Gnuplot::draw() writes
-// the script as <dir>/<name>.gp and renders <dir>/<name>.png with the
-// gnuplot program (pngcairo terminal).
+// the script as <dir>/<name>.gp and renders <dir>/<name>.png, <name>.svg and
+// <name>.pdf with the gnuplot program: one picture through gnuplot's own
+// pngcairo, svg and pdfcairo terminals, in one gnuplot process (the script
+// loops over the formats). The PDF is the PNG's size at 72 points an inch,
+// so text and lines keep the PNG's proportions.
 //
 // The script is meant to be kept and restyled: it reads the data files by
-// paths relative to its own folder, and writes <name>.png unless the variable
-// `outfile` is set, so `cd <dir> && gnuplot <name>.gp` redraws the figure.
-// draw() runs gnuplot with an argument vector (posix_spawnp, no shell) in
-// <dir>, with outfile = '<name>.png.tmp', and renames the result to
-// <name>.png only when gnuplot succeeded: a reader never sees half a PNG.
+// paths relative to its own folder, and writes <name>.png, .svg, .pdf unless
+// the variables `outfile`, `svgfile`, `pdffile` are set (`formats`, default
+// 'png svg pdf', picks which), so `cd <dir> && gnuplot <name>.gp` redraws the
+// figure. draw() runs gnuplot with an argument vector (posix_spawnp, no
+// shell) in <dir>, with each output named '<name>.<ext>.tmp', and renames
+// them into place only when gnuplot succeeded: a reader never sees half a
+// figure.
+//
+// Text is gnuplot's enhanced text (θ_{ref}, 10^{%T}); text that comes from
+// data (a controller, a scenario key, a status) goes through gnuplot_plain()
+// so that `track_limit` does not become "track" with a subscript "l".
+// Legends stand right of the data, outside the axes (kLegendColumn).
 
 #include <string>
 #include <string_view>
@@ -20,8 +30,10 @@
 namespace cartpole::analysis {
 
 // One plotted line: `plot '<file>' using <using_spec> with <style> title '<title>'`.
+// Without a file, a legend entry only (`plot NaN with <style> title ...`):
+// e.g. a controller whose metric is missing, listed as such.
 struct PlotSeries {
-  std::string file;        // CSV file, relative to the figure's folder (or absolute)
+  std::string file;        // CSV file, relative to the figure's folder (or absolute); empty: legend only
   std::string using_spec;  // gnuplot `using`, e.g. "1:4" (column numbers are 1-based)
   std::string title;       // legend entry; gnuplot enhanced text ("θ_{ref}")
   std::string style;       // gnuplot `with` clause, e.g. "lines lw 2 lc rgb '#1f77b4'"
@@ -43,12 +55,22 @@ struct Figure {
   int height = 600;    // [px]
   std::vector<PlotPanel> panels;  // stacked top to bottom
   bool csv = true;     // data files are comma-separated with a header line
+  bool legend_column = true;  // legends right of the axes (false: the figure places its own, e.g. a colour box)
 };
 
 // The gnuplot script of `figure`.
 [[nodiscard]] std::string gnuplot_script(const Figure& figure);
 // `text` as a single-quoted gnuplot string ('' for a quote inside).
 [[nodiscard]] std::string gnuplot_quote(std::string_view text);
+// `text` shown as it is in enhanced text: each of _ ^ { } @ & ~ escaped.
+[[nodiscard]] std::string gnuplot_plain(std::string_view text);
+
+// The figures' formats, the extensions beside <name>.gp, in the order drawn.
+inline constexpr const char* kFigureFormats[] = {"png", "svg", "pdf"};
+// Where a legend starts, as a fraction of the figure's width: the axes end
+// just left of it (set rmargin at screen), so every panel of a figure keeps
+// the same width and no legend covers data.
+inline constexpr double kLegendColumn = 0.74;
 
 // 1-based column number of `name` in the header line of a CSV file, for a
 // gnuplot `using`. Throws InputError naming the file and the column.
@@ -58,6 +80,8 @@ struct Figure {
 struct DrawResult {
   std::string script;  // path of the .gp file, always written
   std::string png;     // path of the PNG
+  std::string svg;     // path of the SVG
+  std::string pdf;     // path of the PDF
   bool rendered = false;  // false when gnuplot is not installed
 };
 
@@ -74,7 +98,7 @@ class Gnuplot {
   [[nodiscard]] bool available() const { return available_; }
   // What to tell the user when gnuplot is missing (one line).
   [[nodiscard]] static std::string missing_message();
-  // Writes <dir>/<name>.gp and, if gnuplot is available, <dir>/<name>.png.
+  // Writes <dir>/<name>.gp and, if gnuplot is available, <dir>/<name>.png, .svg, .pdf.
   // Throws std::runtime_error with gnuplot's first error line if it fails.
   DrawResult draw(const std::string& dir, const Figure& figure) const;
   // Draws every figure as draw() does, `jobs` gnuplot processes at a time
