@@ -31,21 +31,20 @@
 namespace cartpole {
 namespace {
 
-Scenario scenario_on(const std::string& plant) {
+RunPlan plan_on(const std::string& plant) {
   Scenario s = default_scenario();
   s.select_plant(plant);
   s.sim.duration = 2.0;
-  resolve_truth(s);
-  return s;
+  return compile(s, "defaults");
 }
 
 void BM_Rollout(benchmark::State& state, const std::string& kind) {
-  const Scenario s = scenario_on(kind);
-  auto plant = make_plant(s);
-  auto controller = make_controller(s);
+  const RunPlan plan = plan_on(kind);
+  auto plant = make_plant(plan);
+  auto controller = make_controller(plan);
   std::size_t steps = 0;
   for (auto _ : state) {
-    RolloutResult r = run_rollout(s, *plant, *controller);
+    RolloutResult r = run_rollout(plan, *plant, *controller);
     benchmark::DoNotOptimize(r.trajectory.rows());
     steps += r.trajectory.rows() - 1;
   }
@@ -56,9 +55,10 @@ void BM_Rollout(benchmark::State& state, const std::string& kind) {
 // The hand-written loop; with `disturbed`, the scenario's disturbance on
 // the pole channel, else a constant 0.5.
 void bare_loop(benchmark::State& state, const std::string& kind, bool disturbed) {
-  const Scenario s = scenario_on(kind);
-  auto plant = make_plant(s);
-  auto controller = make_controller(s);
+  const RunPlan plan = plan_on(kind);
+  const Scenario& s = plan.scenario;
+  auto plant = make_plant(plan);
+  auto controller = make_controller(plan);
   const auto periods = static_cast<std::size_t>(s.sim.duration / s.sim.control_period);
   const std::unique_ptr<Reference> reference = s.reference_entry().make(s.selected_reference_params());
   const std::unique_ptr<Disturbance> disturbance =
@@ -100,10 +100,10 @@ void BM_Rk4Floor(benchmark::State& state) {
 }
 
 void BM_Csv(benchmark::State& state) {
-  const Scenario s = scenario_on("exact");
-  auto plant = make_plant(s);
-  auto controller = make_controller(s);
-  const RolloutResult r = run_rollout(s, *plant, *controller);
+  const RunPlan plan = plan_on("exact");
+  auto plant = make_plant(plan);
+  auto controller = make_controller(plan);
+  const RolloutResult r = run_rollout(plan, *plant, *controller);
   std::string out;
   for (auto _ : state) {
     write_trajectory_csv(r.trajectory, out);

@@ -54,6 +54,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_closed_loop.cpp
     tests/test_scenario.cpp
     tests/test_registry.cpp
+    tests/test_run_plan.cpp
   )
   target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
   gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)

@@ -35,7 +35,7 @@ inline std::string build_report_dir(const std::string& name, const std::vector<s
       s.select_controller(c);
       s.select_plant(p);
       const RunOutcome run = run_scenario(s);
-      write_run((dir / (c + "-" + p)).string(), run.scenario, run.result, run.summary);
+      write_run((dir / (c + "-" + p)).string(), run);
       doc["runs"].push_back({{"controller", c}, {"plant", p}, {"dir", c + "-" + p},
                              {"status", run.summary["status"]}, {"metrics", run.summary["metrics"]}});
     }

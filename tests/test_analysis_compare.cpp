@@ -50,7 +50,7 @@ std::string build_compare_dir(const std::string& name, const std::vector<std::st
       s.select_controller(c);
       s.select_plant(p);
       runs.push_back(run_scenario(s));
-      write_run((dir / (c + "-" + p)).string(), runs.back().scenario, runs.back().result, runs.back().summary);
+      write_run((dir / (c + "-" + p)).string(), runs.back());
       doc["runs"].push_back({{"controller", c}, {"plant", p}, {"dir", c + "-" + p},
                              {"status", runs.back().summary["status"]}, {"metrics", runs.back().summary["metrics"]}});
     }

@@ -67,6 +67,7 @@ TEST(BulletClosedLoop, TheObserverAbsorbsTheInputGainMismatch) {
 TEST(BulletClosedLoop, ExactPlantAndBulletAgreeInClosedLoop) {
   CompareSpec spec;
   spec.scenario_path = "defaults";
+  spec.base = compile(default_scenario(), "defaults");
   spec.controllers = {"aftsmc-do", "afotvsmc"};
   spec.plants = {"paper", "exact", "bullet"};
   spec.out_dir = ::cartpole::testing::fresh_dir("compare_three_plants");

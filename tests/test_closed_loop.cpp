@@ -26,8 +26,9 @@ Scenario paper_scenario(const std::string& controller) {
 
 RolloutResult run_on_paper_plant(const Scenario& s) {
   PaperPlant plant(s.truth.params);
-  auto controller = make_controller(s);
-  return run_rollout(s, plant, *controller);
+  const RunPlan plan = compile(s, "paper scenario");
+  auto controller = make_controller(plan);
+  return run_rollout(plan, plant, *controller);
 }
 
 TEST(ClosedLoop, BothControllersTrackFromAGridOfInitialConditions) {
@@ -108,8 +109,9 @@ TEST(ClosedLoop, SameSeedSameBytesOtherSeedOtherBytes) {
     std::unique_ptr<Plant> p;
     if (plant == "paper") p = std::make_unique<PaperPlant>(s.truth.params);
     else p = std::make_unique<ExactPlant>(s.truth.params, s.truth.friction);
-    auto controller = make_controller(s);
-    const RolloutResult r = run_rollout(s, *p, *controller);
+    const RunPlan plan = compile(s, "paper scenario");
+    auto controller = make_controller(plan);
+    const RolloutResult r = run_rollout(plan, *p, *controller);
     std::string csv;
     write_trajectory_csv(r.trajectory, csv);
     const Metrics m = compute_metrics(r.trajectory, s.sim.duration, s.metrics.settle_band);

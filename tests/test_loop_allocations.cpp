@@ -37,13 +37,13 @@ std::size_t allocations_of(const std::string& plant_name, double duration, Traje
   Scenario s = load_builtin_scenario(std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml");
   s.select_plant(plant_name);
   s.sim.duration = duration;
-  resolve_truth(s);
-  const std::unique_ptr<Plant> plant = make_plant(s);
-  const std::unique_ptr<Controller> controller = make_controller(s);
+  const RunPlan plan = compile(s, "paper.toml");
+  const std::unique_ptr<Plant> plant = make_plant(plan);
+  const std::unique_ptr<Controller> controller = make_controller(plan);
   RolloutOptions options;
   options.sink = sink;
   const std::size_t before = g_allocations.load();
-  const RolloutResult result = run_rollout(s, *plant, *controller, options);
+  const RolloutResult result = run_rollout(plan, *plant, *controller, options);
   const std::size_t used = g_allocations.load() - before;
   EXPECT_EQ(result.status, RolloutStatus::kOk) << plant_name;
   return used;

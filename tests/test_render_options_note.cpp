@@ -24,7 +24,7 @@ std::string write_paper_run(const test::TempDir& tmp, const std::string& name,
   for (const std::string& o : overrides) apply_override(s, o);
   const RunOutcome run = run_scenario(s);
   const std::string dir = tmp.path() + "/" + name;
-  write_run(dir, run.scenario, run.result, run.summary);
+  write_run(dir, run);
   return dir;
 }
 

@@ -70,8 +70,9 @@ TEST(Audit, EveryOpenChoiceHasAVariantAndTheBaselineComesFirst) {
 
 TEST(Audit, AShortAuditWritesEveryClaimForEveryPlantAndAValidTable) {
   AuditSpec spec;
-  spec.scenario = load_builtin_scenario(::cartpole::testing::kPaperScenario);
-  apply_override(spec.scenario, "sim.duration=2");
+  Scenario scenario = load_builtin_scenario(::cartpole::testing::kPaperScenario);
+  apply_override(scenario, "sim.duration=2");
+  spec.base = compile(scenario, "paper.toml");
   spec.scenario_path = "paper.toml";
   spec.plants = {"exact", "paper"};
   spec.out_dir = ::cartpole::testing::fresh_dir("audit_short");

@@ -14,7 +14,7 @@ namespace {
 // The InputError message for `toml`, or "" when it parses.
 std::string error_of(const std::string& toml) {
   try {
-    (void)parse_scenario(toml, "bad.toml", builtin_registry());
+    validate_scenario(parse_scenario(toml, "bad.toml", builtin_registry()), "bad.toml");
   } catch (const InputError& e) {
     return e.what();
   }

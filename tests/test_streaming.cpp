@@ -39,14 +39,14 @@ Scenario paper(double duration, const std::string& plant = "paper") {
   Scenario s = load_builtin_scenario(kPaper);
   s.select_plant(plant);
   s.sim.duration = duration;
-  resolve_truth(s);
   return s;
 }
 
 RolloutResult rollout(const Scenario& s, const RolloutOptions& options) {
-  const std::unique_ptr<Plant> plant = make_plant(s);
-  const std::unique_ptr<Controller> controller = make_controller(s);
-  return run_rollout(s, *plant, *controller, options);
+  const RunPlan plan = compile(s, "paper.toml");
+  const std::unique_ptr<Plant> plant = make_plant(plan);
+  const std::unique_ptr<Controller> controller = make_controller(plan);
+  return run_rollout(plan, *plant, *controller, options);
 }
 
 void expect_same_metrics(const Metrics& a, const Metrics& b) {
@@ -216,8 +216,9 @@ TEST(Streaming, CompareMemoryDoesNotGrowWithATenfoldDuration) {
   const auto compare = [&](double duration) {
     CompareSpec spec;
     spec.scenario_path = kPaper;
-    spec.scenario = load_builtin_scenario(kPaper);
-    spec.scenario.sim.duration = duration;
+    Scenario scenario = load_builtin_scenario(kPaper);
+    scenario.sim.duration = duration;
+    spec.base = compile(scenario, kPaper);
     spec.controllers = {"aftsmc-do"};
     spec.plants = {"paper", "exact"};
     spec.out_dir = out;

@@ -149,7 +149,9 @@ TEST(SweepRow, MetricsAreTheSummaryMetricsInTheirOrder) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     const auto& json = summary["metrics"][metric_names()[i]];
     EXPECT_EQ(values[i].has_value(), !json.is_null()) << metric_names()[i];
-    if (values[i]) EXPECT_EQ(*values[i], json.get<double>()) << metric_names()[i];
+    if (values[i]) {
+      EXPECT_EQ(*values[i], json.get<double>()) << metric_names()[i];
+    }
   }
   EXPECT_EQ(values[metric_index(metric_names(), metric_key(MetricId::kSettlingTime))], 1.5);
   EXPECT_FALSE(values[metric_index(metric_names(), metric_key(MetricId::kRmsE1Tail))].has_value());

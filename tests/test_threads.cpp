@@ -178,13 +178,13 @@ TEST(Threads, StdinFeederGivesUpWaitingOnceStopped) {
 RolloutResult paper_rollout(TrajectorySink* sink, std::size_t block_rows) {
   Scenario s = default_scenario();
   s.sim.duration = 1.0;
-  resolve_truth(s);
-  const auto plant = make_plant(s);
-  const auto controller = make_controller(s);
+  const RunPlan plan = compile(s, "defaults");
+  const auto plant = make_plant(plan);
+  const auto controller = make_controller(plan);
   RolloutOptions options;
   options.sink = sink;
   options.block_rows = block_rows;
-  return run_rollout(s, *plant, *controller, options);
+  return run_rollout(plan, *plant, *controller, options);
 }
 
 TEST(Threads, BackgroundSinkWritesTheInMemoryCsvByteForByte) {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "cartpole/app/builtin_registry.h"
-#include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 
@@ -31,24 +31,28 @@ std::string run_error(const Scenario& s) {
 }
 
 TEST(TruthScenarioKeys, AResolvedTruthIsNotParsedAgain) {
-  // Every run of a sweep or a compare resolves its copy of the base truth:
-  // a copy resolved once keeps its values and does not read the URDF again.
+  // Every run of a sweep or a compare is a variant of one compiled plan:
+  // its truth keeps the plan's values and the URDF is not read again.
   const std::string urdf = ::testing::TempDir() + "/resolved_once.urdf";
   std::filesystem::copy_file(std::string(CARTPOLE_ASSET_DIR) + "/cartpole-tipmass.urdf", urdf,
                              std::filesystem::copy_options::overwrite_existing);
   Scenario s = with({});
   s.truth.urdf = urdf;
-  resolve_truth(s);
-  const double tip_mass = s.truth.engine.tip_mass;
+  const RunPlan base = compile(s, "s");
+  const double tip_mass = base.scenario.truth.engine.tip_mass;
   EXPECT_GT(tip_mass, 0.0);
   std::filesystem::remove(urdf);
-  Scenario copy = s;
-  EXPECT_NO_THROW(resolve_truth(copy));
-  EXPECT_EQ(copy.truth.engine.tip_mass, tip_mass);
-  EXPECT_EQ(run_error(copy), "");
-  // Another file is read (and here, missing, refused).
+  Scenario copy = base.scenario;
+  copy.sim.duration = 0.5;
+  RunPlan variant;
+  EXPECT_NO_THROW(variant = compile(base, copy, "copy"));
+  EXPECT_EQ(variant.scenario.truth.engine.tip_mass, tip_mass);
+  EXPECT_EQ(run_plan(variant).result.status, RolloutStatus::kOk);
+  // Compiled afresh, the scenario's file is read again (and here, missing, refused).
+  EXPECT_THROW((void)compile(copy, "copy"), InputError);
+  // So is another file a variant names.
   copy.truth.urdf = urdf + ".other";
-  EXPECT_THROW(resolve_truth(copy), InputError);
+  EXPECT_THROW((void)compile(base, copy, "copy"), InputError);
 }
 
 TEST(TruthScenarioKeys, ZeroSegmentsAreRefusedNamingTheKey) {

@@ -11,7 +11,7 @@
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/progress.h"
-#include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/atomic_file.h"
@@ -57,7 +57,7 @@ class DeltaRms final : public TrajectorySink {
 };
 
 struct AuditRun {
-  Scenario scenario;
+  RunPlan plan;
   nlohmann::ordered_json metrics;
   std::string status;
   std::optional<double> delta_rms;
@@ -155,19 +155,18 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
   if (spec.variants.empty() || spec.variants.front().name != kBaselineVariant) {
     throw std::logic_error("run_audit: the first variant must be the baseline");
   }
-  Scenario base = spec.scenario;
-  resolve_truth(base);  // a bad URDF fails here, before any run
+  const RunPlan& base = spec.base;
   // Every run's scenario, checked before the first runs.
   std::vector<AuditRun> runs;
   for (const AuditVariant& variant : spec.variants) {
     for (const std::string& plant : spec.plants) {
       for (const char* controller : {kProposed, kBaseline}) {
-        Scenario s = base;
+        Scenario s = base.scenario;
         for (const std::string& o : variant.overrides) apply_override(s, o);
         s.select_controller(controller);
         s.select_plant(plant, "--plants");
-        validate_scenario(s, spec.scenario_path + " (" + variant.name + ")");
-        runs.push_back({std::move(s), {}, "", std::nullopt, std::nullopt});
+        runs.push_back({compile(base, s, spec.scenario_path + " (" + variant.name + ")"), {}, "", std::nullopt,
+                        std::nullopt});
       }
     }
   }
@@ -177,7 +176,7 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
       runs.size(), spec.jobs,
       [&](std::size_t i) {
         DeltaRms delta;
-        const RunOutcome outcome = run_scenario(runs[i].scenario, spec.stop, &delta);
+        const RunOutcome outcome = run_plan(runs[i].plan, spec.stop, &delta);
         runs[i].metrics = outcome.summary["metrics"];
         runs[i].status = outcome.summary["status"].get<std::string>();
         runs[i].delta_rms = delta.rms(false);
@@ -187,7 +186,7 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
   bool interrupted = false;
   for (const AuditRun& r : runs) interrupted = interrupted || r.status == "interrupted";
 
-  const toml::table floor_table = toml::parse(to_toml(base));
+  const toml::table floor_table = toml::parse(base.toml);
   const std::optional<double> floor = estimation_floor(&floor_table);
   std::vector<AuditCell> cells;
   nlohmann::ordered_json doc;

@@ -13,7 +13,7 @@
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
-#include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
@@ -92,8 +92,7 @@ void write_setup(std::ostringstream& md, const CompareSet& set, const toml::tabl
   md << "From `" << source << "` (every run uses the same scenario, only the controller and the plant differ). ";
   if (parsed) {
     // The run's scenario.toml holds the truth resolved from the URDF: so must the defaults.
-    Scenario defaults = default_scenario();
-    resolve_truth(defaults);
+    const Scenario defaults = compile(default_scenario(), "defaults").scenario;
     const std::vector<KeyDifference> diff = scenario_difference(*parsed, defaults);
     md << "The keys that differ from the defaults (`build/cartpole list` and any run's scenario.toml give every key):\n\n";
     if (diff.empty()) {

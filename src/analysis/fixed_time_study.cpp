@@ -7,7 +7,7 @@
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/sweep.h"
 #include "cartpole/app/builtin_registry.h"
-#include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 
@@ -73,8 +73,8 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
   study.base = load_builtin_scenario(o.scenario_path);
   for (const std::string& assignment : o.overrides) apply_override(study.base, assignment);
   if (!o.plant.empty()) study.base.select_plant(o.plant);
-  validate_scenario(study.base, o.scenario_path);
-  resolve_truth(study.base);  // once, not in every rollout
+  const RunPlan base = compile(study.base, o.scenario_path);  // the URDF read once, not in every rollout
+  study.base = base.scenario;
   const std::vector<std::string> kinds = parse_controller_list(*study.base.registry, o.controllers);
   study.controllers = kinds;
   if (o.points < 2) throw InputError("--points " + std::to_string(o.points) + ": must be an integer >= 2");
@@ -114,7 +114,7 @@ FixedTimeStudy run_fixed_time_study(const FixedTimeOptions& o, ProgressLine& pro
         s.initial.theta_dot = ref0.rate + run.e2_0;
         if (o.stop != nullptr && o.stop->load()) return;
         TimeInsideBand s_inside("s", o.s_band);  // the rows stream past: memory does not grow with the duration
-        const RunOutcome out = run_scenario(s, o.stop, &s_inside);
+        const RunOutcome out = run_plan(compile(base, s, o.scenario_path), o.stop, &s_inside);
         if (out.result.status == RolloutStatus::kInterrupted) return;
         run.status = std::string(to_string(out.result.status));
         run.settling_time = out.result.status == RolloutStatus::kOk ? out.metrics.settling_time : std::nullopt;

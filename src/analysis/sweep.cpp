@@ -2,7 +2,6 @@
 
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/app/builtin_registry.h"
-#include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/metric_table.h"
@@ -31,16 +30,15 @@ SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<st
   SweepPlan plan;
   plan.scenario_path = scenario_path;
   plan.overrides = overrides;
-  plan.base = load_builtin_scenario(scenario_path);
-  for (const std::string& o : overrides) apply_override(plan.base, o);
+  Scenario base = load_builtin_scenario(scenario_path);
+  for (const std::string& o : overrides) apply_override(base, o);
   // The plant every rollout runs on, so that base_scenario in sweep.json says so.
-  if (!plant.empty()) plan.base.select_plant(plant);
-  plan.plant = plan.base.plant.name;
-  validate_scenario(plan.base, scenario_path);
+  if (!plant.empty()) base.select_plant(plant);
   // Once here rather than in every rollout (the URDF parse is serialised).
-  resolve_truth(plan.base);
-  plan.controllers = parse_controller_list(*plan.base.registry, controllers);
-  validate_sweep_spec(spec, plan.base);
+  plan.base = compile(base, scenario_path);
+  plan.plant = plan.base.scenario.plant.name;
+  plan.controllers = parse_controller_list(*plan.base.scenario.registry, controllers);
+  validate_sweep_spec(spec, plan.base.scenario);
   std::size_t rollouts = 0;
   if (__builtin_mul_overflow(plan.controllers.size(), spec.points(), &rollouts) || rollouts > kMaxRollouts) {
     throw InputError("the sweep has " + std::to_string(plan.controllers.size()) + " controllers x " +
@@ -62,7 +60,7 @@ nlohmann::ordered_json describe_sweep(const SweepPlan& plan) {
   j["spec"] = to_json(plan.spec);
   j["points_per_controller"] = plan.spec.points();
   j["rollouts"] = plan.rollouts();
-  j["base_scenario"] = to_toml(plan.base);
+  j["base_scenario"] = plan.base.toml;
   return j;
 }
 
@@ -75,13 +73,14 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::
   row.parameters = plan.spec.point(index % points);
   row.metrics.assign(metric_table().size(), std::nullopt);
 
-  Scenario scenario = plan.base;
+  Scenario scenario = plan.base.scenario;
   scenario.select_controller(controller);
   scenario.select_plant(plan.plant);
   const std::vector<std::string> keys = plan.spec.keys();
+  RunPlan rollout;
   try {
     for (std::size_t k = 0; k < keys.size(); ++k) apply_parameter(scenario, keys[k], row.parameters[k]);
-    validate_scenario(scenario, "rollout " + std::to_string(index));
+    rollout = compile(plan.base, scenario, "rollout " + std::to_string(index));
   } catch (const InputError& e) {
     row.status = std::string(kInvalidStatus);
     row.duration = scenario.sim.duration;
@@ -89,7 +88,7 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::
     return row;
   }
   DiscardRows discard;  // a sweep keeps metrics only: its memory does not grow with the duration
-  const RunOutcome outcome = run_scenario(scenario, stop, &discard);
+  const RunOutcome outcome = run_plan(rollout, stop, &discard);
   row.status = std::string(to_string(outcome.result.status));
   row.metrics = metric_values(outcome.metrics);
   row.stopped_at = outcome.result.stopped_at;

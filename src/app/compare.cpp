@@ -4,8 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
-#include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
@@ -97,10 +98,11 @@ nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::st
 }
 
 CompareResult run_compare(const CompareSpec& spec) {
+  if (spec.base.scenario.registry == nullptr) throw std::logic_error("run_compare: spec.base is not compiled");
   CompareResult out;
   nlohmann::ordered_json& doc = out.document;
   doc["scenario"] = spec.scenario_path;
-  doc["seed"] = spec.scenario.disturbance_seed;
+  doc["seed"] = spec.base.scenario.disturbance_seed;
   doc["controllers"] = nlohmann::ordered_json::array();
   doc["plants"] = nlohmann::ordered_json::array();
   for (const std::string& c : spec.controllers) doc["controllers"].push_back(c);
@@ -125,32 +127,32 @@ CompareResult run_compare(const CompareSpec& spec) {
   if (spec.controllers.empty() || spec.plants.empty()) {
     throw InputError("--controllers and --plants need at least one name each");
   }
-  Scenario resolved = spec.scenario;
-  resolve_truth(resolved);  // a bad URDF fails here, before any folder exists
-  for (const std::string& c : spec.controllers) {  // so does a bad name or gain, for every pair
+  // Every pair compiled before any folder exists: a bad name or gain fails here.
+  const RunPlan& base = spec.base;
+  std::vector<RunPlan> plans;
+  for (const std::string& c : spec.controllers) {
     for (const std::string& p : spec.plants) {
-      Scenario s = resolved;
+      Scenario s = base.scenario;
       s.select_controller(c, "--controllers");
       s.select_plant(p, "--plants");
-      validate_scenario(s, spec.scenario_path);
+      plans.push_back(compile(base, s, spec.scenario_path));
     }
   }
   std::filesystem::create_directories(spec.out_dir);
   write_output_marker(spec.out_dir, "compare");
+  std::size_t next = 0;
   for (const std::string& c : spec.controllers) {
     if (out.interrupted) break;
     for (const std::string& p : spec.plants) {
-      Scenario s = resolved;
-      s.select_controller(c);
-      s.select_plant(p);
+      const RunPlan& plan = plans[next++];
       if (spec.stop != nullptr && spec.stop->load()) {
         out.interrupted = true;
         break;
       }
-      const std::string dir = run_dir_name(s);
+      const std::string dir = run_dir_name(plan.scenario);
       // The rows stream into the run's folder, published whole (staged_dir.h).
       StagedDir staged(spec.out_dir + "/" + dir, "--out");
-      RunOutcome run = run_scenario_into(s, staged.path(), spec.stop);
+      RunOutcome run = run_plan_into(plan, staged.path(), spec.stop);
       staged.publish();
       out.interrupted = run.result.status == RolloutStatus::kInterrupted;
       if (spec.on_run) spec.on_run(out.runs.size() + 1, spec.controllers.size() * spec.plants.size());
@@ -168,12 +170,12 @@ CompareResult run_compare(const CompareSpec& spec) {
     if (out.interrupted) break;
     // Model vs engine: every other plant against the ground-truth plant
     // (the registry marks it) when one is listed, else against the last.
-    const std::size_t base = out.runs.size() - spec.plants.size();
+    const std::size_t first = out.runs.size() - spec.plants.size();
     std::size_t engine = out.runs.size() - 1;
     for (std::size_t i = 0; i < spec.plants.size(); ++i) {
-      if (resolved.registry->plants.at(spec.plants[i], "--plants").ground_truth) engine = base + i;
+      if (base.scenario.registry->plants.at(spec.plants[i], "--plants").ground_truth) engine = first + i;
     }
-    for (std::size_t i = base; i < out.runs.size(); ++i) {
+    for (std::size_t i = first; i < out.runs.size(); ++i) {
       if (i == engine) continue;
       doc["divergence"].push_back(run_divergence(out.runs[i], trajectory_path(spec.out_dir, out.runs[i]),
                                                  out.runs[engine], trajectory_path(spec.out_dir, out.runs[engine])));

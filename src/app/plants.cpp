@@ -25,11 +25,13 @@ void fill(double& value, double from_urdf) {
   if (std::isnan(value)) value = from_urdf;
 }
 
-bool has_unset(const TruthSpec& t) {
+// Whether the URDF must be read: a value is left to it, or the scenario names
+// a file that `resolved` (if any) was not resolved from.
+bool needs_file(const TruthSpec& t, const TruthSpec* resolved) {
   return std::isnan(t.params.cart_mass) || std::isnan(t.params.pole_mass) || std::isnan(t.params.pole_length) ||
          std::isnan(t.friction.cart_viscous) || std::isnan(t.friction.pivot_viscous) ||
          std::isnan(t.engine.cart_coulomb) || std::isnan(t.engine.pivot_coulomb) || std::isnan(t.engine.tip_mass) ||
-         (!t.urdf.empty() && t.urdf != t.resolved_from);
+         (!t.urdf.empty() && (resolved == nullptr || t.urdf != resolved->urdf));
 }
 
 // The flexible pole's keys, once the body is known: at least one segment,
@@ -57,9 +59,9 @@ void check_flexible_pole(const Scenario& scenario) {
 
 }  // namespace
 
-void resolve_truth(Scenario& scenario) {
+void resolve_truth(Scenario& scenario, const TruthSpec* resolved) {
   TruthSpec& t = scenario.truth;
-  if (has_unset(t)) {
+  if (needs_file(t, resolved)) {
     if (t.urdf.empty()) t.urdf = CARTPOLE_ASSET_DIR "/cartpole.urdf";
     const UrdfTruth urdf = load_urdf_serialized(t.urdf);
     fill(t.params.cart_mass, urdf.params.cart_mass);
@@ -71,7 +73,6 @@ void resolve_truth(Scenario& scenario) {
     fill(t.engine.pivot_coulomb, urdf.pivot_coulomb);
     fill(t.engine.tip_mass, urdf.tip_mass);
     if (t.engine.pole_segments == 1) t.engine.pole_segments = urdf.pole_segments;
-    t.resolved_from = t.urdf;
   }
   const EngineTruth& e = t.engine;
   if (e.cart_static > 0.0 && e.cart_static < e.cart_coulomb) {
@@ -81,14 +82,8 @@ void resolve_truth(Scenario& scenario) {
   check_flexible_pole(scenario);
 }
 
-std::unique_ptr<Plant> make_plant(const Scenario& s) {
-  if (s.track.end_stop == EndStop::kStop || s.track.half_length <= 0.0) {
-    return s.plant_entry().make(s.selected_plant_params(), s.truth);
-  }
-  TruthSpec truth = s.truth;  // the track's bumpers are part of the engine's truth
-  truth.engine.end_stop_half_length = s.track.half_length;
-  truth.engine.restitution = s.track.restitution;
-  return s.plant_entry().make(s.selected_plant_params(), truth);
+std::unique_ptr<Plant> make_plant(const RunPlan& plan) {
+  return plan.plant->make(plan.scenario.selected_plant_params(), plan.plant_truth);
 }
 
 }  // namespace cartpole

@@ -1,6 +1,5 @@
 #include "cartpole/app/provenance.h"
 
-#include "cartpole/base/hash.h"
 #include "cartpole/plant/bullet_version.h"
 #include "cartpole_build_info.h"
 
@@ -8,10 +7,10 @@ namespace cartpole {
 
 const char* build_version() { return CARTPOLE_BUILD_VERSION; }
 
-nlohmann::ordered_json provenance(const Scenario& scenario) {
+nlohmann::ordered_json provenance(const std::string& scenario_hash) {
   nlohmann::ordered_json j;
   j["version"] = CARTPOLE_BUILD_VERSION;
-  j["scenario_hash"] = fnv1a64_tag(to_toml(scenario));
+  j["scenario_hash"] = scenario_hash;
   j["bullet"] = bullet_header_version();
 #if defined(__clang__)
   j["compiler"] = std::string("clang ") + __clang_version__;

@@ -41,11 +41,11 @@ ReplayResult replay_run(const std::string& run_dir) {
   if (!fs::exists(scenario_path, ec)) {
     throw InputError("RUN_DIR " + run_dir + ": no scenario.toml in it (is it a run folder?)");
   }
-  const RunOutcome outcome = run_scenario(load_builtin_scenario(scenario_path));
+  const RunOutcome outcome = run_plan(compile(load_builtin_scenario(scenario_path), scenario_path));
   std::string csv;
   write_trajectory_csv(outcome.result.trajectory, csv);
   const std::pair<const char*, std::string> files[] = {
-      {"scenario.toml", to_toml(outcome.scenario)},
+      {"scenario.toml", outcome.scenario_toml},
       {"trajectory.csv", std::move(csv)},
       {"summary.json", outcome.summary.dump(2) + "\n"},
   };

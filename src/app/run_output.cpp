@@ -74,25 +74,23 @@ void check_output_dir(const std::string& dir, const std::string& option) {
   }
 }
 
-void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
-               const nlohmann::ordered_json& summary) {
+void write_run(const std::string& dir, const RunOutcome& run) {
   StagedDir staged(dir, "--out");
-  write_run_files(staged.path(), scenario, result, summary);
+  write_run_files(staged.path(), run);
   staged.publish();
 }
 
-void write_run_files(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
-                     const nlohmann::ordered_json& summary) {
+void write_run_files(const std::string& dir, const RunOutcome& run) {
   std::string csv;
-  write_trajectory_csv(result.trajectory, csv);
+  write_trajectory_csv(run.result.trajectory, csv);
   write_file_atomically(dir + "/trajectory.csv", csv);
-  write_run_metadata(dir, scenario, summary);
+  write_run_metadata(dir, run);
 }
 
-void write_run_metadata(const std::string& dir, const Scenario& scenario, const nlohmann::ordered_json& summary) {
+void write_run_metadata(const std::string& dir, const RunOutcome& run) {
   write_output_marker(dir, "run");
-  write_file_atomically(dir + "/scenario.toml", to_toml(scenario));
-  write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
+  write_file_atomically(dir + "/scenario.toml", run.scenario_toml);
+  write_file_atomically(dir + "/summary.json", run.summary.dump(2) + "\n");
 }
 
 }  // namespace cartpole

@@ -11,58 +11,44 @@
 
 namespace cartpole {
 
-RolloutConfig rollout_config(const Scenario& s) {
-  RolloutConfig c;
-  c.duration = s.sim.duration;
-  c.dt = s.sim.dt;
-  c.control_period = s.sim.control_period;
-  c.max_abs_u = s.sim.max_abs_u;
-  c.initial = s.initial;
-  c.channel = s.disturbance_channel;
-  c.actuator = s.actuator;
-  c.sensor = s.sensor;
-  c.track_half_length = s.track.half_length;
-  c.nominal = NominalModel(s.nominal.kind, s.nominal.params);
-  c.settle_band = s.metrics.settle_band;
-  return c;
+std::unique_ptr<Controller> make_controller(const RunPlan& plan) {
+  const ControllerContext context{plan.rollout.nominal, plan.scenario.sim.control_period};
+  return plan.controller->make(plan.scenario.selected_controller_params(), context);
 }
 
-std::unique_ptr<Controller> make_controller(const Scenario& s) {
-  const ControllerContext context{NominalModel(s.nominal.kind, s.nominal.params), s.sim.control_period};
-  return s.controller_entry().make(s.selected_controller_params(), context);
-}
-
-RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller,
-                          const RolloutOptions& options) {
-  const std::unique_ptr<Reference> reference =
-      scenario.reference_entry().make(scenario.selected_reference_params());
+RolloutResult run_rollout(const RunPlan& plan, Plant& plant, Controller& controller, const RolloutOptions& options) {
+  const Scenario& s = plan.scenario;
+  const std::unique_ptr<Reference> reference = plan.reference->make(s.selected_reference_params());
   const std::unique_ptr<Disturbance> disturbance =
-      scenario.disturbance_entry().make(scenario.selected_disturbance_params(), scenario.disturbance_seed);
+      plan.disturbance->make(s.selected_disturbance_params(), s.disturbance_seed);
   RolloutOptions with_log = options;
-  with_log.log_every = static_cast<std::size_t>(scenario.log.every);
-  return run_rollout(rollout_config(scenario), plant, controller, *reference, *disturbance, with_log);
+  with_log.log_every = static_cast<std::size_t>(s.log.every);
+  return run_rollout(plan.rollout, plant, controller, *reference, *disturbance, with_log);
 }
 
-RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, TrajectorySink* sink,
-                        Controller* controller) {
-  validate_scenario(scenario, "scenario");
-  resolve_truth(scenario);
-  RunOutcome outcome{scenario, {}, {}, {}};
+RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop, TrajectorySink* sink,
+                    Controller* controller) {
+  RunOutcome outcome{plan.scenario, plan.toml, {}, {}, {}};
   try {
-    const std::unique_ptr<Plant> plant = make_plant(scenario);
-    const std::unique_ptr<Controller> selected = controller == nullptr ? make_controller(scenario) : nullptr;
+    const std::unique_ptr<Plant> plant = make_plant(plan);
+    const std::unique_ptr<Controller> selected = controller == nullptr ? make_controller(plan) : nullptr;
     RolloutOptions options;
     options.stop = stop;
     options.sink = sink;
-    outcome.result = run_rollout(scenario, *plant, controller != nullptr ? *controller : *selected, options);
+    outcome.result = run_rollout(plan, *plant, controller != nullptr ? *controller : *selected, options);
   } catch (const std::invalid_argument& e) {
     // The plants refuse what they cannot simulate (a step, a mass) this way.
-    throw InputError(scenario.plant.name + " plant: " + e.what());
+    throw InputError(plan.scenario.plant.name + " plant: " + e.what());
   }
   outcome.metrics = outcome.result.metrics;
-  outcome.summary = make_summary(scenario, outcome.result, outcome.metrics);
-  outcome.summary["provenance"] = provenance(scenario);
+  outcome.summary = make_summary(plan.scenario, outcome.result, outcome.metrics);
+  outcome.summary["provenance"] = provenance(plan.hash);
   return outcome;
+}
+
+RunOutcome run_scenario(const Scenario& scenario, const std::atomic<bool>* stop, TrajectorySink* sink,
+                        Controller* controller) {
+  return run_plan(compile(scenario, "scenario"), stop, sink, controller);
 }
 
 RunOutcome run_into_csv(const std::string& path, const std::function<RunOutcome(TrajectorySink*)>& run) {
@@ -78,10 +64,10 @@ RunOutcome run_into_csv(const std::string& path, const std::function<RunOutcome(
   return outcome;
 }
 
-RunOutcome run_scenario_into(const Scenario& scenario, const std::string& dir, const std::atomic<bool>* stop) {
+RunOutcome run_plan_into(const RunPlan& plan, const std::string& dir, const std::atomic<bool>* stop) {
   RunOutcome outcome = run_into_csv(dir + "/trajectory.csv",
-                                    [&](TrajectorySink* sink) { return run_scenario(scenario, stop, sink); });
-  write_run_metadata(dir, outcome.scenario, outcome.summary);
+                                    [&](TrajectorySink* sink) { return run_plan(plan, stop, sink); });
+  write_run_metadata(dir, outcome);
   return outcome;
 }
 

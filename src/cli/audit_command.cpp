@@ -16,10 +16,10 @@ namespace cartpole::cli {
 int audit_command(const AuditOptions& o, const std::atomic<bool>* stop) {
   analysis::AuditSpec spec;
   spec.scenario_path = o.scenario;
-  spec.scenario = load_builtin_scenario(o.scenario);
-  for (const std::string& assignment : o.overrides) apply_override(spec.scenario, assignment);
-  validate_scenario(spec.scenario, o.scenario);
-  for (const std::string& p : o.plants) spec.plants.push_back(spec.scenario.registry->plants.at(p, "--plants").name);
+  Scenario scenario = load_builtin_scenario(o.scenario);
+  for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
+  spec.base = compile(scenario, o.scenario);  // a bad URDF fails here, before any run
+  for (const std::string& p : o.plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "--plants").name);
   if (o.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
   spec.jobs = o.jobs;
   spec.stop = stop;

@@ -25,7 +25,7 @@ namespace {
 void render_compare(const CompareSpec& spec, const RenderRequest& request, const std::atomic<bool>* stop) {
   std::string engine = spec.plants.back();
   for (const std::string& p : spec.plants) {
-    if (spec.scenario.registry->plants.at(p, "--plants").ground_truth) engine = p;
+    if (spec.base.scenario.registry->plants.at(p, "--plants").ground_truth) engine = p;
   }
   std::vector<RenderJob> jobs;
   std::vector<std::string> side_by_side;
@@ -47,13 +47,13 @@ void render_compare(const CompareSpec& spec, const RenderRequest& request, const
 int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   CompareSpec spec;
   spec.scenario_path = o.scenario;
-  spec.scenario = load_builtin_scenario(o.scenario);
-  for (const std::string& assignment : o.overrides) apply_override(spec.scenario, assignment);
-  validate_scenario(spec.scenario, o.scenario);
+  Scenario scenario = load_builtin_scenario(o.scenario);
+  for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
+  spec.base = compile(scenario, o.scenario);  // a bad URDF fails here, before any folder exists
   for (const std::string& c : o.controllers) {
-    spec.controllers.push_back(spec.scenario.registry->controllers.at(c, "--controllers").name);
+    spec.controllers.push_back(spec.base.scenario.registry->controllers.at(c, "--controllers").name);
   }
-  for (const std::string& p : o.plants) spec.plants.push_back(spec.scenario.registry->plants.at(p, "--plants").name);
+  for (const std::string& p : o.plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "--plants").name);
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare", "compare"});
   spec.out_dir = folder.path;

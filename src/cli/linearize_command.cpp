@@ -136,11 +136,11 @@ int linearize_command(const LinearizeOptions& o) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
-  validate_scenario(scenario, o.scenario);
+  const RunPlan plan = compile(scenario, o.scenario);
   const StateVector z = parse_at(o.at);
   if (!std::isfinite(o.force)) throw InputError("--force: allowed: a finite number [N]");
 
-  const NominalModel model(scenario.nominal.kind, scenario.nominal.params);
+  const NominalModel& model = plan.rollout.nominal;
   const LinearModel continuous = linearize(model, z, o.force);
   const double period = scenario.sim.control_period;
   const LinearModel discrete = discretize_zoh(continuous, period);
@@ -151,8 +151,7 @@ int linearize_command(const LinearizeOptions& o) {
   double diff = 0.0;
   std::string plant_name;
   if (!o.plant.empty()) {
-    resolve_truth(scenario);
-    const std::unique_ptr<Plant> plant = make_plant(scenario);
+    const std::unique_ptr<Plant> plant = make_plant(plan);
     plant_name = std::string(plant->name());
     const Dynamics dynamics = [&plant](const StateVector& zz, double u) {
       return engine_derivative(*plant, zz, u, kEngineStep);

@@ -4,7 +4,7 @@
 
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
-#include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/base/errors.h"
 
 namespace cartpole::cli {
@@ -20,8 +20,7 @@ std::string options_note(const std::string& run_dir) {
     return {};  // the run's own trajectory still renders; only the note is lost
   }
   // The run's scenario.toml holds the truth resolved from the URDF: so must the defaults.
-  Scenario defaults = default_scenario();
-  resolve_truth(defaults);
+  const Scenario defaults = compile(default_scenario(), "defaults").scenario;
   std::string note;
   for (const analysis::KeyDifference& d : analysis::scenario_difference(scenario, defaults)) {
     const bool shown = d.key.rfind("truth.", 0) == 0 || d.key.rfind("actuator.", 0) == 0 ||

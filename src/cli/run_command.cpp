@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
@@ -22,7 +23,7 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.controller.empty()) scenario.select_controller(o.controller);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
-  validate_scenario(scenario, o.scenario);
+  const RunPlan plan = compile(scenario, o.scenario);
 
   const std::string base = "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
                            scenario.controller.name + "-" +
@@ -32,7 +33,7 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
   const std::string& out = folder.path;
   StagedDir staged(out, "--out");
   // The rows stream into the staged trajectory.csv while the run goes.
-  const RunOutcome outcome = run_scenario_into(scenario, staged.path(), stop);
+  const RunOutcome outcome = run_plan_into(plan, staged.path(), stop);
   const RolloutResult& result = outcome.result;
   const Metrics& metrics = outcome.metrics;
   const bool interrupted = result.status == RolloutStatus::kInterrupted;

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "cartpole/app/builtin_registry.h"
-#include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/app/validate.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
@@ -19,8 +19,7 @@ int validate_command(const ValidateOptions& o) {
   if (!(o.duration > 0.0 && o.duration <= 1000.0)) throw InputError("--duration must be in (0, 1000] s");
   Scenario scenario = default_scenario();
   scenario.truth.urdf = o.urdf;
-  resolve_truth(scenario);
-  const ValidationReport report = validate_bullet(scenario.truth.params, o.dt, o.duration);
+  const ValidationReport report = validate_bullet(compile(scenario, "--urdf").scenario.truth.params, o.dt, o.duration);
   std::printf("Bullet plant vs exact equations (dt = %g s, %g s each)\n\n%s\n%s\n", o.dt, o.duration,
               report.table().c_str(), report.passed() ? "all checks passed" : "SOME CHECKS FAILED");
   if (!o.out.empty()) {

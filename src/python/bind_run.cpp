@@ -36,8 +36,8 @@ py::dict trajectory_dict(const Trajectory& tr) {
 
 // run_scenario with a Python controller in place of the selected one; the
 // summary names it, and its exception (if any) is the reason.
-RunOutcome run_with_python(const Scenario& scenario, PythonController& controller, TrajectorySink* sink) {
-  RunOutcome outcome = run_scenario(scenario, nullptr, sink, &controller);
+RunOutcome run_with_python(const RunPlan& plan, PythonController& controller, TrajectorySink* sink) {
+  RunOutcome outcome = run_plan(plan, nullptr, sink, &controller);
   if (!controller.error().empty()) {
     outcome.result.reason = controller.error();
     outcome.summary["reason"] = controller.error();
@@ -49,7 +49,8 @@ RunOutcome run_with_python(const Scenario& scenario, PythonController& controlle
 
 // The run streamed into a staging folder published as `out` (the CLI's
 // `run --out`): the folder holds either the old run or this one.
-PyResult run_into(const PyScenario& s, const std::string& out, PythonController* python_controller) {
+PyResult run_into(const PyScenario& s, const RunPlan& plan, const std::string& out,
+                  PythonController* python_controller) {
   check_output_dir(out, "out");
   StagedDir staged(out, "out");
   PyResult result{{}, s.origin, out};
@@ -57,12 +58,12 @@ PyResult run_into(const PyScenario& s, const std::string& out, PythonController*
     // Formatting and writing need no GIL: they overlap the loop, which
     // holds it to call the controller.
     result.outcome = run_into_csv(staged.path() + "/trajectory.csv", [&](TrajectorySink* sink) {
-      return run_with_python(s.scenario, *python_controller, sink);
+      return run_with_python(plan, *python_controller, sink);
     });
-    write_run_metadata(staged.path(), result.outcome.scenario, result.outcome.summary);
+    write_run_metadata(staged.path(), result.outcome);
   } else {
     py::gil_scoped_release release;
-    result.outcome = run_scenario_into(s.scenario, staged.path());
+    result.outcome = run_plan_into(plan, staged.path());
   }
   staged.publish();
   return result;
@@ -75,15 +76,15 @@ PyResult run(const py::object& scenario, const py::object& controller, const py:
   const bool python_controller = !controller.is_none() && !py::isinstance<py::str>(controller);
   if (!controller.is_none() && !python_controller) s.scenario.select_controller(controller.cast<std::string>());
   if (!plant.is_none()) s.scenario.select_plant(plant.cast<std::string>());
-  validate_scenario(s.scenario, s.origin);
+  const RunPlan plan = compile(s.scenario, s.origin);
   std::unique_ptr<PythonController> adapter =
       python_controller ? std::make_unique<PythonController>(controller) : nullptr;
   if (!out.is_none()) {
-    return run_into(s, py::module_::import("os").attr("fspath")(out).cast<std::string>(), adapter.get());
+    return run_into(s, plan, py::module_::import("os").attr("fspath")(out).cast<std::string>(), adapter.get());
   }
-  if (adapter != nullptr) return {run_with_python(s.scenario, *adapter, nullptr), s.origin, {}};
+  if (adapter != nullptr) return {run_with_python(plan, *adapter, nullptr), s.origin, {}};
   py::gil_scoped_release release;
-  return {run_scenario(s.scenario), s.origin, {}};
+  return {run_plan(plan), s.origin, {}};
 }
 
 }  // namespace
@@ -112,9 +113,9 @@ void bind_run(py::module_& m) {
       .def("save",
            [](const PyResult& r, const std::string& dir) {
              check_output_dir(dir, "dir");
-             RolloutResult result = r.outcome.result;
-             if (!r.dir.empty()) result.trajectory = r.trajectory();
-             write_run(dir, r.outcome.scenario, result, r.outcome.summary);
+             RunOutcome run = r.outcome;
+             if (!r.dir.empty()) run.result.trajectory = r.trajectory();
+             write_run(dir, run);
            },
            py::arg("dir"), "Writes trajectory.csv, summary.json and scenario.toml into dir, as `cartpole run --out dir`.")
       .def("__repr__", [](const PyResult& r) {
@@ -154,7 +155,7 @@ void bind_run(py::module_& m) {
       .def_property_readonly("name", [](const Controller& c) { return std::string(c.name()); })
       .def("reset", &Controller::reset, py::arg("obs"), py::arg("reference"))
       .def("update", &Controller::update, py::arg("obs"), py::arg("reference"), py::arg("dt"));
-  m.def("make_controller", [](const PyScenario& s) { return make_controller(s.scenario); }, py::arg("scenario"),
+  m.def("make_controller", [](const PyScenario& s) { return make_controller(compile(s.scenario, s.origin)); }, py::arg("scenario"),
         "The scenario's selected controller, built with its nominal model (for stepping a Simulator by hand).");
 }
 

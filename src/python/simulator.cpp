@@ -9,10 +9,11 @@
 
 namespace cartpole::python {
 
-Simulator::Simulator(Scenario scenario, const std::string& origin) : scenario_(std::move(scenario)) {
-  validate_scenario(scenario_, origin);
-  resolve_truth(scenario_);
-  plant_ = make_plant(scenario_);
+Simulator::Simulator(Scenario scenario, const std::string& origin) {
+  const RunPlan plan = compile(scenario, origin);
+  scenario_ = plan.scenario;
+  config_ = plan.rollout;
+  plant_ = make_plant(plan);
   reference_ = scenario_.reference_entry().make(scenario_.selected_reference_params());
   reset(std::nullopt);
 }
@@ -21,8 +22,8 @@ const Observation& Simulator::reset(std::optional<std::uint64_t> seed) {
   if (seed) {
     scenario_.disturbance_seed = *seed;
     scenario_.sensor.seed = *seed + 1;
+    config_.sensor.seed = scenario_.sensor.seed;
   }
-  config_ = rollout_config(scenario_);
   stepper_.reset();
   disturbance_ = scenario_.disturbance_entry().make(scenario_.selected_disturbance_params(), scenario_.disturbance_seed);
   stepper_ = std::make_unique<Stepper>(config_, *plant_, *reference_, *disturbance_);

@@ -297,7 +297,6 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& origin,
   for (const std::string& key : leaves) {
     if (reader.seen.count(key) == 0) throw InputError(origin + ": " + unknown_key_message(scenario, key));
   }
-  validate_scenario(scenario, origin);
   return scenario;
 }
 

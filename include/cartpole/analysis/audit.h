@@ -21,6 +21,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/run_plan.h"
+
 #include "cartpole/analysis/progress.h"
 #include "cartpole/scenario/scenario.h"
 
@@ -65,7 +67,7 @@ struct ClaimSurvival {
                                                          const std::string& baseline);
 
 struct AuditSpec {
-  Scenario scenario;  // with --set applied
+  RunPlan base;  // the scenario with --set applied, compiled
   std::string scenario_path;
   std::vector<std::string> plants;
   std::vector<AuditVariant> variants = audit_variants();

@@ -16,6 +16,7 @@
 #include "cartpole/analysis/progress.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_spec.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/scenario/scenario.h"
 
 namespace cartpole::analysis {
@@ -23,7 +24,7 @@ namespace cartpole::analysis {
 struct SweepPlan {
   std::string scenario_path;           // as given on the command line
   std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the file first
-  Scenario base;                       // the file with the overrides and the plant applied, truth resolved
+  RunPlan base;                        // the file with the overrides and the plant applied, compiled
   std::vector<std::string> controllers;  // registered names
   std::string plant;                     // registered name
   SweepSpec spec;

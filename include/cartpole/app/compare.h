@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
 
@@ -20,7 +21,7 @@ namespace cartpole {
 
 struct CompareSpec {
   std::string scenario_path;                 // for the record
-  Scenario scenario = default_scenario();    // overrides applied
+  RunPlan base;                              // the scenario, overrides applied, compiled
   std::vector<std::string> controllers;     // registered names
   std::vector<std::string> plants;
   std::string out_dir;

@@ -1,9 +1,11 @@
 #pragma once
-// Builds the truth plant a scenario names and resolves the truth parameters
-// (URDF values, overridden by any truth.* key that is set).
+// The truth of a scenario resolved from its URDF (truth values left NaN,
+// overridden by any truth.* key that is set), and the plant a compiled run
+// plan names. Only compile() (run_plan.h) resolves a truth.
 
 #include <memory>
 
+#include "cartpole/app/run_plan.h"
 #include "cartpole/plant/plant.h"
 #include "cartpole/scenario/scenario.h"
 
@@ -13,8 +15,11 @@ namespace cartpole {
 // friction, the tip mass) and truth.pole_segments left at 1 from the URDF
 // (truth.urdf, or the shipped assets/cartpole.urdf), then checks the
 // cross-key bounds (stiction, the flexible pole's frequency against sim.dt).
-void resolve_truth(Scenario& scenario);
-// `scenario` must be resolved.
-[[nodiscard]] std::unique_ptr<Plant> make_plant(const Scenario& scenario);
+// `resolved`: a truth already resolved from the URDF the scenario names (a
+// compiled base plan's), so the file is not read again; null: read it
+// whenever the scenario leaves a value to it or names a file.
+void resolve_truth(Scenario& scenario, const TruthSpec* resolved);
+// The plan's plant, built with its truth (end stops included).
+[[nodiscard]] std::unique_ptr<Plant> make_plant(const RunPlan& plan);
 
 }  // namespace cartpole

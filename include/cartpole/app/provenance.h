@@ -11,11 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cartpole/scenario/scenario.h"
+#include <string>
 
 namespace cartpole {
 
-[[nodiscard]] nlohmann::ordered_json provenance(const Scenario& scenario);
+// `scenario_hash`: the plan's (run_plan.h), FNV-1a 64 of its scenario.toml.
+[[nodiscard]] nlohmann::ordered_json provenance(const std::string& scenario_hash);
 [[nodiscard]] const char* build_version();
 
 }  // namespace cartpole

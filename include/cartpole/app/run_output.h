@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
@@ -26,17 +27,16 @@ namespace cartpole {
 // Throws InputError unless `dir` is absent or a directory: checked before a
 // run so that a bad --out costs nothing.
 void check_output_dir(const std::string& dir, const std::string& option);
-// Writes the three files (and the .cartpole-output marker) into a staging
-// folder and publishes it as `dir` (base/staged_dir.h): `dir` never holds a
-// mix of two runs. Throws InputError (environment) or std::runtime_error.
-void write_run(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
-               const nlohmann::ordered_json& summary);
+// Writes the three files (and the .cartpole-output marker) of a run held in
+// memory into a staging folder and publishes it as `dir` (base/staged_dir.h):
+// `dir` never holds a mix of two runs. Throws InputError (environment) or
+// std::runtime_error.
+void write_run(const std::string& dir, const RunOutcome& run);
 // The same files written straight into an existing folder `dir` (a staging
 // folder the caller publishes).
-void write_run_files(const std::string& dir, const Scenario& scenario, const RolloutResult& result,
-                     const nlohmann::ordered_json& summary);
+void write_run_files(const std::string& dir, const RunOutcome& run);
 // The run folder's files besides trajectory.csv (the marker, scenario.toml,
 // summary.json), for a run whose rows streamed into the folder.
-void write_run_metadata(const std::string& dir, const Scenario& scenario, const nlohmann::ordered_json& summary);
+void write_run_metadata(const std::string& dir, const RunOutcome& run);
 
 }  // namespace cartpole

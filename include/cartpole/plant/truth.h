@@ -51,10 +51,6 @@ struct TruthSpec {
   Friction friction{kFromUrdf, kFromUrdf};
   // cart_coulomb, cart_static, pivot_coulomb, tip_mass.
   EngineTruth engine{kFromUrdf, 0.0, kFromUrdf, kFromUrdf};
-  // Not a scenario key: the URDF resolve_truth (app/plants.h) last filled
-  // this truth from, so that resolving it again (every run of a sweep or a
-  // compare) does not parse the file again.
-  std::string resolved_from;
 };
 
 }  // namespace cartpole

@@ -119,8 +119,10 @@ struct Scenario {
 // component's parameters at their defaults.
 [[nodiscard]] Scenario make_scenario(std::shared_ptr<const Registry> registry);
 
-// Reads and validates a scenario file. Throws InputError with one line
-// "<file>: <key> ...: <allowed>" on any problem.
+// Reads a scenario file: its syntax, keys and each value's range. Throws
+// InputError with one line "<file>: <key> ...: <allowed>" on any problem.
+// The cross-key checks (validate_scenario) are compile's (app/run_plan.h),
+// once the command line's --set and selections are applied.
 [[nodiscard]] Scenario load_scenario(const std::string& path, std::shared_ptr<const Registry> registry);
 // Parses TOML text; `origin` names it in messages.
 [[nodiscard]] Scenario parse_scenario(std::string_view toml_text, const std::string& origin,
@@ -128,7 +130,8 @@ struct Scenario {
 // Applies "KEY=VALUE" (the CLI's --set). Throws InputError naming the key.
 void apply_override(Scenario& scenario, std::string_view assignment);
 // Cross-field checks (control period a multiple of dt, the selected
-// controller's own check, ...).
+// controller's own check, ...). compile() (app/run_plan.h) calls it, once
+// per run.
 void validate_scenario(const Scenario& scenario, const std::string& origin);
 // True when `key` is a schema key holding an integer (seeds, delay_periods).
 [[nodiscard]] bool is_integer_key(const Scenario& scenario, std::string_view key);

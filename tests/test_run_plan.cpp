@@ -1,0 +1,103 @@
+// compile() is the one step that validates a scenario and resolves its
+// truth: a run of the compiled plan, streamed or in memory, does neither
+// again, and a variant of a plan reuses the plan's truth. Counted with a
+// controller defined here whose cross-key check counts its calls.
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_plan.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/hash.h"
+#include "fresh_dir.h"
+
+namespace cartpole {
+namespace {
+
+// The built-in registry with "counted-lqr": LQR whose check counts its calls.
+std::shared_ptr<const Registry> counting_registry(const std::shared_ptr<int>& checks) {
+  Registry r = copy_builtin_registry();
+  ControllerEntry e = r.controllers.at("lqr", "test");
+  e.name = "counted-lqr";
+  e.check = [checks, inner = e.check](const ParamSet& p, const ControllerContext& c, const std::string& prefix) {
+    ++*checks;
+    return inner(p, c, prefix);
+  };
+  r.controllers.add(std::move(e));
+  return std::make_shared<const Registry>(std::move(r));
+}
+
+Scenario counted_scenario(const std::shared_ptr<int>& checks) {
+  return parse_scenario("[sim]\nduration = 0.2\nplant = \"exact\"\n[controller]\nname = \"counted-lqr\"\n",
+                        "counted.toml", counting_registry(checks));
+}
+
+TEST(RunPlan, ValidationRunsOncePerRunInCompileOnly) {
+  const auto checks = std::make_shared<int>(0);
+  const Scenario s = counted_scenario(checks);
+  EXPECT_EQ(*checks, 0);  // reading the file checks keys and ranges, not the cross-key rules
+  const RunPlan plan = compile(s, "counted.toml");
+  EXPECT_EQ(*checks, 1);
+  const RunOutcome in_memory = run_plan(plan);
+  ASSERT_EQ(in_memory.result.status, RolloutStatus::kOk) << in_memory.result.reason;
+  const std::string dir = ::cartpole::testing::fresh_dir("run_plan_streamed");
+  std::filesystem::create_directories(dir);
+  const RunOutcome streamed = run_plan_into(plan, dir);
+  EXPECT_EQ(*checks, 1);  // neither run validated again
+  EXPECT_EQ(streamed.summary["metrics"], in_memory.summary["metrics"]);
+  // A variant is validated once more, as itself.
+  Scenario longer = plan.scenario;
+  longer.sim.duration = 0.4;
+  (void)compile(plan, longer, "longer");
+  EXPECT_EQ(*checks, 2);
+}
+
+TEST(RunPlan, TheUrdfIsReadByCompileAndNeverByARun) {
+  const std::string dir = ::cartpole::testing::fresh_dir("run_plan_urdf");
+  std::filesystem::create_directories(dir);
+  const std::string urdf = dir + "/cartpole.urdf";
+  std::filesystem::copy_file(std::string(CARTPOLE_ASSET_DIR) + "/cartpole.urdf", urdf);
+  Scenario s = default_scenario();
+  s.sim.duration = 0.2;
+  s.select_plant("exact");
+  s.truth.urdf = urdf;
+  const RunPlan plan = compile(s, "s");
+  std::filesystem::remove(urdf);
+  // Runs of the plan and of its variants need no file: the truth is the plan's.
+  EXPECT_EQ(run_plan(plan).result.status, RolloutStatus::kOk);
+  EXPECT_EQ(run_plan(plan).result.status, RolloutStatus::kOk);
+  Scenario other = plan.scenario;
+  other.select_controller("lqr");
+  EXPECT_EQ(run_plan(compile(plan, other, "other")).result.status, RolloutStatus::kOk);
+  // Compiling the scenario afresh reads the file, which is gone.
+  try {
+    (void)compile(s, "s");
+    ADD_FAILURE() << "compile read no URDF";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(urdf), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunPlan, HoldsTheTomlItsHashAndTheBumpersOfTheTrack) {
+  Scenario s = default_scenario();
+  apply_override(s, "track.half_length=0.8");
+  apply_override(s, "track.end_stop=bumper");
+  apply_override(s, "track.restitution=0.3");
+  const RunPlan plan = compile(s, "s");
+  EXPECT_EQ(plan.toml, to_toml(plan.scenario));
+  EXPECT_EQ(plan.hash, fnv1a64_tag(plan.toml));
+  EXPECT_EQ(plan.plant_truth.engine.end_stop_half_length, 0.8);
+  EXPECT_EQ(plan.plant_truth.engine.restitution, 0.3);
+  EXPECT_EQ(plan.scenario.truth.engine.end_stop_half_length, 0.0);  // the scenario's truth has no track
+  EXPECT_FALSE(std::isnan(plan.scenario.truth.params.pole_mass));   // resolved from the URDF
+  EXPECT_EQ(plan.controller, &plan.scenario.controller_entry());
+  EXPECT_EQ(run_plan(plan).summary["provenance"]["scenario_hash"], plan.hash);
+}
+
+}  // namespace
+}  // namespace cartpole
