@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/base/number_format.h"
 #include "command_line.h"
 #include "test_render_support.h"
 
@@ -65,6 +66,25 @@ TEST(RenderCli, RendersFramesIntoTheOutFolder) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out + "/frames/frame_000007.png"));
   EXPECT_FALSE(std::filesystem::exists(out + "/video.mp4"));
+}
+
+// A cart 1e16 m down the rail (a valid run) made the posts' loop step a
+// double by 1 past 2^53 for ever; it cannot be drawn (a double places it to
+// 2 m there), so render says so before the first frame.
+TEST(RenderCli, ACartWhereADoubleCannotPlaceItIsExitTwoNamingTheValue) {
+  test::TempDir tmp;
+  for (const double x : {1e16, -1e308}) {
+    const std::string dir = tmp.path() + "/run";
+    test::StateSpec state;
+    state.x = x;
+    test::write_run_dir(dir, test::constant_trajectory(state, 0.1));
+    const std::string out = tmp.path() + "/out";
+    const CliResult r = run_cli({"render", dir, "--frames", "--width", "96", "--height", "64", "--out", out});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err, "error: " + dir + "/trajectory.csv: x = " + format_number(x) +
+                         " m at data row 1 cannot be drawn; allowed: |x| <= 1e+09 m\n");
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
 }
 
 // --t0 and --t1 are optional: given, they bound the window; absent, the

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -143,6 +144,40 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"hanging", pose(-3.1, -2.0, std::numbers::pi - 0.2, std::nan(""))},
                       Case{"ghost", pose(1.0, 0.5, 0.4, -0.2), true}),
     [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// The posts and the rail's ticks are counted from the camera, so how many
+// are drawn is set by the frame alone: a camera past 2^53 m (where a double
+// stepped by 1 stands still) or 1e300 m away draws the posts a camera at
+// the origin draws, give or take one (3 edge boxes), and a ground smeared by
+// any speed, even an infinite one, a bounded number more.
+TEST(ScenePosts, HowManyAreDrawnIsSetByTheFrameNotByThePosition) {
+  OsmesaContext context(kWidth, kHeight);
+  OffscreenTarget target(kWidth, kHeight, 0);
+  const SceneGeometry geometry = make_scene_geometry(kPole);
+  ShapeLibrary shapes;
+  ScenePainter scene(geometry, shapes);
+  const auto edge_boxes = [&](double camera_x, double ground_blur) {
+    target.bind();
+    View view;
+    view.aspect = static_cast<double>(kWidth) / kHeight;
+    view.framing = frame_camera(geometry, kPole, view.aspect);
+    view.camera_x = camera_x;
+    view.frame_step = 1.0 / 60.0;
+    view.ground_blur = ground_blur;
+    scene.begin(view);
+    scene.posts(view);
+    scene.rail(view);
+    return static_cast<double>(scene.edge_boxes().size());
+  };
+  const double at_origin = edge_boxes(0.0, 0.0);
+  EXPECT_GE(at_origin, 1.0 + 3.0 * 5.0);  // the rail and at least five posts
+  for (const double x : {0x1p53 + 2.0, 0x1p55, 1e16, 1e300, -1e300, 3.7e9}) {
+    EXPECT_NEAR(edge_boxes(x, 0.0), at_origin, 3.0) << x;
+  }
+  for (const double blur : {10.0, 1e6, 1e300, std::numeric_limits<double>::infinity()}) {
+    EXPECT_LE(edge_boxes(0.0, blur), 3.0 * at_origin) << blur;
+  }
+}
 
 // Largest channel difference between the pixels at (c0, r0) and (c1, r1).
 int difference(const Image& a, int c0, int r0, const Image& b, int c1, int r1) {

@@ -61,6 +61,10 @@ TEST(RenderOptions, BadValuesNameTheOptionAndRange) {
     (void)render_runs({}, o, "unused");
   }, {"--video", "--frames"});
   expect_input_error(with([](RenderOptions& o) { o.video_crf = 60; }), {"--crf", "[0, 51]"});
+  // A camera where a double cannot place the scene to a micrometre.
+  expect_input_error(with([](RenderOptions& o) { o.fixed_camera_x = 1e300; }),
+                     {"--camera-x", "got 1e+300", "|x| <= 1e+09 m"});
+  expect_input_error(with([](RenderOptions& o) { o.fixed_camera_x = -2e9; }), {"--camera-x", "got -2e+09"});
   // Odd sizes are fine for PNG frames.
   RenderOptions frames;
   frames.write_video = false;

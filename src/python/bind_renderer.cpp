@@ -14,6 +14,7 @@
 
 #include "bindings.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/renderer.h"
 #include "cartpole/render/run_loader.h"
@@ -41,6 +42,10 @@ class PyRenderer {
   }
 
   py::array_t<std::uint8_t> render(double t, double x, double x_dot, double theta, double theta_ref, double u) {
+    if (std::fabs(x) > kMaxDrawableX) {
+      throw InputError("Renderer.render: x = " + format_number(x) + " m cannot be drawn; allowed: |x| <= " +
+                       format_number(kMaxDrawableX) + " m");
+    }
     FrameState frame;
     frame.t = t;
     frame.poses.push_back(RunPose{std::isfinite(x) ? x : 0.0, std::isfinite(x_dot) ? x_dot : 0.0, theta,

@@ -6,6 +6,7 @@
 
 #include "cartpole/base/number_format.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/render/scene.h"
 
 namespace cartpole {
 
@@ -54,9 +55,9 @@ void validate_render_options(const RenderOptions& options) {
     throw InputError("--t0/--t1: the window [" + format_number(*options.t0) + ", " +
                      format_number(*options.t1) + "] s is empty; need t0 < t1");
   }
-  if (!std::isfinite(options.fixed_camera_x)) {
-    throw InputError("--camera-x must be a finite position in m, got " +
-                     format_number(options.fixed_camera_x));
+  if (!(std::fabs(options.fixed_camera_x) <= kMaxDrawableX)) {
+    throw InputError("--camera-x must be a position that can be drawn, |x| <= " + format_number(kMaxDrawableX) +
+                     " m, got " + format_number(options.fixed_camera_x));
   }
   if (options.write_video && (options.width % 2 != 0 || options.height % 2 != 0)) {
     throw InputError("--video needs an even --width and --height (H.264 yuv420p), got " +

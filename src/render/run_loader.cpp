@@ -13,6 +13,7 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
 #include "cartpole/base/toml_nesting.h"
+#include "cartpole/render/scene.h"
 
 namespace cartpole {
 
@@ -97,6 +98,10 @@ void validate_run_trajectory(const Trajectory& trajectory, const std::string& so
     if (has_x && !std::isfinite(x[r])) {
       throw InputError(source + ": x is missing or not finite" + row +
                        " (a run has x in every row or in none)");
+    }
+    if (has_x && !(std::fabs(x[r]) <= kMaxDrawableX)) {
+      throw InputError(source + ": x = " + format_number(x[r]) + " m" + row + " cannot be drawn; allowed: |x| <= " +
+                       format_number(kMaxDrawableX) + " m");
     }
     if (!std::isfinite(theta[r])) {
       throw InputError(source + ": theta is missing or not finite" + row);

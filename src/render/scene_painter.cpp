@@ -115,7 +115,9 @@ void ScenePainter::posts(const View& view) {
   // width w + blur at opacity w / (w + blur).
   const double post_bottom_height = g_.rail_top - g_.rail_thickness;
   const double post_width = 0.05;
-  const double smear = post_width + view.ground_blur;
+  // A smear wider than the view is drawn as wide as the view: the tint it
+  // gives the ground, post_width / post_spacing, is the same at any width.
+  const double smear = post_width + std::min(view.ground_blur, 2.0 * half_view);
   const auto post_alpha = static_cast<float>(post_width / smear);
   const bool blurred = post_alpha < 0.98F;
   if (blurred) {
@@ -126,15 +128,16 @@ void ScenePainter::posts(const View& view) {
   colour(palette::kPost, blurred ? post_alpha : 1.0F);
   constexpr double kPostZ = -0.02;      // z of the posts' and feet's centres [m]
   constexpr double kFootDepth = 0.16;   // the foot plate's side along z [m]
-  // Only the posts that can reach into the view (half_view has 1 m to spare).
+  // Only the posts that can reach into the view (half_view has 1 m to spare),
+  // counted from the camera: as many as the frame holds wherever it is.
   const double drawn_width = blurred ? smear : post_width;
-  const double reach = half_view + 0.5 * std::max(drawn_width, kFootDepth + view.ground_blur);
-  const double first = std::floor((view.camera_x - reach) / g_.post_spacing);
-  const double last = std::ceil((view.camera_x + reach) / g_.post_spacing);
-  for (double k = first; k <= last; k += 1.0) {
-    const double x = k * g_.post_spacing - view.camera_x;
+  const double foot_width = kFootDepth + (blurred ? smear - post_width : 0.0);
+  const double reach = half_view + 0.5 * std::max(drawn_width, foot_width);
+  const double phase = std::fmod(view.camera_x, g_.post_spacing);  // exact
+  const int posts_each_side = static_cast<int>(std::ceil(reach / g_.post_spacing)) + 1;
+  for (int k = -posts_each_side; k <= posts_each_side; ++k) {
+    const double x = k * g_.post_spacing - phase;
     shapes_.box(x, 0.5 * post_bottom_height, kPostZ, drawn_width, post_bottom_height, post_width);
-    const double foot_width = kFootDepth + (blurred ? view.ground_blur : 0.0);
     shapes_.box(x, 0.006, kPostZ, foot_width, 0.012, kFootDepth);
     // The post's two sides (a blurred post is a wide translucent smear with
     // nothing inside to smooth; its top meets the rail) and the foot, all
@@ -171,11 +174,13 @@ void ScenePainter::rail(const View& view) {
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     colour(palette::kRailTick, tick_alpha);
-    const double t_first = std::floor((view.camera_x - half_view) / kRailTickSpacing);
-    const double t_last = std::ceil((view.camera_x + half_view) / kRailTickSpacing);
-    for (double k = t_first; k <= t_last; k += 1.0) {
-      const double x = k * kRailTickSpacing - view.camera_x;
-      const bool metre = std::fmod(std::fabs(k), 2.0) < 0.5;
+    // Counted from the camera like the posts; the phase is taken over two
+    // ticks, so that k even is a metre mark as it is from the origin.
+    const double phase = std::fmod(view.camera_x, 2.0 * kRailTickSpacing);  // exact
+    const int ticks_each_side = static_cast<int>(std::ceil(half_view / kRailTickSpacing)) + 2;
+    for (int k = -ticks_each_side; k <= ticks_each_side; ++k) {
+      const double x = k * kRailTickSpacing - phase;
+      const bool metre = k % 2 == 0;
       const double h = (metre ? 0.8 : 0.45) * g_.rail_thickness;
       shapes_.box(x, g_.rail_top - 0.5 * h, 0.5 * g_.rail_depth + 0.001, 0.006, h, 0.002);
     }

@@ -63,3 +63,17 @@ def test_render_video_refuses_another_commands_folder(short_run, tmp_path):
         "--set", "sim.duration=0.2", "--out", sweep)
     with pytest.raises(ValueError, match="is the output of `sweep`, not of `render`"):
         cp.render_video(short_run, str(sweep), width=160, height=120)
+
+
+def test_a_cart_where_a_double_cannot_place_it_raises_the_cli_message(tmp_path):
+    # The posts' loop stepped a double by 1 past 2^53 for ever; now: refused before the first frame.
+    far = cp.run(PAPER, plant="exact", overrides={"sim.duration": 0.1, "initial.x": 1e16})
+    far.save(str(tmp_path / "far"))
+    with pytest.raises(ValueError, match=r"x = 1e\+16 m at data row 1 cannot be drawn; allowed: \|x\| <= 1e\+09 m"):
+        cp.render_frames(far, width=96, height=64)
+    expected = cli("render", tmp_path / "far", "--frames", check=False).stderr.strip()
+    with pytest.raises(ValueError) as info:
+        cp.render_frames(str(tmp_path / "far"), width=96, height=64)
+    assert "error: " + str(info.value) == expected
+    with pytest.raises(ValueError, match=r"x = 1e\+300 m cannot be drawn"):
+        cp.Renderer(96, 64).render(0.0, 1e300, 0.0, 0.0)

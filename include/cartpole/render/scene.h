@@ -11,6 +11,11 @@
 
 namespace cartpole {
 
+// The farthest a cart or the camera may be from the rail's origin to be
+// drawn [m]: a double places it to 0.12 um there (to 2 m at 1e16 m), and
+// positions beyond make no picture but a frozen or jumping one.
+inline constexpr double kMaxDrawableX = 1e9;
+
 struct Rgb {
   float r = 0.0F, g = 0.0F, b = 0.0F;  // linear 0..1
 };
