@@ -11,6 +11,7 @@
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
+#include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "python_controller.h"
 
@@ -46,11 +47,16 @@ RunOutcome run_with_python(const Scenario& scenario, PythonController& controlle
   return outcome;
 }
 
+// `cartpole run --out DIR`'s claim on DIR: a run's folder or a new one,
+// locked against every other writer (the CLI, another thread) until the
+// returned folder is destroyed; refused with the CLI's message.
+OutputFolder claim_run_folder(const std::string& dir) { return claim_output_folder({dir, "", "run"}); }
+
 // The run streamed into a staging folder published as `out` (the CLI's
 // `run --out`): the folder holds either the old run or this one.
 PyResult run_into(const PyScenario& s, const std::string& out, PythonController* python_controller) {
-  check_output_dir(out, "out");
-  StagedDir staged(out, "out");
+  const OutputFolder folder = claim_run_folder(out);
+  StagedDir staged(out, "--out");
   PyResult result{{}, s.origin, out};
   if (python_controller != nullptr) {
     // Formatting and writing need no GIL: they overlap the loop, which
@@ -110,12 +116,14 @@ void bind_run(py::module_& m) {
                              "The scenario as run, truth resolved.")
       .def("save",
            [](const PyResult& r, const std::string& dir) {
-             check_output_dir(dir, "dir");
+             const OutputFolder folder = claim_run_folder(dir);
              RolloutResult result = r.outcome.result;
              if (!r.dir.empty()) result.trajectory = r.trajectory();
              write_run(dir, r.outcome.scenario, result, r.outcome.summary);
            },
-           py::arg("dir"), "Writes trajectory.csv, summary.json and scenario.toml into dir, as `cartpole run --out dir`.")
+           py::arg("dir"), "Writes trajectory.csv, summary.json and scenario.toml into dir, as `cartpole run --out dir`:\n"
+           "a folder that command refuses (another command's, one of other files, one another writer holds)\n"
+           "raises ValueError with its message and is left as it was.")
       .def("__repr__", [](const PyResult& r) {
         return "Result(" + std::string(to_string(r.outcome.result.status)) + ", " +
                std::to_string(r.outcome.result.samples) + " samples)";
@@ -128,7 +136,7 @@ void bind_run(py::module_& m) {
         "reset(obs, reference) and update(obs, reference, dt) -> float, or a callable f(obs, reference, dt);\n"
         "an exception in it stops the run as 'diverged' with the exception as the reason. With out=DIR the rows\n"
         "stream into DIR/trajectory.csv as `cartpole run --out DIR` writes it (memory does not grow with the\n"
-        "duration) and Result.trajectory reads them from there.");
+        "duration) and Result.trajectory reads them from there; DIR is claimed as that command claims it (see Result.save).");
 
   py::class_<Controller, std::unique_ptr<Controller>>(m, "Controller", "A registered C++ controller.")
       .def_property_readonly("name", [](const Controller& c) { return std::string(c.name()); })

@@ -32,8 +32,8 @@ def test_out_streams_the_cli_run_folder_byte_for_byte(tmp_path, controller):
     out = tmp_path / "cli"
     cli("run", PAPER, "--set", "sim.duration=2", "--out", out)
     streamed = tmp_path / "py"
-    (streamed / "stale.png").parent.mkdir()
-    (streamed / "stale.png").write_bytes(b"an earlier run's file")
+    cli("run", PAPER, "--set", "sim.duration=0.5", "--out", streamed)
+    (streamed / "stale.png").write_bytes(b"an earlier render's file")
     result = cp.run(cp.load_scenario(PAPER, SHORT), controller=controller, out=streamed)
     assert result.dir == str(streamed)
     assert not (streamed / "stale.png").exists()  # the folder is replaced as a whole
