@@ -2,10 +2,12 @@
 
 Observation  float64 array [x, x_dot, theta, theta_dot]: what the scenario's
              sensor measures (noise, quantisation), m, m/s, rad, rad/s;
-             theta = 0 is upright.
+             theta = 0 is upright. On a plant without a cart (plant="paper",
+             the paper's pendulum model) x and x_dot are NaN.
 Action       float64 array of shape (1,): the cart force [N], clipped to
              [-max_force, max_force] (max_force: actuator.u_max when the
-             scenario sets it, else 50 N). It is held for one control period
+             scenario sets it, else 50 N). Anything else (another shape, a
+             dict, NaN or inf) raises ValueError. It is held for one control period
              (sim.control_period; 1 ms in upright.toml) and goes through the
              scenario's actuator (delay, saturation, lag).
 Reward       1.0 for every step that does not terminate, 0.0 for the one that does.
@@ -76,6 +78,25 @@ def scenario_path(name: str) -> str:
     return os.path.join(_core.ASSET_DIR, "scenarios", name + ".toml")
 
 
+def positive(name: str, value) -> float:
+    """value as a float, refused (ValueError) unless it is > 0 (inf allowed: no limit)."""
+    v = float(value)
+    if not v > 0.0:
+        raise ValueError(f"{name} must be a number > 0, got {v!r}")
+    return v
+
+
+def force(action) -> float:
+    """The force of an action the action space holds (shape (1,), finite; any size: it is clipped)."""
+    try:
+        a = np.asarray(action, dtype=np.float64)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.shape != (1,) or not np.isfinite(a[0]):
+        raise ValueError(f"action {action!r}: expected a finite float array of shape (1,), the cart force [N]")
+    return float(a[0])
+
+
 class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
     """The cart-pole of a scenario (default upright.toml on Bullet) as a Gymnasium environment."""
 
@@ -100,11 +121,11 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
             scenario = scenario.with_overrides(overrides)
         self.sim = _core.Simulator(scenario, plant)
         self.render_mode = render_mode
-        self.theta_limit = float(theta_limit)
+        self.theta_limit = positive("theta_limit", theta_limit)
         if max_force is None:
             u_max = float(self.sim.scenario.get("actuator.u_max"))
             max_force = u_max if u_max > 0.0 else 50.0
-        self.max_force = float(max_force)
+        self.max_force = positive("max_force", max_force)
         self.observation_space = Box(-np.inf, np.inf, shape=(4,), dtype=np.float64)
         self.action_space = Box(-self.max_force, self.max_force, shape=(1,), dtype=np.float64)
         self._size = (int(width), int(height))
@@ -131,11 +152,7 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
         """One control period with the force `action`; (obs, reward, terminated, truncated, info)."""
         if self._over:
             raise RuntimeError("step() after the episode ended: call reset()")
-        try:
-            u = float(action[0])
-        except (TypeError, IndexError):
-            u = float(action)
-        u = min(max(u, -self.max_force), self.max_force)
+        u = min(max(force(action), -self.max_force), self.max_force)
         obs, state, t, reference, done, status = self.sim.step_arrays(u)
         terminated = bool(done and status != "ok" or abs(float(state[2])) > self.theta_limit)
         truncated = not terminated and done

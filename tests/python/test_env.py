@@ -83,3 +83,28 @@ def test_render_rgb_array():
 def test_bad_render_mode():
     with pytest.raises(ValueError):
         cp.CartPoleEnv(render_mode="human")
+
+
+@pytest.mark.parametrize("action", [np.zeros(3), [1.0, 2.0], 0.0, np.array(1.0), {"force": 1.0}, "1.0", [np.nan],
+                                    [np.inf], None])
+def test_an_action_the_action_space_does_not_hold_is_refused(env, action):
+    # It took an action of shape (3,) or a dict; NaN reached the plant.
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"action .*: expected a finite float array of shape \(1,\)"):
+        env.step(action)
+    env.step([0.0])  # the episode goes on
+
+
+@pytest.mark.parametrize("parameter", ["max_force", "theta_limit"])
+@pytest.mark.parametrize("value", [float("nan"), 0.0, -1.0])
+def test_nan_or_non_positive_limits_are_refused(parameter, value):
+    # max_force=nan disabled clipping and theta_limit=nan termination.
+    with pytest.raises(ValueError, match=f"{parameter} must be a number > 0"):
+        cp.CartPoleEnv(**{parameter: value})
+
+
+def test_the_paper_plant_observes_no_cart():
+    env = cp.CartPoleEnv(plant="paper", overrides={"sim.duration": 0.01})
+    obs, _ = env.reset(seed=0)
+    assert np.isnan(obs[0]) and np.isnan(obs[1]) and np.isfinite(obs[2]) and np.isfinite(obs[3])
+    assert "NaN" in cp.CartPoleEnv.__doc__ + (cp.env.__doc__ or "")
