@@ -1,5 +1,7 @@
 // base/: unique temporaries, a full disk as an input error, regular files
 // only, the TOML nesting pre-scan, staged folders and folder locks.
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -154,6 +156,24 @@ TEST(DirLock, ASecondHolderInAnotherProcessIsRefusedWithThePid) {
   const std::string root = scratch("lock");
   const DirLock held(root + "/out", "--out");
   EXPECT_EXIT(lock_again(root + "/out"), ::testing::ExitedWithCode(2), "");
+}
+
+// A holder caught between its flock and writing its pid: the message said
+// "pid ?". (flock conflicts between two opens even in one process.)
+TEST(DirLock, AHolderThatHasNotWrittenItsPidIsNamedSo) {
+  const std::string root = scratch("lock_early");
+  const std::string file = lock_file_of(root + "/out");
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  try {
+    const DirLock second(root + "/out", "--out");
+    ADD_FAILURE() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--out " + root + "/out: another cartpole process (which has not written its "
+                                     "pid yet) is writing it; wait for it or choose another folder");
+  }
+  ::close(fd);
 }
 
 }  // namespace

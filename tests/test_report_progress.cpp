@@ -51,6 +51,22 @@ TEST(ReportProgress, LogModeWritesALineAtMostEveryInterval) {
   EXPECT_NE(text.find("left\n"), std::string::npos) << text;
 }
 
+// render counts frames: its line said "rollouts" for them.
+TEST(ReportProgress, ItemsAreCountedByTheirName) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    ProgressLine p("render", 10, ProgressMode::kLog, f, std::chrono::milliseconds(0));
+    p.count_as("frames");
+    p.update(3);
+  }
+  const std::string text = contents(f);
+  std::fclose(f);
+  EXPECT_EQ(text.rfind("render: 3/10 frames  ", 0), 0u) << text;
+  EXPECT_NE(text.find(" frames/s  "), std::string::npos) << text;
+  EXPECT_EQ(text.find("rollouts"), std::string::npos) << text;
+}
+
 TEST(ReportProgress, AShortCommandPrintsNothingInLogMode) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);

@@ -81,6 +81,12 @@ TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
   EXPECT_EQ(error_of("[simulation]\nduration = 1\n"),
             "bad.toml: unknown key 'simulation.duration'; the tables are actuator, controller, "
             "disturbance, initial, log, metrics, nominal, plant, reference, sensor, sim, track, truth");
+  // A table given as an array of tables or as a value: not an unknown key,
+  // though the message listed it among the tables.
+  EXPECT_EQ(error_of("[[sim]]\nduration = 1\n"),
+            "bad.toml: 'sim' is a table ([sim]), not a value or an array of tables; keys of [sim] are duration, dt, "
+            "control_period, max_abs_u, plant");
+  EXPECT_EQ(error_of("sim = 1\n"), error_of("[[sim]]\nduration = 1\n"));
   EXPECT_EQ(error_of("[sim\n"), "bad.toml:1:5: TOML syntax error: Error while parsing table header: "
                                 "expected ']', saw '\\n'");
 }

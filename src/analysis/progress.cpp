@@ -49,10 +49,11 @@ void ProgressLine::draw(std::size_t done) {
   char left[32] = "-";
   if (rate > 0.0) std::snprintf(left, sizeof left, "%.0f s", static_cast<double>(total_ - done) / rate);
   if (mode_ == ProgressMode::kTerminal) {
-    std::fprintf(out_, "\r%s: %zu/%zu rollouts  %.1f rollouts/s  %s left   ", label_.c_str(), done, total_, rate,
-                 left);
+    std::fprintf(out_, "\r%s: %zu/%zu %s  %.1f %s/s  %s left   ", label_.c_str(), done, total_, unit_.c_str(), rate,
+                 unit_.c_str(), left);
   } else {
-    std::fprintf(out_, "%s: %zu/%zu rollouts  %.1f rollouts/s  %s left\n", label_.c_str(), done, total_, rate, left);
+    std::fprintf(out_, "%s: %zu/%zu %s  %.1f %s/s  %s left\n", label_.c_str(), done, total_, unit_.c_str(), rate,
+                 unit_.c_str(), left);
     ++lines_;
   }
   std::fflush(out_);

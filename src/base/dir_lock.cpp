@@ -40,11 +40,16 @@ int acquire(const std::string& dir, const std::string& option, std::string& hold
   if (fd < 0) throw_io_error(option + " " + dir + ": cannot create the lock file " + file, errno);
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
+    if (err != EWOULDBLOCK) {
+      ::close(fd);
+      throw_io_error(option + " " + dir + ": cannot lock " + file, err);
+    }
+    // The holder writes its pid just after it locks: give it up to 0.2 s.
     char text[32] = {};
-    const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
+    ssize_t n = 0;
+    for (int attempt = 0; attempt < 100 && (n = ::pread(fd, text, sizeof text - 1, 0)) <= 0; ++attempt) ::usleep(2000);
     ::close(fd);
-    if (err != EWOULDBLOCK) throw_io_error(option + " " + dir + ": cannot lock " + file, err);
-    holder = n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string("?");
+    holder = n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string();
     while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
     return -1;
   }
@@ -63,7 +68,8 @@ DirLock::DirLock(const std::string& dir, const std::string& option) {
   std::string holder;
   fd_ = acquire(dir, option, holder);
   if (fd_ < 0) {
-    throw InputError(option + " " + dir + ": another cartpole process (pid " + holder +
+    throw InputError(option + " " + dir + ": another cartpole process (" +
+                     (holder.empty() ? std::string("which has not written its pid yet") : "pid " + holder) +
                      ") is writing it; wait for it or choose another folder");
   }
 }

@@ -44,7 +44,7 @@ int render_command(const RenderCommandOptions& o, const std::atomic<bool>* stop)
   const std::string out = o.out.empty() ? default_out(o.run_dirs) : o.out;
   std::optional<analysis::ProgressLine> progress;  // the frame count is known at the first frame
   options.on_frame = [&progress](std::size_t done, std::size_t total) {
-    if (!progress) progress.emplace("render", total);
+    if (!progress) progress.emplace("render", total).count_as("frames");
     progress->update(done);
   };
   const RenderReport report = render_runs_into_folder(runs, options, out, "--out");

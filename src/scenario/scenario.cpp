@@ -60,6 +60,14 @@ std::string integer_range(std::uint64_t max) { return "an integer in [0, " + std
 std::string unknown_key_message(const Scenario& scenario, const std::string& key) {
   const std::string table = table_of(key);
   const std::vector<std::string> keys = schema_keys(scenario);
+  std::string children;  // when `key` is a table given as a value ([[sim]], sim = 1)
+  for (const std::string& k : keys) {
+    if (table_of(k) == key) children += (children.empty() ? "" : ", ") + k.substr(key.size() + 1);
+  }
+  if (!children.empty()) {
+    return "'" + key + "' is a table ([" + key + "]), not a value or an array of tables; keys of [" + key +
+           "] are " + children;
+  }
   std::string siblings;
   for (const std::string& k : keys) {
     if (table_of(k) == table) siblings += (siblings.empty() ? "" : ", ") + k.substr(table.size() + 1);

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace cartpole::analysis {
 
@@ -28,6 +29,8 @@ class ProgressLine {
                std::chrono::milliseconds log_interval = std::chrono::seconds(10));
   [[nodiscard]] bool enabled() const { return mode_ != ProgressMode::kOff; }
   [[nodiscard]] ProgressMode mode() const { return mode_; }
+  // What the items are called on the line ("rollouts" unless set, "frames").
+  void count_as(std::string unit) { unit_ = std::move(unit); }
   // `done` items finished so far.
   void update(std::size_t done);
   void finish(std::size_t done);
@@ -35,6 +38,7 @@ class ProgressLine {
  private:
   void draw(std::size_t done);
   std::string label_;
+  std::string unit_ = "rollouts";
   std::size_t total_;
   ProgressMode mode_;
   std::FILE* out_;
