@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -80,6 +81,30 @@ TEST(CliInputs, DeeplyDottedKeysAndHeadersAreRefusedNotACrash) {
     expect_error(run_cli({"run", deep, "--out", out}), deep + line + "arrays and tables nested deeper than 32 levels");
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+// --video without ffmpeg failed after the work: compare ran all its runs and
+// drew its figures, render left a folder holding only its marker.
+TEST(CliInputs, VideoWithoutFfmpegFailsBeforeAnyWork) {
+  const std::string run = fresh_dir("no_ffmpeg_run");
+  ASSERT_EQ(run_cli({"run", kPaper, "--set", "sim.duration=0.2", "--out", run}).exit_code, 0);
+  const std::string saved = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "";
+  ::setenv("PATH", fresh_dir("empty_path").c_str(), 1);  // a PATH without ffmpeg
+  const std::string needs = "--video needs the program 'ffmpeg', which is not on PATH";
+  const std::string compare = fresh_dir("no_ffmpeg_compare");
+  const testing::CliResult c = run_cli({"compare", kPaper, "--set", "sim.duration=0.2", "--video", "--out", compare});
+  const std::string ran = fresh_dir("no_ffmpeg_run2");
+  const testing::CliResult r = run_cli({"run", kPaper, "--set", "sim.duration=0.2", "--video", "--out", ran});
+  const std::string rendered = fresh_dir("no_ffmpeg_render");
+  const testing::CliResult v = run_cli({"render", run, "--video", "--out", rendered});
+  ::setenv("PATH", saved.c_str(), 1);
+  expect_error(c, needs);
+  EXPECT_EQ(c.out, "") << "no run before the refusal";
+  EXPECT_FALSE(fs::exists(compare));
+  expect_error(r, needs);
+  EXPECT_FALSE(fs::exists(ran));
+  expect_error(v, needs);
+  EXPECT_FALSE(fs::exists(rendered));
 }
 
 class MalformedTrajectory : public ::testing::Test {

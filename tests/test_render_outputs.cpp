@@ -166,6 +166,24 @@ TEST(RenderOutputs, MissingFfmpegIsAClearErrorAndNothingIsWritten) {
   EXPECT_FALSE(fs::exists(out + "/frames/frame_000001.png")) << "fails before rendering";
 }
 
+// A path (not a name looked up on PATH) that does not exist is said to be
+// missing, not "not on PATH".
+TEST(RenderOutputs, AMissingFfmpegPathIsNamedAsMissing) {
+  test::TempDir tmp;
+  const std::vector<RunToRender> runs = {swinging_run(tmp, "run")};
+  RenderOptions o = small_options();
+  o.write_video = true;
+  o.ffmpeg_program = tmp.path() + "/no-such/ffmpeg";
+  try {
+    (void)render_runs(runs, o, tmp.path() + "/out");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--video needs the program '" + o.ffmpeg_program +
+                                         "', which does not exist: give an ffmpeg's path, or render PNG frames "
+                                         "only with --frames");
+  }
+}
+
 TEST(RenderOutputs, WithoutFfmpegOnPathFramesStillWork) {
   test::TempDir tmp;
   const std::vector<RunToRender> runs = {swinging_run(tmp, "run")};

@@ -18,26 +18,13 @@
 #include "cartpole/analysis/progress.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/program_path.h"
 
 namespace cartpole::analysis {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-bool on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return false;
-  std::string_view rest(path);
-  while (true) {
-    const std::size_t colon = rest.find(':');
-    const std::string dir(rest.substr(0, colon));
-    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
-    if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return true;
-    if (colon == std::string_view::npos) return false;
-    rest.remove_prefix(colon + 1);
-  }
-}
 
 struct ProcessResult {
   int exit_code = -1;
@@ -183,7 +170,7 @@ int csv_column(const std::string& csv_path, Column column) {
   return csv_column(csv_path, kBaseColumnNames[static_cast<std::size_t>(column)]);
 }
 
-Gnuplot::Gnuplot() : available_(on_path("gnuplot")) {}
+Gnuplot::Gnuplot() : available_(program_exists("gnuplot")) {}
 
 std::string Gnuplot::missing_message() {
   return "gnuplot is not on PATH, so no PNG was drawn; the gnuplot scripts (*.gp) were written: "

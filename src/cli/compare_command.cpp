@@ -55,6 +55,7 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
     spec.controllers.push_back(spec.scenario.registry->controllers.at(c, "--controllers").name);
   }
   for (const std::string& p : o.plants) spec.plants.push_back(spec.scenario.registry->plants.at(p, "--plants").name);
+  check_render_tools(o.render);
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare", "compare"});
   spec.out_dir = folder.path;

@@ -8,6 +8,7 @@
 #include "cartpole/analysis/progress.h"
 #include "cartpole/render/render_runs.h"
 #include "cartpole/render/run_loader.h"
+#include "cartpole/render/video_writer.h"
 #include "options_note.h"
 
 namespace cartpole::cli {
@@ -33,6 +34,10 @@ LoadedJob load_job(const RenderJob& job, const RenderRequest& request, const std
 }
 
 }  // namespace
+
+void check_render_tools(const RenderRequest& request) {
+  if (request.video) require_video_encoder(RenderOptions{}.ffmpeg_program);
+}
 
 void render_jobs(const std::vector<RenderJob>& jobs, const RenderRequest& request, const std::atomic<bool>* stop) {
   std::vector<LoadedJob> loaded;

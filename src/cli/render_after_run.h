@@ -16,6 +16,11 @@ struct RenderRequest {
   [[nodiscard]] bool any() const { return video || frames; }
 };
 
+// Throws InputError when the request needs a program that is missing
+// (ffmpeg for --video): called before the first rollout, so that nothing is
+// run or written for a render that cannot be made.
+void check_render_tools(const RenderRequest& request);
+
 // One picture: these run folders, drawn with this layout, into out_dir.
 struct RenderJob {
   std::vector<std::string> run_dirs;

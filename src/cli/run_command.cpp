@@ -23,6 +23,7 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
   if (!o.controller.empty()) scenario.select_controller(o.controller);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
   validate_scenario(scenario, o.scenario);
+  check_render_tools(o.render);
 
   const std::string base = "renders/" + std::filesystem::path(o.scenario).stem().string() + "/" +
                            scenario.controller.name + "-" +

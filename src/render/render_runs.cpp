@@ -182,6 +182,7 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
 
 RenderReport render_runs_into_folder(const std::vector<RunToRender>& runs, const RenderOptions& options,
                                      const std::string& out_dir, const std::string& option) {
+  if (options.write_video) require_video_encoder(options.ffmpeg_program);  // before a folder is made
   check_output_path(out_dir, option);
   const DirLock lock(out_dir, option);  // no other cartpole writes it meanwhile
   if (const auto kind = read_output_marker(out_dir); kind && *kind != "run" && *kind != "render") {

@@ -11,6 +11,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
+#include "cartpole/base/program_path.h"
 #include "yuv420.h"
 
 namespace cartpole {
@@ -56,11 +57,26 @@ std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const std::str
   return argv;
 }
 
+// The message for an encoder that cannot be started because it is missing.
+std::string missing_encoder(const std::string& program) {
+  if (program.find('/') != std::string::npos) {
+    return "--video needs the program '" + program +
+           "', which does not exist: give an ffmpeg's path, or render PNG frames only with --frames";
+  }
+  return "--video needs the program '" + program +
+         "', which is not on PATH: install it (Debian/Ubuntu: apt-get install ffmpeg), or render PNG frames only "
+         "with --frames";
+}
+
 }  // namespace
 
 std::vector<std::string> mp4_encoder_arguments(const VideoSettings& s, const std::string& output) {
   return {"-an",     "-c:v",    "libx264", "-preset",    "veryfast",   "-crf", std::to_string(s.crf),
           "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4",  output};
+}
+
+void require_video_encoder(const std::string& program) {
+  if (!program_exists(program)) throw InputError(missing_encoder(program));
 }
 
 VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
@@ -82,11 +98,7 @@ VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
   } catch (const SpawnError& e) {
     std::remove(log_path_.c_str());
     std::remove(tmp_path_.c_str());
-    if (e.code() == ENOENT) {
-      throw InputError("--video needs the program '" + settings_.ffmpeg_program +
-                       "', which is not on PATH: install it (Debian/Ubuntu: apt-get install "
-                       "ffmpeg), or render PNG frames only with --frames");
-    }
+    if (e.code() == ENOENT) throw InputError(missing_encoder(settings_.ffmpeg_program));
     throw InputError("--video: " + std::string(e.what()));
   }
 }

@@ -37,6 +37,10 @@ struct VideoSettings {
 [[nodiscard]] std::vector<std::string> mp4_encoder_arguments(const VideoSettings& settings,
                                                              const std::string& output);
 
+// Throws VideoWriter's InputError for a missing `program` (not on PATH, or
+// a path that does not exist), so a command can fail before its work.
+void require_video_encoder(const std::string& program);
+
 class VideoWriter {
  public:
   // Starts ffmpeg. Throws InputError saying how to install ffmpeg when the
