@@ -32,6 +32,7 @@ add_library(cartpole_analysis STATIC
   src/analysis/run_overlay.cpp
   src/analysis/sweep_plots.cpp
   src/analysis/fixed_time_outputs.cpp
+  src/analysis/prediction_study.cpp
 )
 target_link_libraries(cartpole_analysis PUBLIC cartpole_studies)
 

@@ -33,9 +33,11 @@ add_library(cartpole_cli STATIC
   src/cli/options_note.cpp
   src/cli/replay_command.cpp
   src/cli/audit_command.cpp
+  src/cli/predict_command.cpp
+  src/cli/identify_command.cpp
 )
 target_include_directories(cartpole_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(cartpole_cli PUBLIC cartpole_app cartpole_analysis cartpole_render
+target_link_libraries(cartpole_cli PUBLIC cartpole_app cartpole_analysis cartpole_identify cartpole_render
                                    PRIVATE CLI11::CLI11)
 
 add_executable(cartpole src/cli/main.cpp src/cli/stop_signal.cpp)

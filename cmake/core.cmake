@@ -38,6 +38,7 @@ target_link_libraries(cartpole_sim PUBLIC cartpole_control cartpole_plant PRIVAT
 add_library(cartpole_scenario STATIC
   src/scenario/scenario.cpp
   src/scenario/scenario_schema.cpp
+  src/scenario/real_key.cpp
 )
 target_link_libraries(cartpole_scenario PUBLIC cartpole_sim tomlplusplus::tomlplusplus)
 

@@ -25,7 +25,7 @@ TEST(LabScenario, EveryControllerRunsAndTheFeedbackOnesBalance) {
     s.sim.duration = 4.0;
     const RunOutcome run = run_scenario(s);
     EXPECT_EQ(run.result.status, RolloutStatus::kOk) << entry.name << ": " << run.result.reason;
-    if (entry.name == "open-loop" || entry.name == "passive") continue;  // no feedback
+    if (entry.name == "open-loop" || entry.name == "passive" || entry.name == "replay") continue;  // no feedback
     ASSERT_TRUE(run.metrics.settling_time.has_value()) << entry.name;
     EXPECT_LT(*run.metrics.settling_time, 3.0) << entry.name;
   }

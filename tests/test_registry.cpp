@@ -108,7 +108,7 @@ void expect_each_selectable(const ComponentList<Entry>& list, const std::string&
 
 TEST(Registry, EveryRegisteredNameParsesRoundTripsAndRuns) {
   const Registry& r = *builtin_registry();
-  EXPECT_EQ(r.controllers.entries().size(), 8u);
+  EXPECT_EQ(r.controllers.entries().size(), 9u);
   expect_each_selectable(r.controllers, "controller.name", [](const Scenario& s) { return s.controller.name; });
   expect_each_selectable(r.plants, "sim.plant", [](const Scenario& s) { return s.plant.name; });
   expect_each_selectable(r.references, "reference.kind", [](const Scenario& s) { return s.reference.name; });
@@ -123,7 +123,7 @@ TEST(Registry, AnUnknownNameOrKeyListsTheRegisteredOnes) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
               "--controller mpc: must be one of \"aftsmc-do\", \"afotvsmc\", \"passive\", \"open-loop\", "
-              "\"lqr\", \"pid\", \"smc\", \"super-twisting\"");
+              "\"lqr\", \"pid\", \"smc\", \"super-twisting\", \"replay\"");
   }
   try {
     apply_override(s, "controller.smc.lamda=3");

@@ -73,7 +73,7 @@ TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
             "from the URDF");
   EXPECT_EQ(error_of("[controller]\nname = \"mpc\"\n"),
             "bad.toml: controller.name = \"mpc\": must be one of \"aftsmc-do\", \"afotvsmc\", "
-            "\"passive\", \"open-loop\", \"lqr\", \"pid\", \"smc\", \"super-twisting\"");
+            "\"passive\", \"open-loop\", \"lqr\", \"pid\", \"smc\", \"super-twisting\", \"replay\"");
   EXPECT_EQ(error_of("[controller.aftsmc-do]\np = 1\nq = 2\n"),
             "bad.toml: controller.aftsmc-do.p = 1.0 must exceed controller.aftsmc-do.q = 2.0 (17)");
   EXPECT_EQ(error_of("[sim]\ndt = 0.001\ncontrol_period = 0.0015\n"),

@@ -11,6 +11,7 @@
 #include "cartpole/plant/analytic_plants.h"
 #include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/reference.h"
+#include "cartpole/sim/replay_controller.h"
 
 namespace cartpole {
 
@@ -28,6 +29,7 @@ Registry make_builtin_registry() {
   r.controllers.add(pid_entry());
   r.controllers.add(smc_entry());
   r.controllers.add(super_twisting_entry());
+  r.controllers.add(replay_entry());
 
   // The first plant is the default (sim.plant): the engine is the truth.
   r.plants.add(bullet_plant_entry());

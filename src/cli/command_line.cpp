@@ -130,6 +130,61 @@ void add_linearize(CLI::App& app, const Registry& registry, int& exit_code) {
   cmd->callback([o, &exit_code]() { exit_code = linearize_command(*o); });
 }
 
+void add_predict(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<PredictOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "predict", "k-step prediction of recordings: RMSE of theta and x per horizon, per model (docs/recordings.md)");
+  cmd->add_option("recordings", o->recordings, "Recording files (CSV, read with [controller.replay]'s column map)")
+      ->required();
+  cmd->add_option("--scenario", o->scenario, "Scenario file (TOML): the rig")->required();
+  cmd->add_option("--plant", o->plants, "Comma-separated models: nominal and/or plants with a cart")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--horizons", o->horizons, "Comma-separated horizons [s], increasing")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--stride", o->stride, "A window from every N-th recorded row")->capture_default_str();
+  cmd->add_option("--set", o->overrides, kSetHelp);
+  cmd->add_option("--jobs", o->jobs, "Worker threads")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print the pooled RMSE as one JSON object instead of the table");
+  cmd->add_option("--out", o->out, "Output folder (default renders/<scenario>/predict)");
+  cmd->callback([o, &exit_code]() { exit_code = predict_command(*o); });
+}
+
+// The command as typed (for a report that says how to regenerate it);
+// arguments with spaces or quotes in single quotes.
+std::string typed_command(int argc, const char* const* argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool quote = a.empty() || a.find_first_of(" \t'\"$*?") != std::string::npos;
+    out += (i > 0 ? " " : "") + (quote ? "'" + a + "'" : a);
+  }
+  return out;
+}
+
+void add_identify(CLI::App& app, int& exit_code, const std::string& typed) {
+  auto o = std::make_shared<IdentifyOptions>();
+  o->command_line = typed;
+  CLI::App* cmd = app.add_subcommand(
+      "identify", "Fit truth and actuator keys to recordings by k-step prediction error (Ceres; docs/recordings.md)");
+  cmd->add_option("recordings", o->recordings, "Recordings to fit (CSV)")->required();
+  cmd->add_option("--scenario", o->scenario, "Scenario file (TOML): the rig and the prior")->required();
+  cmd->add_option("--fit", o->fit, "Comma-separated real-valued keys to fit")->delimiter(',')->capture_default_str();
+  cmd->add_option("--horizon", o->horizon, "Longest fitted horizon [s]")->capture_default_str();
+  cmd->add_option("--horizons", o->horizons, "Comma-separated horizons [s], increasing: reported; fitted up to --horizon")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--holdout", o->holdout, "Recordings to report on but not fit");
+  cmd->add_option("--plant", o->plant, "The plant whose truth is fitted (default: sim.plant)");
+  cmd->add_option("--stride", o->stride, "A window from every N-th recorded row")->capture_default_str();
+  cmd->add_option("--max-iterations", o->max_iterations, "Levenberg-Marquardt iterations at most")->capture_default_str();
+  cmd->add_option("--set", o->overrides, kSetHelp);
+  cmd->add_option("--jobs", o->jobs, "Worker threads")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder")->required();
+  cmd->callback([o, &exit_code]() { exit_code = identify_command(*o); });
+}
+
 void add_list(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ListOptions>();
   CLI::App* cmd = app.add_subcommand(
@@ -213,6 +268,8 @@ int run_command_line(int argc, const char* const* argv, const std::atomic<bool>*
     add_validate(app, exit_code);
     add_linearize(app, *registry, exit_code);
     add_list(app, exit_code);
+    add_predict(app, exit_code);
+    add_identify(app, exit_code, typed_command(argc, argv));
     add_replay(app, exit_code);
     add_plot(app, exit_code);
     add_audit(app, *registry, exit_code, stop);

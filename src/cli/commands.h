@@ -150,4 +150,42 @@ struct RenderCommandOptions {
 };
 int render_command(const RenderCommandOptions& o, const std::atomic<bool>* stop);
 
+// cartpole predict RECORDING... --scenario S [--plant P]... [--horizons 0.1,0.2,0.5] [--stride N]
+//                  [--set KEY=VALUE]... [--jobs J] [--json] [--out DIR]
+struct PredictOptions {
+  std::vector<std::string> recordings;
+  std::string scenario;
+  std::vector<std::string> plants{"nominal", "exact", "bullet"};
+  std::vector<double> horizons{0.1, 0.2, 0.5};
+  std::int64_t stride = 1;  // signed, so that --stride -1 is refused
+  std::vector<std::string> overrides;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  bool json = false;
+  std::string out;
+};
+int predict_command(const PredictOptions& o);
+// Throws InputError unless `horizons` are finite, > 0 and increasing (--horizons).
+void check_horizons(const std::vector<double>& horizons);
+
+// cartpole identify RECORDING... --scenario S [--fit KEY,...] [--horizon H] [--horizons H,...]
+//                   [--holdout RECORDING...] [--plant P] [--stride N] [--jobs J] [--set KEY=VALUE]... --out DIR
+struct IdentifyOptions {
+  std::vector<std::string> recordings;
+  std::string scenario;
+  // The rig's default: what the recordings identify (docs/recordings.md).
+  std::vector<std::string> fit{"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous", "actuator.lag",
+                               "truth.pole_length"};
+  double horizon = 0.5;
+  std::vector<double> horizons{0.1, 0.2, 0.5};
+  std::vector<std::string> holdout;
+  std::string plant;
+  std::int64_t stride = 5;
+  std::int64_t max_iterations = 50;
+  std::vector<std::string> overrides;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  std::string out;
+  std::string command_line;  // the command as typed, for the report
+};
+int identify_command(const IdentifyOptions& o);
+
 }  // namespace cartpole::cli

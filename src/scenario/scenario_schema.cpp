@@ -96,6 +96,7 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   visit_tables(v, "plant", s.plant, r.plants);
 
   v.real("actuator.u_max", s.actuator.u_max, kNonNegative, "N, 0 = no saturation");
+  v.real("actuator.gain", s.actuator.gain, Range{0.0, 10.0, true, false}, "force per unit of command, N/N");
   v.real("actuator.lag", s.actuator.lag, kNonNegative, "s, 0 = no lag");
   v.integer("actuator.delay_periods", s.actuator.delay_periods, 100000);
   v.real("sensor.theta_noise", s.sensor.theta_noise, kNonNegative, "rad, standard deviation");

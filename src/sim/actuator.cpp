@@ -16,10 +16,16 @@ double Actuator::push_command(double u_command) {
   return due;
 }
 
+namespace {
+double target_force(const ActuatorParams& p, double command) {
+  return p.gain * (p.u_max > 0.0 ? std::clamp(command, -p.u_max, p.u_max) : command);
+}
+}  // namespace
+
+void Actuator::settle(double command) { output_ = target_force(params_, command); }
+
 double Actuator::apply(double delayed_command, double dt) {
-  const double target = params_.u_max > 0.0
-                            ? std::clamp(delayed_command, -params_.u_max, params_.u_max)
-                            : delayed_command;
+  const double target = target_force(params_, delayed_command);
   if (params_.lag > 0.0) {
     output_ += (target - output_) * -std::expm1(-dt / params_.lag);
   } else {

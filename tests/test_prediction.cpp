@@ -1,0 +1,146 @@
+// k-step prediction and identification on recordings the project's own
+// exact plant made with known parameters: prediction is exact to the
+// integrator's precision, and identify recovers the parameters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "cartpole/analysis/identification.h"
+#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/plants.h"
+#include "cartpole/app/prediction.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/sim/replay_controller.h"
+#include "cartpole/sim/trajectory.h"
+
+namespace cartpole {
+namespace {
+
+// The SensorsINI rig's published body and friction, a force gain 0.8 of
+// the nominal, on the exact plant; the rig's 50 Hz loop.
+Scenario known_rig() {
+  Scenario s = default_scenario();
+  s.select_plant("exact");
+  s.disturbance.name = "zero";
+  s.truth.params = CartPoleParams{0.23, 0.087, 0.395, 9.81};
+  s.truth.friction = Friction{6.34, 2.5e-4};
+  s.truth.engine.cart_coulomb = 0.0;
+  s.truth.engine.pivot_coulomb = 0.0;
+  s.truth.engine.tip_mass = 0.0;
+  s.sim.dt = 0.002;
+  s.sim.control_period = 0.02;
+  s.sim.duration = 3.0;
+  s.initial = CartPoleState{0.0, 0.0, 2.8, 0.0};  // near hanging: a swing-up-like motion
+  s.actuator.u_max = 6.21;
+  s.actuator.gain = 0.8;
+  resolve_truth(s);
+  return s;
+}
+
+// A command like a swing-up controller's: a square wave with a chirp, in N.
+Recording command_only() {
+  Recording r;
+  for (int k = 0; k <= 150; ++k) {
+    const double t = 0.02 * k;
+    r.t.push_back(t);
+    r.state.push_back({});
+    r.command.push_back(6.21 * (std::sin(2.0 * 3.14159 * (0.8 + 0.5 * t) * t) > 0.0 ? 0.9 : -0.7));
+    r.line.push_back(static_cast<std::size_t>(k + 2));
+  }
+  return r;
+}
+
+// The recording `scenario` makes of `command_only()`, through trajectory.csv's text.
+Recording synthetic_recording(const Scenario& scenario) {
+  std::unique_ptr<Plant> plant = make_plant(scenario);
+  ReplayController controller(command_only());
+  const RolloutResult result = run_rollout(scenario, *plant, controller);
+  EXPECT_EQ(result.status, RolloutStatus::kOk);
+  std::string csv;
+  write_trajectory_csv(result.trajectory, csv);
+  return parse_recording(csv, "synthetic.csv", RecordingFormat{});
+}
+
+double largest(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double e : v) {
+    if (!std::isnan(e)) m = std::max(m, std::abs(e));
+  }
+  return m;
+}
+
+TEST(Prediction, IsExactOnARecordingOfTheSamePlant) {
+  const Scenario rig = known_rig();
+  const Recording rec = synthetic_recording(rig);
+  ASSERT_EQ(rec.size(), 151u);
+  const PredictionWindows w = make_windows(rec, {0.1, 0.2, 0.5}, 1);
+  ASSERT_EQ(w.count(), 146u);  // rows 146..150 have no row 0.1 s later
+  EXPECT_EQ(w.end[0], 5u);
+  EXPECT_EQ(w.end[2], 25u);
+  EXPECT_EQ(w.end[3 * 130 + 2], kNoRow);  // 0.5 s past row 130 is beyond the end
+  Predictor predictor(rig, PredictorModel::kTruth);
+  const PredictionErrors e = predictor.errors(rec, w);
+  EXPECT_LT(largest(e.theta), 1e-9);
+  EXPECT_LT(largest(e.x), 1e-9);
+
+  // The published gain (1 instead of 0.8) is visibly wrong: the test can fail.
+  Scenario wrong = rig;
+  wrong.actuator.gain = 1.0;
+  const PredictionErrors off = Predictor(wrong, PredictorModel::kTruth).errors(rec, w);
+  EXPECT_GT(largest(off.x), 1e-3);
+  EXPECT_GT(largest(off.theta), 1e-2);
+}
+
+TEST(Prediction, PoolsTheRootMeanSquarePerHorizon) {
+  PredictionErrors a{{0.1, std::nan(""), 0.3, 0.5}, {0.01, std::nan(""), 0.02, 0.04}};
+  const HorizonRmse r = pooled_rmse({&a}, 2);
+  EXPECT_DOUBLE_EQ(r.theta[0], std::sqrt((0.01 + 0.09) / 2.0));
+  EXPECT_DOUBLE_EQ(r.theta[1], 0.5);
+  EXPECT_EQ(r.windows[0], 2u);
+  EXPECT_EQ(r.windows[1], 1u);
+  EXPECT_DOUBLE_EQ(r.x[1], 0.04);
+}
+
+TEST(Identify, RecoversKnownGainAndFrictionsWithinOnePercent) {
+  const Scenario truth = known_rig();
+  const std::vector<Recording> recs{synthetic_recording(truth)};
+  Scenario prior = truth;
+  prior.actuator.gain = 1.0;
+  prior.truth.friction = Friction{5.0, 4e-4};
+  analysis::IdentifySpec spec{prior, {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous"}, {0.1, 0.2, 0.5},
+                              5, 2, 50, false};
+  const analysis::IdentifyResult r = analysis::identify(spec, recs);
+  ASSERT_EQ(r.keys.size(), 3u);
+  EXPECT_NEAR(r.keys[0].fitted, 0.8, 0.008);
+  EXPECT_NEAR(r.keys[1].fitted, 6.34, 0.0634);
+  EXPECT_NEAR(r.keys[2].fitted, 2.5e-4, 2.5e-6);
+  EXPECT_EQ(r.rank, 3);
+  EXPECT_DOUBLE_EQ(r.fitted.actuator.gain, r.keys[0].fitted);
+  EXPECT_LT(r.final_cost, 1e-6 * r.initial_cost);
+}
+
+TEST(Identify, ReportsThatAGainAndTheMassesCannotBeSeparated) {
+  // Scaling the gain, both masses and both frictions by one factor changes no trajectory.
+  const Scenario truth = known_rig();
+  const std::vector<Recording> recs{synthetic_recording(truth)};
+  Scenario prior = truth;
+  prior.actuator.gain = 0.9;
+  analysis::IdentifySpec spec{prior,
+                              {"actuator.gain", "truth.cart_mass", "truth.pole_mass", "truth.cart_viscous",
+                               "truth.pivot_viscous"},
+                              {0.2},
+                              10,
+                              2,
+                              10,
+                              false};
+  const analysis::IdentifyResult r = analysis::identify(spec, recs);
+  EXPECT_EQ(r.rank, 4);
+  const std::vector<std::string> notes = analysis::identifiability_notes(r);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("rank 4 of 5"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[0].find("actuator.gain"), std::string::npos) << notes[0];
+}
+
+}  // namespace
+}  // namespace cartpole
