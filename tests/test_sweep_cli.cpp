@@ -151,6 +151,41 @@ TEST(SweepCli, AnOutThatIsAFileIsRefusedBeforeAnyWork) {
   fs::remove_all(dir);
 }
 
+// lab.toml holds truth.cart_static = 1.3 N, and a stiction below the sliding
+// friction is refused (cart_static 0 or >= cart_coulomb): the points 1.5 and
+// 2 N of this grid break that rule although each value is in its key's
+// range. Every point is checked before the first rollout, so the sweep
+// stops with one line naming the values and the key to set with them, and
+// writes nothing (no rollouts.csv, no sweep.pending.json, no folder).
+TEST(SweepCli, ARuleBetweenKeysIsCheckedAtEveryPointBeforeAnyRollout) {
+  const std::string lab = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/lab.toml";
+  const std::string out = fresh_dir("cross_key");
+  const std::vector<std::vector<std::string>> sweeps = {
+      {"sweep", lab, "--grid", "truth.cart_coulomb=1:2:3", "--out", out},
+      {"sweep", lab, "--controllers", "lqr", "--random", "truth.cart_coulomb=uniform(0.5,2)", "--samples", "20",
+       "--out", out},
+  };
+  const std::vector<std::string> expected = {
+      "error: sweep point truth.cart_coulomb = 1.5 (rollout 1, aftsmc-do): truth.cart_static = 1.3 N must be 0 or "
+      ">= truth.cart_coulomb = 1.5 N; truth.cart_static is not swept: set it with truth.cart_coulomb",
+      "; truth.cart_static is not swept: set it with truth.cart_coulomb",
+  };
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    const auto r = run_cli(sweeps[i]);
+    std::printf("%s", r.err.c_str());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(line_count(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected[i]), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");  // no rollout ran
+    EXPECT_FALSE(fs::exists(out));
+  }
+  // Swept with it, the same points run.
+  const auto r = run_cli({"sweep", lab, "--controllers", "lqr", "--set", "sim.duration=0.05", "--grid",
+                          "truth.cart_coulomb=1:2:3", "--grid", "truth.cart_static=2:2:1", "--no-plots", "--out", out});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(line_count(slurp(out + "/sweep.csv")), 4);
+}
+
 // The paper reference drives the cart of the exact plant off a 2 m track at
 // about 0.6 s: every rollout stops with status track_limit. Such rows must be
 // counted, merge must read them back, and the shards must merge to the bytes

@@ -1,12 +1,93 @@
 #include "cartpole/analysis/sweep.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/number_format.h"
 
 namespace cartpole::analysis {
+
+namespace {
+
+// Makes `scenario` (a copy of plan.base) rollout `index`'s: its controller,
+// the plant, and `values` for the sweep's keys in order. apply_parameter
+// throws InputError for a value outside its own key's range.
+void set_up_rollout(Scenario& scenario, const SweepPlan& plan, std::size_t index, const std::vector<double>& values) {
+  scenario.select_controller(plan.controllers.at(index / plan.spec.points()));
+  scenario.select_plant(plan.plant);
+  const std::vector<std::string> keys = plan.spec.keys();
+  for (std::size_t k = 0; k < keys.size(); ++k) apply_parameter(scenario, keys[k], values[k]);
+}
+
+// The schema keys that `message` names (whole words), in schema order.
+std::vector<std::string> keys_named_in(const std::string& message, const Scenario& scenario) {
+  const auto key_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-'; };
+  std::vector<std::string> named;
+  for (const std::string& key : schema_keys(scenario)) {
+    for (std::size_t at = message.find(key); at != std::string::npos; at = message.find(key, at + 1)) {
+      const std::size_t end = at + key.size();
+      if ((at == 0 || !key_char(message[at - 1])) && (end == message.size() || !key_char(message[end]))) {
+        named.push_back(key);
+        break;
+      }
+    }
+  }
+  return named;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+// Every rollout's scenario through run_scenario's own checks
+// (prepare_scenario), before the first rollout: a point whose values are
+// each in range but break a rule between keys (truth.cart_static >=
+// truth.cart_coulomb, sim.duration a multiple of sim.control_period, a
+// controller's own check) refuses the sweep, naming its values and the
+// fixed keys of the rule. A value outside its own key's range (a normal
+// draw's tail) stays that rollout's "invalid" row.
+void check_every_rollout(const SweepPlan& plan) {
+  const std::vector<std::string> keys = plan.spec.keys();
+  const std::size_t points = plan.spec.points();
+  for (std::size_t i = 0; i < plan.rollouts(); ++i) {
+    const std::vector<double> values = plan.spec.point(i % points);
+    Scenario scenario = plan.base;
+    try {
+      set_up_rollout(scenario, plan, i, values);
+    } catch (const InputError&) {
+      continue;
+    }
+    std::vector<std::string> point;
+    for (std::size_t k = 0; k < keys.size(); ++k) point.push_back(keys[k] + " = " + format_number(values[k]));
+    const std::string where = "sweep point " + join(point) + " (rollout " + std::to_string(i) + ", " +
+                              plan.controllers.at(i / points) + ")";
+    try {
+      prepare_scenario(scenario, where);
+    } catch (const InputError& e) {
+      std::string what = e.what();
+      if (what.rfind(where, 0) != 0) what = where + ": " + what;
+      std::vector<std::string> swept, fixed;
+      for (const std::string& key : keys_named_in(e.what(), scenario)) {
+        (std::find(keys.begin(), keys.end(), key) != keys.end() ? swept : fixed).push_back(key);
+      }
+      if (!fixed.empty()) {
+        what += "; " + join(fixed) + (fixed.size() == 1 ? " is" : " are") + " not swept: set " +
+                (fixed.size() == 1 ? "it" : "them") + " with " + (swept.empty() ? "the swept keys" : join(swept)) +
+                " (--set KEY=VALUE that suits every point, or sweep " + (fixed.size() == 1 ? "it" : "them") + " too)";
+      }
+      throw InputError(what);
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<std::string> parse_controller_list(const Registry& registry, const std::string& text) {
   std::vector<std::string> kinds;
@@ -47,6 +128,7 @@ SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<st
                      " rollouts are allowed");
   }
   plan.spec = std::move(spec);
+  check_every_rollout(plan);
   return plan;
 }
 
@@ -76,12 +158,9 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::
   row.metrics.assign(names.size(), std::nullopt);
 
   Scenario scenario = plan.base;
-  scenario.select_controller(controller);
-  scenario.select_plant(plan.plant);
-  const std::vector<std::string> keys = plan.spec.keys();
   try {
-    for (std::size_t k = 0; k < keys.size(); ++k) apply_parameter(scenario, keys[k], row.parameters[k]);
-    validate_scenario(scenario, "rollout " + std::to_string(index));
+    // make_sweep_plan has checked the rest (check_every_rollout).
+    set_up_rollout(scenario, plan, index, row.parameters);
   } catch (const InputError& e) {
     row.status = std::string(kInvalidStatus);
     row.duration = scenario.sim.duration;

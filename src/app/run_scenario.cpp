@@ -43,10 +43,14 @@ RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& co
   return run_rollout(rollout_config(scenario), plant, controller, *reference, *disturbance, with_log);
 }
 
+void prepare_scenario(Scenario& scenario, const std::string& origin) {
+  validate_scenario(scenario, origin);
+  resolve_truth(scenario);
+}
+
 RunOutcome run_scenario(Scenario scenario, const std::atomic<bool>* stop, TrajectorySink* sink,
                         Controller* controller) {
-  validate_scenario(scenario, "scenario");
-  resolve_truth(scenario);
+  prepare_scenario(scenario, "scenario");
   RunOutcome outcome{scenario, {}, {}, {}};
   try {
     const std::unique_ptr<Plant> plant = make_plant(scenario);

@@ -35,7 +35,7 @@ std::string table_of(const std::string& key) {
   return dot == std::string::npos ? std::string{} : key.substr(0, dot);
 }
 
-// All schema keys, for unknown-key messages.
+// Collects every schema key (schema_keys).
 class KeyCollector final : public ParamVisitor {
  public:
   std::vector<std::string> keys;
@@ -48,12 +48,16 @@ class KeyCollector final : public ParamVisitor {
   void boolean(const std::string& k, bool&) override { keys.push_back(k); }
 };
 
+}  // namespace
+
 std::vector<std::string> schema_keys(const Scenario& scenario) {
   Scenario copy = scenario;
   KeyCollector collector;
   visit_scenario(copy, collector);
   return collector.keys;
 }
+
+namespace {
 
 std::string integer_range(std::uint64_t max) { return "an integer in [0, " + std::to_string(max) + "]"; }
 

@@ -37,8 +37,11 @@ struct SweepPlan {
 
 // Loads and checks everything before any rollout runs: the scenario file, the
 // overrides, controller and plant names (comma-separated list / one name),
-// and the spec against the base scenario, and at most kMaxRollouts rollouts.
-// Throws InputError.
+// the spec against the base scenario, at most kMaxRollouts rollouts, and
+// every rollout's scenario through run_scenario's checks (prepare_scenario):
+// values each in their key's range that together break a rule between keys
+// refuse the sweep, naming the values and the rule's keys that are not
+// swept. Throws InputError.
 [[nodiscard]] SweepPlan make_sweep_plan(const std::string& scenario_path,
                                         const std::vector<std::string>& overrides,
                                         const std::string& controllers, const std::string& plant,
@@ -49,8 +52,8 @@ struct SweepPlan {
 // point and rollout counts, the resolved base scenario as TOML).
 [[nodiscard]] nlohmann::ordered_json describe_sweep(const SweepPlan& plan);
 
-// Rollout `index` < plan.rollouts(). Values the schema rejects give an
-// "invalid" row; errors of the set-up itself (e.g. a plant this build lacks)
+// Rollout `index` < plan.rollouts(). A value outside its key's range (a
+// normal draw's tail) gives an "invalid" row; errors of the set-up itself (e.g. a plant this build lacks)
 // are thrown. With `stop` set during the rollout the row's status is
 // "interrupted" (not a result: it is not written).
 [[nodiscard]] SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index,

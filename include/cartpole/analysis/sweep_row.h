@@ -3,8 +3,8 @@
 //   index, controller, <parameter keys...>, status, <metrics...>, stopped_at, duration, reason
 // status is a rollout status (to_string(RolloutStatus): "ok"; "diverged" or
 // "track_limit", the rollout stopped itself, see stopped_at and reason) or
-// "invalid" (the parameter values were rejected by the scenario schema;
-// reason says why, no metrics). A missing value is an empty field.
+// "invalid" (a parameter value was outside its key's range in the scenario
+// schema; reason says why, no metrics). A missing value is an empty field.
 // Numbers are written as the shortest decimal that parses back to the same
 // double, so a row read back equals the row written, bit for bit.
 //

@@ -31,7 +31,12 @@ struct RunOutcome {
   nlohmann::ordered_json summary;
 };
 
-// Validates, resolves the truth from the URDF and runs; `stop` (may be null)
+// What run_scenario checks and resolves before it builds anything:
+// validate_scenario (its messages start with `origin`), then the truth
+// resolved from the URDF with its rules between keys (plants.h
+// resolve_truth). Throws InputError.
+void prepare_scenario(Scenario& scenario, const std::string& origin);
+// Validates, resolves the truth from the URDF (prepare_scenario) and runs; `stop` (may be null)
 // interrupts the loop (status "interrupted"); with a `sink` the rows stream
 // to it (the result's trajectory is then empty; result.samples counts them);
 // a `controller` (not owned, e.g. one written in Python) runs in place of the

@@ -130,6 +130,8 @@ void apply_override(Scenario& scenario, std::string_view assignment);
 // Cross-field checks (control period a multiple of dt, the selected
 // controller's own check, ...).
 void validate_scenario(const Scenario& scenario, const std::string& origin);
+// Every schema key, e.g. "truth.cart_static", in the schema's order.
+[[nodiscard]] std::vector<std::string> schema_keys(const Scenario& scenario);
 // True when `key` is a schema key holding an integer (seeds, delay_periods).
 [[nodiscard]] bool is_integer_key(const Scenario& scenario, std::string_view key);
 // The scenario as TOML with every key, so that a run can be repeated exactly.
