@@ -133,6 +133,8 @@ void apply_override(Scenario& scenario, std::string_view assignment);
 // controller's own check, ...). compile() (app/run_plan.h) calls it, once
 // per run.
 void validate_scenario(const Scenario& scenario, const std::string& origin);
+// Every schema key, e.g. "truth.cart_static", in the schema's order.
+[[nodiscard]] std::vector<std::string> schema_keys(const Scenario& scenario);
 // True when `key` is a schema key holding an integer (seeds, delay_periods).
 [[nodiscard]] bool is_integer_key(const Scenario& scenario, std::string_view key);
 // The scenario as TOML with every key, so that a run can be repeated exactly.
