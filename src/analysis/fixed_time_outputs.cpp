@@ -160,7 +160,7 @@ Figure plot_figure(const FixedTimeStudy& st, std::string& data) {
   f.title = "Worst settling time against the size of the initial-condition box, " +
             plant_label(st.base.plant.name);
   PlotPanel p;
-  p.xlabel = "box of initial errors |e_1(0)| ≤ Θ, |e_2(0)| ≤ Ω";
+  p.xlabel = "box of initial errors |e_1(0)| ≤ Θ [rad], |e_2(0)| ≤ Ω [rad/s]";
   p.ylabel = "time [s]";
   p.settings = {"set xrange [-0.3:" + format_number(static_cast<double>(st.boxes.size()) - 0.7) + "]",
                 "set yrange [0:*]", "set xtics rotate by -20"};
