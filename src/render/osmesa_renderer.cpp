@@ -3,7 +3,8 @@
 //      one RGBA image, copied into the picture;
 //   2. for each viewport (one in the overlay layout, one tile per run
 //      otherwise) the scene single-sampled on top: the rail, the solid
-//      cart-pole, translucent ghosts (other runs, the reference pole),
+//      cart-pole, the track's ends (rig_painter.h, from the solid run's
+//      rig), translucent ghosts (other runs, the reference pole),
 //      noting the pixel rectangles that hold geometric edges (the rail, each
 //      post, each cart-pole: ScenePainter::edge_boxes projected);
 //   3. with MSAA, those rectangles again, multisampled: the backdrop under
@@ -12,7 +13,8 @@
 //      the scene once, scissored to their bounding box, then each rectangle
 //      resolved over the same pixels of the picture (the rest of the box is
 //      never resolved);
-//   4. the 2-D overlay on the picture (it antialiases its own edges);
+//   4. the 2-D overlay on the picture (it antialiases its own edges), and
+//      the options note once over the whole frame;
 // then the picture is read back. Inside the rectangles the frame is the
 // full-frame multisampled one; outside them multisampling changes nothing
 // (tests/test_render_edges.cpp). Over the whole frame it cost about half of

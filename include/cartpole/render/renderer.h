@@ -1,8 +1,9 @@
 #pragma once
 // Renderer: turns one FrameState into one Image. The OSMesa implementation
-// draws a lit 3-D scene (ground, rail, cart with wheels, pole of its true
-// length with its pivot, a translucent ghost pole at theta_ref) and a text
-// overlay, offscreen on the CPU (llvmpipe), so it runs on a headless machine.
+// draws a lit 3-D scene (ground, rail, the track's ends, cart with wheels,
+// pole of its true length with its pivot, bent and with its tip mass as the
+// run has them, a translucent ghost pole at theta_ref) and a text overlay,
+// offscreen on the CPU (llvmpipe), so it runs on a headless machine.
 
 #include <memory>
 
