@@ -1,6 +1,7 @@
 // Metrics against hand-computed values on a small trajectory.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,6 @@ TEST(MetricTable, EachKeyOnceFoundByKeyAndInIdOrder) {
     seen.emplace_back(m.key);
     EXPECT_NE(std::string(m.unit), "") << m.key;
     EXPECT_NE(std::string(m.meaning), "") << m.key;
-    EXPECT_TRUE(m.lower_is_better) << m.key << ": the sweeps' worst is the maximum";
   }
   EXPECT_EQ(find_metric("settle_band"), nullptr);  // a setting beside the metrics, not one of them
   EXPECT_EQ(find_metric(""), nullptr);
@@ -78,6 +78,87 @@ TEST(MetricTable, ValuesAreTheComputedMetricsEmptyWhereTheyDoNotApply) {
   EXPECT_FALSE(value(MetricId::kMaxAbsE1Tail).has_value());
   EXPECT_FALSE(value(MetricId::kDeltaRmsError).has_value());
   EXPECT_FALSE(value(MetricId::kLumpedDeltaRmsError).has_value());
+}
+
+constexpr double kPi = std::numbers::pi;
+
+// Rows every 0.5 s with the given theta, theta_ref = 0 and x.
+Trajectory make_cart(const std::vector<double>& theta, const std::vector<double>& x) {
+  Trajectory tr;
+  for (std::size_t k = 0; k < theta.size(); ++k) {
+    const std::size_t r = tr.add_row();
+    tr.set(r, Column::kT, 0.5 * static_cast<double>(k));
+    tr.set(r, Column::kTheta, theta[k]);
+    tr.set(r, Column::kThetaRef, 0.0);
+    tr.set(r, Column::kX, x[k]);
+    tr.set(r, Column::kU, 0.0);
+  }
+  return tr;
+}
+
+TEST(Metrics, AnglesAreWrappedToMinusPiPi) {
+  EXPECT_DOUBLE_EQ(wrapped_angle_error(2.0 * kPi, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(wrapped_angle_error(kPi, 0.0), kPi);
+  EXPECT_DOUBLE_EQ(wrapped_angle_error(-kPi, 0.0), kPi);  // (-pi, pi]: -pi is pi
+  EXPECT_NEAR(wrapped_angle_error(0.1, 2.0 * kPi - 0.1), 0.2, 1e-12);
+  EXPECT_NEAR(wrapped_angle_error(-3.0 * kPi + 0.25, 0.0), kPi + 0.25 - 2.0 * kPi, 1e-12);
+}
+
+TEST(Metrics, ASwingUpEndingAtTwoPiIsSettledWithNoTailError) {
+  // Hanging at pi, one turn up to 2 pi and held there: e1 = pi, pi/2, ~0, ~0, ~0.
+  MetricsSetup setup;
+  setup.duration = 2.0;
+  setup.task = Task::kSwingUp;
+  const Trajectory tr = make_cart({kPi, 1.5 * kPi, 2.0 * kPi + 0.01, 2.0 * kPi - 0.005, 2.0 * kPi},
+                                  {0.0, 0.0, 0.0, 0.0, 0.0});
+  const Metrics m = compute_metrics(tr, setup);
+  ASSERT_TRUE(m.settling_time.has_value());
+  EXPECT_DOUBLE_EQ(*m.settling_time, 1.0);
+  EXPECT_NEAR(m.rms_e1_tail, std::sqrt((1e-4 + 2.5e-5 + 0.0) / 3.0), 1e-12);
+  EXPECT_NEAR(m.iae, 0.5 * (kPi + 0.5 * kPi + 0.01 + 0.005), 1e-12);
+  EXPECT_FALSE(m.time_to_fall.has_value());  // a swing-up starts down: it does not fall
+  // Upright (|wrap(theta)| < pi/2) from t = 1 to the end: 1 s of the 2 s covered.
+  ASSERT_TRUE(m.upright_fraction.has_value());
+  EXPECT_DOUBLE_EQ(*m.upright_fraction, 0.5);
+}
+
+TEST(Metrics, CartAndFallMetricsByHand) {
+  // Balancing on a 1 m half-track: theta 0.1, 0.4, 1.6 (> pi/2: fell at t = 1), 3.0, -3.2;
+  // x = 0, -0.3, 0.7, 0.9, -0.4.
+  MetricsSetup setup;
+  setup.duration = 2.0;
+  setup.task = Task::kBalance;
+  setup.track_half_length = 1.0;
+  const Trajectory tr = make_cart({0.1, 0.4, 1.6, 3.0, -3.2}, {0.0, -0.3, 0.7, 0.9, -0.4});
+  const Metrics m = compute_metrics(tr, setup);
+  EXPECT_DOUBLE_EQ(m.max_abs_x.value(), 0.9);
+  EXPECT_DOUBLE_EQ(m.final_abs_x.value(), 0.4);
+  EXPECT_NEAR(m.track_margin.value(), 0.1, 1e-15);
+  EXPECT_DOUBLE_EQ(m.time_to_fall.value(), 1.0);
+  // Upright over [0, 0.5) and [0.5, 1): 1 s of 2 s; the last row has no period.
+  EXPECT_DOUBLE_EQ(m.upright_fraction.value(), 0.5);
+  // e1 wrapped: 0.1, 0.4, 1.6, 3.0, 2 pi - 3.2 (the last has no period).
+  EXPECT_NEAR(m.iae, 0.5 * (0.1 + 0.4 + 1.6 + 3.0), 1e-12);
+  EXPECT_NEAR(m.max_abs_e1_tail, 2.0 * kPi - 3.2, 1e-12);  // tail t >= 1: 1.6, 3.0, 2 pi - 3.2 = 3.083
+  EXPECT_FALSE(m.end_stop_impacts.has_value());  // the rows do not know the end stops: the rollout adds them
+  // The same rows as a tracking task of theta_ref = 0 fall at the same time.
+  setup.task = Task::kTrack;
+  EXPECT_DOUBLE_EQ(compute_metrics(tr, setup).time_to_fall.value(), 1.0);
+  // An endless track has no margin; a plant without a cart (x NaN) has no cart metrics.
+  setup.track_half_length = 0.0;
+  EXPECT_FALSE(compute_metrics(tr, setup).track_margin.has_value());
+  const Metrics no_cart = compute_metrics(make({0.4, 0.0}, {0, 0}), setup);
+  EXPECT_FALSE(no_cart.max_abs_x.has_value());
+  EXPECT_FALSE(no_cart.final_abs_x.has_value());
+  EXPECT_FALSE(no_cart.track_margin.has_value());
+}
+
+TEST(Metrics, APoleThatNeverFallsHasNoTimeToFallAndIsUprightThroughout) {
+  MetricsSetup setup;
+  setup.task = Task::kBalance;
+  const Metrics m = compute_metrics(make_cart({0.3, -0.2, 0.1}, {0.0, 0.0, 0.0}), setup);
+  EXPECT_FALSE(m.time_to_fall.has_value());
+  EXPECT_DOUBLE_EQ(m.upright_fraction.value(), 1.0);
 }
 
 }  // namespace

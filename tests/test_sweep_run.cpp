@@ -210,6 +210,19 @@ TEST(SweepSummary, StatisticsMatchHandComputedValues) {
   EXPECT_TRUE(s["metrics"]["delta_rms_error"]["median"].is_null());
 }
 
+TEST(SweepSummary, TheWorstOfAHigherIsBetterMetricIsItsMinimum) {
+  const std::vector<std::string> names = metric_names();
+  std::vector<SweepRow> rows;
+  for (int i = 1; i <= 3; ++i) {
+    rows.push_back(row(i - 1, "ok", 1.0, 1.0));
+    rows.back().metrics[metric_index(names, "upright_fraction")] = 0.25 * i;  // 0.25, 0.5, 0.75
+    rows.back().metrics[metric_index(names, "max_abs_x")] = 0.25 * i;
+  }
+  const nlohmann::ordered_json s = summarize_controller(rows, names, "aftsmc-do");
+  EXPECT_DOUBLE_EQ(s["metrics"]["upright_fraction"]["worst"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(s["metrics"]["max_abs_x"]["worst"].get<double>(), 0.75);
+}
+
 TEST(SweepSummary, CvarOfTwentyRunsIsTheMeanOfTheWorstTwo) {
   std::vector<SweepRow> rows;
   for (int i = 1; i <= 20; ++i) rows.push_back(row(i - 1, "ok", 0.1 * i, 1.0));

@@ -106,6 +106,14 @@ TEST(TruthScenarioKeys, WithBumpersTheRunGoesOnAndTheSummaryCountsTheImpacts) {
   EXPECT_EQ(bounced.result.status, RolloutStatus::kOk) << bounced.result.reason;
   EXPECT_GE(bounced.summary.at("end_stops").at("impacts").get<int>(), 1);
   EXPECT_GT(bounced.summary.at("end_stops").at("max_impact_speed").get<double>(), 0.5);
+  // The metrics say the same, and the cart went to the stops: no track left.
+  const auto& metrics = bounced.summary.at("metrics");
+  EXPECT_EQ(metrics.at("end_stop_impacts"), bounced.summary.at("end_stops").at("impacts"));
+  EXPECT_EQ(metrics.at("max_impact_speed"), bounced.summary.at("end_stops").at("max_impact_speed"));
+  EXPECT_LT(metrics.at("track_margin").get<double>(), 1e-3);
+  EXPECT_GT(metrics.at("max_abs_x").get<double>(), 0.2 - 1e-3);
+  // A track without stops has no impacts to count.
+  EXPECT_TRUE(stopped.summary.at("metrics").at("end_stop_impacts").is_null());
 
   // The analytic plants have no stops: the run ends at the limit as before.
   Scenario exact = bumper;

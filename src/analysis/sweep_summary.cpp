@@ -9,7 +9,8 @@ namespace cartpole::analysis {
 
 namespace {
 
-nlohmann::ordered_json stats_of(const std::vector<double>& values) {
+// The worst value: the largest of a lower-is-better metric, else the smallest.
+nlohmann::ordered_json stats_of(const std::vector<double>& values, const std::string& name) {
   nlohmann::ordered_json j;
   j["n"] = values.size();
   if (values.empty()) {
@@ -19,7 +20,9 @@ nlohmann::ordered_json stats_of(const std::vector<double>& values) {
   } else {
     j["median"] = median(values);
     j["p95"] = percentile(values, 0.95);
-    j["worst"] = *std::max_element(values.begin(), values.end());
+    const MetricInfo* info = find_metric(name);
+    j["worst"] = info == nullptr || info->lower_is_better ? *std::max_element(values.begin(), values.end())
+                                                          : *std::min_element(values.begin(), values.end());
   }
   return j;
 }
@@ -62,7 +65,7 @@ nlohmann::ordered_json summarize_controller(const std::vector<SweepRow>& rows, c
   j["settling_time_cvar_0.9"] = values[settling].empty() ? nlohmann::ordered_json(nullptr)
                                                           : nlohmann::ordered_json(cvar_upper(values[settling], 0.9));
   nlohmann::ordered_json metrics;
-  for (std::size_t m = 0; m < names.size(); ++m) metrics[names[m]] = stats_of(values[m]);
+  for (std::size_t m = 0; m < names.size(); ++m) metrics[names[m]] = stats_of(values[m], names[m]);
   j["metrics"] = metrics;
   return j;
 }
@@ -88,7 +91,7 @@ nlohmann::ordered_json sweep_definitions() {
       {"success_rate", "deprecated alias of completed_rate (ok / count), removed in the next release"},
       {"median", "type-7 percentile at 0.5 (linear interpolation between closest ranks)"},
       {"p95", "type-7 percentile at 0.95"},
-      {"worst", "maximum (every metric is lower-is-better)"},
+      {"worst", "maximum of a lower-is-better metric, minimum of the others (metric_table lower_is_better)"},
       {metric_key(MetricId::kSettlingTime), "over ok, diverged and track_limit rows; never settled, diverged or track_limit counts as "
                         "the run's duration"},
       {"other metrics", "over ok rows"},

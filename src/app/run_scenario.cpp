@@ -24,6 +24,7 @@ RolloutConfig rollout_config(const Scenario& s) {
   c.track_half_length = s.track.half_length;
   c.nominal = NominalModel(s.nominal.kind, s.nominal.params);
   c.settle_band = s.metrics.settle_band;
+  c.task = s.task;
   return c;
 }
 

@@ -105,6 +105,7 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   v.real("track.half_length", s.track.half_length, kNonNegative, "m, 0 = endless");
   visit_choice(v, "track.end_stop", s.track.end_stop, {"stop", "bumper"});
   v.real("track.restitution", s.track.restitution, Range{0.0, 1.0, false, false}, "rebound / impact speed, bumper only");
+  visit_choice(v, "task.kind", s.task, {"track", "balance", "swing_up"});
   v.real("metrics.settle_band", s.metrics.settle_band, kPositive, "rad");
   v.integer("log.every", s.log.every, 100000000);
 }

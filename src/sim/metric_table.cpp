@@ -13,7 +13,7 @@ std::optional<double> number(double v) { return std::isnan(v) ? std::nullopt : s
 
 // Ordered as MetricId: metric_info(id) indexes it.
 constexpr MetricInfo kMetrics[] = {
-    {MetricId::kIae, "iae", "rad s", "integral of |e1|, e1 = theta - theta_ref", true, "sum |e1| T",
+    {MetricId::kIae, "iae", "rad s", "integral of |e1|, e1 = theta - theta_ref wrapped to (-pi, pi]", true, "sum |e1| T",
      "every run, over the horizon it covers", [](const Metrics& m) { return std::optional<double>(m.iae); }},
     {MetricId::kIse, "ise", "rad^2 s", "integral of e1^2", true, "sum e1^2 T",
      "every run, over the horizon it covers", [](const Metrics& m) { return std::optional<double>(m.ise); }},
@@ -41,6 +41,25 @@ constexpr MetricInfo kMetrics[] = {
      "estimation error against the lumped uncertainty the observer faces (model error included)", true,
      "RMS of delta_lumped - delta_hat over t >= 1 s", "controllers exporting delta_hat, plants giving delta_lumped",
      [](const Metrics& m) { return m.lumped_delta_rms_error; }},
+    {MetricId::kMaxAbsX, "max_abs_x", "m", "how far the cart went from the track centre", true, "max |x|",
+     "plants with a cart", [](const Metrics& m) { return m.max_abs_x; }},
+    {MetricId::kFinalAbsX, "final_abs_x", "m", "where the cart ended up", true, "|x| at the last sample",
+     "plants with a cart", [](const Metrics& m) { return m.final_abs_x; }},
+    {MetricId::kTrackMargin, "track_margin", "m", "track left at the cart's farthest point", false,
+     "track.half_length - max |x| (< 0 into a bumper)", "plants with a cart on a finite track",
+     [](const Metrics& m) { return m.track_margin; }},
+    {MetricId::kEndStopImpacts, "end_stop_impacts", "1", "hits on the track's end stops", true,
+     "the plant's count of impacts at its end stops", "plants with end stops (track.end_stop = bumper)",
+     [](const Metrics& m) { return m.end_stop_impacts; }},
+    {MetricId::kMaxImpactSpeed, "max_impact_speed", "m/s", "hardest hit on an end stop", true,
+     "largest cart speed into an end stop, 0 without impacts", "plants with end stops (track.end_stop = bumper)",
+     [](const Metrics& m) { return m.max_impact_speed; }},
+    {MetricId::kTimeToFall, "time_to_fall", "s", "when the pole was lost", false,
+     "the first sample with |e1| >= pi/2", "task.kind track or balance, runs whose pole fell; null when it never did",
+     [](const Metrics& m) { return m.time_to_fall; }},
+    {MetricId::kUprightFraction, "upright_fraction", "1", "share of the run with the pole above the horizontal",
+     false, "sum T over |wrap(theta)| < pi/2, over the horizon", "runs of more than one sample",
+     [](const Metrics& m) { return m.upright_fraction; }},
 };
 
 constexpr bool ordered_as_ids() {

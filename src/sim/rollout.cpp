@@ -85,7 +85,8 @@ class RowPipeline {
         period_(config.control_period),
         tr_(tr),
         options_(options),
-        metrics_(config.duration, config.settle_band, tr.find("delta_hat")) {}
+        metrics_(MetricsSetup{config.duration, config.settle_band, config.task, config.track_half_length,
+                              tr.find("delta_hat")}) {}
 
   // After a row was appended: finishes the one before it.
   void on_new_row() {
@@ -216,6 +217,10 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   result.metrics = rows.metrics();
   result.samples = rows.samples();
   result.impacts = plant.impacts();
+  if (plant.has_end_stops()) {
+    result.metrics.end_stop_impacts = static_cast<double>(result.impacts.count);
+    result.metrics.max_impact_speed = result.impacts.max_speed;
+  }
   return result;
 }
 

@@ -103,6 +103,6 @@ def test_metric_table_lists_the_summary_metrics_in_their_order():
     assert keys == [k for k in result.metrics if k not in ("settle_band", "horizon")]
     for m in table:
         assert m["unit"] and m["meaning"] and m["computed"] and m["applies"], m["key"]
-        assert m["lower_is_better"] is True, m["key"]
+        assert isinstance(m["lower_is_better"], bool), m["key"]
     units = {m["key"]: m["unit"] for m in table}
     assert units["settling_time"] == "s" and units["iae"] == "rad s"

@@ -88,6 +88,7 @@ struct Scenario {
   ActuatorParams actuator;  // truth side: the controller does not know it
   SensorParams sensor;      // truth side
   TrackParams track;        // truth side; ignored on plants without a cart
+  Task task = Task::kTrack; // task.kind: what "settled" and "fell" mean (sim/metrics.h)
   MetricsParams metrics;
   LogParams log;
 

@@ -29,6 +29,13 @@ enum class MetricId : std::size_t {
   kUTotalVariation,
   kDeltaRmsError,
   kLumpedDeltaRmsError,
+  kMaxAbsX,
+  kFinalAbsX,
+  kTrackMargin,
+  kEndStopImpacts,
+  kMaxImpactSpeed,
+  kTimeToFall,
+  kUprightFraction,
 };
 
 struct MetricInfo {

@@ -55,6 +55,7 @@ struct RolloutConfig {
   // For the lumped-disturbance column of controllers without a model.
   NominalModel nominal{NominalKind::kPaper, CartPoleParams{}};
   double settle_band = 0.02;  // |e1| band of the settling time [rad]
+  Task task = Task::kTrack;   // what "fell" and "settled" mean (metrics.h)
 };
 
 [[nodiscard]] std::string_view to_string(RolloutStatus status);
