@@ -103,8 +103,9 @@ TEST(ReportLabels, StatusesAreShownAsSpeltAndFig6ShowsTheLumpedDeltaBesideThePap
   EXPECT_TRUE(has(titles(*theta), "AFTSMC-DO (track\\_limit)")) << titles(*theta);
   const CompareFigure* delta = find_figure(plan, "fig6_delta_paper");
   ASSERT_NE(delta, nullptr);
-  EXPECT_TRUE(has(titles(*delta), "paper's Δ (33), AFTSMC-DO run")) << titles(*delta);
-  EXPECT_TRUE(has(titles(*delta), "lumped Δ (the verdict's), AFTSMC-DO")) << titles(*delta);
+  EXPECT_TRUE(has(titles(*delta), "paper's Δ (33)\n")) << titles(*delta);
+  EXPECT_TRUE(has(titles(*delta), "lumped Δ, AFTSMC-DO\n")) << titles(*delta);
+  EXPECT_TRUE(has(delta->caption, "the lumped Δ its verdict uses")) << delta->caption;
   EXPECT_TRUE(has(titles(*delta), "estimate (16), AFTSMC-DO")) << titles(*delta);
   const CompareFiguresResult r = write_compare_figures(dir);
   if (r.gnuplot_missing) GTEST_SKIP() << "gnuplot is not installed";
@@ -115,7 +116,7 @@ TEST(ReportLabels, StatusesAreShownAsSpeltAndFig6ShowsTheLumpedDeltaBesideThePap
     const std::string svg = read_file(d.svg);
     EXPECT_TRUE(has(svg, "<svg") && has(svg, "</svg>")) << d.svg;
     EXPECT_EQ(read_file(d.pdf).rfind("%PDF-", 0), 0U) << d.pdf;
-    EXPECT_TRUE(has(read_file(d.script), "set rmargin at screen 0.74")) << d.script;
+    EXPECT_TRUE(has(read_file(d.script), "set rmargin at screen 0.7\n")) << d.script;
   }
   // The SVG shows the status as spelt: no subscript where the underscore was.
   std::string theta_svg;

@@ -256,17 +256,17 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
                          "estimate (16), " + controller_text(r->controller), style(colour, 2.0)});
     if (data.has(*r, column_name(Column::kDeltaLumped))) {
       lumped.push_back({data_path(*r), data.using_time(*r, column_name(Column::kDeltaLumped)),
-                        "lumped Δ (the verdict's), " + controller_text(r->controller),
+                        "lumped Δ, " + controller_text(r->controller),
                         "lines lw 0.8 dt 3 lc rgb '" + colour + "'"});
     }
   }
   if (truth_run != nullptr && data.has(*truth_run, column_name(Column::kDelta))) {
     dp.series.push_back({data_path(*truth_run), data.using_time(*truth_run, column_name(Column::kDelta)),
-                         std::string(truth_run->info.disturbance_kind == "paper" ? "paper's Δ (33), " : "injected Δ, ") +
-                             controller_text(truth_run->controller) + " run",
+                         truth_run->info.disturbance_kind == "paper" ? "paper's Δ (33)" : "injected Δ",
                          "lines lw 0.6 lc rgb '#a0a0a0'"});
   }
-  delta.caption = "Fig. 6, disturbance estimate against the paper's Δ (33) and the lumped Δ its verdict uses" + on;
+  delta.caption = "Fig. 6, disturbance estimate against the paper's Δ (33) and the lumped Δ its verdict uses "
+                  "(what the controller's nominal model misses; dotted)" + on;
   dp.series.insert(dp.series.end(), lumped.begin(), lumped.end());
   dp.series.insert(dp.series.end(), estimates.begin(), estimates.end());
   delta.figure.panels.push_back(dp);

@@ -161,7 +161,7 @@ std::string gnuplot_script(const Figure& f) {
   if (f.legend_column) {
     const std::string column = format_number(kLegendColumn);
     s += "set rmargin at screen " + column + "\n";
-    s += "set key at screen " + format_number(kLegendColumn + 0.015) + ", graph 1 left top Left reverse samplen 2\n";
+    s += "set key at screen " + format_number(kLegendColumn + 0.015) + ", graph 1 left top Left reverse samplen 1.5 font ',10'\n";
   } else {
     s += "set key top right opaque box lc rgb '#bbbbbb'\n";
   }

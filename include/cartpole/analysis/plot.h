@@ -70,7 +70,7 @@ inline constexpr const char* kFigureFormats[] = {"png", "svg", "pdf"};
 // Where a legend starts, as a fraction of the figure's width: the axes end
 // just left of it (set rmargin at screen), so every panel of a figure keeps
 // the same width and no legend covers data.
-inline constexpr double kLegendColumn = 0.74;
+inline constexpr double kLegendColumn = 0.70;
 
 // 1-based column number of `name` in the header line of a CSV file, for a
 // gnuplot `using`. Throws InputError naming the file and the column.
