@@ -2,7 +2,7 @@
 // stiction, a tip mass, saturation, lag and an encoder. Every registered
 // controller runs on it without crashing; each feedback controller still
 // balances the pole (settles inside the 0.02 rad band within 3 s); the
-// two without feedback (open-loop, passive) only have to run.
+// three without feedback (open-loop, passive, replay) only have to run.
 #include <string>
 
 #include <gtest/gtest.h>
