@@ -39,8 +39,9 @@ add_library(cartpole_render STATIC
   src/render/video_writer.cpp
   src/render/yuv420.cpp
 )
+# cartpole_app: run_loader reads summary.json with app/json_text.h.
 target_link_libraries(cartpole_render
-  PUBLIC cartpole_core cartpole_subprocess
+  PUBLIC cartpole_app cartpole_core cartpole_subprocess
   PRIVATE PkgConfig::STB PNG::PNG Threads::Threads ${CMAKE_DL_LIBS})
 
 add_library(cartpole_render_gl STATIC

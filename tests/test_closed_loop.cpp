@@ -1,4 +1,5 @@
 // Closed-loop outcomes on the analytic plants, with the numbers they judged.
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <span>
 #include <string>

@@ -1,5 +1,6 @@
 // audit: the claims against the paper's open choices. The summary logic on
 // hand-made verdict tables, and a short real audit's files.
+#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <set>
 #include <string>

@@ -6,14 +6,19 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/replay.h"
+#include "cartpole/app/run_output.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/atomic_file.h"
 #include "cartpole/base/hash.h"
+#include "cartpole/base/run_folder.h"
 #include "fresh_dir.h"
 
 namespace cartpole {
@@ -97,6 +102,29 @@ TEST(RunPlan, HoldsTheTomlItsHashAndTheBumpersOfTheTrack) {
   EXPECT_FALSE(std::isnan(plan.scenario.truth.params.pole_mass));   // resolved from the URDF
   EXPECT_EQ(plan.controller, &plan.scenario.controller_entry());
   EXPECT_EQ(run_plan(plan).summary["provenance"]["scenario_hash"], plan.hash);
+}
+
+// The writers and replay share one list of files: replay compares every one.
+TEST(RunFolder, ReplayComparesEveryFileTheFolderListHas) {
+  Scenario s = default_scenario();
+  s.sim.duration = 0.2;
+  s.select_plant("exact");
+  const std::string dir = ::cartpole::testing::fresh_dir("run_folder_replay");
+  write_run(dir, run_plan(compile(s, "s")));
+  std::vector<std::string> listed;
+  for (const RunFileInfo& f : run_files()) {
+    listed.emplace_back(f.name);
+    EXPECT_TRUE(std::filesystem::is_regular_file(run_file_path(dir, f.id))) << f.name;
+  }
+  const ReplayResult same = replay_run(dir);
+  EXPECT_TRUE(same.identical);
+  EXPECT_EQ(same.compared, listed);
+  // The last file listed, changed: replay finds it.
+  const RunFile last = run_files().back().id;
+  write_file_atomically(run_file_path(dir, last), read_file(run_file_path(dir, last)) + " ");
+  const ReplayResult changed = replay_run(dir);
+  EXPECT_FALSE(changed.identical);
+  EXPECT_EQ(changed.first.file, run_file_name(last));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Sweeps end to end in the library: results independent of sharding
 // (bytes; of the number of threads: test_threads.cpp), rows that survive a CSV round trip, the
 // statistics of sweep.json against hand-computed values.
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <string>

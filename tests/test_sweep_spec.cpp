@@ -1,5 +1,6 @@
 // Sweep specs: --grid, --random, --samples, --shard parsing, the points they
 // expand to, and one clear error line for each kind of bad input.
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <string>
 

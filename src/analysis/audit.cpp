@@ -1,5 +1,6 @@
 #include "cartpole/analysis/audit.h"
 
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -186,8 +187,7 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
   bool interrupted = false;
   for (const AuditRun& r : runs) interrupted = interrupted || r.status == "interrupted";
 
-  const toml::table floor_table = toml::parse(base.toml);
-  const std::optional<double> floor = estimation_floor(&floor_table);
+  const std::optional<double> floor = estimation_floor(base.scenario);
   std::vector<AuditCell> cells;
   nlohmann::ordered_json doc;
   doc["scenario"] = spec.scenario_path;

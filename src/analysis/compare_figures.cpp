@@ -1,3 +1,4 @@
+#include "cartpole/base/run_folder.h"
 #include "cartpole/analysis/compare_figures.h"
 
 #include <cmath>
@@ -27,7 +28,7 @@ std::string colour_of(const std::string& controller, std::size_t order) { return
 
 // A run's trajectory.csv as the figure folder sees it.
 std::string data_path(const CompareRunEntry& run) {
-  return fs::path(run.dir).is_absolute() ? run.trajectory_path() : "../" + run.dir + "/trajectory.csv";
+  return fs::path(run.dir).is_absolute() ? run.trajectory_path() : run_file_path("../" + run.dir, RunFile::kTrajectory);
 }
 
 // What the figures need of each run's trajectory.csv (which columns have a

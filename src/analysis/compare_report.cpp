@@ -1,5 +1,6 @@
 #include "cartpole/analysis/compare_report.h"
 
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,12 +14,14 @@
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
+#include "cartpole/app/run_output.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/toml_nesting.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/run_folder.h"
 #include "cartpole/sim/trajectory.h"
 #include "cartpole/sim/trajectory_csv_reader.h"
 #include "cartpole/base/number_format.h"
@@ -56,17 +59,35 @@ std::string toml_value(const toml::node& node) {
 // The run whose scenario.toml describes the set-up: the first that has one.
 const CompareRunEntry* setup_run(const CompareSet& set) {
   for (const CompareRunEntry& r : set.runs) {
-    if (fs::is_regular_file(r.run_dir + "/scenario.toml")) return &r;
+    if (fs::is_regular_file(run_file_path(r.run_dir, RunFile::kScenario))) return &r;
   }
   return nullptr;
 }
 
+// A parameter's value (gains_json) as the report prints it, numbers in their shortest form.
+std::string gain_text(const nlohmann::ordered_json& v) {
+  if (v.is_number_float()) return format_number(v.get<double>());
+  if (v.is_number()) return std::to_string(v.get<std::uint64_t>());
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+// The set-up run's scenario.toml, read once: parsed as a scenario, or, when
+// it does not parse against this build's registry, as TOML.
+struct SetupScenario {
+  std::string source;                // "<dir>/scenario.toml", as the report names it
+  std::optional<Scenario> parsed;
+  std::optional<toml::table> table;  // only when it does not parse as a scenario
+  [[nodiscard]] bool present() const { return parsed || table; }
+};
+
 // The gains of `controller` as summary.json records them (the first run of
 // that controller with a summary), else its table in the scenario.
-std::string gains_text(const CompareSet& set, const std::string& controller, const toml::table* scenario) {
+std::string gains_text(const CompareSet& set, const std::string& controller, const SetupScenario& setup) {
   for (const CompareRunEntry& r : set.runs) {
-    if (r.controller != controller || !fs::is_regular_file(r.run_dir + "/summary.json")) continue;
-    const auto summary = parse_ordered_json(read_file(r.run_dir + "/summary.json"), OnJsonError::kDiscarded);
+    const std::string path = run_file_path(r.run_dir, RunFile::kSummary);
+    if (r.controller != controller || !fs::is_regular_file(path)) continue;
+    const auto summary = parse_ordered_json(read_file(path), OnJsonError::kDiscarded);
     if (summary.is_discarded() || !summary.contains("gains") || !summary["gains"].is_object()) continue;
     std::string text;
     for (const auto& [name, value] : summary["gains"].items()) {
@@ -74,6 +95,15 @@ std::string gains_text(const CompareSet& set, const std::string& controller, con
     }
     return text.empty() ? "none" : text;
   }
+  if (setup.parsed) {
+    if (setup.parsed->registry->controllers.index_of(controller) == ComponentList<ControllerEntry>::npos) return {};
+    std::string text;
+    for (const auto& [name, value] : gains_json(setup.parsed->controller_params(controller)).items()) {
+      text += (text.empty() ? "" : ", ") + name + " = " + gain_text(value);
+    }
+    return text;
+  }
+  const toml::table* scenario = setup.table ? &*setup.table : nullptr;
   const toml::node* node = scenario != nullptr ? scenario->at_path("controller." + controller).node() : nullptr;
   const toml::table* gains = node != nullptr ? node->as_table() : nullptr;
   if (gains == nullptr) return {};
@@ -82,14 +112,14 @@ std::string gains_text(const CompareSet& set, const std::string& controller, con
   return text;
 }
 
-void write_setup(std::ostringstream& md, const CompareSet& set, const toml::table* scenario,
-                 const std::optional<Scenario>& parsed, const std::string& source) {
+void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScenario& setup) {
   md << "## Set-up\n\n";
-  if (scenario == nullptr) {
+  if (!setup.present()) {
     md << "No run folder has a scenario.toml.\n\n";
     return;
   }
-  md << "From `" << source << "` (every run uses the same scenario, only the controller and the plant differ). ";
+  const std::optional<Scenario>& parsed = setup.parsed;
+  md << "From `" << setup.source << "` (every run uses the same scenario, only the controller and the plant differ). ";
   if (parsed) {
     // The run's scenario.toml holds the truth resolved from the URDF: so must the defaults.
     const Scenario defaults = compile(default_scenario(), "defaults").scenario;
@@ -111,13 +141,13 @@ void write_setup(std::ostringstream& md, const CompareSet& set, const toml::tabl
     static constexpr const char* kKeys[] = {"sim.duration", "sim.dt", "initial.theta", "initial.theta_dot",
                                             "reference.kind", "disturbance.kind", "nominal.model"};
     for (const char* key : kKeys) {
-      const toml::node* node = scenario->at_path(key).node();
+      const toml::node* node = setup.table->at_path(key).node();
       if (node != nullptr) md << "| " << key << " | " << md_cell(toml_value(*node)) << " |\n";
     }
     md << "\n";
   }
   for (const std::string& controller : set.controllers) {
-    const std::string gains = gains_text(set, controller, scenario);
+    const std::string gains = gains_text(set, controller, setup);
     if (gains.empty()) continue;
     md << "Gains of " << controller_label(controller) << " (`[controller." << controller << "]`): " << gains << ".\n\n";
   }
@@ -216,7 +246,7 @@ std::optional<double> disturbance_rms(const CompareRunEntry& run, Column column)
   return n > 0 ? std::optional<double>(std::sqrt(sum / static_cast<double>(n))) : std::nullopt;
 }
 
-void write_claims(std::ostringstream& md, const CompareSet& set, const toml::table* scenario) {
+void write_claims(std::ostringstream& md, const CompareSet& set, const SetupScenario& setup) {
   md << "## The paper's claims\n\n"
         "AFTSMC-DO against AFOTVSMC on each plant (paper_claims.h): a claim is reproduced when AFTSMC-DO is "
         "better on its measure by more than "
@@ -241,7 +271,8 @@ void write_claims(std::ostringstream& md, const CompareSet& set, const toml::tab
     in.estimation = estimation_metric(a->metrics);
     in.disturbance_rms =
         disturbance_rms(*a, in.estimation == MetricId::kLumpedDeltaRmsError ? Column::kDeltaLumped : Column::kDelta);
-    in.estimation_floor = estimation_floor(scenario);
+    in.estimation_floor = setup.parsed ? estimation_floor(*setup.parsed)
+                                       : estimation_floor(setup.table ? &*setup.table : nullptr);
     md << "### On the " << plant_label(plant) << "\n\n";
     for (const ClaimVerdict& v : evaluate_paper_claims(in)) {
       md << "- " << v.claim << ": **" << verdict_word(v) << "** (" << v.evidence << ")\n";
@@ -256,27 +287,20 @@ void write_claims(std::ostringstream& md, const CompareSet& set, const toml::tab
 std::string compare_report_markdown(const std::string& compare_dir) {
   const CompareSet set = read_compare_set(compare_dir);
   const ComparePlan plan = plan_compare_figures(set);
-  std::optional<toml::table> scenario;
-  std::string source;
+  SetupScenario setup;
   if (const CompareRunEntry* r = setup_run(set)) {
-    source = r->dir + "/scenario.toml";
-    const std::string path = r->run_dir + "/scenario.toml";
+    setup.source = run_file_path(r->dir, RunFile::kScenario);
+    const std::string path = run_file_path(r->run_dir, RunFile::kScenario);
+    const std::string text = read_file(path);
     try {
-      const std::string text = read_file(path);
-      check_toml_nesting(text, path);
-      scenario = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-      throw InputError(path + ": TOML syntax error: " + std::string(e.description()));
-    }
-  }
-  const toml::table* table = scenario ? &*scenario : nullptr;
-  std::optional<Scenario> parsed;
-  if (scenario) {
-    const std::string path = setup_run(set)->run_dir + "/scenario.toml";
-    try {
-      parsed = parse_scenario(read_file(path), path, builtin_registry());
+      setup.parsed = parse_scenario(text, path, builtin_registry());
     } catch (const InputError&) {
-      parsed.reset();
+      try {
+        check_toml_nesting(text, path);
+        setup.table = toml::parse(text, path);
+      } catch (const toml::parse_error& e) {
+        throw InputError(path + ": TOML syntax error: " + std::string(e.description()));
+      }
     }
   }
 
@@ -294,7 +318,7 @@ std::string compare_report_markdown(const std::string& compare_dir) {
   md << "; plants:";
   for (const std::string& p : set.plants) md << ' ' << p;
   md << ". Each run's files are in `<controller>-<plant>/` beside this report.\n\n";
-  write_setup(md, set, table, parsed, source);
+  write_setup(md, set, setup);
   write_metrics(md, set);
   md << "## Figures\n\n";
   for (const std::string& plant : set.plants) {
@@ -307,7 +331,7 @@ std::string compare_report_markdown(const std::string& compare_dir) {
     }
   }
   write_divergence(md, set, plan.figures);
-  write_claims(md, set, table);
+  write_claims(md, set, setup);
   return md.str();
 }
 

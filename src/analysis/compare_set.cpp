@@ -1,5 +1,6 @@
 #include "cartpole/analysis/compare_set.h"
 
+#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -36,7 +37,7 @@ std::string reference_display_label(const std::string& label) {
 
 RunScenarioInfo read_run_scenario_info(const std::string& run_dir) {
   RunScenarioInfo info;
-  const std::string path = run_dir + "/scenario.toml";
+  const std::string path = run_file_path(run_dir, RunFile::kScenario);
   if (!fs::is_regular_file(path)) return info;
   try {
     const Scenario s = parse_scenario(read_file(path), path, builtin_registry());

@@ -160,6 +160,11 @@ std::optional<double> estimation_floor(const toml::table* scenario) {
   return std::abs(*scale) / std::sqrt(12.0);
 }
 
+std::optional<double> estimation_floor(const Scenario& scenario) {
+  if (scenario.disturbance.name != "paper") return std::nullopt;
+  return std::abs(scenario.selected_disturbance_params().get<PaperDisturbanceParams>().rand_scale) / std::sqrt(12.0);
+}
+
 MetricId estimation_metric(const nlohmann::ordered_json& proposed_metrics) {
   const char* lumped = metric_key(MetricId::kLumpedDeltaRmsError);
   const bool has = proposed_metrics.is_object() && proposed_metrics.contains(lumped) && proposed_metrics[lumped].is_number();

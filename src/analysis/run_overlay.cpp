@@ -7,6 +7,7 @@
 #include <set>
 #include <span>
 
+#include "cartpole/base/run_folder.h"
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
@@ -35,7 +36,7 @@ std::string unquoted(const std::string& toml) {
 }
 
 std::optional<Scenario> scenario_of(const std::string& run_dir) {
-  const std::string path = run_dir + "/scenario.toml";
+  const std::string path = run_file_path(run_dir, RunFile::kScenario);
   if (!fs::is_regular_file(path)) return std::nullopt;
   try {
     return parse_scenario(read_file(path), path, builtin_registry());
@@ -116,8 +117,10 @@ OverlayResult write_run_overlay(const OverlayOptions& o) {
   }
   std::vector<Trajectory> runs;
   for (const std::string& d : o.run_dirs) {
-    const std::string path = d + "/trajectory.csv";
-    if (!fs::is_regular_file(path)) throw InputError(d + ": no trajectory.csv (not a run folder)");
+    const std::string path = run_file_path(d, RunFile::kTrajectory);
+    if (!fs::is_regular_file(path)) {
+      throw InputError(d + ": no " + std::string(run_file_name(RunFile::kTrajectory)) + " (not a run folder)");
+    }
     runs.push_back(read_trajectory_csv(path));
   }
   OverlayResult result;
@@ -140,7 +143,7 @@ OverlayResult write_run_overlay(const OverlayOptions& o) {
       bool any = false;
       for (double v : *column) any = any || !std::isnan(v);
       if (!any) continue;  // e.g. x on a plant without a cart
-      const std::string path = fs::absolute(o.run_dirs[i] + "/trajectory.csv").string();
+      const std::string path = fs::absolute(run_file_path(o.run_dirs[i], RunFile::kTrajectory)).string();
       const auto& time = runs[i].column(Column::kT);
       if (!time.empty()) t_end = std::max(t_end, time.back());
       p.series.push_back({path,

@@ -5,6 +5,7 @@
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/metric_table.h"
+#include <nlohmann/json.hpp>
 
 namespace cartpole::analysis {
 

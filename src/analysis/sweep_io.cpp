@@ -1,5 +1,6 @@
 #include "cartpole/analysis/sweep_io.h"
 
+#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>

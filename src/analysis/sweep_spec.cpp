@@ -1,5 +1,6 @@
 #include "cartpole/analysis/sweep_spec.h"
 
+#include <nlohmann/json.hpp>
 #include <charconv>
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,6 @@
 #include "cartpole/analysis/sweep_summary.h"
 
+#include <nlohmann/json.hpp>
 #include <algorithm>
 
 #include "cartpole/analysis/statistics.h"

@@ -1,5 +1,6 @@
 #include "cartpole/app/compare.h"
 
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/run_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "cartpole/sim/metric_table.h"
 #include "cartpole/sim/trajectory_csv_reader.h"
@@ -70,7 +72,7 @@ std::string format_value(const nlohmann::ordered_json& v) {
 }
 
 std::string trajectory_path(const std::string& out_dir, const RunOutcome& run) {
-  return out_dir + "/" + run_dir_name(run.scenario) + "/trajectory.csv";
+  return run_file_path(out_dir + "/" + run_dir_name(run.scenario), RunFile::kTrajectory);
 }
 
 }  // namespace

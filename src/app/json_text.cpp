@@ -1,4 +1,5 @@
 #include "cartpole/app/json_text.h"
+#include <nlohmann/json.hpp>
 
 namespace cartpole {
 

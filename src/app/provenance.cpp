@@ -2,6 +2,7 @@
 
 #include "cartpole/plant/bullet_version.h"
 #include "cartpole_build_info.h"
+#include <nlohmann/json.hpp>
 
 namespace cartpole {
 

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <utility>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/run_folder.h"
 
 namespace cartpole {
 
@@ -37,23 +38,19 @@ ReplayResult replay_run(const std::string& run_dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(run_dir, ec)) throw InputError("RUN_DIR " + run_dir + ": not a directory");
-  const std::string scenario_path = (fs::path(run_dir) / "scenario.toml").string();
+  const std::string scenario_path = run_file_path(run_dir, RunFile::kScenario);
   if (!fs::exists(scenario_path, ec)) {
-    throw InputError("RUN_DIR " + run_dir + ": no scenario.toml in it (is it a run folder?)");
+    throw InputError("RUN_DIR " + run_dir + ": no " + run_file_name(RunFile::kScenario) +
+                     " in it (is it a run folder?)");
   }
   const RunOutcome outcome = run_plan(compile(load_builtin_scenario(scenario_path), scenario_path));
-  std::string csv;
-  write_trajectory_csv(outcome.result.trajectory, csv);
-  const std::pair<const char*, std::string> files[] = {
-      {"scenario.toml", outcome.scenario_toml},
-      {"trajectory.csv", std::move(csv)},
-      {"summary.json", outcome.summary.dump(2) + "\n"},
-  };
   ReplayResult result;
-  for (const auto& [name, replayed] : files) {
-    const std::string path = (fs::path(run_dir) / name).string();
+  for (const RunFileInfo& file : run_files()) {
+    const std::string name = file.name;
+    const std::string path = run_file_path(run_dir, file.id);
     if (!fs::exists(path, ec)) throw InputError("RUN_DIR " + run_dir + ": no " + name + " in it");
     const std::string saved = read_file(path, kMaxDataInputBytes);
+    const std::string replayed = run_file_text(file.id, outcome);
     result.compared.emplace_back(name);
     if (first_difference(saved, replayed, result.first)) {
       result.first.file = name;

@@ -1,11 +1,14 @@
 #include "cartpole/app/run_output.h"
 
+#include <nlohmann/json.hpp>
+#include <cmath>
 #include <filesystem>
 
-#include "cartpole/app/json_text.h"
+#include "cartpole/base/number_format.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/run_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "cartpole/sim/metric_table.h"
 
@@ -20,14 +23,25 @@ nlohmann::ordered_json optional_number(const std::optional<double>& v) {
 }  // namespace
 
 nlohmann::ordered_json gains_json(const ParamSet& params) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const KeyInfo& key : describe_keys(params)) {
-    // A TOML value is valid JSON for numbers, booleans and quoted strings,
-    // except nan and inf, which JSON has no spelling for.
-    const nlohmann::ordered_json value = parse_ordered_json(key.value, OnJsonError::kDiscarded);
-    j[key.key] = value.is_discarded() ? nlohmann::ordered_json(key.value) : value;
-  }
-  return j;
+  // Each key's value as a JSON value; JSON has no spelling for nan and inf,
+  // which stay text, as TOML writes them.
+  class GainsWriter final : public ParamVisitor {
+   public:
+    nlohmann::ordered_json json = nlohmann::ordered_json::object();
+    void real(const std::string& k, double& v, const Range&, std::string_view) override {
+      json[k] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(format_toml_float(v));
+    }
+    void integer(const std::string& k, std::uint64_t& v, std::uint64_t) override { json[k] = v; }
+    void choice(const std::string& k, int& index, const std::vector<std::string_view>& names) override {
+      json[k] = std::string(names.at(static_cast<std::size_t>(index)));
+    }
+    void text(const std::string& k, std::string& v) override { json[k] = v; }
+    void boolean(const std::string& k, bool& v) override { json[k] = v; }
+  };
+  ParamSet copy = params;
+  GainsWriter writer;
+  copy.visit(writer);
+  return writer.json;
 }
 
 nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, const Metrics& m) {
@@ -80,17 +94,27 @@ void write_run(const std::string& dir, const RunOutcome& run) {
   staged.publish();
 }
 
-void write_run_files(const std::string& dir, const RunOutcome& run) {
+std::string run_file_text(RunFile file, const RunOutcome& run) {
+  switch (file) {
+    case RunFile::kScenario: return run.scenario_toml;
+    case RunFile::kSummary: return run.summary.dump(2) + "\n";
+    case RunFile::kTrajectory: break;
+  }
   std::string csv;
   write_trajectory_csv(run.result.trajectory, csv);
-  write_file_atomically(dir + "/trajectory.csv", csv);
+  return csv;
+}
+
+void write_run_files(const std::string& dir, const RunOutcome& run) {
+  write_file_atomically(run_file_path(dir, RunFile::kTrajectory), run_file_text(RunFile::kTrajectory, run));
   write_run_metadata(dir, run);
 }
 
 void write_run_metadata(const std::string& dir, const RunOutcome& run) {
   write_output_marker(dir, "run");
-  write_file_atomically(dir + "/scenario.toml", run.scenario_toml);
-  write_file_atomically(dir + "/summary.json", run.summary.dump(2) + "\n");
+  for (const RunFileInfo& f : run_files()) {
+    if (f.id != RunFile::kTrajectory) write_file_atomically(run_file_path(dir, f.id), run_file_text(f.id, run));
+  }
 }
 
 }  // namespace cartpole

@@ -6,6 +6,7 @@
 #include "cartpole/app/provenance.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/run_folder.h"
 #include "cartpole/sim/background_sink.h"
 #include "cartpole/sim/trajectory_csv_file.h"
 
@@ -65,7 +66,7 @@ RunOutcome run_into_csv(const std::string& path, const std::function<RunOutcome(
 }
 
 RunOutcome run_plan_into(const RunPlan& plan, const std::string& dir, const std::atomic<bool>* stop) {
-  RunOutcome outcome = run_into_csv(dir + "/trajectory.csv",
+  RunOutcome outcome = run_into_csv(run_file_path(dir, RunFile::kTrajectory),
                                     [&](TrajectorySink* sink) { return run_plan(plan, stop, sink); });
   write_run_metadata(dir, outcome);
   return outcome;

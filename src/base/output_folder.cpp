@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <filesystem>
 
+#include "cartpole/base/run_folder.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/io_error.h"
@@ -32,7 +33,7 @@ void check_kind(const std::string& dir, const OutputRequest& r) {
     throw InputError(r.option + " " + dir + ": is the output of `" + *marked + "`, not of `" + r.kind +
                      "`: choose another folder");
   }
-  if (!marked && r.kind == "run" && !fs::exists(fs::path(dir) / "trajectory.csv", ec)) {
+  if (!marked && r.kind == "run" && !fs::exists(run_file_path(dir, RunFile::kTrajectory), ec)) {
     throw InputError(r.option + " " + dir +
                      ": exists and is not a run folder (a run replaces its folder as a whole): choose another folder");
   }

@@ -1,4 +1,5 @@
 // cartpole audit SCENARIO [--plants P,Q,...] [--set KEY=VALUE]... [--jobs N] [--out DIR]
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <string>

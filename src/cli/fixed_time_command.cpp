@@ -1,5 +1,6 @@
 // cartpole fixed-time SCENARIO [--box THETA,THETA_DOT]... [--plant P] [--controllers A[,B]]
 //   [--set KEY=VALUE]... [--points N] [--s-band S] [--jobs J] [--out DIR]
+#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,5 @@
 // cartpole merge DIR... --out DIR [--metric NAME] [--no-plots]
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <string>

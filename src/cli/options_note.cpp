@@ -6,11 +6,12 @@
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/run_folder.h"
 
 namespace cartpole::cli {
 
 std::string options_note(const std::string& run_dir) {
-  const std::string path = (std::filesystem::path(run_dir) / "scenario.toml").string();
+  const std::string path = run_file_path(run_dir, RunFile::kScenario);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return {};
   Scenario scenario = default_scenario();

@@ -9,6 +9,7 @@
 #include "cartpole/app/provenance.h"
 #include "cartpole/app/replay.h"
 #include "cartpole/base/atomic_file.h"
+#include "cartpole/base/run_folder.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -18,7 +19,7 @@ namespace {
 // A different build explains a difference; say so.
 void note_other_build(const std::string& run_dir) {
   try {
-    const auto summary = parse_json(read_file(run_dir + "/summary.json"));
+    const auto summary = parse_json(read_file(run_file_path(run_dir, RunFile::kSummary)));
     const std::string saved = summary.at("provenance").at("version").get<std::string>();
     if (saved != build_version()) {
       std::fprintf(stderr, "note: the run was made by %s, this is %s\n", saved.c_str(), build_version());

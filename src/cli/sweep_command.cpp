@@ -1,6 +1,7 @@
 // cartpole sweep SCENARIO [--controllers A,B] [--plant P] [--set KEY=VALUE]...
 //   [--grid KEY=LO:HI:N]... [--random KEY=uniform(LO,HI)|normal(MU,SD)]... [--samples N] [--seed S]
 //   [--jobs J] [--shard K/N] [--metric NAME] [--no-plots] [--out DIR]
+#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <atomic>
 #include <charconv>

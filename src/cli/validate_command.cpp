@@ -1,4 +1,5 @@
 // cartpole validate [--dt DT] [--duration T] [--urdf FILE] [--out DIR]
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <string>

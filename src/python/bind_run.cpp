@@ -1,6 +1,7 @@
 // run(): the CLI's `run`, with the result in memory, or with its rows
 // streamed into a run folder (out=DIR) so that memory does not grow with the
 // duration; Result.save writes the run folder the CLI writes.
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <span>
 
@@ -12,6 +13,7 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/staged_dir.h"
+#include "cartpole/base/run_folder.h"
 #include "cartpole/sim/metric_table.h"
 #include "python_controller.h"
 
@@ -57,7 +59,7 @@ PyResult run_into(const PyScenario& s, const RunPlan& plan, const std::string& o
   if (python_controller != nullptr) {
     // Formatting and writing need no GIL: they overlap the loop, which
     // holds it to call the controller.
-    result.outcome = run_into_csv(staged.path() + "/trajectory.csv", [&](TrajectorySink* sink) {
+    result.outcome = run_into_csv(run_file_path(staged.path(), RunFile::kTrajectory), [&](TrajectorySink* sink) {
       return run_with_python(plan, *python_controller, sink);
     });
     write_run_metadata(staged.path(), result.outcome);
@@ -90,7 +92,7 @@ PyResult run(const py::object& scenario, const py::object& controller, const py:
 }  // namespace
 
 Trajectory PyResult::trajectory() const {
-  return dir.empty() ? outcome.result.trajectory : read_trajectory_csv(dir + "/trajectory.csv");
+  return dir.empty() ? outcome.result.trajectory : read_trajectory_csv(run_file_path(dir, RunFile::kTrajectory));
 }
 
 void bind_run(py::module_& m) {

@@ -1,3 +1,4 @@
+#include "cartpole/base/run_folder.h"
 #include "cartpole/render/run_loader.h"
 
 #include <cmath>
@@ -109,16 +110,17 @@ RunToRender load_run(const std::string& run_dir) {
   if (!fs::is_directory(dir)) {
     throw InputError("RUN_DIR " + run_dir + ": not a directory");
   }
-  const fs::path csv = dir / "trajectory.csv";
+  const fs::path csv = run_file_path(run_dir, RunFile::kTrajectory);
   if (!fs::is_regular_file(csv)) {
-    throw InputError("RUN_DIR " + run_dir + ": no trajectory.csv in it (is it a run folder?)");
+    throw InputError("RUN_DIR " + run_dir + ": no " + run_file_name(RunFile::kTrajectory) +
+                     " in it (is it a run folder?)");
   }
   RunToRender run;
   run.name = fs::weakly_canonical(dir).filename().string();
   run.trajectory = read_trajectory_csv(csv.string());
   validate_run_trajectory(run.trajectory, csv.string());
-  read_summary(dir / "summary.json", run);
-  read_pole_length(dir / "scenario.toml", run);
+  read_summary(run_file_path(run_dir, RunFile::kSummary), run);
+  read_pole_length(run_file_path(run_dir, RunFile::kScenario), run);
   return run;
 }
 

@@ -1,3 +1,4 @@
+#include <nlohmann/json.hpp>
 #include <charconv>
 #include <string>
 #include <string_view>

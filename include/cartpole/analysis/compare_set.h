@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cartpole/base/run_folder.h"
+
 namespace cartpole::analysis {
 
 // What a run's scenario.toml says about how to draw it (parsed against the
@@ -39,7 +41,7 @@ struct CompareRunEntry {
   bool has_trajectory = false;
   RunScenarioInfo info;    // from run_dir/scenario.toml
 
-  [[nodiscard]] std::string trajectory_path() const { return run_dir + "/trajectory.csv"; }
+  [[nodiscard]] std::string trajectory_path() const { return run_file_path(run_dir, RunFile::kTrajectory); }
 };
 
 // One model-vs-engine pair of compare.json "divergence".

@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
@@ -80,6 +81,8 @@ struct ClaimVerdict {
 // The estimation floor of a scenario (its resolved TOML): rand_scale /
 // sqrt(12) for the paper's disturbance (33), else empty.
 [[nodiscard]] std::optional<double> estimation_floor(const toml::table* scenario);
+// The same of a scenario in memory.
+[[nodiscard]] std::optional<double> estimation_floor(const Scenario& scenario);
 
 // Equal within the tolerance (both infinite: equal).
 [[nodiscard]] bool is_tie(double a, double b);

@@ -9,7 +9,7 @@
 //   platform       the target system and processor (CMake)
 // All are fixed for a build, so the same build writes the same bytes.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Replay: re-run a saved run from its scenario.toml and compare, byte for
-// byte, what `run` would write (trajectory.csv, summary.json,
-// scenario.toml) with the files in the folder.
+// byte, what `run` would write with the files in the folder: every file
+// base/run_folder.h lists, in its order.
 
 #include <cstddef>
 #include <string>
@@ -10,7 +10,7 @@
 namespace cartpole {
 
 struct FileDifference {
-  std::string file;        // e.g. "trajectory.csv"
+  std::string file;        // the differing file's name (base/run_folder.h)
   std::size_t line = 0;    // 1-based
   std::size_t column = 0;  // 1-based byte column
   std::string saved;       // the saved line (empty past the end)

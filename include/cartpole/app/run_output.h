@@ -1,17 +1,15 @@
 #pragma once
-// The files of one run folder:
-//   trajectory.csv  one row per control period (trajectory.h)
-//   summary.json    status, diverged_at, reason, controller, gains, plant, seed, metrics...
-//   scenario.toml   the resolved scenario, every key, to repeat the run
-//   .cartpole-output  the folder's kind, "run" (base/output_folder.h)
-// Each is written to a temporary name and renamed, so a reader never sees a
-// half-written file.
+// Writing a run folder (base/run_folder.h lists its files): each file is
+// written to a temporary name and renamed, so a reader never sees a
+// half-written file; with the .cartpole-output marker, kind "run"
+// (base/output_folder.h).
 
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "cartpole/app/run_scenario.h"
+#include "cartpole/base/run_folder.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/rollout.h"
@@ -27,7 +25,10 @@ namespace cartpole {
 // Throws InputError unless `dir` is absent or a directory: checked before a
 // run so that a bad --out costs nothing.
 void check_output_dir(const std::string& dir, const std::string& option);
-// Writes the three files (and the .cartpole-output marker) of a run held in
+// The text of one of the folder's files for a run held in memory (a
+// streamed run's trajectory.csv is already on disk: its result has no rows).
+[[nodiscard]] std::string run_file_text(RunFile file, const RunOutcome& run);
+// Writes every file (and the .cartpole-output marker) of a run held in
 // memory into a staging folder and publishes it as `dir` (base/staged_dir.h):
 // `dir` never holds a mix of two runs. Throws InputError (environment) or
 // std::runtime_error.
