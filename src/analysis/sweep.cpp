@@ -9,6 +9,7 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
 #include "cartpole/sim/metric_table.h"
+#include <nlohmann/json.hpp>
 
 namespace cartpole::analysis {
 
