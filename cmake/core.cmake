@@ -55,6 +55,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_aftsmc_do.cpp
     tests/test_afotvsmc.cpp
     tests/test_metrics.cpp
+    tests/test_constraints.cpp
     tests/test_trajectory.cpp
     tests/test_linearization.cpp
     tests/test_riccati.cpp

@@ -79,7 +79,7 @@ TEST(Scenario, BadFilesGiveOneLineNamingKeyAndRange) {
   EXPECT_EQ(error_of("[sim]\ndt = 0.001\ncontrol_period = 0.0015\n"),
             "bad.toml: sim.control_period = 0.0015 must be a whole multiple (>= 1) of sim.dt = 0.001");
   EXPECT_EQ(error_of("[simulation]\nduration = 1\n"),
-            "bad.toml: unknown key 'simulation.duration'; the tables are actuator, controller, "
+            "bad.toml: unknown key 'simulation.duration'; the tables are actuator, constraints, controller, "
             "disturbance, initial, log, metrics, nominal, plant, reference, sensor, sim, task, track, truth");
   EXPECT_EQ(error_of("[sim\n"), "bad.toml:1:5: TOML syntax error: Error while parsing table header: "
                                 "expected ']', saw '\\n'");

@@ -103,6 +103,8 @@ TEST(TruthScenarioKeys, OutOfRangeValuesAreRefusedAtTheOverride) {
   };
   refused("track.restitution=1.5", "--set track.restitution=1.5: must be a finite number in [0, 1]");
   refused("track.restitution=-0.1", "in [0, 1]");
+  refused("constraints.x_max=-1", "--set constraints.x_max=-1: must be");
+  refused("constraints.du_max=nan", "--set constraints.du_max=nan: must be");
   refused("truth.pole_damping_ratio=2", "in [0, 1]");
   refused("truth.pivot_height=0", "truth.pivot_height=0");
   refused("truth.pole_bending_hz=-1", "truth.pole_bending_hz=-1");
@@ -131,6 +133,22 @@ TEST(TruthScenarioKeys, WithBumpersTheRunGoesOnAndTheSummaryCountsTheImpacts) {
   EXPECT_EQ(metrics.at("max_impact_speed"), bounced.summary.at("end_stops").at("max_impact_speed"));
   EXPECT_LT(metrics.at("track_margin").get<double>(), 1e-3);
   EXPECT_GT(metrics.at("max_abs_x").get<double>(), 0.2 - 1e-3);
+  // No bound set: nothing reported.
+  EXPECT_TRUE(bounced.summary.at("constraints").empty());
+  // A bound on x inside the stops: the run reports the periods past it and by how far.
+  Scenario bounded = bumper;
+  apply_override(bounded, "constraints.x_max=0.15");
+  const RunOutcome touched = run_scenario(bounded);
+  const auto& x_bound = touched.summary.at("constraints").at("x_max");
+  EXPECT_EQ(x_bound.at("bound").get<double>(), 0.15);
+  EXPECT_GT(x_bound.at("violating_periods").get<int>(), 0);
+  // One period per violating sample, but the last sample, which has none (it rests on the stop).
+  EXPECT_NEAR(x_bound.at("time_in_violation").get<double>(),
+              (x_bound.at("violating_periods").get<double>() - 1.0) * bounded.sim.control_period, 1e-9);
+  // The cart reached the stop at 0.2 m (within the bumper's millimetre), 0.05 m past the bound.
+  EXPECT_NEAR(x_bound.at("largest_violation").get<double>(), touched.summary.at("metrics").at("max_abs_x").get<double>() - 0.15, 1e-12);
+  EXPECT_NEAR(x_bound.at("largest_violation").get<double>(), 0.05, 2e-3);
+  EXPECT_EQ(touched.summary.at("constraints").size(), 1u);
   // A track without stops has no impacts to count.
   EXPECT_TRUE(stopped.summary.at("metrics").at("end_stop_impacts").is_null());
 
@@ -138,6 +156,14 @@ TEST(TruthScenarioKeys, WithBumpersTheRunGoesOnAndTheSummaryCountsTheImpacts) {
   Scenario exact = bumper;
   apply_override(exact, "sim.plant=exact");
   EXPECT_EQ(run_scenario(exact).result.status, RolloutStatus::kTrackLimit);
+}
+
+TEST(TruthScenarioKeys, AControllerReadsTheConstraintsFromItsContext) {
+  const Scenario s = with({"constraints.u_max=3", "constraints.x_max=0.4"});
+  const ControllerContext context = controller_context(s);
+  EXPECT_EQ(context.constraints[Bound::kU], 3.0);
+  EXPECT_EQ(context.constraints[Bound::kX], 0.4);
+  EXPECT_EQ(context.constraints[Bound::kDu], 0.0);  // not set
 }
 
 TEST(TruthScenarioKeys, EveryControllerRunsOnAFlexibleContactingPole) {

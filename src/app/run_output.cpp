@@ -61,6 +61,15 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
       {"last_active_at", optional_number(r.regularization.last_active_at)},
   };
   j["first_half_pi_crossing"] = optional_number(r.first_half_pi_crossing);
+  // Each bound that is set: how often, how long and how far it was exceeded.
+  nlohmann::ordered_json constraints = nlohmann::ordered_json::object();
+  for (const BoundInfo& b : kBounds) {
+    const BoundViolations& v = r.constraints[b.bound];
+    if (!(v.bound > 0.0)) continue;
+    constraints[b.key] = {{"bound", v.bound}, {"unit", b.unit}, {"violating_periods", v.periods},
+                          {"time_in_violation", v.time}, {"largest_violation", v.largest}};
+  }
+  j["constraints"] = std::move(constraints);
   if (s.track.end_stop == EndStop::kBumper && s.track.half_length > 0.0) {
     j["end_stops"] = {{"impacts", r.impacts.count}, {"max_impact_speed", r.impacts.max_speed}};
   }

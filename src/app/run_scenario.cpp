@@ -25,12 +25,12 @@ RolloutConfig rollout_config(const Scenario& s) {
   c.nominal = NominalModel(s.nominal.kind, s.nominal.params);
   c.settle_band = s.metrics.settle_band;
   c.task = s.task;
+  c.constraints = s.constraints;
   return c;
 }
 
 std::unique_ptr<Controller> make_controller(const Scenario& s) {
-  const ControllerContext context{NominalModel(s.nominal.kind, s.nominal.params), s.sim.control_period};
-  return s.controller_entry().make(s.selected_controller_params(), context);
+  return s.controller_entry().make(s.selected_controller_params(), controller_context(s));
 }
 
 RolloutResult run_rollout(const Scenario& scenario, Plant& plant, Controller& controller,

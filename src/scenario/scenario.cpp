@@ -343,10 +343,13 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
     fail("actuator.delay_periods = " + std::to_string(s.actuator.delay_periods) + " must be at most 100000");
   }
   const ControllerEntry& controller = s.controller_entry();
-  const ControllerContext context{NominalModel(s.nominal.kind, s.nominal.params), s.sim.control_period};
   const std::string problem =
-      controller.check(s.selected_controller_params(), context, "controller." + controller.name + ".");
+      controller.check(s.selected_controller_params(), controller_context(s), "controller." + controller.name + ".");
   if (!problem.empty()) fail(problem);
+}
+
+ControllerContext controller_context(const Scenario& s) {
+  return ControllerContext{NominalModel(s.nominal.kind, s.nominal.params), s.sim.control_period, s.constraints};
 }
 
 bool is_integer_key(const Scenario& scenario, std::string_view key) {

@@ -106,6 +106,10 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   visit_choice(v, "track.end_stop", s.track.end_stop, {"stop", "bumper"});
   v.real("track.restitution", s.track.restitution, Range{0.0, 1.0, false, false}, "rebound / impact speed, bumper only");
   visit_choice(v, "task.kind", s.task, {"track", "balance", "swing_up"});
+  for (const BoundInfo& b : kBounds) {
+    v.real(std::string("constraints.") + b.key, s.constraints[b.bound], kNonNegative,
+           std::string(b.unit) + ", bound on " + b.what + ", 0 = none");
+  }
   v.real("metrics.settle_band", s.metrics.settle_band, kPositive, "rad");
   v.integer("log.every", s.log.every, 100000000);
 }

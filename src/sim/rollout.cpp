@@ -68,7 +68,8 @@ std::vector<std::string> signal_names(const Controller& controller, const Plant&
 //     gain), and with an actuator model the actuator's effect. A controller
 //     without a nominal model is measured against the scenario's [nominal]
 //     model (config.nominal), unfloored.
-//   metrics: every finished row, at full rate (MetricsAccumulator);
+//   metrics and constraints: every finished row, at full rate
+//     (MetricsAccumulator, ConstraintMonitor);
 //   log: every `log_every`-th row and always the last stay in the
 //     trajectory; with a sink, each block of `block_rows` kept rows is
 //     handed to it and dropped, so memory does not grow with the duration.
@@ -84,7 +85,8 @@ class RowPipeline {
         tr_(tr),
         options_(options),
         metrics_(MetricsSetup{config.duration, config.settle_band, config.task, config.track_half_length,
-                              tr.find("delta_hat")}) {}
+                              tr.find("delta_hat")}),
+        constraints_(config.constraints) {}
 
   // After a row was appended: finishes the one before it.
   void on_new_row() {
@@ -111,6 +113,7 @@ class RowPipeline {
   }
 
   [[nodiscard]] Metrics metrics() const { return metrics_.finish(); }
+  [[nodiscard]] const ConstraintReport& constraints() const { return constraints_.report(); }
   [[nodiscard]] std::size_t samples() const { return flushed_ + kept_; }
 
  private:
@@ -125,6 +128,7 @@ class RowPipeline {
       tr_.set(row, Column::kDeltaLumped, accel - nominal.f - b * tr_.get(row, Column::kUCommand));
     }
     metrics_.add(tr_, row, t_next);
+    constraints_.add(tr_, row, t_next);
   }
 
   // Hands the kept rows to the sink; a pending row moves to the front.
@@ -142,6 +146,7 @@ class RowPipeline {
   Trajectory& tr_;
   const RolloutOptions& options_;
   MetricsAccumulator metrics_;
+  ConstraintMonitor constraints_;
   std::size_t kept_ = 0;     // finished rows at the front of tr_
   std::size_t index_ = 0;    // period index of the next row to finish
   std::size_t flushed_ = 0;  // rows already handed to the sink
@@ -210,6 +215,7 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   }
   rows.finish();
   result.metrics = rows.metrics();
+  result.constraints = rows.constraints();
   result.samples = rows.samples();
   result.impacts = plant.impacts();
   if (plant.has_end_stops()) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cartpole/base/params.h"
+#include "cartpole/control/constraints.h"
 #include "cartpole/control/controller.h"
 #include "cartpole/model/nominal_model.h"
 
@@ -19,6 +20,7 @@ namespace cartpole {
 struct ControllerContext {
   NominalModel model;     // the scenario's [nominal] model
   double control_period;  // [s]
+  Constraints constraints;  // the scenario's [constraints], for designs that respect them
 };
 
 struct ControllerEntry {

@@ -89,6 +89,7 @@ struct Scenario {
   SensorParams sensor;      // truth side
   TrackParams track;        // truth side; ignored on plants without a cart
   Task task = Task::kTrack; // task.kind: what "settled" and "fell" mean (sim/metrics.h)
+  Constraints constraints;  // [constraints]: reported, never enforced
   MetricsParams metrics;
   LogParams log;
 
@@ -128,6 +129,9 @@ struct Scenario {
                                       std::shared_ptr<const Registry> registry);
 // Applies "KEY=VALUE" (the CLI's --set). Throws InputError naming the key.
 void apply_override(Scenario& scenario, std::string_view assignment);
+// What the selected controller is built with: the nominal model, the
+// control period, the constraints.
+[[nodiscard]] ControllerContext controller_context(const Scenario& scenario);
 // Cross-field checks (control period a multiple of dt, the selected
 // controller's own check, ...).
 void validate_scenario(const Scenario& scenario, const std::string& origin);

@@ -24,6 +24,7 @@
 #include "cartpole/model/nominal_model.h"
 #include "cartpole/plant/plant.h"
 #include "cartpole/sim/actuator.h"
+#include "cartpole/sim/constraint_monitor.h"
 #include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/metrics.h"
 #include "cartpole/sim/reference.h"
@@ -56,6 +57,7 @@ struct RolloutConfig {
   NominalModel nominal{NominalKind::kPaper, CartPoleParams{}};
   double settle_band = 0.02;  // |e1| band of the settling time [rad]
   Task task = Task::kTrack;   // what "fell" and "settled" mean (metrics.h)
+  Constraints constraints;    // reported per bound, never enforced
 };
 
 [[nodiscard]] std::string_view to_string(RolloutStatus status);
@@ -79,6 +81,7 @@ struct RolloutResult {
   RegularizationLog regularization;
   std::optional<double> first_half_pi_crossing;  // first t with |theta| >= pi/2 [s]
   ImpactLog impacts;  // at the track's end stops, on plants that have them
+  ConstraintReport constraints;  // over every control period, like the metrics
 };
 
 struct RolloutOptions {
