@@ -33,9 +33,11 @@ add_library(cartpole_cli STATIC
   src/cli/options_note.cpp
   src/cli/replay_command.cpp
   src/cli/audit_command.cpp
+  src/cli/predict_command.cpp
+  src/cli/identify_command.cpp
 )
 target_include_directories(cartpole_cli PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(cartpole_cli PUBLIC cartpole_app cartpole_analysis cartpole_render
+target_link_libraries(cartpole_cli PUBLIC cartpole_app cartpole_analysis cartpole_identify cartpole_render
                                    PRIVATE CLI11::CLI11)
 
 add_executable(cartpole src/cli/main.cpp src/cli/stop_signal.cpp)
@@ -54,6 +56,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_closed_loop.cpp
     tests/test_scenario.cpp
     tests/test_registry.cpp
+    tests/test_run_plan.cpp
   )
   target_link_libraries(test_realism PRIVATE cartpole_app GTest::gtest_main)
   gtest_discover_tests(test_realism DISCOVERY_TIMEOUT 60)

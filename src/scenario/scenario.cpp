@@ -35,7 +35,7 @@ std::string table_of(const std::string& key) {
   return dot == std::string::npos ? std::string{} : key.substr(0, dot);
 }
 
-// All schema keys, for unknown-key messages.
+// Collects every schema key (schema_keys).
 class KeyCollector final : public ParamVisitor {
  public:
   std::vector<std::string> keys;
@@ -48,6 +48,8 @@ class KeyCollector final : public ParamVisitor {
   void boolean(const std::string& k, bool&) override { keys.push_back(k); }
 };
 
+}  // namespace
+
 std::vector<std::string> schema_keys(const Scenario& scenario) {
   Scenario copy = scenario;
   KeyCollector collector;
@@ -55,11 +57,21 @@ std::vector<std::string> schema_keys(const Scenario& scenario) {
   return collector.keys;
 }
 
+namespace {
+
 std::string integer_range(std::uint64_t max) { return "an integer in [0, " + std::to_string(max) + "]"; }
 
 std::string unknown_key_message(const Scenario& scenario, const std::string& key) {
   const std::string table = table_of(key);
   const std::vector<std::string> keys = schema_keys(scenario);
+  std::string children;  // when `key` is a table given as a value ([[sim]], sim = 1)
+  for (const std::string& k : keys) {
+    if (table_of(k) == key) children += (children.empty() ? "" : ", ") + k.substr(key.size() + 1);
+  }
+  if (!children.empty()) {
+    return "'" + key + "' is a table ([" + key + "]), not a value or an array of tables; keys of [" + key +
+           "] are " + children;
+  }
   std::string siblings;
   for (const std::string& k : keys) {
     if (table_of(k) == table) siblings += (siblings.empty() ? "" : ", ") + k.substr(table.size() + 1);
@@ -297,7 +309,6 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& origin,
   for (const std::string& key : leaves) {
     if (reader.seen.count(key) == 0) throw InputError(origin + ": " + unknown_key_message(scenario, key));
   }
-  validate_scenario(scenario, origin);
   return scenario;
 }
 

@@ -16,6 +16,7 @@
 #include "cartpole/analysis/progress.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_spec.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/scenario/scenario.h"
 
 namespace cartpole::analysis {
@@ -23,7 +24,7 @@ namespace cartpole::analysis {
 struct SweepPlan {
   std::string scenario_path;           // as given on the command line
   std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the file first
-  Scenario base;                       // the file with the overrides and the plant applied, truth resolved
+  RunPlan base;                        // the file with the overrides and the plant applied, compiled
   std::vector<std::string> controllers;  // registered names
   std::string plant;                     // registered name
   SweepSpec spec;
@@ -37,8 +38,11 @@ struct SweepPlan {
 
 // Loads and checks everything before any rollout runs: the scenario file, the
 // overrides, controller and plant names (comma-separated list / one name),
-// and the spec against the base scenario, and at most kMaxRollouts rollouts.
-// Throws InputError.
+// the spec against the base scenario, at most kMaxRollouts rollouts, and
+// every rollout's scenario through compile's checks (app/run_plan.h):
+// values each in their key's range that together break a rule between keys
+// refuse the sweep, naming the values and the rule's keys that are not
+// swept. Throws InputError.
 [[nodiscard]] SweepPlan make_sweep_plan(const std::string& scenario_path,
                                         const std::vector<std::string>& overrides,
                                         const std::string& controllers, const std::string& plant,
@@ -49,8 +53,8 @@ struct SweepPlan {
 // point and rollout counts, the resolved base scenario as TOML).
 [[nodiscard]] nlohmann::ordered_json describe_sweep(const SweepPlan& plan);
 
-// Rollout `index` < plan.rollouts(). Values the schema rejects give an
-// "invalid" row; errors of the set-up itself (e.g. a plant this build lacks)
+// Rollout `index` < plan.rollouts(). A value outside its key's range (a
+// normal draw's tail) gives an "invalid" row; errors of the set-up itself (e.g. a plant this build lacks)
 // are thrown. With `stop` set during the rollout the row's status is
 // "interrupted" (not a result: it is not written).
 [[nodiscard]] SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index,
