@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/sim/replay_controller.h"
 
 namespace cartpole {
@@ -54,7 +55,7 @@ PredictionWindows make_windows(const Recording& rec, const std::vector<double>& 
 }
 
 Predictor::Predictor(const Scenario& resolved, PredictorModel model)
-    : plant_(make_plant(model == PredictorModel::kNominal ? nominal_scenario(resolved) : resolved)),
+    : plant_(make_plant(compile(model == PredictorModel::kNominal ? nominal_scenario(resolved) : resolved, "predict"))),
       actuator_(model == PredictorModel::kNominal ? ActuatorParams{} : resolved.actuator),
       dt_(resolved.sim.dt),
       delay_(static_cast<double>(actuator_.delay_periods) * resolved.sim.control_period) {}

@@ -156,7 +156,7 @@ int identify_command(const IdentifyOptions& o) {
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
   validate_scenario(scenario, o.scenario);
-  resolve_truth(scenario);
+  resolve_truth(scenario, nullptr);
   analysis::check_model_name(scenario, scenario.plant.name, "--plant");
   check_horizons(o.horizons);
   if (!(std::isfinite(o.horizon) && o.horizon > 0.0)) throw InputError("--horizon: allowed: a finite horizon > 0 s");

@@ -30,7 +30,7 @@ int predict_command(const PredictOptions& o) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   validate_scenario(scenario, o.scenario);
-  resolve_truth(scenario);
+  resolve_truth(scenario, nullptr);
   check_horizons(o.horizons);
   if (o.stride < 1) throw InputError("--stride = " + std::to_string(o.stride) + ": allowed: an integer >= 1");
   if (o.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
