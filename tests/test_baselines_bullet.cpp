@@ -75,5 +75,17 @@ TEST(BaselinesBullet, ThetaOnlyPidLeavesTheTrackOnUpright) {
               o.result.reason.c_str());
 }
 
+TEST(BaselinesBullet, SmcLeavesTheTrackOnUprightAndHasNoSettlingTime) {
+  // It caught the pole (|e1| in the band from 0.49 s) but left the track at
+  // 2.25 s: a run that did not last its duration never settled.
+  Scenario s = load_builtin_scenario(CARTPOLE_ASSET_DIR "/scenarios/upright.toml");
+  s.select_controller("smc");
+  const RunOutcome o = run_scenario(s);
+  ASSERT_EQ(o.result.status, RolloutStatus::kTrackLimit) << o.result.reason;
+  EXPECT_FALSE(o.result.metrics.settling_time.has_value());
+  EXPECT_TRUE(o.summary.at("metrics").at("settling_time").is_null());
+  EXPECT_FALSE(o.summary.at("settled").get<bool>());
+}
+
 }  // namespace
 }  // namespace cartpole

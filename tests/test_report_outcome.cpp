@@ -1,5 +1,6 @@
 // Settled is part of the outcome: summary.json "settled", run's result line,
 // and a sweep's settled_rate beside completed_rate.
+#include <cstdio>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -28,6 +29,27 @@ TEST(ReportOutcome, ARunThatNeverSettlesSaysSo) {
   EXPECT_EQ(s["status"], "ok");
   EXPECT_EQ(s["settled"], false);
   EXPECT_TRUE(s["metrics"]["settling_time"].is_null());
+}
+
+TEST(ReportOutcome, AStoppedRunsMetricsAreNeverTabledBesideACompletedRun) {
+  // On upright.toml (a 1 m track) smc leaves the track, lqr holds: smc's IAE
+  // covers 2.25 s only, and the tables show where it stopped instead.
+  const std::string out = fresh_dir("stopped_in_tables");
+  const auto r = run_cli({"compare", std::string(CARTPOLE_ASSET_DIR) + "/scenarios/upright.toml", "--controllers",
+                          "lqr,smc", "--plants", "exact", "--out", out});
+  ASSERT_EQ(r.exit_code, 3) << r.err;  // a rollout stopped early
+  const auto doc = parse_json(slurp(out + "/compare.json"));
+  ASSERT_EQ(doc["runs"][1]["status"], "track_limit");
+  const double t = doc["runs"][1]["stopped_at"].get<double>();
+  char stopped[64];
+  std::snprintf(stopped, sizeof stopped, "stopped at %.4g s (track_limit)", t);
+  for (const char* file : {"/compare.md", "/report.md"}) {
+    const std::string md = slurp(out + file);
+    const auto iae_row = md.find("| iae");
+    ASSERT_NE(iae_row, std::string::npos) << file;
+    const std::string row = md.substr(iae_row, md.find('\n', iae_row) - iae_row);
+    EXPECT_NE(row.find(stopped), std::string::npos) << file << ": " << row;
+  }
 }
 
 TEST(ReportOutcome, ARunThatSettlesSaysWhen) {

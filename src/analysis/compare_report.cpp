@@ -19,6 +19,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/toml_nesting.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/sim/stopped_text.h"
 #include "cartpole/sim/trajectory.h"
 #include "cartpole/sim/trajectory_csv_reader.h"
 #include "cartpole/base/number_format.h"
@@ -150,6 +151,11 @@ void write_metrics(std::ostringstream& md, const CompareSet& set) {
     const std::optional<std::string> unit = metric_unit(key);
     md << "| " << key << (unit ? " [" + *unit + "]" : std::string()) << " |";
     for (const CompareRunEntry& r : set.runs) {
+      // A stopped run's metrics cover only what it ran: never beside a completed run's.
+      if (r.status != "ok" && r.stopped_at && find_metric(key) != nullptr) {
+        md << ' ' << stopped_text(r.status, *r.stopped_at) << " |";
+        continue;
+      }
       md << ' ' << (r.metrics.is_object() && r.metrics.contains(key) ? number(r.metrics[key]) : "—") << " |";
     }
     md << '\n';

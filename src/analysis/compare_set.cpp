@@ -71,6 +71,7 @@ CompareSet read_compare_set(const std::string& compare_dir) {
       e.plant = run.at("plant").get<std::string>();
       e.dir = string_or(run, "dir", e.controller + "-" + e.plant);
       e.status = string_or(run, "status", "unknown");
+      if (run.contains("stopped_at") && run["stopped_at"].is_number()) e.stopped_at = run["stopped_at"].get<double>();
       e.metrics = run.contains("metrics") ? run.at("metrics") : nlohmann::ordered_json(nullptr);
       e.run_dir = fs::path(e.dir).is_absolute() ? e.dir : compare_dir + "/" + e.dir;
       e.has_trajectory = fs::is_regular_file(e.trajectory_path());

@@ -13,6 +13,7 @@
 #include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "cartpole/sim/metric_table.h"
+#include "cartpole/sim/stopped_text.h"
 #include "cartpole/sim/trajectory_csv_reader.h"
 
 namespace cartpole {
@@ -201,7 +202,13 @@ std::string compare_markdown(const nlohmann::ordered_json& doc) {
   md << '\n';
   for (const char* key : compare_metric_keys()) {
     md << "| " << key << " |";
-    for (const auto& run : doc["runs"]) md << ' ' << format_value(run["metrics"][key]) << " |";
+    for (const auto& run : doc["runs"]) {
+      // A stopped run's metrics cover only what it ran: never beside a completed run's.
+      const bool stopped = run["status"] != "ok" && run["stopped_at"].is_number();
+      md << ' ' << (stopped ? stopped_text(run["status"].get<std::string>(), run["stopped_at"].get<double>())
+                            : format_value(run["metrics"][key]))
+         << " |";
+    }
     md << '\n';
   }
   md << "\n## Model vs engine\n\n"

@@ -215,6 +215,9 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   }
   rows.finish();
   result.metrics = rows.metrics();
+  // A run that did not last its duration never settled: |e1| was not seen
+  // to stay in the band to the end.
+  if (result.status != RolloutStatus::kOk) result.metrics.settling_time.reset();
   result.constraints = rows.constraints();
   result.samples = rows.samples();
   result.impacts = plant.impacts();

@@ -6,6 +6,7 @@
 // or trajectory.csv is missing is kept with has_trajectory = false.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct CompareRunEntry {
   std::string plant;       // "paper", "exact", "bullet", ...
   std::string dir;         // as in compare.json (relative to COMPARE_DIR unless absolute)
   std::string status;      // "ok", "diverged", ...
+  std::optional<double> stopped_at;  // [s], a run that did not last its duration
   nlohmann::ordered_json metrics;  // as in summary.json; null when absent
   std::string run_dir;     // COMPARE_DIR/dir (or dir when absolute)
   bool has_trajectory = false;
