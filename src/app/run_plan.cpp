@@ -21,6 +21,7 @@ RolloutConfig make_rollout_config(const Scenario& s) {
   c.nominal = NominalModel(s.nominal.kind, s.nominal.params);
   c.settle_band = s.metrics.settle_band;
   c.task = s.task;
+  c.constraints = s.constraints;
   return c;
 }
 

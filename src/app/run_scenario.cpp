@@ -13,8 +13,7 @@
 namespace cartpole {
 
 std::unique_ptr<Controller> make_controller(const RunPlan& plan) {
-  const ControllerContext context{plan.rollout.nominal, plan.scenario.sim.control_period};
-  return plan.controller->make(plan.scenario.selected_controller_params(), context);
+  return plan.controller->make(plan.scenario.selected_controller_params(), controller_context(plan.scenario));
 }
 
 RolloutResult run_rollout(const RunPlan& plan, Plant& plant, Controller& controller, const RolloutOptions& options) {
