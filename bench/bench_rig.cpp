@@ -23,6 +23,7 @@
 #include "cartpole/analysis/prediction_study.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 
 namespace cartpole {
 namespace {
@@ -32,9 +33,7 @@ const std::vector<double> kHorizons{0.1, 0.2, 0.5};
 Scenario rig() {
   const std::filesystem::path root(CARTPOLE_SOURCE_DIR);
   std::filesystem::current_path(root);  // the scenario names the URDF relative to the root
-  Scenario s = load_builtin_scenario("assets/scenarios/rig-sensorsini.toml");
-  resolve_truth(s);
-  return s;
+  return compile(load_builtin_scenario("assets/scenarios/rig-sensorsini.toml"), "rig-sensorsini.toml").scenario;
 }
 
 const std::vector<Recording>& recordings() {
@@ -77,7 +76,7 @@ void BM_Steps(benchmark::State& state, const std::string& model) {
       steps += static_cast<std::size_t>((r.t[last] - r.t[w.start[i]]) / s.sim.dt + 0.5);
     }
   }
-  const std::unique_ptr<Plant> plant = make_plant(s);
+  const std::unique_ptr<Plant> plant = make_plant(compile(s, "rig-sensorsini.toml"));
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     plant->reset(CartPoleState{0.0, 0.0, 2.8, 0.0});

@@ -236,7 +236,8 @@ TEST(CompareFigures, AGnuplotFailureIsAWarningNotAnError) {
                         "#!/bin/sh\n"
                         "for a; do script=$a; done\n"
                         "case $script in fig4_s_*) echo \"line 20: all points y value undefined!\" >&2; exit 1;; esac\n"
-                        "printf '\\211PNG' > \"$(echo \"$2\" | sed \"s/^outfile='//; s/'$//\")\"\n");
+                        // Each twin it is asked for (-e outfile='...', svgfile=, pdffile=).
+                        "for a; do case $a in *file=*) printf '\\211PNG' > \"$(echo \"$a\" | sed \"s/^[a-z]*file='//; s/'$//\")\";; esac; done\n");
   fs::permissions(bin / "gnuplot", fs::perms::owner_all);
   fs::create_directories(dir + "/figures");
   write_file_atomically(dir + "/figures/fig4_s_paper.png", "stale PNG of an earlier compare");

@@ -9,6 +9,7 @@
 #include "cartpole/analysis/identification.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/app/prediction.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/sim/replay_controller.h"
@@ -34,8 +35,7 @@ Scenario known_rig() {
   s.initial = CartPoleState{0.0, 0.0, 2.8, 0.0};  // near hanging: a swing-up-like motion
   s.actuator.u_max = 6.21;
   s.actuator.gain = 0.8;
-  resolve_truth(s);
-  return s;
+  return compile(s, "known rig").scenario;
 }
 
 // A command like a swing-up controller's: a square wave with a chirp, in N.
@@ -53,9 +53,10 @@ Recording command_only() {
 
 // The recording `scenario` makes of `command_only()`, through trajectory.csv's text.
 Recording synthetic_recording(const Scenario& scenario) {
-  std::unique_ptr<Plant> plant = make_plant(scenario);
+  const RunPlan plan = compile(scenario, "known rig");
+  std::unique_ptr<Plant> plant = make_plant(plan);
   ReplayController controller(command_only());
-  const RolloutResult result = run_rollout(scenario, *plant, controller);
+  const RolloutResult result = run_rollout(plan, *plant, controller);
   EXPECT_EQ(result.status, RolloutStatus::kOk);
   std::string csv;
   write_trajectory_csv(result.trajectory, csv);

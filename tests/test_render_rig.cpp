@@ -212,7 +212,7 @@ TEST(RenderRig, AFrameOfABumperedLabRunShowsBothEndStops) {
   }
   const RunOutcome run = run_scenario(s);
   const std::string dir = tmp.path() + "/lab";
-  write_run(dir, run.scenario, run.result, run.summary);
+  write_run(dir, run);
   const std::vector<RunToRender> runs = {load_run(dir)};
   EXPECT_TRUE(runs[0].rig.bumpers);
   EXPECT_DOUBLE_EQ(runs[0].rig.half_length, 0.5);

@@ -55,7 +55,8 @@ PredictionWindows make_windows(const Recording& rec, const std::vector<double>& 
 }
 
 Predictor::Predictor(const Scenario& resolved, PredictorModel model)
-    : plant_(make_plant(compile(model == PredictorModel::kNominal ? nominal_scenario(resolved) : resolved, "predict"))),
+    : plant_(make_plant(compile(model == PredictorModel::kNominal ? nominal_scenario(resolved) : resolved,
+                                "the predicted scenario"))),
       actuator_(model == PredictorModel::kNominal ? ActuatorParams{} : resolved.actuator),
       dt_(resolved.sim.dt),
       delay_(static_cast<double>(actuator_.delay_periods) * resolved.sim.control_period) {}

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/identification.h"
 #include "cartpole/analysis/markdown.h"
 #include "cartpole/analysis/plot.h"
@@ -155,8 +156,7 @@ int identify_command(const IdentifyOptions& o) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
-  validate_scenario(scenario, o.scenario);
-  resolve_truth(scenario, nullptr);
+  scenario = compile(scenario, o.scenario).scenario;  // validated, its truth resolved
   analysis::check_model_name(scenario, scenario.plant.name, "--plant");
   check_horizons(o.horizons);
   if (!(std::isfinite(o.horizon) && o.horizon > 0.0)) throw InputError("--horizon: allowed: a finite horizon > 0 s");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/prediction_study.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
@@ -29,8 +30,7 @@ void check_horizons(const std::vector<double>& horizons) {
 int predict_command(const PredictOptions& o) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
-  validate_scenario(scenario, o.scenario);
-  resolve_truth(scenario, nullptr);
+  scenario = compile(scenario, o.scenario).scenario;  // validated, its truth resolved
   check_horizons(o.horizons);
   if (o.stride < 1) throw InputError("--stride = " + std::to_string(o.stride) + ": allowed: an integer >= 1");
   if (o.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
