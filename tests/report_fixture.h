@@ -37,7 +37,7 @@ inline std::string build_report_dir(const std::string& name, const std::vector<s
       const RunOutcome run = run_scenario(s);
       write_run((dir / (c + "-" + p)).string(), run);
       doc["runs"].push_back({{"controller", c}, {"plant", p}, {"dir", c + "-" + p},
-                             {"status", run.summary["status"]}, {"metrics", run.summary["metrics"]}});
+                             {"status", to_string(run.result.status)}, {"metrics", metrics_json(run)}});
     }
   }
   write_file_atomically((dir / "compare.json").string(), doc.dump(2));

@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/compare.h"
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
+#include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/paper_claims.h"
 #include "cartpole/app/json_text.h"
 #include "cartpole/app/run_scenario.h"
@@ -52,7 +54,7 @@ std::string build_compare_dir(const std::string& name, const std::vector<std::st
       runs.push_back(run_scenario(s));
       write_run((dir / (c + "-" + p)).string(), runs.back());
       doc["runs"].push_back({{"controller", c}, {"plant", p}, {"dir", c + "-" + p},
-                             {"status", runs.back().summary["status"]}, {"metrics", runs.back().summary["metrics"]}});
+                             {"status", to_string(runs.back().result.status)}, {"metrics", metrics_json(runs.back())}});
     }
     if (runs.size() == 2) {
       double worst = 0.0;
@@ -261,13 +263,70 @@ TEST(CompareFigures, AGnuplotFailureIsAWarningNotAnError) {
   EXPECT_TRUE(contains(md, "](figures/fig2_theta_paper.png)")) << md;
 }
 
+// The gnuplot scripts of a set's figures, in order.
+std::vector<std::string> figure_scripts(const CompareSet& set) {
+  std::vector<std::string> scripts;
+  for (const CompareFigure& f : plan_compare_figures(set).figures) scripts.push_back(gnuplot_script(f.figure));
+  return scripts;
+}
+
+// compare hands its runs on in memory: the set built from them gives the
+// report and the figures of the folder read back, and needs none of the
+// JSON and TOML files the runs wrote (only their rows, from trajectory.csv).
+TEST(CompareSet, TheRunsInMemoryGiveWhatTheFolderReadBackGives) {
+  CompareSpec spec;
+  spec.scenario_path = kPaper;
+  Scenario scenario = load_builtin_scenario(kPaper);
+  apply_override(scenario, "sim.duration=1");
+  spec.base = compile(scenario, kPaper);
+  spec.controllers = {"aftsmc-do", "afotvsmc"};
+  spec.plants = {"paper", "exact"};
+  spec.out_dir = ::cartpole::testing::fresh_dir("compare_in_memory");
+  const CompareResult result = run_compare(spec);
+  ASSERT_EQ(result.runs.size(), 4u);
+  const CompareSet read_back = read_compare_set(spec.out_dir);
+  const std::string report = compare_report_markdown(read_back);
+  const std::vector<std::string> scripts = figure_scripts(read_back);
+  ASSERT_EQ(read_back.pairs.size(), 2u);
+  ASSERT_TRUE(read_back.pairs[0].divergence.has_value());
+  EXPECT_TRUE(contains(report, "| AFTSMC-DO | paper | exact |")) << report;
+  EXPECT_TRUE(contains(report, "Gains of AFTSMC-DO")) << report;
+
+  for (const RunOutcome& run : result.runs) {
+    const std::string dir = spec.out_dir + "/" + run.scenario.controller.name + "-" + run.scenario.plant.name;
+    fs::remove(dir + "/summary.json");
+    fs::remove(dir + "/scenario.toml");
+  }
+  fs::remove(spec.out_dir + "/compare.json");
+  const CompareSet in_memory = compare_set(spec, result);
+  EXPECT_EQ(in_memory.controllers, read_back.controllers);
+  EXPECT_EQ(in_memory.plants, read_back.plants);
+  ASSERT_EQ(in_memory.runs.size(), read_back.runs.size());
+  for (std::size_t i = 0; i < in_memory.runs.size(); ++i) {
+    for (const MetricInfo& m : metric_table()) {
+      EXPECT_EQ(in_memory.runs[i].metrics[m.id], read_back.runs[i].metrics[m.id]) << m.key;
+    }
+  }
+  EXPECT_EQ(compare_report_markdown(in_memory), report);
+  EXPECT_EQ(figure_scripts(in_memory), scripts);
+  // The folder without its JSON and TOML files has nothing to read back.
+  EXPECT_THROW((void)read_compare_set(spec.out_dir), InputError);
+}
+
+// A run's recorded metrics with these values (the others none).
+RecordedMetrics metrics(std::initializer_list<std::pair<MetricId, double>> values) {
+  RecordedMetrics m;
+  for (const auto& [id, v] : values) m.set(id, v);
+  return m;
+}
+
 TEST(PaperClaims, VerdictsFollowTheNumbers) {
   ClaimInput in;
-  in.proposed = {{"settling_time", 1.0}, {"rms_e1_tail", 1e-5}, {"iae", 0.4}, {"u_energy", 100.0},
-                 {"max_abs_u", 50.0}, {"delta_rms_error", 0.05}};
+  in.proposed = metrics({{MetricId::kSettlingTime, 1.0}, {MetricId::kRmsE1Tail, 1e-5}, {MetricId::kIae, 0.4}, {MetricId::kUEnergy, 100.0},
+                 {MetricId::kMaxAbsU, 50.0}, {MetricId::kDeltaRmsError, 0.05}});
   in.proposed_status = "ok";
-  in.baseline = {{"settling_time", nullptr}, {"rms_e1_tail", 1e-4}, {"iae", 0.5}, {"u_energy", 90.0},
-                 {"max_abs_u", 60.0}};
+  in.baseline = metrics({{MetricId::kRmsE1Tail, 1e-4}, {MetricId::kIae, 0.5}, {MetricId::kUEnergy, 90.0},
+                 {MetricId::kMaxAbsU, 60.0}});
   in.baseline_status = "ok";
   in.disturbance_rms = 0.5;
   in.estimation_floor = 0.2887;

@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "cartpole/app/run_output.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
@@ -83,8 +86,9 @@ TEST(BaselinesBullet, SmcLeavesTheTrackOnUprightAndHasNoSettlingTime) {
   const RunOutcome o = run_scenario(s);
   ASSERT_EQ(o.result.status, RolloutStatus::kTrackLimit) << o.result.reason;
   EXPECT_FALSE(o.result.metrics.settling_time.has_value());
-  EXPECT_TRUE(o.summary.at("metrics").at("settling_time").is_null());
-  EXPECT_FALSE(o.summary.at("settled").get<bool>());
+  const nlohmann::ordered_json summary = summary_json(o);
+  EXPECT_TRUE(summary.at("metrics").at("settling_time").is_null());
+  EXPECT_FALSE(summary.at("settled").get<bool>());
 }
 
 }  // namespace

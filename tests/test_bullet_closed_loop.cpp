@@ -73,16 +73,19 @@ TEST(BulletClosedLoop, ExactPlantAndBulletAgreeInClosedLoop) {
   spec.out_dir = ::cartpole::testing::fresh_dir("compare_three_plants");
   const CompareResult r = run_compare(spec);
   ASSERT_TRUE(r.all_ok);
-  for (const auto& d : r.document["divergence"]) {
-    std::printf("%s %s vs %s: max |dtheta| %.3e rad\n", d["controller"].get<std::string>().c_str(),
-                d["reference_plant"].get<std::string>().c_str(), d["engine_plant"].get<std::string>().c_str(),
-                d["max_abs_theta_diff"].get<double>());
-    if (d["reference_plant"] == "exact") {
-      EXPECT_LT(d["max_abs_theta_diff"].get<double>(), 1e-9);
-      EXPECT_LT(d["max_abs_x_diff"].get<double>(), 1e-6);
+  ASSERT_EQ(r.divergence.size(), 4u);  // per controller: paper and exact against bullet
+  for (const RunDivergence& d : r.divergence) {
+    ASSERT_TRUE(d.max_abs_theta_diff.has_value());
+    std::printf("%s %s vs %s: max |dtheta| %.3e rad\n", d.controller.c_str(), d.reference_plant.c_str(),
+                d.engine_plant.c_str(), *d.max_abs_theta_diff);
+    EXPECT_EQ(d.engine_plant, "bullet");
+    if (d.reference_plant == "exact") {
+      EXPECT_LT(*d.max_abs_theta_diff, 1e-9);
+      ASSERT_TRUE(d.max_abs_x_diff.has_value());
+      EXPECT_LT(*d.max_abs_x_diff, 1e-6);
     } else {
-      EXPECT_GT(d["max_abs_theta_diff"].get<double>(), 1e-4);  // paper's b is not the truth's
-      EXPECT_TRUE(d["max_abs_x_diff"].is_null());
+      EXPECT_GT(*d.max_abs_theta_diff, 1e-4);  // paper's b is not the truth's
+      EXPECT_FALSE(d.max_abs_x_diff.has_value());
     }
   }
   EXPECT_TRUE(std::filesystem::exists(spec.out_dir + "/compare.md"));

@@ -116,7 +116,8 @@ TEST(ClosedLoop, SameSeedSameBytesOtherSeedOtherBytes) {
     std::string csv;
     write_trajectory_csv(r.trajectory, csv);
     const Metrics m = compute_metrics(r.trajectory, s.sim.duration, s.metrics.settle_band);
-    return csv + make_summary(s, r, m).dump();
+    const RunOutcome outcome{plan.scenario, plan.toml, r, m, s.controller.name, s.selected_controller_params(), {}};
+    return csv + summary_json(outcome).dump();
   };
   for (const std::string plant : {"paper", "exact"}) {
     EXPECT_EQ(csv_of(5, plant), csv_of(5, plant));

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "cartpole/app/run_output.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/sim/trajectory.h"
@@ -136,9 +139,10 @@ TEST(Realism, FiniteTrackStopsTheRunWithItsTime) {
   ASSERT_EQ(o.result.status, RolloutStatus::kTrackLimit);
   ASSERT_TRUE(o.result.stopped_at.has_value());
   std::printf("track limit at t = %.3f s: %s\n", *o.result.stopped_at, o.result.reason.c_str());
-  EXPECT_EQ(o.summary["status"], "track_limit");
-  EXPECT_EQ(o.summary["track_limit_at"], *o.result.stopped_at);
-  EXPECT_TRUE(o.summary["diverged_at"].is_null());
+  const nlohmann::ordered_json summary = summary_json(o);
+  EXPECT_EQ(summary["status"], "track_limit");
+  EXPECT_EQ(summary["track_limit_at"], *o.result.stopped_at);
+  EXPECT_TRUE(summary["diverged_at"].is_null());
   for (double x : o.result.trajectory.column(Column::kX)) EXPECT_LE(std::abs(x), 2.0);
 }
 

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "cartpole/app/run_output.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
@@ -72,8 +75,9 @@ TEST(Registry, ATestControllerRunsThroughRunScenarioWithItsSignalsAsColumns) {
   ASSERT_TRUE(force.has_value());
   const std::span<const double> theta_dot = o.result.trajectory.column(Column::kThetaDotMeas);
   for (std::size_t k = 0; k < force->size(); k += 50) EXPECT_DOUBLE_EQ((*force)[k], -3.0 * theta_dot[k]);
-  EXPECT_EQ(o.summary["controller"], "test-damper");
-  EXPECT_EQ(o.summary["gains"]["gain"], 3.0);
+  EXPECT_EQ(o.controller, "test-damper");
+  EXPECT_EQ(o.gains.get<DamperParams>().gain, 3.0);
+  EXPECT_EQ(summary_json(o)["gains"]["gain"], 3.0);
   // The new table is part of the resolved scenario, and reads back.
   const std::string toml = to_toml(o.scenario);
   EXPECT_NE(toml.find("[controller.test-damper]\ngain = 3.0"), std::string::npos) << toml;

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/replay.h"
 #include "cartpole/app/run_output.h"
@@ -54,7 +56,7 @@ TEST(RunPlan, ValidationRunsOncePerRunInCompileOnly) {
   std::filesystem::create_directories(dir);
   const RunOutcome streamed = run_plan_into(plan, dir);
   EXPECT_EQ(*checks, 1);  // neither run validated again
-  EXPECT_EQ(streamed.summary["metrics"], in_memory.summary["metrics"]);
+  EXPECT_EQ(metrics_json(streamed), metrics_json(in_memory));
   // A variant is validated once more, as itself.
   Scenario longer = plan.scenario;
   longer.sim.duration = 0.4;
@@ -101,7 +103,8 @@ TEST(RunPlan, HoldsTheTomlItsHashAndTheBumpersOfTheTrack) {
   EXPECT_EQ(plan.scenario.truth.engine.end_stop_half_length, 0.0);  // the scenario's truth has no track
   EXPECT_FALSE(std::isnan(plan.scenario.truth.params.pole_mass));   // resolved from the URDF
   EXPECT_EQ(plan.controller, &plan.scenario.controller_entry());
-  EXPECT_EQ(run_plan(plan).summary["provenance"]["scenario_hash"], plan.hash);
+  EXPECT_EQ(run_plan(plan).provenance.scenario_hash, plan.hash);
+  EXPECT_EQ(summary_json(run_plan(plan))["provenance"]["scenario_hash"], plan.hash);
 }
 
 // The writers and replay share one list of files: replay compares every one.

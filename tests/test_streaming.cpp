@@ -247,8 +247,9 @@ TEST(Streaming, CompareMemoryDoesNotGrowWithATenfoldDuration) {
     worst = std::max(worst, std::abs(a.get(k, Column::kTheta) - b.get(k, Column::kTheta)));
   }
   EXPECT_GT(worst, 0.0);
-  EXPECT_EQ(long_run.document["divergence"][0]["max_abs_theta_diff"].get<double>(), worst);
-  EXPECT_TRUE(long_run.document["divergence"][0]["max_abs_x_diff"].is_null());  // the paper plant has no cart
+  ASSERT_EQ(long_run.divergence.size(), 1u);
+  EXPECT_EQ(long_run.divergence[0].max_abs_theta_diff, worst);
+  EXPECT_FALSE(long_run.divergence[0].max_abs_x_diff.has_value());  // the paper plant has no cart
   (void)short_run;
 }
 

@@ -145,8 +145,10 @@ TEST(SweepRow, MetricsAreTheSummaryMetricsInTheirOrder) {
   m.iae = 0.25;
   m.settling_time = 1.5;
   m.max_abs_u = 12.0;  // tail metrics stay NaN: the run stopped before the tail
-  RolloutResult r;
-  const nlohmann::ordered_json summary = make_summary(default_scenario(), r, m);
+  RunOutcome run;
+  run.scenario = default_scenario();
+  run.metrics = m;
+  const nlohmann::ordered_json summary = summary_json(run);
   std::vector<std::string> keys;
   for (const auto& [key, value] : summary.at("metrics").items()) keys.push_back(key);
   std::vector<std::string> expected = metric_names();

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "cartpole/app/run_output.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/bullet_module.h"
 #include "cartpole/app/plants.h"
@@ -121,41 +124,43 @@ TEST(TruthScenarioKeys, WithBumpersTheRunGoesOnAndTheSummaryCountsTheImpacts) {
   // Open loop, the cart pushed by 20 sin(2t) N along a 0.2 m track.
   const Scenario base = with({"controller.name=open-loop", "controller.open-loop.amplitude=20", "track.half_length=0.2",
                               "initial.theta=3.141592653589793"});
-  const RunOutcome stopped = run_scenario(base);
-  EXPECT_EQ(stopped.result.status, RolloutStatus::kTrackLimit);
-  EXPECT_FALSE(stopped.summary.contains("end_stops"));
+  const RunOutcome stopped_run = run_scenario(base);
+  const nlohmann::ordered_json stopped = summary_json(stopped_run);
+  EXPECT_EQ(stopped_run.result.status, RolloutStatus::kTrackLimit);
+  EXPECT_FALSE(stopped.contains("end_stops"));
 
   Scenario bumper = base;
   apply_override(bumper, "track.end_stop=bumper");
   apply_override(bumper, "track.restitution=0.5");
-  const RunOutcome bounced = run_scenario(bumper);
-  EXPECT_EQ(bounced.result.status, RolloutStatus::kOk) << bounced.result.reason;
-  EXPECT_GE(bounced.summary.at("end_stops").at("impacts").get<int>(), 1);
-  EXPECT_GT(bounced.summary.at("end_stops").at("max_impact_speed").get<double>(), 0.5);
+  const RunOutcome bounced_run = run_scenario(bumper);
+  EXPECT_EQ(bounced_run.result.status, RolloutStatus::kOk) << bounced_run.result.reason;
+  const nlohmann::ordered_json bounced = summary_json(bounced_run);
+  EXPECT_GE(bounced.at("end_stops").at("impacts").get<int>(), 1);
+  EXPECT_GT(bounced.at("end_stops").at("max_impact_speed").get<double>(), 0.5);
   // The metrics say the same, and the cart went to the stops: no track left.
-  const auto& metrics = bounced.summary.at("metrics");
-  EXPECT_EQ(metrics.at("end_stop_impacts"), bounced.summary.at("end_stops").at("impacts"));
-  EXPECT_EQ(metrics.at("max_impact_speed"), bounced.summary.at("end_stops").at("max_impact_speed"));
+  const auto& metrics = bounced.at("metrics");
+  EXPECT_EQ(metrics.at("end_stop_impacts"), bounced.at("end_stops").at("impacts"));
+  EXPECT_EQ(metrics.at("max_impact_speed"), bounced.at("end_stops").at("max_impact_speed"));
   EXPECT_LT(metrics.at("track_margin").get<double>(), 1e-3);
   EXPECT_GT(metrics.at("max_abs_x").get<double>(), 0.2 - 1e-3);
   // No bound set: nothing reported.
-  EXPECT_TRUE(bounced.summary.at("constraints").empty());
+  EXPECT_TRUE(bounced.at("constraints").empty());
   // A bound on x inside the stops: the run reports the periods past it and by how far.
   Scenario bounded = bumper;
   apply_override(bounded, "constraints.x_max=0.15");
-  const RunOutcome touched = run_scenario(bounded);
-  const auto& x_bound = touched.summary.at("constraints").at("x_max");
+  const nlohmann::ordered_json touched = summary_json(run_scenario(bounded));
+  const auto& x_bound = touched.at("constraints").at("x_max");
   EXPECT_EQ(x_bound.at("bound").get<double>(), 0.15);
   EXPECT_GT(x_bound.at("violating_periods").get<int>(), 0);
   // One period per violating sample, but the last sample, which has none (it rests on the stop).
   EXPECT_NEAR(x_bound.at("time_in_violation").get<double>(),
               (x_bound.at("violating_periods").get<double>() - 1.0) * bounded.sim.control_period, 1e-9);
   // The cart reached the stop at 0.2 m (within the bumper's millimetre), 0.05 m past the bound.
-  EXPECT_NEAR(x_bound.at("largest_violation").get<double>(), touched.summary.at("metrics").at("max_abs_x").get<double>() - 0.15, 1e-12);
+  EXPECT_NEAR(x_bound.at("largest_violation").get<double>(), touched.at("metrics").at("max_abs_x").get<double>() - 0.15, 1e-12);
   EXPECT_NEAR(x_bound.at("largest_violation").get<double>(), 0.05, 2e-3);
-  EXPECT_EQ(touched.summary.at("constraints").size(), 1u);
+  EXPECT_EQ(touched.at("constraints").size(), 1u);
   // A track without stops has no impacts to count.
-  EXPECT_TRUE(stopped.summary.at("metrics").at("end_stop_impacts").is_null());
+  EXPECT_TRUE(stopped.at("metrics").at("end_stop_impacts").is_null());
 
   // The analytic plants have no stops: the run ends at the limit as before.
   Scenario exact = bumper;

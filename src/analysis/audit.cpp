@@ -59,7 +59,7 @@ class DeltaRms final : public TrajectorySink {
 
 struct AuditRun {
   RunPlan plan;
-  nlohmann::ordered_json metrics;
+  RecordedMetrics metrics;
   std::string status;
   std::optional<double> delta_rms;
   std::optional<double> lumped_rms;
@@ -178,8 +178,8 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
       [&](std::size_t i) {
         DeltaRms delta;
         const RunOutcome outcome = run_plan(runs[i].plan, spec.stop, &delta);
-        runs[i].metrics = outcome.summary["metrics"];
-        runs[i].status = outcome.summary["status"].get<std::string>();
+        runs[i].metrics = RecordedMetrics(outcome.metrics);
+        runs[i].status = std::string(to_string(outcome.result.status));
         runs[i].delta_rms = delta.rms(false);
         runs[i].lumped_rms = delta.rms(true);
       },

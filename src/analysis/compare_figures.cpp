@@ -92,13 +92,6 @@ std::string style(const std::string& colour, double width, int dash = 1) {
   return text;
 }
 
-std::optional<double> settle_band_of(const CompareRunEntry& r) {
-  if (r.metrics.is_object() && r.metrics.contains("settle_band") && r.metrics["settle_band"].is_number()) {
-    return r.metrics["settle_band"].get<double>();
-  }
-  return std::nullopt;
-}
-
 // " (track_limit)" for a run that stopped, shown as it is spelt.
 std::string status_note(const CompareRunEntry& r) {
   return r.status == "ok" ? std::string() : " (" + gnuplot_plain(r.status) + ")";
@@ -198,7 +191,7 @@ void add_plant_figures(const CompareSet& set, RunData& data, const std::string& 
     ep.series.push_back({data_path(*r), u, controller_text(r->controller) + status_note(*r),
                          style(colour_of(r->controller, order++), 1.5)});
   }
-  const std::optional<double> band = settle_band_of(first);
+  const std::optional<double> band = first.settle_band;
   if (band) {
     ep.settings.push_back("set arrow from graph 0, first " + format_number(*band) + " to graph 1, first " +
                           format_number(*band) + " nohead dt 3 lw 1.5 lc rgb '#555555'");
@@ -339,10 +332,13 @@ ComparePlan plan_compare_figures(const CompareSet& set) {
 }
 
 CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
-  const CompareSet set = read_compare_set(compare_dir);
+  return write_compare_figures(read_compare_set(compare_dir));
+}
+
+CompareFiguresResult write_compare_figures(const CompareSet& set) {
   const ComparePlan plan = plan_compare_figures(set);
   CompareFiguresResult result;
-  result.folder = compare_dir + "/" + kFolder;
+  result.folder = set.dir + "/" + kFolder;
   fs::create_directories(result.folder);
   for (const DerivedData& d : plan.data) write_difference_data(result.folder + "/" + d.name, d);
   const Gnuplot gnuplot;

@@ -33,20 +33,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The unit of a summary.json metrics key: the table's, and settle_band's.
-std::optional<std::string> metric_unit(const std::string& key) {
-  if (const MetricInfo* m = find_metric(key)) return m->unit;
-  if (key == "settle_band") return "rad";
-  return std::nullopt;
+std::string number(const std::optional<double>& v) {
+  if (!v) return "—";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", *v);
+  return text;
 }
 
-std::string number(const nlohmann::ordered_json& v) {
-  if (v.is_null()) return "—";
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v.get<double>());
-  return text;
+// A gain as summary.json records it, as the report prints it: numbers to 4 significant digits.
+std::string recorded_gain_text(const GainValue& g) {
+  if (const auto* b = std::get_if<bool>(&g.value)) return *b ? "true" : "false";
+  if (const auto* t = std::get_if<std::string>(&g.value)) return *t;
+  if (const auto* i = std::get_if<std::uint64_t>(&g.value)) return number(static_cast<double>(*i));
+  return number(std::get<double>(g.value));
+}
+
+// A parameter's value as the report prints it from a scenario, numbers in their shortest form.
+std::string gain_text(const GainValue& g) {
+  if (const auto* b = std::get_if<bool>(&g.value)) return *b ? "true" : "false";
+  if (const auto* t = std::get_if<std::string>(&g.value)) return *t;
+  if (const auto* i = std::get_if<std::uint64_t>(&g.value)) return std::to_string(*i);
+  return format_number(std::get<double>(g.value));
 }
 
 std::string toml_value(const toml::node& node) {
@@ -60,17 +67,9 @@ std::string toml_value(const toml::node& node) {
 // The run whose scenario.toml describes the set-up: the first that has one.
 const CompareRunEntry* setup_run(const CompareSet& set) {
   for (const CompareRunEntry& r : set.runs) {
-    if (fs::is_regular_file(run_file_path(r.run_dir, RunFile::kScenario))) return &r;
+    if (r.has_scenario_file) return &r;
   }
   return nullptr;
-}
-
-// A parameter's value (gains_json) as the report prints it, numbers in their shortest form.
-std::string gain_text(const nlohmann::ordered_json& v) {
-  if (v.is_number_float()) return format_number(v.get<double>());
-  if (v.is_number()) return std::to_string(v.get<std::uint64_t>());
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  return v.is_string() ? v.get<std::string>() : v.dump();
 }
 
 // The set-up run's scenario.toml, read once: parsed as a scenario, or, when
@@ -86,21 +85,16 @@ struct SetupScenario {
 // that controller with a summary), else its table in the scenario.
 std::string gains_text(const CompareSet& set, const std::string& controller, const SetupScenario& setup) {
   for (const CompareRunEntry& r : set.runs) {
-    const std::string path = run_file_path(r.run_dir, RunFile::kSummary);
-    if (r.controller != controller || !fs::is_regular_file(path)) continue;
-    const auto summary = parse_ordered_json(read_file(path), OnJsonError::kDiscarded);
-    if (summary.is_discarded() || !summary.contains("gains") || !summary["gains"].is_object()) continue;
+    if (r.controller != controller || !r.gains) continue;
     std::string text;
-    for (const auto& [name, value] : summary["gains"].items()) {
-      text += (text.empty() ? "" : ", ") + name + " = " + (value.is_string() ? value.get<std::string>() : number(value));
-    }
+    for (const GainValue& g : *r.gains) text += (text.empty() ? "" : ", ") + g.key + " = " + recorded_gain_text(g);
     return text.empty() ? "none" : text;
   }
   if (setup.parsed) {
     if (setup.parsed->registry->controllers.index_of(controller) == ComponentList<ControllerEntry>::npos) return {};
     std::string text;
-    for (const auto& [name, value] : gains_json(setup.parsed->controller_params(controller)).items()) {
-      text += (text.empty() ? "" : ", ") + name + " = " + gain_text(value);
+    for (const GainValue& g : gain_values(setup.parsed->controller_params(controller))) {
+      text += (text.empty() ? "" : ", ") + g.key + " = " + gain_text(g);
     }
     return text;
   }
@@ -165,29 +159,27 @@ void write_metrics(std::ostringstream& md, const CompareSet& set) {
   md << "\n| settled |";
   for (const CompareRunEntry& r : set.runs) {
     const char* settling = metric_key(MetricId::kSettlingTime);
-    const bool settled =
-        r.status == "ok" && r.metrics.is_object() && r.metrics.contains(settling) && r.metrics[settling].is_number();
+    const bool settled = r.status == "ok" && r.metrics[MetricId::kSettlingTime].has_value();
     md << ' ' << (settled ? "yes" : "**never**") << " |";
   }
   md << '\n';
-  std::vector<std::string> keys;
-  for (const CompareRunEntry& r : set.runs) {
-    if (!r.metrics.is_object()) continue;
-    for (const auto& [key, value] : r.metrics.items()) {
-      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
-    }
-  }
-  for (const std::string& key : keys) {
-    const std::optional<std::string> unit = metric_unit(key);
-    md << "| " << key << (unit ? " [" + *unit + "]" : std::string()) << " |";
-    for (const CompareRunEntry& r : set.runs) {
-      // A stopped run's metrics cover only what it ran: never beside a completed run's.
-      if (r.status != "ok" && r.stopped_at && find_metric(key) != nullptr) {
-        md << ' ' << stopped_text(r.status, *r.stopped_at) << " |";
-        continue;
+  bool any = false;
+  for (const CompareRunEntry& r : set.runs) any = any || r.has_metrics;
+  if (any) {
+    for (const MetricInfo& m : metric_table()) {
+      md << "| " << m.key << " [" << m.unit << "] |";
+      for (const CompareRunEntry& r : set.runs) {
+        // A stopped run's metrics cover only what it ran: never beside a completed run's.
+        md << ' ' << (r.status != "ok" && r.stopped_at ? stopped_text(r.status, *r.stopped_at) : number(r.metrics[m.id]))
+           << " |";
       }
-      md << ' ' << (r.metrics.is_object() && r.metrics.contains(key) ? number(r.metrics[key]) : "—") << " |";
+      md << '\n';
     }
+    // The settings beside the metrics.
+    md << "| settle_band [rad] |";
+    for (const CompareRunEntry& r : set.runs) md << ' ' << number(r.settle_band) << " |";
+    md << "\n| horizon |";
+    for (const CompareRunEntry& r : set.runs) md << ' ' << number(r.horizon) << " |";
     md << '\n';
   }
   md << '\n';
@@ -205,24 +197,20 @@ void write_figure(std::ostringstream& md, const CompareSet& set, const CompareFi
 void write_divergence(std::ostringstream& md, const CompareSet& set, const std::vector<CompareFigure>& figures) {
   md << "## Model vs engine\n\n";
   bool any = false;
-  for (const ComparePair& p : set.pairs) any = any || !p.entry.is_null();
+  for (const ComparePair& p : set.pairs) any = any || p.divergence.has_value();
   if (any) {
     md << "Per controller, the same inputs on a model plant and on the engine plant (compare.json `divergence`; "
           "deltas are engine minus model; x is compared only where both plants have a cart).\n\n"
           "| controller | model | engine | max abs θ diff [rad] | max abs x diff [m] | settling Δ [s] | IAE Δ "
           "[rad s] | tail RMS e1 Δ [rad] | u energy Δ [N^2 s] |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const ComparePair& p : set.pairs) {
-      if (p.entry.is_null()) continue;
-      const auto& d = p.entry;
-      const auto get = [&d](const char* key) { return d.contains(key) ? number(d[key]) : std::string("—"); };
-      const auto delta = [&d](const char* key) {
-        return d.contains("metric_deltas") && d["metric_deltas"].contains(key) ? number(d["metric_deltas"][key])
-                                                                              : std::string("—");
-      };
+      if (!p.divergence) continue;
+      const RunDivergence& d = *p.divergence;
       md << "| " << controller_label(p.controller) << " | " << p.reference_plant << " | " << p.engine_plant << " | "
-         << get("max_abs_theta_diff") << " | " << get("max_abs_x_diff") << " | " << delta(metric_key(MetricId::kSettlingTime)) << " | "
-         << delta(metric_key(MetricId::kIae)) << " | " << delta(metric_key(MetricId::kRmsE1Tail)) << " | "
-         << delta(metric_key(MetricId::kUEnergy)) << " |\n";
+         << number(d.max_abs_theta_diff) << " | " << number(d.max_abs_x_diff) << " | "
+         << number(d.metric_deltas[MetricId::kSettlingTime]) << " | " << number(d.metric_deltas[MetricId::kIae])
+         << " | " << number(d.metric_deltas[MetricId::kRmsE1Tail]) << " | "
+         << number(d.metric_deltas[MetricId::kUEnergy]) << " |\n";
     }
     md << '\n';
   } else {
@@ -291,16 +279,19 @@ void write_claims(std::ostringstream& md, const CompareSet& set, const SetupScen
 }  // namespace
 
 std::string compare_report_markdown(const std::string& compare_dir) {
-  const CompareSet set = read_compare_set(compare_dir);
+  return compare_report_markdown(read_compare_set(compare_dir));
+}
+
+std::string compare_report_markdown(const CompareSet& set) {
   const ComparePlan plan = plan_compare_figures(set);
   SetupScenario setup;
   if (const CompareRunEntry* r = setup_run(set)) {
     setup.source = run_file_path(r->dir, RunFile::kScenario);
-    const std::string path = run_file_path(r->run_dir, RunFile::kScenario);
-    const std::string text = read_file(path);
-    try {
-      setup.parsed = parse_scenario(text, path, builtin_registry());
-    } catch (const InputError&) {
+    setup.parsed = r->scenario;
+    if (!setup.parsed) {
+      // A scenario.toml this build's registry does not take: read as TOML for a few of its keys.
+      const std::string path = run_file_path(r->run_dir, RunFile::kScenario);
+      const std::string text = read_file(path);
       try {
         check_toml_nesting(text, path);
         setup.table = toml::parse(text, path);
@@ -311,14 +302,14 @@ std::string compare_report_markdown(const std::string& compare_dir) {
   }
 
   std::ostringstream md;
-  const std::string name = set.document.value("scenario", std::string("(unnamed scenario)"));
+  const std::string& name = set.scenario;
   // The title names the controllers compared (as many as there are).
   md << "# ";
   for (std::size_t i = 0; i < set.controllers.size(); ++i) {
     md << (i == 0 ? "" : i + 1 == set.controllers.size() ? " and " : ", ") << controller_label(set.controllers[i]);
   }
   md << ": " << name << "\n\n";
-  md << "Seed " << (set.document.contains("seed") ? set.document["seed"].dump() : std::string("?"))
+  md << "Seed " << (set.seed ? std::to_string(*set.seed) : std::string("?"))
      << "; controllers:";
   for (const std::string& c : set.controllers) md << ' ' << controller_label(c);
   md << "; plants:";
@@ -341,8 +332,10 @@ std::string compare_report_markdown(const std::string& compare_dir) {
   return md.str();
 }
 
-void write_compare_report(const std::string& compare_dir) {
-  write_file_atomically(compare_dir + "/report.md", compare_report_markdown(compare_dir));
+void write_compare_report(const std::string& compare_dir) { write_compare_report(read_compare_set(compare_dir)); }
+
+void write_compare_report(const CompareSet& set) {
+  write_file_atomically(set.dir + "/report.md", compare_report_markdown(set));
 }
 
 }  // namespace cartpole::analysis

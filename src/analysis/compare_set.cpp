@@ -8,7 +8,6 @@
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
-#include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
@@ -35,21 +34,14 @@ std::string reference_display_label(const std::string& label) {
   return out;
 }
 
-RunScenarioInfo read_run_scenario_info(const std::string& run_dir) {
+RunScenarioInfo run_scenario_info(const Scenario& s) {
   RunScenarioInfo info;
-  const std::string path = run_file_path(run_dir, RunFile::kScenario);
-  if (!fs::is_regular_file(path)) return info;
-  try {
-    const Scenario s = parse_scenario(read_file(path), path, builtin_registry());
-    info.known = true;
-    info.reference_label = reference_display_label(s.reference_entry().label);
-    info.has_cart = s.plant_entry().has_cart;
-    info.disturbance_kind = s.disturbance.name;
-    info.u_max = s.actuator.u_max;
-    info.track_half_length = s.track.half_length;
-  } catch (const InputError&) {
-    info.known = false;
-  }
+  info.known = true;
+  info.reference_label = reference_display_label(s.reference_entry().label);
+  info.has_cart = s.plant_entry().has_cart;
+  info.disturbance_kind = s.disturbance.name;
+  info.u_max = s.actuator.u_max;
+  info.track_half_length = s.track.half_length;
   return info;
 }
 
@@ -60,49 +52,148 @@ const CompareRunEntry* CompareSet::find(const std::string& controller, const std
   return nullptr;
 }
 
+std::optional<Scenario> read_run_scenario(const std::string& run_dir) {
+  const std::string path = run_file_path(run_dir, RunFile::kScenario);
+  if (!fs::is_regular_file(path)) return std::nullopt;
+  try {
+    return parse_scenario(read_file(path), path, builtin_registry());
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+CompareSet compare_set(const CompareSpec& spec, const CompareResult& result) {
+  CompareSet set;
+  set.dir = spec.out_dir;
+  set.scenario = spec.scenario_path;
+  set.seed = spec.base.scenario.disturbance_seed;
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    const RunOutcome& run = result.runs[i];
+    CompareRunEntry e;
+    e.controller = run.scenario.controller.name;
+    e.plant = run.scenario.plant.name;
+    e.dir = result.run_dirs[i];
+    e.status = to_string(run.result.status);
+    e.stopped_at = run.result.stopped_at;
+    e.has_metrics = true;
+    e.metrics = RecordedMetrics(run.metrics);
+    e.settle_band = run.scenario.metrics.settle_band;
+    e.horizon = run.metrics.horizon;
+    e.gains = gain_values(run.gains);
+    e.run_dir = spec.out_dir + "/" + e.dir;
+    e.has_trajectory = fs::is_regular_file(e.trajectory_path());
+    e.has_scenario_file = true;
+    e.scenario = run.scenario;
+    e.info = run_scenario_info(run.scenario);
+    if (!contains(set.controllers, e.controller)) set.controllers.push_back(e.controller);
+    if (!contains(set.plants, e.plant)) set.plants.push_back(e.plant);
+    set.runs.push_back(std::move(e));
+  }
+  for (const RunDivergence& d : result.divergence) {
+    set.pairs.push_back(ComparePair{d.controller, d.reference_plant, d.engine_plant, d});
+  }
+  return set;
+}
+
+namespace {
+
+std::optional<double> number_or_none(const nlohmann::ordered_json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? std::optional<double>(it->get<double>()) : std::nullopt;
+}
+
+RecordedMetrics recorded_metrics(const nlohmann::ordered_json& j) {
+  RecordedMetrics values;
+  for (const MetricInfo& m : metric_table()) values.set(m.id, number_or_none(j, m.key));
+  return values;
+}
+
+// summary.json "gains", when the run's summary.json parses and has them.
+std::optional<std::vector<GainValue>> read_gains(const std::string& run_dir) {
+  const std::string path = run_file_path(run_dir, RunFile::kSummary);
+  if (!fs::is_regular_file(path)) return std::nullopt;
+  const auto summary = parse_ordered_json(read_file(path), OnJsonError::kDiscarded);
+  if (summary.is_discarded() || !summary.contains("gains") || !summary["gains"].is_object()) return std::nullopt;
+  std::vector<GainValue> gains;
+  for (const auto& [key, value] : summary["gains"].items()) {
+    if (value.is_boolean()) {
+      gains.push_back({key, value.get<bool>()});
+    } else if (value.is_number_unsigned()) {
+      gains.push_back({key, value.get<std::uint64_t>()});
+    } else if (value.is_number()) {
+      gains.push_back({key, value.get<double>()});
+    } else if (value.is_string()) {
+      gains.push_back({key, value.get<std::string>()});
+    }
+  }
+  return gains;
+}
+
+}  // namespace
+
 CompareSet read_compare_set(const std::string& compare_dir) {
   const std::string path = compare_dir + "/compare.json";
   CompareSet set;
   set.dir = compare_dir;
   try {
-    set.document = parse_ordered_json(read_file(path));
-    for (const auto& run : set.document.at("runs")) {
+    const nlohmann::ordered_json document = parse_ordered_json(read_file(path));
+    set.scenario = string_or(document, "scenario", set.scenario);
+    if (document.contains("seed") && document["seed"].is_number_unsigned()) set.seed = document["seed"].get<std::uint64_t>();
+    for (const auto& run : document.at("runs")) {
       CompareRunEntry e;
       e.controller = run.at("controller").get<std::string>();
       e.plant = run.at("plant").get<std::string>();
       e.dir = string_or(run, "dir", e.controller + "-" + e.plant);
       e.status = string_or(run, "status", "unknown");
-      if (run.contains("stopped_at") && run["stopped_at"].is_number()) e.stopped_at = run["stopped_at"].get<double>();
-      e.metrics = run.contains("metrics") ? run.at("metrics") : nlohmann::ordered_json(nullptr);
+      e.stopped_at = number_or_none(run, "stopped_at");
+      if (run.contains("metrics") && run["metrics"].is_object()) {
+        const auto& m = run["metrics"];
+        e.has_metrics = true;
+        e.metrics = recorded_metrics(m);
+        e.settle_band = number_or_none(m, "settle_band");
+        e.horizon = number_or_none(m, "horizon");
+      }
       e.run_dir = fs::path(e.dir).is_absolute() ? e.dir : compare_dir + "/" + e.dir;
+      e.gains = read_gains(e.run_dir);
       e.has_trajectory = fs::is_regular_file(e.trajectory_path());
-      e.info = read_run_scenario_info(e.run_dir);
+      e.has_scenario_file = fs::is_regular_file(run_file_path(e.run_dir, RunFile::kScenario));
+      e.scenario = read_run_scenario(e.run_dir);
+      if (e.scenario) e.info = run_scenario_info(*e.scenario);
       if (!contains(set.controllers, e.controller)) set.controllers.push_back(e.controller);
       if (!contains(set.plants, e.plant)) set.plants.push_back(e.plant);
       set.runs.push_back(std::move(e));
     }
     // Listed order wins where compare.json gives it.
-    if (set.document.contains("controllers")) {
+    if (document.contains("controllers")) {
       std::vector<std::string> ordered;
-      for (const auto& c : set.document["controllers"]) {
+      for (const auto& c : document["controllers"]) {
         if (contains(set.controllers, c.get<std::string>())) ordered.push_back(c.get<std::string>());
       }
       for (const std::string& c : set.controllers) if (!contains(ordered, c)) ordered.push_back(c);
       set.controllers = ordered;
     }
-    if (set.document.contains("plants")) {
+    if (document.contains("plants")) {
       std::vector<std::string> ordered;
-      for (const auto& p : set.document["plants"]) {
+      for (const auto& p : document["plants"]) {
         if (contains(set.plants, p.get<std::string>())) ordered.push_back(p.get<std::string>());
       }
       for (const std::string& p : set.plants) if (!contains(ordered, p)) ordered.push_back(p);
       set.plants = ordered;
     }
-    if (set.document.contains("divergence") && set.document["divergence"].is_array()) {
-      for (const auto& d : set.document["divergence"]) {
-        set.pairs.push_back(ComparePair{d.at("controller").get<std::string>(),
-                                        d.at("reference_plant").get<std::string>(),
-                                        d.at("engine_plant").get<std::string>(), d});
+    if (document.contains("divergence") && document["divergence"].is_array()) {
+      for (const auto& d : document["divergence"]) {
+        RunDivergence divergence;
+        divergence.controller = d.at("controller").get<std::string>();
+        divergence.reference_plant = d.at("reference_plant").get<std::string>();
+        divergence.engine_plant = d.at("engine_plant").get<std::string>();
+        divergence.max_abs_theta_diff = number_or_none(d, "max_abs_theta_diff");
+        divergence.max_abs_x_diff = number_or_none(d, "max_abs_x_diff");
+        divergence.max_abs_u_diff = number_or_none(d, "max_abs_u_diff");
+        if (d.contains("metric_deltas") && d["metric_deltas"].is_object()) {
+          divergence.metric_deltas = recorded_metrics(d["metric_deltas"]);
+        }
+        set.pairs.push_back(ComparePair{divergence.controller, divergence.reference_plant, divergence.engine_plant,
+                                        divergence});
       }
     } else {
       // A compare.json without divergence: every model plant against the
@@ -113,7 +204,7 @@ CompareSet read_compare_set(const std::string& compare_dir) {
         for (const std::string& c : set.controllers) {
           for (const std::string& p : set.plants) {
             if (p != engine.name && set.find(c, p) && set.find(c, engine.name)) {
-              set.pairs.push_back(ComparePair{c, p, engine.name, nullptr});
+              set.pairs.push_back(ComparePair{c, p, engine.name, std::nullopt});
             }
           }
         }

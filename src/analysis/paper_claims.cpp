@@ -13,13 +13,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A metric of a run: +inf for a run that did not finish or (settling time)
 // never settled; empty when the value is absent.
-std::optional<double> value(const nlohmann::ordered_json& metrics, const std::string& status, MetricId id) {
+std::optional<double> value(const RecordedMetrics& metrics, const std::string& status, MetricId id) {
   if (status != "ok") return kInf;
-  const char* key = metric_key(id);
-  if (!metrics.is_object() || !metrics.contains(key)) return std::nullopt;
-  const auto& v = metrics[key];
-  if (v.is_number()) return v.get<double>();
-  if (v.is_null() && id == MetricId::kSettlingTime) return kInf;
+  if (const std::optional<double> v = metrics[id]) return v;
+  if (id == MetricId::kSettlingTime) return kInf;
   return std::nullopt;
 }
 
@@ -165,10 +162,8 @@ std::optional<double> estimation_floor(const Scenario& scenario) {
   return std::abs(scenario.selected_disturbance_params().get<PaperDisturbanceParams>().rand_scale) / std::sqrt(12.0);
 }
 
-MetricId estimation_metric(const nlohmann::ordered_json& proposed_metrics) {
-  const char* lumped = metric_key(MetricId::kLumpedDeltaRmsError);
-  const bool has = proposed_metrics.is_object() && proposed_metrics.contains(lumped) && proposed_metrics[lumped].is_number();
-  return has ? MetricId::kLumpedDeltaRmsError : MetricId::kDeltaRmsError;
+MetricId estimation_metric(const RecordedMetrics& proposed_metrics) {
+  return proposed_metrics[MetricId::kLumpedDeltaRmsError] ? MetricId::kLumpedDeltaRmsError : MetricId::kDeltaRmsError;
 }
 
 std::vector<ClaimVerdict> evaluate_paper_claims(const ClaimInput& in) {

@@ -10,8 +10,6 @@
 #include "cartpole/base/run_folder.h"
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/scenario_diff.h"
-#include "cartpole/app/builtin_registry.h"
-#include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory.h"
 
@@ -23,16 +21,6 @@ namespace fs = std::filesystem;
 
 std::string unquoted(const std::string& toml) {
   return toml.size() >= 2 && toml.front() == '"' && toml.back() == '"' ? toml.substr(1, toml.size() - 2) : toml;
-}
-
-std::optional<Scenario> scenario_of(const std::string& run_dir) {
-  const std::string path = run_file_path(run_dir, RunFile::kScenario);
-  if (!fs::is_regular_file(path)) return std::nullopt;
-  try {
-    return parse_scenario(read_file(path), path, builtin_registry());
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
 }
 
 std::string folder_name(const std::string& run_dir) {
@@ -52,7 +40,7 @@ std::string colour(std::size_t i) {
 
 std::vector<std::string> overlay_labels(const std::vector<std::string>& run_dirs) {
   std::vector<std::optional<Scenario>> scenarios;
-  for (const std::string& d : run_dirs) scenarios.push_back(scenario_of(d));
+  for (const std::string& d : run_dirs) scenarios.push_back(read_run_scenario(d));
   // The keys on which some run differs from the first parsable one.
   std::vector<std::string> keys;
   const Scenario* base = nullptr;

@@ -22,30 +22,20 @@ namespace cartpole {
 
 namespace {
 
-// compare.json and compare.md list the settling time first, then the other
-// metrics in the table's order.
-std::vector<const char*> compare_metric_keys() {
-  std::vector<const char*> keys{metric_key(MetricId::kSettlingTime)};
-  for (const MetricInfo& m : metric_table()) {
-    if (m.id != MetricId::kSettlingTime) keys.push_back(m.key);
-  }
-  return keys;
-}
-
 std::string run_dir_name(const Scenario& s) { return s.controller.name + "-" + s.plant.name; }
 
 // max |a - b| of theta, x and u over the rows both trajectory.csv files
-// have, read a block at a time in lockstep; null for a column either lacks.
+// have, read a block at a time in lockstep; none for a column either lacks.
 struct ColumnDifferences {
   static constexpr Column kColumns[] = {Column::kTheta, Column::kX, Column::kU};
   double worst[3] = {0.0, 0.0, 0.0};
   bool missing[3] = {false, false, false};
 
-  [[nodiscard]] nlohmann::ordered_json of(Column c) const {
+  [[nodiscard]] std::optional<double> of(Column c) const {
     for (std::size_t i = 0; i < 3; ++i) {
-      if (kColumns[i] == c) return missing[i] ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(worst[i]);
+      if (kColumns[i] == c) return missing[i] ? std::nullopt : std::optional<double>(worst[i]);
     }
-    return nullptr;
+    return std::nullopt;
   }
 };
 
@@ -64,11 +54,14 @@ ColumnDifferences column_differences(const std::string& csv_a, const std::string
   return out;
 }
 
-std::string format_value(const nlohmann::ordered_json& v) {
-  if (v.is_null()) return "—";
-  if (v.is_string()) return v.get<std::string>();
+nlohmann::ordered_json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+std::string format_value(const std::optional<double>& v) {
+  if (!v) return "—";
   char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v.get<double>());
+  std::snprintf(text, sizeof text, "%.4g", *v);
   return text;
 }
 
@@ -78,41 +71,35 @@ std::string trajectory_path(const std::string& out_dir, const RunOutcome& run) {
 
 }  // namespace
 
-nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::string& reference_csv,
-                                      const RunOutcome& engine, const std::string& engine_csv) {
-  nlohmann::ordered_json d;
-  d["controller"] = reference.scenario.controller.name;
-  d["reference_plant"] = reference.scenario.plant.name;
-  d["engine_plant"] = engine.scenario.plant.name;
-  const ColumnDifferences diff = column_differences(reference_csv, engine_csv);
-  d["max_abs_theta_diff"] = diff.of(Column::kTheta);
-  d["max_abs_x_diff"] = diff.of(Column::kX);
-  d["max_abs_u_diff"] = diff.of(Column::kU);
-  nlohmann::ordered_json deltas;
-  const auto& ma = reference.summary["metrics"];
-  const auto& mb = engine.summary["metrics"];
-  for (const char* key : compare_metric_keys()) {
-    deltas[key] = ma[key].is_number() && mb[key].is_number()
-                      ? nlohmann::ordered_json(mb[key].get<double>() - ma[key].get<double>())
-                      : nlohmann::ordered_json(nullptr);
+std::vector<MetricId> compare_metric_order() {
+  std::vector<MetricId> ids{MetricId::kSettlingTime};
+  for (const MetricInfo& m : metric_table()) {
+    if (m.id != MetricId::kSettlingTime) ids.push_back(m.id);
   }
-  d["metric_deltas"] = deltas;
+  return ids;
+}
+
+RunDivergence run_divergence(const RunOutcome& reference, const std::string& reference_csv,
+                             const RunOutcome& engine, const std::string& engine_csv) {
+  RunDivergence d;
+  d.controller = reference.scenario.controller.name;
+  d.reference_plant = reference.scenario.plant.name;
+  d.engine_plant = engine.scenario.plant.name;
+  const ColumnDifferences diff = column_differences(reference_csv, engine_csv);
+  d.max_abs_theta_diff = diff.of(Column::kTheta);
+  d.max_abs_x_diff = diff.of(Column::kX);
+  d.max_abs_u_diff = diff.of(Column::kU);
+  const RecordedMetrics ma(reference.metrics);
+  const RecordedMetrics mb(engine.metrics);
+  for (const MetricInfo& m : metric_table()) {
+    if (ma[m.id] && mb[m.id]) d.metric_deltas.set(m.id, *mb[m.id] - *ma[m.id]);
+  }
   return d;
 }
 
 CompareResult run_compare(const CompareSpec& spec) {
   if (spec.base.scenario.registry == nullptr) throw std::logic_error("run_compare: spec.base is not compiled");
   CompareResult out;
-  nlohmann::ordered_json& doc = out.document;
-  doc["scenario"] = spec.scenario_path;
-  doc["seed"] = spec.base.scenario.disturbance_seed;
-  doc["controllers"] = nlohmann::ordered_json::array();
-  doc["plants"] = nlohmann::ordered_json::array();
-  for (const std::string& c : spec.controllers) doc["controllers"].push_back(c);
-  for (const std::string& p : spec.plants) doc["plants"].push_back(p);
-  doc["runs"] = nlohmann::ordered_json::array();
-  doc["divergence"] = nlohmann::ordered_json::array();
-
   for (std::size_t i = 0; i < spec.controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (spec.controllers[i] == spec.controllers[j]) {
@@ -144,9 +131,8 @@ CompareResult run_compare(const CompareSpec& spec) {
   std::filesystem::create_directories(spec.out_dir);
   write_output_marker(spec.out_dir, "compare");
   std::size_t next = 0;
-  for (const std::string& c : spec.controllers) {
-    if (out.interrupted) break;
-    for (const std::string& p : spec.plants) {
+  for (std::size_t c = 0; c < spec.controllers.size() && !out.interrupted; ++c) {
+    for (std::size_t p = 0; p < spec.plants.size(); ++p) {
       const RunPlan& plan = plans[next++];
       if (spec.stop != nullptr && spec.stop->load()) {
         out.interrupted = true;
@@ -160,14 +146,8 @@ CompareResult run_compare(const CompareSpec& spec) {
       out.interrupted = run.result.status == RolloutStatus::kInterrupted;
       if (spec.on_run) spec.on_run(out.runs.size() + 1, spec.controllers.size() * spec.plants.size());
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
-      doc["runs"].push_back({{"controller", c},
-                             {"plant", p},
-                             {"dir", dir},
-                             {"status", run.summary["status"]},
-                             {"stopped_at", run.result.stopped_at ? nlohmann::ordered_json(*run.result.stopped_at)
-                                                                  : nlohmann::ordered_json(nullptr)},
-                             {"metrics", run.summary["metrics"]}});
       out.runs.push_back(std::move(run));
+      out.run_dirs.push_back(dir);
       if (out.interrupted) break;
     }
     if (out.interrupted) break;
@@ -180,35 +160,67 @@ CompareResult run_compare(const CompareSpec& spec) {
     }
     for (std::size_t i = first; i < out.runs.size(); ++i) {
       if (i == engine) continue;
-      doc["divergence"].push_back(run_divergence(out.runs[i], trajectory_path(spec.out_dir, out.runs[i]),
-                                                 out.runs[engine], trajectory_path(spec.out_dir, out.runs[engine])));
+      out.divergence.push_back(run_divergence(out.runs[i], trajectory_path(spec.out_dir, out.runs[i]),
+                                              out.runs[engine], trajectory_path(spec.out_dir, out.runs[engine])));
     }
   }
-  if (out.interrupted) doc["status"] = "interrupted";
-  write_file_atomically(spec.out_dir + "/compare.json", doc.dump(2) + "\n");
-  write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(doc));
+  write_file_atomically(spec.out_dir + "/compare.json", compare_json_text(spec, out));
+  write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(spec, out));
   return out;
 }
 
-std::string compare_markdown(const nlohmann::ordered_json& doc) {
+std::string compare_json_text(const CompareSpec& spec, const CompareResult& result) {
+  nlohmann::ordered_json doc;
+  doc["scenario"] = spec.scenario_path;
+  doc["seed"] = spec.base.scenario.disturbance_seed;
+  doc["controllers"] = spec.controllers;
+  doc["plants"] = spec.plants;
+  doc["runs"] = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    const RunOutcome& run = result.runs[i];
+    doc["runs"].push_back({{"controller", run.scenario.controller.name},
+                           {"plant", run.scenario.plant.name},
+                           {"dir", result.run_dirs[i]},
+                           {"status", std::string(to_string(run.result.status))},
+                           {"stopped_at", optional_number(run.result.stopped_at)},
+                           {"metrics", metrics_json(run)}});
+  }
+  doc["divergence"] = nlohmann::ordered_json::array();
+  for (const RunDivergence& d : result.divergence) {
+    nlohmann::ordered_json deltas;
+    for (const MetricId id : compare_metric_order()) deltas[metric_key(id)] = optional_number(d.metric_deltas[id]);
+    doc["divergence"].push_back({{"controller", d.controller},
+                                 {"reference_plant", d.reference_plant},
+                                 {"engine_plant", d.engine_plant},
+                                 {"max_abs_theta_diff", optional_number(d.max_abs_theta_diff)},
+                                 {"max_abs_x_diff", optional_number(d.max_abs_x_diff)},
+                                 {"max_abs_u_diff", optional_number(d.max_abs_u_diff)},
+                                 {"metric_deltas", deltas}});
+  }
+  if (result.interrupted) doc["status"] = "interrupted";
+  return doc.dump(2) + "\n";
+}
+
+std::string compare_markdown(const CompareSpec& spec, const CompareResult& result) {
   std::ostringstream md;
-  md << "# Comparison: " << doc["scenario"].get<std::string>() << " (seed " << doc["seed"] << ")\n\n";
+  md << "# Comparison: " << spec.scenario_path << " (seed " << spec.base.scenario.disturbance_seed << ")\n\n";
   md << "## Metrics\n\n| metric |";
-  for (const auto& run : doc["runs"]) {
-    md << ' ' << run["controller"].get<std::string>() << " / " << run["plant"].get<std::string>() << " |";
+  for (const RunOutcome& run : result.runs) {
+    md << ' ' << run.scenario.controller.name << " / " << run.scenario.plant.name << " |";
   }
   md << "\n|---|";
-  for (std::size_t i = 0; i < doc["runs"].size(); ++i) md << "---|";
+  for (std::size_t i = 0; i < result.runs.size(); ++i) md << "---|";
   md << "\n| status |";
-  for (const auto& run : doc["runs"]) md << ' ' << run["status"].get<std::string>() << " |";
+  for (const RunOutcome& run : result.runs) md << ' ' << to_string(run.result.status) << " |";
   md << '\n';
-  for (const char* key : compare_metric_keys()) {
-    md << "| " << key << " |";
-    for (const auto& run : doc["runs"]) {
+  for (const MetricId id : compare_metric_order()) {
+    md << "| " << metric_key(id) << " |";
+    for (const RunOutcome& run : result.runs) {
       // A stopped run's metrics cover only what it ran: never beside a completed run's.
-      const bool stopped = run["status"] != "ok" && run["stopped_at"].is_number();
-      md << ' ' << (stopped ? stopped_text(run["status"].get<std::string>(), run["stopped_at"].get<double>())
-                            : format_value(run["metrics"][key]))
+      const RolloutResult& r = run.result;
+      const bool stopped = r.status != RolloutStatus::kOk && r.stopped_at.has_value();
+      md << ' ' << (stopped ? stopped_text(std::string(to_string(r.status)), *r.stopped_at)
+                            : format_value(RecordedMetrics(run.metrics)[id]))
          << " |";
     }
     md << '\n';
@@ -219,14 +231,12 @@ std::string compare_markdown(const nlohmann::ordered_json& doc) {
      << metric_key(MetricId::kIae) << " delta | " << metric_key(MetricId::kRmsE1Tail) << " delta | "
      << metric_key(MetricId::kUEnergy) << " delta |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& d : doc["divergence"]) {
-    md << "| " << d["controller"].get<std::string>() << " | " << d["reference_plant"].get<std::string>()
-       << " | " << d["engine_plant"].get<std::string>() << " | " << format_value(d["max_abs_theta_diff"])
-       << " | " << format_value(d["max_abs_x_diff"]) << " | " << format_value(d["max_abs_u_diff"]) << " | "
-       << format_value(d["metric_deltas"][metric_key(MetricId::kSettlingTime)]) << " | "
-       << format_value(d["metric_deltas"][metric_key(MetricId::kIae)]) << " | "
-       << format_value(d["metric_deltas"][metric_key(MetricId::kRmsE1Tail)]) << " | "
-       << format_value(d["metric_deltas"][metric_key(MetricId::kUEnergy)]) << " |\n";
+  for (const RunDivergence& d : result.divergence) {
+    md << "| " << d.controller << " | " << d.reference_plant << " | " << d.engine_plant << " | "
+       << format_value(d.max_abs_theta_diff) << " | " << format_value(d.max_abs_x_diff) << " | "
+       << format_value(d.max_abs_u_diff) << " | " << format_value(d.metric_deltas[MetricId::kSettlingTime]) << " | "
+       << format_value(d.metric_deltas[MetricId::kIae]) << " | " << format_value(d.metric_deltas[MetricId::kRmsE1Tail])
+       << " | " << format_value(d.metric_deltas[MetricId::kUEnergy]) << " |\n";
   }
   md << "\nDeltas are engine minus model. The paper plant has no cart, so x is compared only between plants "
         "that have one.\n";

@@ -2,26 +2,25 @@
 
 #include "cartpole/plant/bullet_version.h"
 #include "cartpole_build_info.h"
-#include <nlohmann/json.hpp>
 
 namespace cartpole {
 
 const char* build_version() { return CARTPOLE_BUILD_VERSION; }
 
-nlohmann::ordered_json provenance(const std::string& scenario_hash) {
-  nlohmann::ordered_json j;
-  j["version"] = CARTPOLE_BUILD_VERSION;
-  j["scenario_hash"] = scenario_hash;
-  j["bullet"] = bullet_header_version();
+Provenance provenance(const std::string& scenario_hash) {
+  Provenance p;
+  p.version = CARTPOLE_BUILD_VERSION;
+  p.scenario_hash = scenario_hash;
+  p.bullet = bullet_header_version();
 #if defined(__clang__)
-  j["compiler"] = std::string("clang ") + __clang_version__;
+  p.compiler = std::string("clang ") + __clang_version__;
 #elif defined(__GNUC__)
-  j["compiler"] = std::string("gcc ") + __VERSION__;
+  p.compiler = std::string("gcc ") + __VERSION__;
 #else
-  j["compiler"] = "unknown";
+  p.compiler = "unknown";
 #endif
-  j["platform"] = CARTPOLE_BUILD_PLATFORM;
-  return j;
+  p.platform = CARTPOLE_BUILD_PLATFORM;
+  return p;
 }
 
 }  // namespace cartpole

@@ -22,51 +22,69 @@ nlohmann::ordered_json optional_number(const std::optional<double>& v) {
 
 }  // namespace
 
-nlohmann::ordered_json gains_json(const ParamSet& params) {
-  // Each key's value as a JSON value; JSON has no spelling for nan and inf,
-  // which stay text, as TOML writes them.
+std::vector<GainValue> gain_values(const ParamSet& params) {
   class GainsWriter final : public ParamVisitor {
    public:
-    nlohmann::ordered_json json = nlohmann::ordered_json::object();
+    std::vector<GainValue> values;
     void real(const std::string& k, double& v, const Range&, std::string_view) override {
-      json[k] = std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(format_toml_float(v));
+      // JSON has no spelling for nan and inf, which stay text, as TOML writes them.
+      if (std::isfinite(v)) {
+        values.push_back({k, v});
+      } else {
+        values.push_back({k, format_toml_float(v)});
+      }
     }
-    void integer(const std::string& k, std::uint64_t& v, std::uint64_t) override { json[k] = v; }
+    void integer(const std::string& k, std::uint64_t& v, std::uint64_t) override { values.push_back({k, v}); }
     void choice(const std::string& k, int& index, const std::vector<std::string_view>& names) override {
-      json[k] = std::string(names.at(static_cast<std::size_t>(index)));
+      values.push_back({k, std::string(names.at(static_cast<std::size_t>(index)))});
     }
-    void text(const std::string& k, std::string& v) override { json[k] = v; }
-    void boolean(const std::string& k, bool& v) override { json[k] = v; }
+    void text(const std::string& k, std::string& v) override { values.push_back({k, v}); }
+    void boolean(const std::string& k, bool& v) override { values.push_back({k, v}); }
   };
   ParamSet copy = params;
   GainsWriter writer;
   copy.visit(writer);
-  return writer.json;
+  return writer.values;
 }
 
-nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, const Metrics& m) {
+nlohmann::ordered_json gains_json(const ParamSet& params) {
+  nlohmann::ordered_json json = nlohmann::ordered_json::object();
+  for (const GainValue& g : gain_values(params)) {
+    std::visit([&](const auto& v) { json[g.key] = v; }, g.value);
+  }
+  return json;
+}
+
+nlohmann::ordered_json metrics_json(const RunOutcome& run) {
+  const RecordedMetrics values(run.metrics);
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+  for (const MetricInfo& info : metric_table()) metrics[info.key] = optional_number(values[info.id]);
+  metrics["settle_band"] = run.scenario.metrics.settle_band;  // settings beside the metrics, not outcomes
+  metrics["horizon"] = run.metrics.horizon;
+  return metrics;
+}
+
+nlohmann::ordered_json summary_json(const RunOutcome& run) {
+  const Scenario& s = run.scenario;
+  const RolloutResult& r = run.result;
   nlohmann::ordered_json j;
   j["status"] = std::string(to_string(r.status));
   // Settled: the run finished and |e1| entered the settle band for good;
   // metrics.settling_time stays null when it did not.
-  j["settled"] = r.status == RolloutStatus::kOk && m.settling_time.has_value();
+  j["settled"] = r.status == RolloutStatus::kOk && run.metrics.settling_time.has_value();
   const bool diverged = r.status == RolloutStatus::kDiverged;
   j["diverged_at"] = diverged ? optional_number(r.stopped_at) : nlohmann::ordered_json(nullptr);
   if (r.status == RolloutStatus::kTrackLimit) j["track_limit_at"] = optional_number(r.stopped_at);
   if (r.status == RolloutStatus::kInterrupted) j["interrupted_at"] = optional_number(r.stopped_at);
   j["reason"] = r.reason.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.reason);
-  j["controller"] = s.controller.name;
-  j["gains"] = gains_json(s.selected_controller_params());
+  j["controller"] = run.controller;
+  j["gains"] = gains_json(run.gains);
   j["nominal_model"] = std::string(to_string(s.nominal.kind));
   j["plant"] = s.plant.name;
   j["seed"] = s.disturbance_seed;
   j["duration"] = s.sim.duration;
   j["samples"] = r.samples;
-  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
-  for (const MetricInfo& info : metric_table()) metrics[info.key] = optional_number(info.value(m));
-  metrics["settle_band"] = s.metrics.settle_band;  // settings beside the metrics, not outcomes
-  metrics["horizon"] = m.horizon;
-  j["metrics"] = std::move(metrics);
+  j["metrics"] = metrics_json(run);
   j["regularization"] = {
       {"what", "nominal |b(x)| raised to b_floor |b(0)| near |theta| = pi/2"},
       {"active_samples", r.regularization.active_samples},
@@ -87,6 +105,9 @@ nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, c
   if (s.track.end_stop == EndStop::kBumper && s.track.half_length > 0.0) {
     j["end_stops"] = {{"impacts", r.impacts.count}, {"max_impact_speed", r.impacts.max_speed}};
   }
+  const Provenance& p = run.provenance;
+  j["provenance"] = {{"version", p.version},   {"scenario_hash", p.scenario_hash}, {"bullet", p.bullet},
+                     {"compiler", p.compiler}, {"platform", p.platform}};
   return j;
 }
 
@@ -106,7 +127,7 @@ void write_run(const std::string& dir, const RunOutcome& run) {
 std::string run_file_text(RunFile file, const RunOutcome& run) {
   switch (file) {
     case RunFile::kScenario: return run.scenario_toml;
-    case RunFile::kSummary: return run.summary.dump(2) + "\n";
+    case RunFile::kSummary: return summary_json(run).dump(2) + "\n";
     case RunFile::kTrajectory: break;
   }
   std::string csv;

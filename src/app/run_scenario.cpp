@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "cartpole/app/plants.h"
-#include "cartpole/app/provenance.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/run_folder.h"
@@ -28,7 +27,8 @@ RolloutResult run_rollout(const RunPlan& plan, Plant& plant, Controller& control
 
 RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop, TrajectorySink* sink,
                     Controller* controller) {
-  RunOutcome outcome{plan.scenario, plan.toml, {}, {}, {}};
+  RunOutcome outcome{plan.scenario, plan.toml, {}, {}, plan.scenario.controller.name,
+                     plan.scenario.selected_controller_params(), provenance(plan.hash)};
   try {
     const std::unique_ptr<Plant> plant = make_plant(plan);
     const std::unique_ptr<Controller> selected = controller == nullptr ? make_controller(plan) : nullptr;
@@ -41,8 +41,6 @@ RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop, Trajecto
     throw InputError(plan.scenario.plant.name + " plant: " + e.what());
   }
   outcome.metrics = outcome.result.metrics;
-  outcome.summary = make_summary(plan.scenario, outcome.result, outcome.metrics);
-  outcome.summary["provenance"] = provenance(plan.hash);
   return outcome;
 }
 

@@ -7,6 +7,7 @@
 
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
+#include "cartpole/analysis/compare_set.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/compare.h"
 #include "cartpole/base/output_folder.h"
@@ -68,8 +69,10 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
                 "compare.json says \"status\": \"interrupted\"\n", spec.out_dir.c_str());
     return 0;
   }
-  (void)analysis::write_compare_figures(spec.out_dir);
-  analysis::write_compare_report(spec.out_dir);
+  // The figures and the report take the runs in memory; only the rows are read back, from each trajectory.csv.
+  const analysis::CompareSet set = analysis::compare_set(spec, result);
+  (void)analysis::write_compare_figures(set);
+  analysis::write_compare_report(set);
   if (o.render.any()) render_compare(spec, o.render, stop);
   for (const RunOutcome& run : result.runs) {
     const Metrics& m = run.metrics;

@@ -69,8 +69,8 @@ RunToRender to_run(const py::handle& item) {
   if (py::isinstance<PyResult>(item)) {
     const PyResult& r = item.cast<const PyResult&>();
     RunToRender run;
-    run.controller = r.outcome.summary.value("controller", std::string());
-    run.plant = r.outcome.summary.value("plant", std::string());
+    run.controller = r.outcome.controller;
+    run.plant = r.outcome.scenario.plant.name;
     run.name = run.controller;
     run.status = std::string(to_string(r.outcome.result.status));
     const double length = r.outcome.scenario.truth.params.pole_length;

@@ -41,12 +41,9 @@ py::dict trajectory_dict(const Trajectory& tr) {
 // summary names it, and its exception (if any) is the reason.
 RunOutcome run_with_python(const RunPlan& plan, PythonController& controller, TrajectorySink* sink) {
   RunOutcome outcome = run_plan(plan, nullptr, sink, &controller);
-  if (!controller.error().empty()) {
-    outcome.result.reason = controller.error();
-    outcome.summary["reason"] = controller.error();
-  }
-  outcome.summary["controller"] = controller.label();
-  outcome.summary["gains"] = nlohmann::ordered_json::object();
+  if (!controller.error().empty()) outcome.result.reason = controller.error();
+  outcome.controller = controller.label();
+  outcome.gains = ParamSet();
   return outcome;
 }
 
@@ -108,9 +105,9 @@ void bind_run(py::module_& m) {
                              "out/trajectory.csv when the run streamed there.")
       .def_property_readonly("dir", [](const PyResult& r) { return r.dir.empty() ? py::object(py::none()) : py::object(py::str(r.dir)); },
                              "The run folder the rows streamed into (run(..., out=DIR)), else None.")
-      .def_property_readonly("summary", [](const PyResult& r) { return to_python(r.outcome.summary); },
+      .def_property_readonly("summary", [](const PyResult& r) { return to_python(summary_json(r.outcome)); },
                              "The summary.json document as a dict.")
-      .def_property_readonly("metrics", [](const PyResult& r) { return to_python(r.outcome.summary["metrics"]); },
+      .def_property_readonly("metrics", [](const PyResult& r) { return to_python(metrics_json(r.outcome)); },
                              "summary['metrics'].")
       .def_property_readonly("status", [](const PyResult& r) { return std::string(to_string(r.outcome.result.status)); },
                              "'ok', 'diverged' or 'track_limit'.")

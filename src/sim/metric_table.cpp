@@ -83,4 +83,14 @@ const MetricInfo* find_metric(std::string_view key) {
   return nullptr;
 }
 
+RecordedMetrics::RecordedMetrics() : values_(std::size(kMetrics)) {}
+
+RecordedMetrics::RecordedMetrics(const Metrics& metrics) : RecordedMetrics() {
+  for (const MetricInfo& m : kMetrics) set(m.id, m.value(metrics));
+}
+
+void RecordedMetrics::set(MetricId id, std::optional<double> value) {
+  values_[static_cast<std::size_t>(id)] = value && std::isfinite(*value) ? value : std::nullopt;
+}
+
 }  // namespace cartpole

@@ -59,11 +59,13 @@ struct CompareFiguresResult {
   std::vector<std::string> failed;   // one line per figure gnuplot failed on (its PNG is absent)
 };
 
-// Writes COMPARE_DIR/figures/. Without gnuplot it writes the scripts and
+// Writes SET.dir/figures/. Without gnuplot it writes the scripts and
 // prints Gnuplot::missing_message() once on stderr. A figure gnuplot fails
 // on is a one-line warning on stderr and a line in `failed`, and the other
 // figures are still drawn. Throws InputError for a missing or malformed
 // compare folder.
+CompareFiguresResult write_compare_figures(const CompareSet& set);
+// The same of a compare folder on disk (read_compare_set).
 CompareFiguresResult write_compare_figures(const std::string& compare_dir);
 
 }  // namespace cartpole::analysis

@@ -1,7 +1,7 @@
 #pragma once
 // COMPARE_DIR/report.md: a readable account of a compare folder
 // (compare_set.h) with
-//   - the run set-up, read from a run's scenario.toml (duration, steps,
+//   - the run set-up, from a run's scenario (duration, steps,
 //     initial state, reference, disturbance, nominal model, every gain),
 //   - the metrics of every run side by side, with units,
 //   - the figures of compare_figures.h as image links (a note instead where
@@ -13,12 +13,18 @@
 
 #include <string>
 
+#include "cartpole/analysis/compare_set.h"
+
 namespace cartpole::analysis {
 
-// The report text. Throws InputError for a missing or malformed compare folder.
+// The report text of a comparison (the set's folder holds its figures).
+[[nodiscard]] std::string compare_report_markdown(const CompareSet& set);
+// Writes SET.dir/report.md atomically (call write_compare_figures first for
+// the PNGs it links).
+void write_compare_report(const CompareSet& set);
+// The same of a compare folder on disk (read_compare_set). Throws InputError
+// for a missing or malformed compare folder.
 [[nodiscard]] std::string compare_report_markdown(const std::string& compare_dir);
-// Writes COMPARE_DIR/report.md atomically (call write_compare_figures first
-// for the PNGs it links).
 void write_compare_report(const std::string& compare_dir);
 
 }  // namespace cartpole::analysis

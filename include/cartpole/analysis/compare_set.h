@@ -1,18 +1,25 @@
 #pragma once
-// Reads the folder the compare command writes:
+// A comparison as the figures, the report and the renderer take it: built
+// from the runs in memory by the compare command (compare_set), or read back
+// from the folder it wrote (read_compare_set, for `cartpole plot` and the
+// report of an existing folder):
 //   COMPARE_DIR/compare.json          runs, divergence (see compare.h)
 //   COMPARE_DIR/<controller>-<plant>/ trajectory.csv, summary.json, scenario.toml
 // Works with whatever controllers and plants are present; a run whose folder
-// or trajectory.csv is missing is kept with has_trajectory = false.
+// or trajectory.csv is missing is kept with has_trajectory = false. The
+// trajectories stay on disk (the figures read them a block at a time).
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "cartpole/app/compare.h"
+#include "cartpole/app/run_output.h"
 #include "cartpole/base/run_folder.h"
+#include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole::analysis {
 
@@ -29,8 +36,11 @@ struct RunScenarioInfo {
 
 // The figure label of a reference label: "theta_d (34)" -> "θ_d (34)".
 [[nodiscard]] std::string reference_display_label(const std::string& label);
-// Reads RUN_DIR/scenario.toml; defaults when absent or not parsable.
-[[nodiscard]] RunScenarioInfo read_run_scenario_info(const std::string& run_dir);
+// What a run's scenario says about how to draw it.
+[[nodiscard]] RunScenarioInfo run_scenario_info(const Scenario& scenario);
+// RUN_DIR/scenario.toml parsed against the built-in registry; none when it
+// is absent or does not parse.
+[[nodiscard]] std::optional<Scenario> read_run_scenario(const std::string& run_dir);
 
 struct CompareRunEntry {
   std::string controller;  // "aftsmc-do", ...
@@ -38,10 +48,18 @@ struct CompareRunEntry {
   std::string dir;         // as in compare.json (relative to COMPARE_DIR unless absolute)
   std::string status;      // "ok", "diverged", ...
   std::optional<double> stopped_at;  // [s], a run that did not last its duration
-  nlohmann::ordered_json metrics;  // as in summary.json; null when absent
+  bool has_metrics = false;          // compare.json records its metrics
+  RecordedMetrics metrics;              // summary.json's "metrics"
+  std::optional<double> settle_band;  // [rad], the setting beside them
+  std::optional<double> horizon;      // [s]
+  // The controller's parameters as summary.json records them; none when its
+  // summary.json is absent or has no "gains".
+  std::optional<std::vector<GainValue>> gains;
   std::string run_dir;     // COMPARE_DIR/dir (or dir when absolute)
   bool has_trajectory = false;
-  RunScenarioInfo info;    // from run_dir/scenario.toml
+  bool has_scenario_file = false;  // run_dir/scenario.toml exists
+  std::optional<Scenario> scenario;  // as run; none when scenario.toml is absent or does not parse
+  RunScenarioInfo info;    // from the scenario; the defaults without one
 
   [[nodiscard]] std::string trajectory_path() const { return run_file_path(run_dir, RunFile::kTrajectory); }
 };
@@ -51,12 +69,13 @@ struct ComparePair {
   std::string controller;
   std::string reference_plant;  // the model side, e.g. "paper"
   std::string engine_plant;     // e.g. "bullet"
-  nlohmann::ordered_json entry; // the divergence object (null when derived)
+  std::optional<RunDivergence> divergence;  // none for a pair derived where compare.json lists none
 };
 
 struct CompareSet {
   std::string dir;                       // COMPARE_DIR
-  nlohmann::ordered_json document;       // compare.json
+  std::string scenario = "(unnamed scenario)";  // compare.json "scenario": the scenario file compared
+  std::optional<std::uint64_t> seed;     // compare.json "seed"
   std::vector<std::string> controllers;  // in compare.json order
   std::vector<std::string> plants;
   std::vector<CompareRunEntry> runs;
@@ -66,7 +85,10 @@ struct CompareSet {
   [[nodiscard]] const CompareRunEntry* find(const std::string& controller, const std::string& plant) const;
 };
 
-// Throws InputError naming compare.json when it is missing or malformed.
+// The set of a comparison just run (its folder spec.out_dir written).
+[[nodiscard]] CompareSet compare_set(const CompareSpec& spec, const CompareResult& result);
+// The set of a compare folder on disk. Throws InputError naming compare.json
+// when it is missing or malformed.
 [[nodiscard]] CompareSet read_compare_set(const std::string& compare_dir);
 
 // "AFTSMC-DO", "AFOTVSMC", ...: a controller's name for legends.

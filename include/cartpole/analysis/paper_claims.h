@@ -25,13 +25,12 @@
 //
 // A run that did not finish ("diverged", "track_limit") loses every
 // comparison (when both did not finish, the claim is not decidable); a
-// settling time of null (never settled) counts as infinite.
+// settling time of none (never settled) counts as infinite.
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
 #include "cartpole/scenario/scenario.h"
@@ -50,9 +49,9 @@ inline constexpr double kTieTolerance = 0.05;
 inline constexpr double kTieAbsolute = 1e-12;
 
 struct ClaimInput {
-  nlohmann::ordered_json proposed;  // AFTSMC-DO summary metrics
-  std::string proposed_status;      // "ok", "diverged"
-  nlohmann::ordered_json baseline;  // AFOTVSMC summary metrics
+  RecordedMetrics proposed;        // AFTSMC-DO's metrics
+  std::string proposed_status;  // "ok", "diverged"
+  RecordedMetrics baseline;        // AFOTVSMC's metrics
   std::string baseline_status;
   MetricId estimation = MetricId::kDeltaRmsError;  // or kLumpedDeltaRmsError (estimation_metric)
   std::optional<double> disturbance_rms;   // RMS of what that key compares against, t >= 1 s [rad/s^2]
@@ -76,7 +75,7 @@ struct ClaimVerdict {
 
 // The estimation test's metric for a proposed run's summary metrics: the
 // lumped error where it has one, else the error against the injected Delta.
-[[nodiscard]] MetricId estimation_metric(const nlohmann::ordered_json& proposed_metrics);
+[[nodiscard]] MetricId estimation_metric(const RecordedMetrics& proposed_metrics);
 
 // The estimation floor of a scenario (its resolved TOML): rand_scale /
 // sqrt(12) for the paper's disturbance (33), else empty.

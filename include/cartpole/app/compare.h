@@ -7,15 +7,15 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
+#include "cartpole/sim/metric_table.h"
 
 namespace cartpole {
 
@@ -30,23 +30,41 @@ struct CompareSpec {
   std::function<void(std::size_t, std::size_t)> on_run;
 };
 
+// One model-vs-engine pair of compare.json "divergence": the same
+// controller on a model plant and on the engine plant.
+struct RunDivergence {
+  std::string controller;
+  std::string reference_plant;  // the model side, e.g. "paper"
+  std::string engine_plant;     // e.g. "bullet"
+  // max |a - b| over the rows both runs have; none for a column either lacks.
+  std::optional<double> max_abs_theta_diff;  // [rad]
+  std::optional<double> max_abs_x_diff;      // [m]
+  std::optional<double> max_abs_u_diff;      // [N]
+  RecordedMetrics metric_deltas;  // engine minus model; none where either has no value
+};
+
 struct CompareResult {
   // Controller-major, in spec order. Each run's rows streamed into its
   // folder, so result.trajectory is empty: memory does not grow with the
   // duration.
   std::vector<RunOutcome> runs;
-  nlohmann::ordered_json document;  // compare.json
+  std::vector<std::string> run_dirs;      // each run's folder, relative to spec.out_dir
+  std::vector<RunDivergence> divergence;  // per controller, every other plant against the engine
   bool all_ok = true;
   bool interrupted = false;  // stopped: compare.json has "status": "interrupted"
 };
 
 // Divergence between two runs of the same controller on different plants,
 // their trajectory.csv files read a block at a time in lockstep.
-[[nodiscard]] nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::string& reference_csv,
-                                                    const RunOutcome& engine, const std::string& engine_csv);
+[[nodiscard]] RunDivergence run_divergence(const RunOutcome& reference, const std::string& reference_csv,
+                                           const RunOutcome& engine, const std::string& engine_csv);
 // Runs, writes every run folder, compare.json and compare.md.
 [[nodiscard]] CompareResult run_compare(const CompareSpec& spec);
-// Markdown tables of compare.json.
-[[nodiscard]] std::string compare_markdown(const nlohmann::ordered_json& document);
+// compare.json and compare.md of a comparison.
+[[nodiscard]] std::string compare_json_text(const CompareSpec& spec, const CompareResult& result);
+[[nodiscard]] std::string compare_markdown(const CompareSpec& spec, const CompareResult& result);
+// compare.json and compare.md list the settling time first, then the other
+// metrics in the table's order.
+[[nodiscard]] std::vector<MetricId> compare_metric_order();
 
 }  // namespace cartpole

@@ -4,7 +4,10 @@
 // half-written file; with the .cartpole-output marker, kind "run"
 // (base/output_folder.h).
 
+#include <cstdint>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -16,12 +19,19 @@
 
 namespace cartpole {
 
+// One parameter of a component as summary.json "gains" records it: a real
+// (nan and inf as their TOML text), an integer, a boolean or text (a choice's name).
+struct GainValue {
+  std::string key;
+  std::variant<double, std::uint64_t, bool, std::string> value;
+};
+[[nodiscard]] std::vector<GainValue> gain_values(const ParamSet& params);
 // A component's parameters as a JSON object, key -> value.
 [[nodiscard]] nlohmann::ordered_json gains_json(const ParamSet& params);
-// The summary.json document of a finished rollout.
-[[nodiscard]] nlohmann::ordered_json make_summary(const Scenario& scenario,
-                                                  const RolloutResult& result,
-                                                  const Metrics& metrics);
+// The summary.json document of a run, and its "metrics" object (which
+// compare.json repeats).
+[[nodiscard]] nlohmann::ordered_json summary_json(const RunOutcome& run);
+[[nodiscard]] nlohmann::ordered_json metrics_json(const RunOutcome& run);
 // Throws InputError unless `dir` is absent or a directory: checked before a
 // run so that a bad --out costs nothing.
 void check_output_dir(const std::string& dir, const std::string& option);

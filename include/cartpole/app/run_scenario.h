@@ -1,14 +1,14 @@
 #pragma once
 // One rollout of a compiled plan (run_plan.h), end to end: plant and
-// controller built, loop run, metrics and summary computed. Every command
-// goes through here.
+// controller built, loop run, metrics computed, the run's record returned
+// typed. Every command goes through here; the record becomes text only where
+// a file is written (run_output.h).
 
 #include <atomic>
 #include <functional>
 #include <memory>
 
-#include <nlohmann/json.hpp>
-
+#include "cartpole/app/provenance.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/metrics.h"
@@ -23,19 +23,26 @@ namespace cartpole {
 [[nodiscard]] RolloutResult run_rollout(const RunPlan& plan, Plant& plant, Controller& controller,
                                         const RolloutOptions& options = {});
 
+// The record of one run: everything its folder's files hold (summary.json
+// is written from it by run_output.h's summary_json).
 struct RunOutcome {
   Scenario scenario;          // as run, truth resolved (the plan's)
   std::string scenario_toml;  // its scenario.toml text (the plan's)
-  RolloutResult result;
+  RolloutResult result;       // status, stop time and reason, samples, constraints, impacts, ...
   Metrics metrics;
-  nlohmann::ordered_json summary;
+  // The controller that ran and its parameters ("controller", "gains"): the
+  // scenario's selected one, or one from outside the registry (a Python
+  // controller: its label and no parameters).
+  std::string controller;
+  ParamSet gains;
+  Provenance provenance;
 };
 
 // Runs a plan; `stop` (may be null) interrupts the loop (status
 // "interrupted"); with a `sink` the rows stream to it (the result's
 // trajectory is then empty; result.samples counts them); a `controller` (not
-// owned, e.g. one written in Python) runs in place of the plan's. summary
-// carries "provenance" (provenance.h). Throws InputError when the plant
+// owned, e.g. one written in Python) runs in place of the plan's (the
+// caller names it in the record). Throws InputError when the plant
 // refuses a step (e.g. a step Bullet cannot take).
 [[nodiscard]] RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop = nullptr,
                                   TrajectorySink* sink = nullptr, Controller* controller = nullptr);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "cartpole/sim/metrics.h"
 
@@ -57,5 +58,21 @@ struct MetricInfo {
 [[nodiscard]] inline const char* metric_key(MetricId id) { return metric_info(id).key; }
 // The entry with this key, or null.
 [[nodiscard]] const MetricInfo* find_metric(std::string_view key);
+
+// A run's metrics as summary.json's "metrics" object records them, one per
+// entry of the table: a finite value or none (JSON null: a metric that does
+// not apply, a tail never reached, a value that was not finite). What
+// compare, the report, the claims and the audit read, whether the run is in
+// memory or its folder was read back.
+class RecordedMetrics {
+ public:
+  RecordedMetrics();  // every metric none
+  explicit RecordedMetrics(const Metrics& metrics);
+  [[nodiscard]] std::optional<double> operator[](MetricId id) const { return values_[static_cast<std::size_t>(id)]; }
+  void set(MetricId id, std::optional<double> value);
+
+ private:
+  std::vector<std::optional<double>> values_;
+};
 
 }  // namespace cartpole
