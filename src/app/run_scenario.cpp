@@ -27,7 +27,7 @@ RolloutResult run_rollout(const RunPlan& plan, Plant& plant, Controller& control
 }
 
 RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop, TrajectorySink* sink,
-                    Controller* controller) {
+                    Controller* controller, std::size_t interrupt_at_period) {
   RunOutcome outcome{plan.scenario, plan.toml, {}, {}, {}};
   try {
     const std::unique_ptr<Plant> plant = make_plant(plan);
@@ -35,6 +35,7 @@ RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop, Trajecto
     RolloutOptions options;
     options.stop = stop;
     options.sink = sink;
+    options.interrupt_at_period = interrupt_at_period;
     outcome.result = run_rollout(plan, *plant, controller != nullptr ? *controller : *selected, options);
   } catch (const std::invalid_argument& e) {
     // The plants refuse what they cannot simulate (a step, a mass) this way.

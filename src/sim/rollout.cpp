@@ -166,7 +166,7 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   if (options.log_every == 0 || options.block_rows == 0) {
     throw std::invalid_argument("run_rollout: log_every and block_rows must be >= 1");
   }
-  Stepper stepper(config, plant, reference, disturbance, options.stop);
+  Stepper stepper(config, plant, reference, disturbance, options.stop, options.interrupt_at_period);
   const std::size_t logged = stepper.periods() / options.log_every + 2;
   result.trajectory.reserve(options.sink != nullptr ? std::min(logged, options.block_rows + 2) : logged);
   RowPipeline rows(config, controller, result.trajectory, options);

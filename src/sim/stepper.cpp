@@ -27,12 +27,13 @@ PlantInput disturbed_input(DisturbanceChannel channel, const Plant& plant, doubl
 }  // namespace
 
 Stepper::Stepper(const RolloutConfig& config, Plant& plant, const Reference& reference, Disturbance& disturbance,
-                 const std::atomic<bool>* stop)
+                 const std::atomic<bool>* stop, std::size_t interrupt_at)
     : config_(config),
       plant_(plant),
       reference_(reference),
       disturbance_(disturbance),
       stop_(stop),
+      interrupt_at_(interrupt_at),
       periods_(static_cast<std::size_t>(std::llround(config.duration / config.control_period))),
       substeps_(static_cast<std::size_t>(std::llround(config.control_period / config.dt))),
       gain_floor_(0.02 * std::abs(plant.input_gain(0.0))),
@@ -57,7 +58,7 @@ double Stepper::delta_at_sample() const {
 StepCheck Stepper::check_stop() const {
   StepCheck check;
   check.t = sample_.t;
-  if (stop_ != nullptr && stop_->load(std::memory_order_relaxed)) {
+  if (sample_.k >= interrupt_at_ || (stop_ != nullptr && stop_->load(std::memory_order_relaxed))) {
     check.status = RolloutStatus::kInterrupted;
     check.reason = "interrupted by a signal";
   }

@@ -4,7 +4,9 @@
 // goes through here.
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -35,10 +37,12 @@ struct RunOutcome {
 // "interrupted"); with a `sink` the rows stream to it (the result's
 // trajectory is then empty; result.samples counts them); a `controller` (not
 // owned, e.g. one written in Python) runs in place of the plan's. summary
-// carries "provenance" (provenance.h). Throws InputError when the plant
-// refuses a step (e.g. a step Bullet cannot take).
+// carries "provenance" (provenance.h); at period `interrupt_at_period` the
+// run stops as interrupted (RolloutOptions). Throws InputError when the
+// plant refuses a step (e.g. a step Bullet cannot take).
 [[nodiscard]] RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop = nullptr,
-                                  TrajectorySink* sink = nullptr, Controller* controller = nullptr);
+                                  TrajectorySink* sink = nullptr, Controller* controller = nullptr,
+                                  std::size_t interrupt_at_period = std::numeric_limits<std::size_t>::max());
 // run_plan(compile(scenario, "scenario"), ...): one scenario run once, for
 // tests and embedding programs (the commands compile their plans themselves).
 [[nodiscard]] RunOutcome run_scenario(const Scenario& scenario, const std::atomic<bool>* stop = nullptr,

@@ -16,6 +16,7 @@
 // and with a sink streams out in blocks, so memory is bounded by the block.
 
 #include <atomic>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -93,6 +94,9 @@ struct RolloutOptions {
   TrajectorySink* sink = nullptr;
   std::size_t block_rows = 512;
   std::size_t log_every = 1;  // keep every N-th period's row (log.every), and the last
+  // Stops at this period's sample as if the stop token had been set there:
+  // the replay of an interrupted run stops where the signal stopped it.
+  std::size_t interrupt_at_period = std::numeric_limits<std::size_t>::max();
 };
 
 // Runs the loop on `plant` with `controller`, `reference` and

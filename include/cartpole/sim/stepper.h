@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <limits>
 #include <string>
 
 #include "cartpole/control/controller.h"
@@ -56,10 +57,12 @@ struct StepCheck {
 class Stepper {
  public:
   // None is owned and all must outlive the stepper; the disturbance must be
-  // fresh; `stop` may be null (never stops). Resets the plant to
-  // config.initial and measures sample 0.
+  // fresh; `stop` may be null (never stops); at sample `interrupt_at` it
+  // stops as if `stop` were set (RolloutOptions::interrupt_at_period).
+  // Resets the plant to config.initial and measures sample 0.
   Stepper(const RolloutConfig& config, Plant& plant, const Reference& reference, Disturbance& disturbance,
-          const std::atomic<bool>* stop = nullptr);
+          const std::atomic<bool>* stop = nullptr,
+          std::size_t interrupt_at = std::numeric_limits<std::size_t>::max());
 
   [[nodiscard]] const StepSample& sample() const { return sample_; }
   // N: the number of periods; the last sample is k = N.
@@ -86,6 +89,7 @@ class Stepper {
   const Reference& reference_;
   Disturbance& disturbance_;
   const std::atomic<bool>* stop_;
+  std::size_t interrupt_at_;
   std::size_t periods_;
   std::size_t substeps_;
   double gain_floor_;
