@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -126,6 +128,46 @@ TEST_P(Interrupt, ACompareStopsAllItsVideos) {
   }
   EXPECT_TRUE(fs::exists(out + "/compare.md"));
   expect_no_temporaries(out);
+}
+
+// The processes whose working folder is `dir` (gnuplot runs in figures/).
+std::vector<std::string> processes_in(const std::string& dir) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    std::error_code link_ec;
+    const fs::path cwd = fs::read_symlink(e.path() / "cwd", link_ec);
+    if (!link_ec && cwd == fs::path(dir)) found.push_back(e.path().filename().string());
+  }
+  return found;
+}
+
+// A signal while the figures are drawn stops the compare: the gnuplot
+// processes (here one that would never finish) are ended, no other figure
+// is started, and no report is written over a half-drawn set of figures.
+TEST_P(Interrupt, ACompareStopsWhileDrawingItsFigures) {
+  const std::string out = fresh_dir("interrupt_figures_" + std::to_string(GetParam()));
+  const fs::path bin = fs::path(out + "-bin");
+  fs::create_directories(bin);
+  {
+    std::ofstream(bin / "gnuplot") << "#!/bin/sh\nexec sleep 600\n";
+  }
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const std::string saved_path = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "";
+  setenv("PATH", (bin.string() + ":" + saved_path).c_str(), 1);
+  const auto running = testing::start_cli(
+      {"compare", testing::kPaperScenario, "--plants", "paper", "--set", "sim.duration=0.5", "--out", out},
+      "int_figures");
+  setenv("PATH", saved_path.c_str(), 1);
+  const std::string figures = out + "/figures";
+  // Some gnuplot is running in figures/.
+  ASSERT_TRUE(wait_until([&] { return !processes_in(figures).empty(); }));
+  const auto r = stop_with(running, GetParam());
+  EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
+  EXPECT_NE(r.out.find("interrupted while drawing the figures"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out + "/report.md"));
+  EXPECT_TRUE(wait_until([&] { return processes_in(figures).empty(); })) << "a gnuplot outlived the compare";
+  fs::remove_all(bin);
 }
 
 INSTANTIATE_TEST_SUITE_P(IntAndTerm, Interrupt, ::testing::Values(SIGINT, SIGTERM));

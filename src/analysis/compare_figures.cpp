@@ -338,7 +338,7 @@ ComparePlan plan_compare_figures(const CompareSet& set) {
   return plan;
 }
 
-CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
+CompareFiguresResult write_compare_figures(const std::string& compare_dir, const std::atomic<bool>* stop) {
   const CompareSet set = read_compare_set(compare_dir);
   const ComparePlan plan = plan_compare_figures(set);
   CompareFiguresResult result;
@@ -348,9 +348,9 @@ CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
   const Gnuplot gnuplot;
   std::vector<Figure> figures;
   for (const CompareFigure& f : plan.figures) figures.push_back(f.figure);
-  for (DrawOutcome& o : gnuplot.draw_all(result.folder, figures, std::thread::hardware_concurrency())) {
+  for (DrawOutcome& o : gnuplot.draw_all(result.folder, figures, std::thread::hardware_concurrency(), stop)) {
     // One figure gnuplot cannot draw costs that figure, not the report.
-    if (!o.error.empty()) {
+    if (!o.error.empty() && !(stop != nullptr && stop->load())) {
       result.failed.push_back(o.error);
       std::fprintf(stderr, "warning: %s\n", o.error.c_str());
     }

@@ -1,6 +1,8 @@
 #include "cartpole/analysis/plot.h"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,9 +34,14 @@ struct ProcessResult {
   std::string err;
 };
 
+// How often a wait for gnuplot looks at the stop token [ms].
+constexpr int kStopPollMs = 50;
+
 // Runs argv[0] (searched on PATH) in `dir` with stdin and stdout on
-// /dev/null, capturing stderr.
-ProcessResult run_program(const std::vector<std::string>& args, const std::string& dir) {
+// /dev/null, capturing stderr. Once `stop` (may be null) is set, the
+// program is sent SIGTERM and waited for.
+ProcessResult run_program(const std::vector<std::string>& args, const std::string& dir,
+                          const std::atomic<bool>* stop) {
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   posix_spawn_file_actions_t actions;
@@ -57,9 +64,17 @@ ProcessResult run_program(const std::vector<std::string>& args, const std::strin
     throw std::runtime_error("cannot run " + args[0] + ": " + std::strerror(spawn_error));
   }
   char buffer[4096];
-  ssize_t n = 0;
-  while ((n = read(pipe_fds[0], buffer, sizeof buffer)) > 0 || (n < 0 && errno == EINTR)) {
+  for (;;) {
+    if (stop != nullptr && stop->load()) {
+      kill(pid, SIGTERM);  // its stderr then ends, and the loop with it
+      stop = nullptr;
+    }
+    pollfd readable{pipe_fds[0], POLLIN, 0};
+    const int ready = poll(&readable, 1, kStopPollMs);
+    if (ready == 0 || (ready < 0 && errno == EINTR)) continue;
+    const ssize_t n = ready < 0 ? -1 : read(pipe_fds[0], buffer, sizeof buffer);
     if (n > 0) result.err.append(buffer, static_cast<std::size_t>(n));
+    if (n == 0 || (n < 0 && errno != EINTR)) break;
   }
   close(pipe_fds[0]);
   int status = 0;
@@ -217,7 +232,7 @@ std::string Gnuplot::missing_message() {
          "install it with `apt-get install gnuplot-nox` and run them, or rerun this command";
 }
 
-DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure) const {
+DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure, const std::atomic<bool>* stop) const {
   fs::create_directories(dir);
   DrawResult result = paths_of(dir, figure);
   write_file_atomically(result.script, gnuplot_script(figure));
@@ -230,7 +245,7 @@ DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure) const {
     outputs.emplace_back(dir + "/" + tmp_name, dir + "/" + figure.name + "." + format);
   }
   args.push_back(figure.name + ".gp");
-  const ProcessResult run = run_program(args, dir);
+  const ProcessResult run = run_program(args, dir, stop);
   bool complete = run.exit_code == 0;
   for (const auto& [tmp, final_path] : outputs) complete = complete && fs::exists(tmp) && fs::file_size(tmp) > 0;
   if (!complete) {
@@ -245,14 +260,19 @@ DrawResult Gnuplot::draw(const std::string& dir, const Figure& figure) const {
 }
 
 std::vector<DrawOutcome> Gnuplot::draw_all(const std::string& dir, const std::vector<Figure>& figures,
-                                           unsigned jobs) const {
+                                           unsigned jobs, const std::atomic<bool>* stop) const {
   std::vector<DrawOutcome> outcomes(figures.size());
   ProgressLine quiet("figures", figures.size(), false);
   // Each task catches its figure's error, so run_parallel never skips one.
   run_parallel(figures.size(), jobs, [&](std::size_t i) {
     DrawOutcome& o = outcomes[i];
+    if (stop != nullptr && stop->load()) {
+      o.result = paths_of(dir, figures[i]);
+      o.error = "not drawn: interrupted";
+      return;
+    }
     try {
-      o.result = draw(dir, figures[i]);
+      o.result = draw(dir, figures[i], stop);
     } catch (const std::exception& e) {
       o.result = paths_of(dir, figures[i]);
       std::error_code ignored;

@@ -68,7 +68,12 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
                 "compare.json says \"status\": \"interrupted\"\n", spec.out_dir.c_str());
     return 0;
   }
-  (void)analysis::write_compare_figures(spec.out_dir);
+  (void)analysis::write_compare_figures(spec.out_dir, stop);
+  if (stop->load()) {
+    std::printf("interrupted while drawing the figures: the runs and compare.json are in %s, the figures are not all drawn\n",
+                spec.out_dir.c_str());
+    return 0;
+  }
   analysis::write_compare_report(spec.out_dir);
   if (o.render.any()) render_compare(spec, o.render, stop);
   for (const RunOutcome& run : result.runs) {

@@ -21,6 +21,7 @@
 // with nothing to plot (Fig. 4 of a controller without a surface, Fig. 6
 // without an estimate, any figure of runs without samples) is left out.
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -62,8 +63,9 @@ struct CompareFiguresResult {
 // Writes COMPARE_DIR/figures/. Without gnuplot it writes the scripts and
 // prints Gnuplot::missing_message() once on stderr. A figure gnuplot fails
 // on is a one-line warning on stderr and a line in `failed`, and the other
-// figures are still drawn. Throws InputError for a missing or malformed
-// compare folder.
-CompareFiguresResult write_compare_figures(const std::string& compare_dir);
+// figures are still drawn. Once `stop` (may be null) is set, the gnuplot
+// processes are ended and no other figure is started (nothing is warned
+// about then). Throws InputError for a missing or malformed compare folder.
+CompareFiguresResult write_compare_figures(const std::string& compare_dir, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace cartpole::analysis

@@ -21,6 +21,7 @@
 // so that `track_limit` does not become "track" with a subscript "l".
 // Legends stand right of the data, outside the axes (kLegendColumn).
 
+#include <atomic>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -99,14 +100,17 @@ class Gnuplot {
   // What to tell the user when gnuplot is missing (one line).
   [[nodiscard]] static std::string missing_message();
   // Writes <dir>/<name>.gp and, if gnuplot is available, <dir>/<name>.png, .svg, .pdf.
-  // Throws std::runtime_error with gnuplot's first error line if it fails.
-  DrawResult draw(const std::string& dir, const Figure& figure) const;
+  // Throws std::runtime_error with gnuplot's first error line if it fails;
+  // once `stop` (may be null) is set, gnuplot is ended and draw() fails.
+  DrawResult draw(const std::string& dir, const Figure& figure, const std::atomic<bool>* stop = nullptr) const;
   // Draws every figure as draw() does, `jobs` gnuplot processes at a time
   // (one gnuplot is single-threaded; a comparison has ~26 figures). A
   // failing figure costs only itself: its PNG is absent and its outcome
-  // holds the error. Outcomes come in the order of `figures`.
+  // holds the error. Outcomes come in the order of `figures`. Once `stop`
+  // is set, the gnuplot processes running are ended and no figure is
+  // started (each outcome not drawn holds an error).
   [[nodiscard]] std::vector<DrawOutcome> draw_all(const std::string& dir, const std::vector<Figure>& figures,
-                                                  unsigned jobs) const;
+                                                  unsigned jobs, const std::atomic<bool>* stop = nullptr) const;
 
  private:
   bool available_ = false;
