@@ -9,6 +9,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/io_error.h"
+#include "cartpole/base/output_debris.h"
 
 namespace cartpole {
 
@@ -111,6 +112,7 @@ OutputFolder claim_output_folder(const OutputRequest& r) {
   }
   check_kind(folder.path, r);
   check_writable(folder.path, r.option);
+  remove_stale_debris(folder.path);  // held now: what killed writers left is nobody's
   return folder;
 }
 
