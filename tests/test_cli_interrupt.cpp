@@ -36,6 +36,18 @@ void expect_no_temporaries(const std::string& root) {
   }
 }
 
+// The staging folder a command writes `out` in (base/staged_dir.h), once it exists; else "".
+std::string staging_of(const std::string& out) {
+  const fs::path target(out);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(target.parent_path(), ec)) {
+    if (e.path().filename().string().rfind("." + target.filename().string() + ".staging.", 0) == 0) {
+      return e.path().string();
+    }
+  }
+  return "";
+}
+
 // Signals the process and returns its result; it must have stopped by itself.
 testing::CliResult stop_with(const testing::RunningCli& running, int sig) {
   kill(running.pid, sig);
@@ -117,7 +129,11 @@ TEST_P(Interrupt, ACompareStopsAllItsVideos) {
                                            "sim.duration=8", "--video", "--out", out},
                                           "int_compare");
   const std::string first = out + "/video-aftsmc-do-model-vs-engine";
-  ASSERT_TRUE(wait_until([&] { return fs::exists(first); }));
+  // Drawn in the compare's staging folder, published when it stops.
+  ASSERT_TRUE(wait_until([&] {
+    const std::string staging = staging_of(out);
+    return !staging.empty() && fs::exists(staging + "/video-aftsmc-do-model-vs-engine");
+  }));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto r = stop_with(running, GetParam());
   EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
@@ -159,15 +175,57 @@ TEST_P(Interrupt, ACompareStopsWhileDrawingItsFigures) {
       {"compare", testing::kPaperScenario, "--plants", "paper", "--set", "sim.duration=0.5", "--out", out},
       "int_figures");
   setenv("PATH", saved_path.c_str(), 1);
-  const std::string figures = out + "/figures";
-  // Some gnuplot is running in figures/.
-  ASSERT_TRUE(wait_until([&] { return !processes_in(figures).empty(); }));
+  // Some gnuplot is running in figures/ of the compare's staging folder.
+  std::string figures;
+  ASSERT_TRUE(wait_until([&] {
+    figures = staging_of(out) + "/figures";
+    return !processes_in(figures).empty();
+  }));
   const auto r = stop_with(running, GetParam());
   EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
   EXPECT_NE(r.out.find("interrupted while drawing the figures"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out + "/report.md"));
-  EXPECT_TRUE(wait_until([&] { return processes_in(figures).empty(); })) << "a gnuplot outlived the compare";
+  EXPECT_TRUE(wait_until([&] { return processes_in(figures).empty() && processes_in(out + "/figures").empty(); }))
+      << "a gnuplot outlived the compare";
   fs::remove_all(bin);
+}
+
+// A compare over an earlier one, SIGKILLed once its new runs exist: the
+// folder still holds the earlier compare whole (its compare.json and every
+// run of 0.5 s), and the next compare clears the killed one's staging folder.
+TEST(Kill, ACompareKilledOverAnEarlierOneLeavesTheEarlierWhole) {
+  const std::string root = fresh_dir("kill_compare");
+  const std::string out = root + "/c";
+  const auto compare = [&](const char* duration) {
+    return std::vector<std::string>{"compare", testing::kPaperScenario, "--plants", "paper,exact", "--set",
+                                    std::string("sim.duration=") + duration, "--out", out};
+  };
+  ASSERT_EQ(run_cli(compare("0.5")).exit_code, 0);
+  const auto running = testing::start_cli(compare("300"), "kill_compare");
+  // The new compare's first run is under way in its staging folder.
+  const auto staged_run = [&] {
+    for (const auto& e : fs::directory_iterator(root)) {
+      if (e.path().filename().string().rfind(".c.staging.", 0) == 0 && fs::exists(e.path() / "compare.json")) return true;
+      if (e.path().filename().string().rfind(".c.staging.", 0) == 0) {
+        for (const auto& run : fs::directory_iterator(e.path())) {
+          if (run.path().filename().string().find(".staging.") != std::string::npos) return true;
+        }
+      }
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_until(staged_run));
+  kill(running.pid, SIGKILL);
+  EXPECT_EQ(testing::wait_cli(running).exit_code, 128 + SIGKILL);
+  const auto doc = parse_json(slurp(out + "/compare.json"));
+  ASSERT_EQ(doc["runs"].size(), 4u);
+  for (const char* run : {"aftsmc-do-paper", "aftsmc-do-exact", "afotvsmc-paper", "afotvsmc-exact"}) {
+    // 0.5 s at 1 ms: 501 rows and the header.
+    EXPECT_EQ(line_count(slurp(out + "/" + run + "/trajectory.csv")), 502) << run;
+  }
+  EXPECT_TRUE(fs::exists(out + "/report.md"));
+  ASSERT_EQ(run_cli(compare("0.5")).exit_code, 0);
+  expect_no_temporaries(root);
 }
 
 INSTANTIATE_TEST_SUITE_P(IntAndTerm, Interrupt, ::testing::Values(SIGINT, SIGTERM));

@@ -10,6 +10,7 @@
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/compare.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "commands.h"
 #include "cartpole/analysis/progress.h"
 #include "render_after_run.h"
@@ -22,7 +23,8 @@ namespace {
 // plant (Bullet when present, else the last plant listed), and for each
 // controller the engine run solid with its other-plant runs as ghosts;
 // rendered side by side (render_jobs), reported in this order.
-void render_compare(const CompareSpec& spec, const RenderRequest& request, const std::atomic<bool>* stop) {
+void render_compare(const CompareSpec& spec, const RenderRequest& request, const std::atomic<bool>* stop,
+                    const StagedPaths& staged) {
   std::string engine = spec.plants.back();
   for (const std::string& p : spec.plants) {
     if (spec.base.scenario.registry->plants.at(p, "--plants").ground_truth) engine = p;
@@ -39,7 +41,7 @@ void render_compare(const CompareSpec& spec, const RenderRequest& request, const
     jobs.push_back({model_vs_engine, Layout::kOverlay, spec.out_dir + "/video-" + controller + "-model-vs-engine"});
   }
   jobs.push_back({side_by_side, Layout::kTiles, spec.out_dir + "/video-controllers-" + engine});
-  render_jobs(jobs, request, stop);
+  render_jobs(jobs, request, stop, staged);
 }
 
 }  // namespace
@@ -57,25 +59,32 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   check_render_tools(o.render);
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare", "compare"});
-  spec.out_dir = folder.path;
+  // Written in a staging folder and published whole (an interrupted compare
+  // too, with what it finished): never old and new runs or figures side by side.
+  StagedDir staged(folder.path, "--out");
+  const std::string& out = folder.path;
+  spec.out_dir = staged.path();
   spec.stop = stop;
   analysis::ProgressLine progress("compare", spec.controllers.size() * spec.plants.size());
   spec.on_run = [&progress](std::size_t done, std::size_t) { progress.update(done); };
   const CompareResult result = run_compare(spec);
   progress.finish(result.runs.size());
   if (result.interrupted) {
+    staged.publish();
     std::printf("interrupted: the finished runs and the partial one (status \"interrupted\") are in %s; "
-                "compare.json says \"status\": \"interrupted\"\n", spec.out_dir.c_str());
+                "compare.json says \"status\": \"interrupted\"\n", out.c_str());
     return 0;
   }
   (void)analysis::write_compare_figures(spec.out_dir, stop);
   if (stop->load()) {
+    staged.publish();
     std::printf("interrupted while drawing the figures: the runs and compare.json are in %s, the figures are not all drawn\n",
-                spec.out_dir.c_str());
+                out.c_str());
     return 0;
   }
   analysis::write_compare_report(spec.out_dir);
-  if (o.render.any()) render_compare(spec, o.render, stop);
+  if (o.render.any()) render_compare(spec, o.render, stop, {staged.path(), out});
+  staged.publish();
   for (const RunOutcome& run : result.runs) {
     const Metrics& m = run.metrics;
     std::printf("%-10s %-8s %-11s settling %-8s tail rms |e1| %-10.3g max |u| %.4g N\n",
@@ -84,8 +93,7 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
                 m.settling_time ? std::to_string(*m.settling_time).substr(0, 6).c_str() : "never", m.rms_e1_tail,
                 m.max_abs_u);
   }
-  std::printf("-> %s/compare.md, %s/report.md, %s/figures/\n", spec.out_dir.c_str(), spec.out_dir.c_str(),
-              spec.out_dir.c_str());
+  std::printf("-> %s/compare.md, %s/report.md, %s/figures/\n", out.c_str(), out.c_str(), out.c_str());
   return result.all_ok ? 0 : 3;
 }
 

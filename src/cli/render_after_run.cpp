@@ -33,13 +33,20 @@ LoadedJob load_job(const RenderJob& job, const RenderRequest& request, const std
   return loaded;
 }
 
+// `path` as it will be once the staging folder is published.
+std::string published(const std::string& path, const StagedPaths& staged) {
+  if (staged.staging.empty() || path.rfind(staged.staging, 0) != 0) return path;
+  return staged.target + path.substr(staged.staging.size());
+}
+
 }  // namespace
 
 void check_render_tools(const RenderRequest& request) {
   if (request.video) require_video_encoder(RenderOptions{}.ffmpeg_program);
 }
 
-void render_jobs(const std::vector<RenderJob>& jobs, const RenderRequest& request, const std::atomic<bool>* stop) {
+void render_jobs(const std::vector<RenderJob>& jobs, const RenderRequest& request, const std::atomic<bool>* stop,
+                 const StagedPaths& staged) {
   std::vector<LoadedJob> loaded;
   for (const RenderJob& job : jobs) loaded.push_back(load_job(job, request, stop));
   std::vector<RenderReport> reports(loaded.size());
@@ -61,15 +68,16 @@ void render_jobs(const std::vector<RenderJob>& jobs, const RenderRequest& reques
   for (std::size_t i = 0; i < reports.size(); ++i) {
     const RenderReport& report = reports[i];
     if (!started[i]) {
-      std::printf("not rendered (interrupted): %s\n", loaded[i].out_dir.c_str());
+      std::printf("not rendered (interrupted): %s\n", published(loaded[i].out_dir, staged).c_str());
       continue;
     }
     std::printf("rendered %zu frames", report.frames);
     if (report.interrupted) {
-      std::printf(" (interrupted%s): %s", request.video ? ", no video" : "", loaded[i].out_dir.c_str());
+      std::printf(" (interrupted%s): %s", request.video ? ", no video" : "",
+                  published(loaded[i].out_dir, staged).c_str());
     }
-    if (!report.video_path.empty()) std::printf(" -> %s", report.video_path.c_str());
-    if (!report.frames_dir.empty()) std::printf(" -> %s/", report.frames_dir.c_str());
+    if (!report.video_path.empty()) std::printf(" -> %s", published(report.video_path, staged).c_str());
+    if (!report.frames_dir.empty()) std::printf(" -> %s/", published(report.frames_dir, staged).c_str());
     std::printf("\n");
   }
 }

@@ -34,7 +34,14 @@ struct RenderJob {
 // one's outputs went, in the jobs' order. `stop` (may be null) ends every
 // render early, keeping finished frames. The runs are loaded first: a bad
 // run folder fails before any rendering starts.
+// When the jobs write into a staging folder (base/staged_dir.h), `staged`
+// names it and the folder it is published as, and the paths are printed as
+// they will be once published.
+struct StagedPaths {
+  std::string staging;
+  std::string target;
+};
 void render_jobs(const std::vector<RenderJob>& jobs, const RenderRequest& request,
-                 const std::atomic<bool>* stop = nullptr);
+                 const std::atomic<bool>* stop = nullptr, const StagedPaths& staged = {});
 
 }  // namespace cartpole::cli

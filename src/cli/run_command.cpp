@@ -39,7 +39,7 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
   const Metrics& metrics = outcome.metrics;
   const bool interrupted = result.status == RolloutStatus::kInterrupted;
   if (o.render.any() && result.samples >= 2 && !interrupted) {
-    render_jobs({{{staged.path()}, Layout::kOverlay, staged.path()}}, o.render, stop);
+    render_jobs({{{staged.path()}, Layout::kOverlay, staged.path()}}, o.render, stop, {staged.path(), out});
   } else if (o.render.any() && !interrupted) {
     std::printf("nothing to render: the run stopped at its first sample\n");
   }
