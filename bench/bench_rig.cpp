@@ -30,17 +30,17 @@ namespace {
 
 const std::vector<double> kHorizons{0.1, 0.2, 0.5};
 
-Scenario rig() {
+RunPlan rig() {
   const std::filesystem::path root(CARTPOLE_SOURCE_DIR);
   std::filesystem::current_path(root);  // the scenario names the URDF relative to the root
-  return compile(load_builtin_scenario("assets/scenarios/rig-sensorsini.toml"), "rig-sensorsini.toml").scenario;
+  return compile(load_builtin_scenario("assets/scenarios/rig-sensorsini.toml"), "rig-sensorsini.toml");
 }
 
 const std::vector<Recording>& recordings() {
   static const std::vector<Recording> recs = [] {
     std::vector<std::string> paths;
     for (int i = 0; i < 40; ++i) paths.push_back("assets/recordings/Experiment-" + std::to_string(i) + ".csv");
-    return analysis::read_recordings(rig(), paths);
+    return analysis::read_recordings(rig().scenario, paths);
   }();
   return recs;
 }
@@ -51,8 +51,7 @@ std::map<std::string, double>& seconds() {
 }
 
 void BM_Predict(benchmark::State& state, const std::string& model) {
-  const Scenario s = rig();
-  const analysis::PredictionSpec spec{s, {model}, kHorizons, 1, 2};
+  const analysis::PredictionSpec spec{rig(), {model}, kHorizons, 1, 2};
   analysis::ProgressLine quiet("bench", 1, false);
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -63,8 +62,8 @@ void BM_Predict(benchmark::State& state, const std::string& model) {
 
 // The plant steps predict takes, alone: every window's longest horizon at sim.dt.
 void BM_Steps(benchmark::State& state, const std::string& model) {
-  Scenario s = rig();
-  if (model != analysis::kNominalModelName) s.select_plant(model);
+  const RunPlan plan = analysis::model_plan(rig(), model);
+  const Scenario& s = plan.scenario;
   std::size_t steps = 0;
   for (const Recording& r : recordings()) {
     const PredictionWindows w = make_windows(r, kHorizons, 1);
@@ -76,7 +75,7 @@ void BM_Steps(benchmark::State& state, const std::string& model) {
       steps += static_cast<std::size_t>((r.t[last] - r.t[w.start[i]]) / s.sim.dt + 0.5);
     }
   }
-  const std::unique_ptr<Plant> plant = make_plant(compile(s, "rig-sensorsini.toml"));
+  const std::unique_ptr<Plant> plant = make_plant(plan);
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     plant->reset(CartPoleState{0.0, 0.0, 2.8, 0.0});
@@ -91,10 +90,8 @@ void BM_Steps(benchmark::State& state, const std::string& model) {
 }
 
 void BM_IdentifyIteration(benchmark::State& state) {
-  Scenario s = rig();
-  s.select_plant("bullet");
   const analysis::IdentifySpec spec{
-      s, {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous", "actuator.lag", "truth.pole_length"},
+      analysis::model_plan(rig(), "bullet"), {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous", "actuator.lag", "truth.pole_length"},
       kHorizons, 5, 2, 1, false};
   for (auto _ : state) benchmark::DoNotOptimize(analysis::identify(spec, recordings()));
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "cartpole/analysis/identification.h"
@@ -12,15 +13,17 @@
 #include "cartpole/app/run_plan.h"
 #include "cartpole/app/prediction.h"
 #include "cartpole/app/run_scenario.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/sim/replay_controller.h"
 #include "cartpole/sim/trajectory.h"
+#include "fresh_dir.h"
 
 namespace cartpole {
 namespace {
 
 // The SensorsINI rig's published body and friction, a force gain 0.8 of
 // the nominal, on the exact plant; the rig's 50 Hz loop.
-Scenario known_rig() {
+RunPlan known_rig() {
   Scenario s = default_scenario();
   s.select_plant("exact");
   s.disturbance.name = "zero";
@@ -35,7 +38,7 @@ Scenario known_rig() {
   s.initial = CartPoleState{0.0, 0.0, 2.8, 0.0};  // near hanging: a swing-up-like motion
   s.actuator.u_max = 6.21;
   s.actuator.gain = 0.8;
-  return compile(s, "known rig").scenario;
+  return compile(s, "known rig");
 }
 
 // A command like a swing-up controller's: a square wave with a chirp, in N.
@@ -52,8 +55,7 @@ Recording command_only() {
 }
 
 // The recording `scenario` makes of `command_only()`, through trajectory.csv's text.
-Recording synthetic_recording(const Scenario& scenario) {
-  const RunPlan plan = compile(scenario, "known rig");
+Recording synthetic_recording(const RunPlan& plan) {
   std::unique_ptr<Plant> plant = make_plant(plan);
   ReplayController controller(command_only());
   const RolloutResult result = run_rollout(plan, *plant, controller);
@@ -72,7 +74,7 @@ double largest(const std::vector<double>& v) {
 }
 
 TEST(Prediction, IsExactOnARecordingOfTheSamePlant) {
-  const Scenario rig = known_rig();
+  const RunPlan rig = known_rig();
   const Recording rec = synthetic_recording(rig);
   ASSERT_EQ(rec.size(), 151u);
   const PredictionWindows w = make_windows(rec, {0.1, 0.2, 0.5}, 1);
@@ -80,15 +82,15 @@ TEST(Prediction, IsExactOnARecordingOfTheSamePlant) {
   EXPECT_EQ(w.end[0], 5u);
   EXPECT_EQ(w.end[2], 25u);
   EXPECT_EQ(w.end[3 * 130 + 2], kNoRow);  // 0.5 s past row 130 is beyond the end
-  Predictor predictor(rig, PredictorModel::kTruth);
+  Predictor predictor(rig);
   const PredictionErrors e = predictor.errors(rec, w);
   EXPECT_LT(largest(e.theta), 1e-9);
   EXPECT_LT(largest(e.x), 1e-9);
 
   // The published gain (1 instead of 0.8) is visibly wrong: the test can fail.
-  Scenario wrong = rig;
+  Scenario wrong = rig.scenario;
   wrong.actuator.gain = 1.0;
-  const PredictionErrors off = Predictor(wrong, PredictorModel::kTruth).errors(rec, w);
+  const PredictionErrors off = Predictor(compile(rig, wrong, "wrong gain")).errors(rec, w);
   EXPECT_GT(largest(off.x), 1e-3);
   EXPECT_GT(largest(off.theta), 1e-2);
 }
@@ -104,12 +106,12 @@ TEST(Prediction, PoolsTheRootMeanSquarePerHorizon) {
 }
 
 TEST(Identify, RecoversKnownGainAndFrictionsWithinOnePercent) {
-  const Scenario truth = known_rig();
+  const RunPlan truth = known_rig();
   const std::vector<Recording> recs{synthetic_recording(truth)};
-  Scenario prior = truth;
+  Scenario prior = truth.scenario;
   prior.actuator.gain = 1.0;
   prior.truth.friction = Friction{5.0, 4e-4};
-  analysis::IdentifySpec spec{prior, {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous"}, {0.1, 0.2, 0.5},
+  analysis::IdentifySpec spec{compile(truth, prior, "prior"), {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous"}, {0.1, 0.2, 0.5},
                               5, 2, 50, false};
   const analysis::IdentifyResult r = analysis::identify(spec, recs);
   ASSERT_EQ(r.keys.size(), 3u);
@@ -123,11 +125,11 @@ TEST(Identify, RecoversKnownGainAndFrictionsWithinOnePercent) {
 
 TEST(Identify, ReportsThatAGainAndTheMassesCannotBeSeparated) {
   // Scaling the gain, both masses and both frictions by one factor changes no trajectory.
-  const Scenario truth = known_rig();
+  const RunPlan truth = known_rig();
   const std::vector<Recording> recs{synthetic_recording(truth)};
-  Scenario prior = truth;
+  Scenario prior = truth.scenario;
   prior.actuator.gain = 0.9;
-  analysis::IdentifySpec spec{prior,
+  analysis::IdentifySpec spec{compile(truth, prior, "prior"),
                               {"actuator.gain", "truth.cart_mass", "truth.pole_mass", "truth.cart_viscous",
                                "truth.pivot_viscous"},
                               {0.2},
@@ -141,6 +143,35 @@ TEST(Identify, ReportsThatAGainAndTheMassesCannotBeSeparated) {
   ASSERT_FALSE(notes.empty());
   EXPECT_NE(notes[0].find("rank 4 of 5"), std::string::npos) << notes[0];
   EXPECT_NE(notes[0].find("actuator.gain"), std::string::npos) << notes[0];
+}
+
+TEST(Identify, EvaluatesItsVariantsWithoutReadingTheUrdfAgain) {
+  // The truth names a URDF that is gone once the plan is compiled: every
+  // evaluation of the fit, and the models of a prediction study, are
+  // variants of the compiled plan and must not read it again.
+  namespace fs = std::filesystem;
+  const std::string dir = testing::fresh_dir("identify_urdf_once");
+  fs::create_directories(dir);
+  const std::string urdf = dir + "/rig.urdf";
+  fs::copy_file(CARTPOLE_ASSET_DIR "/rig-sensorsini.urdf", urdf);
+  Scenario named = known_rig().scenario;
+  named.truth.urdf = urdf;
+  const RunPlan truth = compile(named, "known rig");
+  const std::vector<Recording> recs{synthetic_recording(truth)};
+  Scenario prior = truth.scenario;
+  prior.actuator.gain = 1.0;
+  const RunPlan prior_plan = compile(truth, prior, "prior");
+  fs::remove_all(dir);
+  ASSERT_THROW((void)compile(prior, "prior"), InputError);  // the file is gone indeed
+
+  const analysis::IdentifyResult r =
+      analysis::identify({prior_plan, {"actuator.gain"}, {0.1, 0.2}, 10, 2, 20, false}, recs);
+  EXPECT_NEAR(r.keys[0].fitted, 0.8, 0.008);
+  analysis::ProgressLine quiet("test", 1, false);
+  const analysis::PredictionStudy study =
+      analysis::run_prediction_study({prior_plan, {"nominal", "exact"}, {0.1}, 10, 2}, recs, quiet);
+  EXPECT_EQ(study.models.size(), 2u);
+  EXPECT_GT(study.models[0].pooled.x[0], study.models[1].pooled.x[0]);  // the frictionless model is worse
 }
 
 }  // namespace

@@ -74,16 +74,23 @@ class PredictionCost final : public ceres::CostFunction {
     }
     const std::size_t n_rec = recordings_.size();
     std::vector<std::vector<double>> values(points.size(), std::vector<double>(num_residuals(), 0.0));
+    std::vector<RunPlan> plans;
+    for (const std::vector<double>& point : points) {
+      Scenario s = spec_.plan.scenario;
+      for (std::size_t i = 0; i < p; ++i) set_real_key(s, keys_[i].key, point[i]);
+      try {
+        plans.push_back(compile(spec_.plan, s, "identify"));
+      } catch (const InputError&) {
+        return false;  // a point that breaks a cross-key rule: Ceres shortens the step
+      }
+    }
     ProgressLine quiet("identify", points.size() * n_rec, false);
     run_parallel(
         points.size() * n_rec, spec_.jobs,
         [&](std::size_t item) {
           const std::size_t pt = item / n_rec;
           const std::size_t r = item % n_rec;
-          Scenario s = spec_.scenario;
-          for (std::size_t i = 0; i < p; ++i) set_real_key(s, keys_[i].key, points[pt][i]);
-          Predictor predictor(s, PredictorModel::kTruth);
-          const PredictionErrors e = predictor.errors(recordings_[r], windows_[r]);
+          const PredictionErrors e = Predictor(plans[pt]).errors(recordings_[r], windows_[r]);
           double* out = values[pt].data() + offsets_[r];
           const std::size_t nh = windows_[r].horizons;
           for (std::size_t k = 0; k < e.theta.size(); ++k) {
@@ -153,7 +160,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   const auto start = std::chrono::steady_clock::now();
   IdentifyResult result;
   std::vector<RealKey> keys;
-  for (const std::string& k : spec.keys) keys.push_back(find_real_key(spec.scenario, k, "--fit"));
+  for (const std::string& k : spec.keys) keys.push_back(find_real_key(spec.plan.scenario, k, "--fit"));
 
   // The prior's pooled RMSE per horizon scales the residuals.
   std::vector<PredictionWindows> windows;
@@ -162,7 +169,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   ProgressLine quiet("identify", recordings.size(), false);
   run_parallel(
       recordings.size(), spec.jobs,
-      [&](std::size_t r) { prior[r] = Predictor(spec.scenario, PredictorModel::kTruth).errors(recordings[r], windows[r]); },
+      [&](std::size_t r) { prior[r] = Predictor(spec.plan).errors(recordings[r], windows[r]); },
       quiet);
   std::vector<const PredictionErrors*> all;
   for (const PredictionErrors& e : prior) all.push_back(&e);
@@ -235,7 +242,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   const Eigen::MatrixXd cov_s = V * s_inv2.asDiagonal() * V.transpose() * sigma2;
   const Eigen::MatrixXd cov = d.cwiseInverse().asDiagonal() * cov_s * d.cwiseInverse().asDiagonal();
 
-  result.fitted = spec.scenario;
+  result.fitted = spec.plan.scenario;
   result.correlation.assign(p, std::vector<double>(p, 0.0));
   for (std::size_t i = 0; i < p; ++i) {
     set_real_key(result.fitted, keys[i].key, x[i]);

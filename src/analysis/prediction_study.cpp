@@ -19,12 +19,6 @@ namespace {
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 constexpr std::size_t kWindowFigures = 3;
 
-Scenario model_scenario(const Scenario& s, const std::string& model) {
-  Scenario m = s;
-  if (model != kNominalModelName) m.select_plant(model, "--plant");
-  return m;
-}
-
 std::string model_label(const Scenario& s, const std::string& model) {
   if (model == kNominalModelName) return "nominal model";
   return s.registry->plants.at(model, "--plant").label;
@@ -58,6 +52,13 @@ void check_model_name(const Scenario& scenario, const std::string& model, const 
   }
 }
 
+RunPlan model_plan(const RunPlan& base, const std::string& model) {
+  if (model == kNominalModelName) return nominal_prediction_plan(base);
+  Scenario m = base.scenario;
+  m.select_plant(model, "--plant");
+  return compile(base, m, "--plant " + model);
+}
+
 PredictionStudy run_prediction_study(const PredictionSpec& spec, const std::vector<Recording>& recordings,
                                      ProgressLine& progress) {
   PredictionStudy study;
@@ -67,20 +68,18 @@ PredictionStudy run_prediction_study(const PredictionSpec& spec, const std::vect
   for (const std::string& m : spec.models) {
     ModelPrediction mp;
     mp.model = m;
-    mp.label = model_label(spec.scenario, m);
+    mp.label = model_label(spec.plan.scenario, m);
     mp.errors.resize(n);
     study.models.push_back(std::move(mp));
   }
-  std::vector<Scenario> scenarios;
-  for (const std::string& m : spec.models) scenarios.push_back(model_scenario(spec.scenario, m));
+  std::vector<RunPlan> plans;
+  for (const std::string& m : spec.models) plans.push_back(model_plan(spec.plan, m));
   run_parallel(
       spec.models.size() * n, spec.jobs,
       [&](std::size_t item) {
         const std::size_t m = item / n;
         const std::size_t r = item % n;
-        Predictor predictor(scenarios[m], spec.models[m] == kNominalModelName ? PredictorModel::kNominal
-                                                                               : PredictorModel::kTruth);
-        study.models[m].errors[r] = predictor.errors(recordings[r], study.windows[r]);
+        study.models[m].errors[r] = Predictor(plans[m]).errors(recordings[r], study.windows[r]);
       },
       progress);
   for (ModelPrediction& mp : study.models) {
@@ -169,9 +168,7 @@ bool write_prediction_figures(const std::string& dir, const PredictionSpec& spec
     const PredictionWindows& w = study.windows[0];
     std::vector<std::unique_ptr<Predictor>> predictors;
     for (const std::string& m : spec.models) {
-      predictors.push_back(std::make_unique<Predictor>(
-          model_scenario(spec.scenario, m),
-          m == kNominalModelName ? PredictorModel::kNominal : PredictorModel::kTruth));
+      predictors.push_back(std::make_unique<Predictor>(model_plan(spec.plan, m)));
     }
     std::vector<CartPoleState> path;
     for (std::size_t f = 0; f < kWindowFigures; ++f) {

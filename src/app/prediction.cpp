@@ -18,7 +18,10 @@ double median_interval(const std::vector<double>& t) {
   return d[d.size() / 2];
 }
 
-Scenario nominal_scenario(const Scenario& s) {
+}  // namespace
+
+RunPlan nominal_prediction_plan(const RunPlan& base) {
+  const Scenario& s = base.scenario;
   Scenario n = s;
   n.truth.params = s.nominal.params;
   n.truth.friction = Friction{};
@@ -26,10 +29,8 @@ Scenario nominal_scenario(const Scenario& s) {
   n.track = TrackParams{};
   n.actuator = ActuatorParams{};
   n.select_plant("exact", "the nominal model");
-  return n;
+  return compile(base, n, "the nominal model");
 }
-
-}  // namespace
 
 PredictionWindows make_windows(const Recording& rec, const std::vector<double>& horizons, std::size_t stride) {
   PredictionWindows w;
@@ -54,12 +55,11 @@ PredictionWindows make_windows(const Recording& rec, const std::vector<double>& 
   return w;
 }
 
-Predictor::Predictor(const Scenario& resolved, PredictorModel model)
-    : plant_(make_plant(compile(model == PredictorModel::kNominal ? nominal_scenario(resolved) : resolved,
-                                "the predicted scenario"))),
-      actuator_(model == PredictorModel::kNominal ? ActuatorParams{} : resolved.actuator),
-      dt_(resolved.sim.dt),
-      delay_(static_cast<double>(actuator_.delay_periods) * resolved.sim.control_period) {}
+Predictor::Predictor(const RunPlan& plan)
+    : plant_(make_plant(plan)),
+      actuator_(plan.scenario.actuator),
+      dt_(plan.scenario.sim.dt),
+      delay_(static_cast<double>(actuator_.delay_periods) * plan.scenario.sim.control_period) {}
 
 void Predictor::simulate(const Recording& rec, std::size_t start, std::size_t last, std::vector<CartPoleState>& out) {
   out.clear();

@@ -29,18 +29,18 @@ struct BeforeAfter {
   HorizonRmse after;
 };
 
-BeforeAfter compare_fit(const Scenario& prior, const Scenario& fitted, const std::vector<Recording>& recordings,
+BeforeAfter compare_fit(const RunPlan& prior, const Scenario& fitted, const std::vector<Recording>& recordings,
                         const std::vector<double>& horizons, unsigned jobs) {
   BeforeAfter ba;
   if (recordings.empty()) return ba;
-  const std::string plant = prior.plant.name;
+  const std::string plant = prior.scenario.plant.name;
   analysis::ProgressLine quiet("identify", 1, false);
-  const auto pooled = [&](const Scenario& s) {
-    const analysis::PredictionSpec spec{s, {plant}, horizons, 1, jobs};
+  const auto pooled = [&](const RunPlan& plan) {
+    const analysis::PredictionSpec spec{plan, {plant}, horizons, 1, jobs};
     return analysis::run_prediction_study(spec, recordings, quiet).models.front().pooled;
   };
   ba.before = pooled(prior);
-  ba.after = pooled(fitted);
+  ba.after = pooled(compile(prior, fitted, "the fitted scenario"));
   return ba;
 }
 
@@ -156,7 +156,8 @@ int identify_command(const IdentifyOptions& o) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
-  scenario = compile(scenario, o.scenario).scenario;  // validated, its truth resolved
+  const RunPlan plan = compile(scenario, o.scenario);  // validated, its truth resolved: the one URDF read
+  scenario = plan.scenario;
   analysis::check_model_name(scenario, scenario.plant.name, "--plant");
   check_horizons(o.horizons);
   if (!(std::isfinite(o.horizon) && o.horizon > 0.0)) throw InputError("--horizon: allowed: a finite horizon > 0 s");
@@ -176,11 +177,11 @@ int identify_command(const IdentifyOptions& o) {
   const OutputFolder folder = claim_output_folder({o.out, "", "identify"});
   std::filesystem::create_directories(folder.path);
 
-  analysis::IdentifySpec spec{scenario, o.fit, fitted_horizons, static_cast<std::size_t>(o.stride), o.jobs,
+  analysis::IdentifySpec spec{plan, o.fit, fitted_horizons, static_cast<std::size_t>(o.stride), o.jobs,
                               static_cast<int>(o.max_iterations), true};
   const analysis::IdentifyResult result = analysis::identify(spec, fitting);
-  const BeforeAfter fit = compare_fit(scenario, result.fitted, fitting, o.horizons, o.jobs);
-  const BeforeAfter held = compare_fit(scenario, result.fitted, holdout, o.horizons, o.jobs);
+  const BeforeAfter fit = compare_fit(plan, result.fitted, fitting, o.horizons, o.jobs);
+  const BeforeAfter held = compare_fit(plan, result.fitted, holdout, o.horizons, o.jobs);
 
   write_file_atomically(folder.path + "/fitted.toml",
                         "# Fitted by: " + o.command_line + "\n# (identify.md beside this file has the fit's report)\n" +

@@ -30,14 +30,15 @@ void check_horizons(const std::vector<double>& horizons) {
 int predict_command(const PredictOptions& o) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
-  scenario = compile(scenario, o.scenario).scenario;  // validated, its truth resolved
+  const RunPlan plan = compile(scenario, o.scenario);  // validated, its truth resolved: the one URDF read
+  scenario = plan.scenario;
   check_horizons(o.horizons);
   if (o.stride < 1) throw InputError("--stride = " + std::to_string(o.stride) + ": allowed: an integer >= 1");
   if (o.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
   for (const std::string& m : o.plants) analysis::check_model_name(scenario, m, "--plant");
   const std::vector<Recording> recordings = analysis::read_recordings(scenario, o.recordings);
 
-  analysis::PredictionSpec spec{scenario, o.plants, o.horizons, static_cast<std::size_t>(o.stride), o.jobs};
+  analysis::PredictionSpec spec{plan, o.plants, o.horizons, static_cast<std::size_t>(o.stride), o.jobs};
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/predict", "predict"});
   std::filesystem::create_directories(folder.path);

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cartpole/analysis/prediction_study.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/scenario/real_key.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/recording.h"
@@ -31,7 +32,8 @@
 namespace cartpole::analysis {
 
 struct IdentifySpec {
-  Scenario scenario;              // resolved; sim.plant is the plant fitted
+  RunPlan plan;                   // compiled; sim.plant is the plant fitted, every
+                                  // evaluation a variant of it (no file read)
   std::vector<std::string> keys;  // real-valued scenario keys
   std::vector<double> horizons;   // fitted horizons [s], increasing
   std::size_t stride = 5;

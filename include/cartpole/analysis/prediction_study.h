@@ -25,7 +25,7 @@ inline constexpr const char* kNominalModelName = "nominal";
 [[nodiscard]] std::vector<Recording> read_recordings(const Scenario& scenario, const std::vector<std::string>& paths);
 
 struct PredictionSpec {
-  Scenario scenario;  // resolved (resolve_truth)
+  RunPlan plan;  // compiled (run_plan.h); each model's plan is a variant of it
   std::vector<std::string> models;  // "nominal" or plant names
   std::vector<double> horizons;     // [s], increasing
   std::size_t stride = 1;
@@ -48,6 +48,8 @@ struct PredictionStudy {
 
 // Checks a model name against the registry; throws InputError naming `option`.
 void check_model_name(const Scenario& scenario, const std::string& model, const std::string& option);
+// The plan `model` predicts with: the nominal model's, or `base` on plant `model`.
+[[nodiscard]] RunPlan model_plan(const RunPlan& base, const std::string& model);
 // The windows of every recording, then every model on every recording.
 [[nodiscard]] PredictionStudy run_prediction_study(const PredictionSpec& spec, const std::vector<Recording>& recordings,
                                                    ProgressLine& progress);

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/app/run_plan.h"
 #include "cartpole/plant/plant.h"
-#include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/actuator.h"
 #include "cartpole/sim/recording.h"
 
@@ -47,17 +47,16 @@ struct PredictionErrors {
   std::vector<double> x;      // [m]
 };
 
-// Which model predicts.
-enum class PredictorModel {
-  kTruth,    // the scenario's plant (sim.plant) with its truth and actuator
-  kNominal,  // the controllers' [nominal] body as an exact rigid-body plant,
-             // no friction, the command as the force (no actuator)
-};
+// The plan of the nominal model: the controllers' [nominal] body as an
+// exact rigid-body plant, no friction, the command as the force (no
+// actuator). A variant of `base` (run_plan.h): no file is read.
+[[nodiscard]] RunPlan nominal_prediction_plan(const RunPlan& base);
 
 class Predictor {
  public:
-  // `resolved`: resolve_truth has been applied.
-  Predictor(const Scenario& resolved, PredictorModel model);
+  // Predicts with the plan's plant (sim.plant), truth and actuator; builds
+  // the plant, reads no file.
+  explicit Predictor(const RunPlan& plan);
   // The states at rows start..last (start: the recorded state) into `out`.
   void simulate(const Recording& rec, std::size_t start, std::size_t last, std::vector<CartPoleState>& out);
   [[nodiscard]] PredictionErrors errors(const Recording& rec, const PredictionWindows& windows);
