@@ -126,19 +126,23 @@ class PredictionCost final : public ceres::CostFunction {
 
 class ProgressCallback final : public ceres::IterationCallback {
  public:
-  ProgressCallback(std::vector<IdentifyIteration>& log, bool print) : log_(log), print_(print) {}
+  ProgressCallback(std::vector<IdentifyIteration>& log, bool print, const std::atomic<bool>* stop)
+      : log_(log), print_(print), stop_(stop) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     log_.push_back({s.iteration, s.cost, s.cumulative_time_in_seconds});
     if (print_) {
       std::fprintf(stderr, "identify: iteration %d  cost %.6g  %s  %.1f s\n", s.iteration, s.cost,
                    s.step_is_successful ? "step taken" : "step refused", s.cumulative_time_in_seconds);
     }
-    return ceres::SOLVER_CONTINUE;
+    // Terminating "successfully" makes Ceres hand back the best iterate so far.
+    return stopped() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
+  [[nodiscard]] bool stopped() const { return stop_ != nullptr && stop_->load(); }
 
  private:
   std::vector<IdentifyIteration>& log_;
   bool print_;
+  const std::atomic<bool>* stop_;
 };
 
 }  // namespace
@@ -201,7 +205,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   options.function_tolerance = 1e-7;
   options.parameter_tolerance = 1e-9;
   options.logging_type = ceres::SILENT;
-  ProgressCallback callback(result.iterations, spec.progress);
+  ProgressCallback callback(result.iterations, spec.progress, spec.stop);
   options.callbacks.push_back(&callback);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
@@ -209,6 +213,16 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
   result.residuals = static_cast<std::size_t>(cost->num_residuals());
+  result.fitted = spec.plan.scenario;
+  if (callback.stopped()) {
+    result.interrupted = true;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      set_real_key(result.fitted, keys[i].key, x[i]);
+      result.keys.push_back({keys[i], x[i], std::nan("")});
+    }
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
 
   // The Gauss-Newton covariance at the optimum, from the column-scaled Jacobian.
   const std::size_t p = keys.size();
@@ -242,7 +256,6 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   const Eigen::MatrixXd cov_s = V * s_inv2.asDiagonal() * V.transpose() * sigma2;
   const Eigen::MatrixXd cov = d.cwiseInverse().asDiagonal() * cov_s * d.cwiseInverse().asDiagonal();
 
-  result.fitted = spec.plan.scenario;
   result.correlation.assign(p, std::vector<double>(p, 0.0));
   for (std::size_t i = 0; i < p; ++i) {
     set_real_key(result.fitted, keys[i].key, x[i]);
@@ -263,6 +276,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
 
 std::vector<std::string> identifiability_notes(const IdentifyResult& r) {
   std::vector<std::string> notes;
+  if (r.interrupted) return notes;  // no Jacobian at the last iterate
   const std::size_t p = r.keys.size();
   if (r.rank < static_cast<int>(p)) {
     std::string direction;
@@ -289,6 +303,7 @@ std::vector<std::string> identifiability_notes(const IdentifyResult& r) {
 
 nlohmann::ordered_json identify_json(const IdentifyResult& r) {
   nlohmann::ordered_json j;
+  j["status"] = r.interrupted ? "interrupted" : "complete";
   nlohmann::ordered_json keys = nlohmann::ordered_json::array();
   for (const FittedKey& k : r.keys) {
     keys.push_back({{"key", k.prior.key},

@@ -165,7 +165,7 @@ std::string typed_command(int argc, const char* const* argv) {
   return out;
 }
 
-void add_identify(CLI::App& app, int& exit_code, const std::string& typed) {
+void add_identify(CLI::App& app, int& exit_code, const std::string& typed, const std::atomic<bool>* stop) {
   auto o = std::make_shared<IdentifyOptions>();
   o->command_line = typed;
   CLI::App* cmd = app.add_subcommand(
@@ -184,7 +184,7 @@ void add_identify(CLI::App& app, int& exit_code, const std::string& typed) {
   cmd->add_option("--set", o->overrides, kSetHelp);
   cmd->add_option("--jobs", o->jobs, "Worker threads")->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->required();
-  cmd->callback([o, &exit_code]() { exit_code = identify_command(*o); });
+  cmd->callback([o, &exit_code, stop]() { exit_code = identify_command(*o, stop); });
 }
 
 void add_list(CLI::App& app, int& exit_code) {
@@ -272,7 +272,7 @@ int run_command_line(int argc, const char* const* argv, const std::atomic<bool>*
     add_linearize(app, *registry, exit_code);
     add_list(app, exit_code);
     add_predict(app, exit_code);
-    add_identify(app, exit_code, typed_command(argc, argv));
+    add_identify(app, exit_code, typed_command(argc, argv), stop);
     add_replay(app, exit_code);
     add_plot(app, exit_code);
     add_audit(app, *registry, exit_code, stop);

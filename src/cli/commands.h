@@ -188,6 +188,9 @@ struct IdentifyOptions {
   std::string out;
   std::string command_line;  // the command as typed, for the report
 };
-int identify_command(const IdentifyOptions& o);
+// `stop` (SIGINT, SIGTERM) ends the fit at an iteration's end: identify.json
+// and identify.md then say "interrupted" with the values reached, and no
+// fitted.toml is written.
+int identify_command(const IdentifyOptions& o, const std::atomic<bool>* stop);
 
 }  // namespace cartpole::cli

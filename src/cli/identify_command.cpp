@@ -150,9 +150,29 @@ void write_figures(const std::string& dir, const analysis::IdentifyResult& r, co
   }
 }
 
+// What an interrupted fit keeps: the iterations and the values reached, no fitted scenario.
+int write_interrupted(const std::string& dir, const IdentifyOptions& o, const analysis::IdentifyResult& r) {
+  nlohmann::ordered_json doc = analysis::identify_json(r);
+  doc["scenario"] = o.scenario;
+  doc["command"] = o.command_line;
+  write_file_atomically(dir + "/identify.json", doc.dump(2) + "\n");
+  std::string md = "# Identification of " + o.scenario + ": interrupted\n\nStopped after " +
+                   std::to_string(r.iterations.empty() ? 0 : r.iterations.size() - 1) +
+                   " iterations (cost " + format_printf("%.6g -> %.6g", r.initial_cost, r.final_cost) +
+                   "); no fitted scenario is written. The values reached:\n\n| key | prior | reached |\n|---|---:|---:|\n";
+  for (const analysis::FittedKey& k : r.keys) {
+    md += "| `" + k.prior.key + "` | " + format_printf("%.6g", k.prior.value) + " | " + format_printf("%.6g", k.fitted) + " |\n";
+  }
+  write_file_atomically(dir + "/identify.md", md);
+  write_output_marker(dir, "identify");
+  std::printf("interrupted: identify.json and identify.md (\"status\": \"interrupted\", the values reached) are in "
+              "%s; no fitted.toml\n", dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
-int identify_command(const IdentifyOptions& o) {
+int identify_command(const IdentifyOptions& o, const std::atomic<bool>* stop) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
@@ -178,8 +198,9 @@ int identify_command(const IdentifyOptions& o) {
   std::filesystem::create_directories(folder.path);
 
   analysis::IdentifySpec spec{plan, o.fit, fitted_horizons, static_cast<std::size_t>(o.stride), o.jobs,
-                              static_cast<int>(o.max_iterations), true};
+                              static_cast<int>(o.max_iterations), true, stop};
   const analysis::IdentifyResult result = analysis::identify(spec, fitting);
+  if (result.interrupted) return write_interrupted(folder.path, o, result);
   const BeforeAfter fit = compare_fit(plan, result.fitted, fitting, o.horizons, o.jobs);
   const BeforeAfter held = compare_fit(plan, result.fitted, holdout, o.horizons, o.jobs);
 

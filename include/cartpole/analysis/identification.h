@@ -18,6 +18,7 @@
 // fit reports the rank of the scaled Jacobian, its condition number, and
 // every pair of keys whose estimated correlation exceeds 0.95.
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct IdentifySpec {
   unsigned jobs = 1;
   int max_iterations = 50;
   bool progress = true;           // a line per iteration on stderr
+  // Polled at every iteration's end: once set, the fit stops there with the
+  // best values so far (IdentifyResult::interrupted). Null: never.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct FittedKey {
@@ -67,6 +71,9 @@ struct IdentifyResult {
   double final_cost = 0.0;
   std::size_t residuals = 0;
   double seconds = 0.0;
+  // Stopped by spec.stop: `keys` hold the last accepted iterate and no
+  // standard error, rank or correlation is computed (an extra Jacobian).
+  bool interrupted = false;
 };
 
 // Checks the keys (real-valued, distinct, finite priors inside their ranges);
