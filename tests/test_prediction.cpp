@@ -73,6 +73,16 @@ double largest(const std::vector<double>& v) {
   return m;
 }
 
+// What a fit costs: the prior's cost and Jacobian (1 + 2p predictions),
+// then one prediction per trial and a Jacobian per step taken. Ceres' projected line search, its
+// default on a bounded problem, took a Jacobian at every trial point too
+// (and on Bullet's noisy differences shrank the steps to nothing).
+void expect_one_jacobian_per_step(const analysis::IdentifyResult& r, std::size_t keys) {
+  ASSERT_GE(r.iterations.size(), 2u);
+  const std::size_t trials = r.iterations.size() - 1;
+  EXPECT_LE(r.predictions, 1 + (1 + 2 * keys) * (1 + trials) + trials) << r.iterations.size() << " iterations";
+}
+
 TEST(Prediction, IsExactOnARecordingOfTheSamePlant) {
   const RunPlan rig = known_rig();
   const Recording rec = synthetic_recording(rig);
@@ -121,6 +131,7 @@ TEST(Identify, RecoversKnownGainAndFrictionsWithinOnePercent) {
   EXPECT_EQ(r.rank, 3);
   EXPECT_DOUBLE_EQ(r.fitted.actuator.gain, r.keys[0].fitted);
   EXPECT_LT(r.final_cost, 1e-6 * r.initial_cost);
+  expect_one_jacobian_per_step(r, 3);
 }
 
 TEST(Identify, ReportsThatAGainAndTheMassesCannotBeSeparated) {
@@ -143,6 +154,33 @@ TEST(Identify, ReportsThatAGainAndTheMassesCannotBeSeparated) {
   ASSERT_FALSE(notes.empty());
   EXPECT_NE(notes[0].find("rank 4 of 5"), std::string::npos) << notes[0];
   EXPECT_NE(notes[0].find("actuator.gain"), std::string::npos) << notes[0];
+}
+
+TEST(Identify, ConvergesOnBulletWithTheCartHittingItsEndStops) {
+  // Bullet's prediction is not smooth in a key at the differences' 1e-4
+  // steps once the cart meets a bumper (an impact falls on a whole step),
+  // so its finite-difference gradient is noisy; the fit converges anyway.
+  Scenario s = known_rig().scenario;
+  s.select_plant("bullet");
+  s.track.half_length = 0.22;
+  s.track.end_stop = EndStop::kBumper;
+  s.track.restitution = 0.3;
+  const RunPlan truth = compile(s, "known rig on Bullet");
+  const std::vector<Recording> recs{synthetic_recording(truth)};
+  double reach = 0.0;
+  for (const CartPoleState& x : recs[0].state) reach = std::max(reach, std::abs(x.x));
+  ASSERT_GT(reach, 0.2195);  // the recording does run into a stop
+  Scenario prior = truth.scenario;
+  prior.actuator.gain = 1.0;
+  prior.truth.friction = Friction{5.0, 4e-4};
+  const analysis::IdentifyResult r = analysis::identify(
+      {compile(truth, prior, "prior"), {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous"}, {0.1, 0.2, 0.5},
+       5, 2, 50, false},
+      recs);
+  EXPECT_NEAR(r.keys[0].fitted, 0.8, 0.008);
+  EXPECT_NEAR(r.keys[1].fitted, 6.34, 0.0634);
+  EXPECT_NEAR(r.keys[2].fitted, 2.5e-4, 2.5e-6);
+  expect_one_jacobian_per_step(r, 3);
 }
 
 TEST(Identify, EvaluatesItsVariantsWithoutReadingTheUrdfAgain) {

@@ -73,6 +73,7 @@ class PredictionCost final : public ceres::CostFunction {
       }
     }
     const std::size_t n_rec = recordings_.size();
+    predictions_ += points.size();
     std::vector<std::vector<double>> values(points.size(), std::vector<double>(num_residuals(), 0.0));
     std::vector<RunPlan> plans;
     for (const std::vector<double>& point : points) {
@@ -113,6 +114,8 @@ class PredictionCost final : public ceres::CostFunction {
     }
     return true;
   }
+  // Predictions of all the recordings made so far.
+  [[nodiscard]] std::size_t predictions() const { return predictions_; }
 
  private:
   const IdentifySpec& spec_;
@@ -122,6 +125,7 @@ class PredictionCost final : public ceres::CostFunction {
   std::vector<double> theta_scale_;
   std::vector<double> x_scale_;
   std::vector<std::size_t> offsets_;
+  mutable std::size_t predictions_ = 0;  // Ceres calls Evaluate from one thread
 };
 
 class ProgressCallback final : public ceres::IterationCallback {
@@ -201,6 +205,13 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.max_num_iterations = spec.max_iterations;
+  // No projected line search (Ceres' default on a bounded problem; the
+  // bounds still hold, Ceres projects each step onto them): it evaluates the
+  // gradient, i.e. a whole Jacobian of 1 + 2p predictions, at every trial
+  // point, and on Bullet's noisy differences (an end-stop impact falls on a
+  // whole step) its sufficient-decrease tests shrank the steps to nothing.
+  // Without it a trial costs one prediction and a taken step one Jacobian.
+  options.max_num_line_search_step_size_iterations = 0;
   options.num_threads = 1;  // the cost function parallelises itself, in a fixed order
   options.function_tolerance = 1e-7;
   options.parameter_tolerance = 1e-9;
@@ -213,6 +224,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
   result.residuals = static_cast<std::size_t>(cost->num_residuals());
+  result.predictions = cost->predictions();
   result.fitted = spec.plan.scenario;
   if (callback.stopped()) {
     result.interrupted = true;
@@ -322,6 +334,7 @@ nlohmann::ordered_json identify_json(const IdentifyResult& r) {
   j["initial_cost"] = r.initial_cost;
   j["final_cost"] = r.final_cost;
   j["termination"] = r.termination;
+  j["predictions"] = r.predictions;
   nlohmann::ordered_json its = nlohmann::ordered_json::array();
   for (const IdentifyIteration& i : r.iterations) its.push_back({{"iteration", i.iteration}, {"cost", i.cost}, {"seconds", i.seconds}});
   j["iterations"] = its;

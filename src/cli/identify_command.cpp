@@ -98,10 +98,11 @@ std::string report_md(const IdentifyOptions& o, const analysis::IdentifyResult& 
     md += "\n";
   }
   md += "\n## Prediction error before and after\n\n" + error_table(horizons, fit, holdout, n_fit, n_holdout);
-  md += "\n## Iterations\n\n" + format_printf("%zu residuals; cost %.6g -> %.6g in %zu iterations, %.1f s; Ceres: %s\n\n",
+  md += "\n## Iterations\n\n" + format_printf("%zu residuals; cost %.6g -> %.6g in %zu iterations, %zu predictions of the "
+                                               "fitting recordings, %.1f s; Ceres: %s\n\n",
                                                r.residuals, r.initial_cost, r.final_cost,
                                                r.iterations.empty() ? std::size_t{0} : r.iterations.size() - 1,
-                                               r.seconds, r.termination.c_str());
+                                               r.predictions, r.seconds, r.termination.c_str());
   md += "| iteration | cost | time [s] |\n|---:|---:|---:|\n";
   for (const analysis::IdentifyIteration& i : r.iterations) {
     md += format_printf("| %d | %.6g | %.1f |\n", i.iteration, i.cost, i.seconds);

@@ -70,6 +70,9 @@ struct IdentifyResult {
   double initial_cost = 0.0;
   double final_cost = 0.0;
   std::size_t residuals = 0;
+  // Predictions of every fitting recording the fit made (1 + 2p per
+  // Jacobian, 1 per trial step), before the covariance's final Jacobian.
+  std::size_t predictions = 0;
   double seconds = 0.0;
   // Stopped by spec.stop: `keys` hold the last accepted iterate and no
   // standard error, rank or correlation is computed (an extra Jacobian).
