@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "analytic_closed_loop.h"
@@ -94,11 +95,44 @@ TEST(Lqr, HoldsThePoleUpWithA30PercentHeavierPole) {
   }
 }
 
+// The SensorsINI rig (docs/truth.md): its body, its 50 Hz loop, and the
+// fitted cart drag of 12 N s/m, with the force u - c x_dot.
+double rig_closed_loop_radius(double design_drag) {
+  const CartPoleParams body{0.23, 0.087, 0.395, 9.81};
+  const NominalModel model(NominalKind::kExact, body);
+  constexpr double kPeriod = 0.02;
+  constexpr double kDrag = 12.0;
+  LqrParams p;
+  p.cart_viscous = design_drag;
+  const LqrDesign d = design_lqr(p, model, kPeriod);
+  LinearModel rig = linearize(model, StateVector::Zero(), 0.0);
+  rig.A.col(1) -= kDrag * rig.B;
+  const LinearModel discrete = discretize_zoh(rig, kPeriod);
+  const Eigen::Matrix4d closed = discrete.A - discrete.B * d.K;
+  return closed.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+TEST(Lqr, OnlyTheDesignWithTheCartDragHoldsADragDominatedRig) {
+  // Designed with the rig's drag, the gain is the DARE's for that plant:
+  // its closed loop has the design's spectral radius, < 1.
+  const double aware = rig_closed_loop_radius(12.0);
+  const double nominal = rig_closed_loop_radius(0.0);
+  std::printf("closed-loop spectral radius on the rig: designed with its drag %.4f, without %.4f\n", aware, nominal);
+  EXPECT_LT(aware, 1.0);
+  LqrParams p;
+  p.cart_viscous = 12.0;
+  EXPECT_NEAR(aware, design_lqr(p, NominalModel(NominalKind::kExact, CartPoleParams{0.23, 0.087, 0.395, 9.81}), 0.02)
+                         .spectral_radius, 1e-9);
+  // Designed on the frictionless nominal model, the same LQR's linear
+  // closed loop on the rig is unstable: the drag alone breaks it.
+  EXPECT_GT(nominal, 1.0);
+}
+
 TEST(Lqr, EntryRejectsTheDoubleIntegratorNominalAndDescribesItsKeys) {
   const ControllerEntry entry = lqr_entry();
   EXPECT_EQ(entry.name, "lqr");
   EXPECT_EQ(test::record_keys(entry.params).keys,
-            (std::vector<std::string>{"q_x", "q_x_dot", "q_theta", "q_theta_dot", "r", "x0", "theta0"}));
+            (std::vector<std::string>{"q_x", "q_x_dot", "q_theta", "q_theta_dot", "r", "x0", "theta0", "cart_viscous"}));
   const std::string prefix = "controller.lqr.";
   const ControllerContext paper{NominalModel(NominalKind::kPaper, CartPoleParams{}), 1e-3};
   EXPECT_EQ(entry.check(entry.params, paper, prefix), "");

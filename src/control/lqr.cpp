@@ -20,12 +20,16 @@ void describe_params(LqrParams& p, ParamVisitor& v) {
   v.real("x0", p.x0, kAnyReal, "m, cart set point");
   v.real("theta0", p.theta0, Range{-std::numbers::pi / 2, std::numbers::pi / 2, true, true},
          "rad, linearization angle");
+  v.real("cart_viscous", p.cart_viscous, kNonNegative,
+         "N s/m, the cart's viscous drag the design adds to the nominal model (force u - c x_dot); 0 = none");
 }
 
 LqrDesign design_lqr(const LqrParams& p, const NominalModel& model, double period) {
   const double u0 = -model.f(p.theta0, 0.0) / model.b(p.theta0);  // theta_ddot = 0
   const StateVector z_op(p.x0, 0.0, p.theta0, 0.0);
-  const LinearModel discrete = discretize_zoh(linearize(model, z_op, u0), period);
+  LinearModel continuous = linearize(model, z_op, u0);
+  continuous.A.col(1) -= p.cart_viscous * continuous.B;  // force u - c x_dot
+  const LinearModel discrete = discretize_zoh(continuous, period);
   const Eigen::Matrix4d Q = Eigen::Vector4d(p.q_x, p.q_x_dot, p.q_theta, p.q_theta_dot).asDiagonal();
   const DareSolution s =
       solve_dare(discrete.A, discrete.B, Q, Eigen::MatrixXd::Constant(1, 1, p.r));

@@ -13,6 +13,10 @@
 // solved by the DARE (riccati.h): K = (R + B_d' P B_d)^-1 B_d' P A_d.
 // Q and R weight one period; scaling both by T (the sampled continuous cost)
 // leaves K unchanged.
+// A rig whose cart is dominated by drag (a DC motor's back-EMF through a
+// belt, docs/truth.md) is designed for with cart_viscous = c: the model's
+// cart force is u - c x_dot, so A's x_dot column gains -c B before the
+// discretization (0, the default: the nominal model as it is).
 //
 // Control law:
 //   z* = (x0, 0, theta_d, theta_d_dot)
@@ -50,6 +54,7 @@ struct LqrParams {
   double r = 0.1;             // weight on (u - u0)^2 [1/N^2]
   double x0 = 0.0;            // cart set point and linearization x [m]
   double theta0 = 0.0;        // linearization angle [rad], |theta0| < pi/2
+  double cart_viscous = 0.0;  // the cart's viscous drag the design adds to the nominal model [N s/m]
 };
 
 void describe_params(LqrParams& params, ParamVisitor& visitor);
