@@ -68,7 +68,7 @@ TEST(BulletClosedLoop, ExactPlantAndBulletAgreeInClosedLoop) {
   CompareSpec spec;
   spec.scenario_path = "defaults";
   spec.base = compile(default_scenario(), "defaults");
-  spec.controllers = {"aftsmc-do", "afotvsmc"};
+  spec.controllers = {CompareController("aftsmc-do"), CompareController("afotvsmc")};
   spec.plants = {"paper", "exact", "bullet"};
   spec.out_dir = ::cartpole::testing::fresh_dir("compare_three_plants");
   const CompareResult r = run_compare(spec);

@@ -3,14 +3,17 @@
 // copy of the built-in registry, runs through run_scenario with its
 // telemetry as trajectory columns, without touching any other source file.
 #include <array>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/scenario/scenario.h"
@@ -78,6 +81,92 @@ TEST(Registry, ATestControllerRunsThroughRunScenarioWithItsSignalsAsColumns) {
   const std::string toml = to_toml(o.scenario);
   EXPECT_NE(toml.find("[controller.test-damper]\ngain = 3.0"), std::string::npos) << toml;
   EXPECT_EQ(to_toml(parse_scenario(toml, "resolved.toml", registry_with_damper())), toml);
+}
+
+// Throws from update() once t reaches 0.1 s; `abort` throws ControllerAbort instead.
+class ThrowingController final : public Controller {
+ public:
+  explicit ThrowingController(bool abort) : abort_(abort) {}
+  [[nodiscard]] std::string_view name() const override { return "test-throws"; }
+  void reset(const Observation&, const ReferenceSample&) override {}
+  [[nodiscard]] double update(const Observation& obs, const ReferenceSample&, double) override {
+    if (obs.t < 0.1) return 0.0;
+    if (abort_) throw ControllerAbort("stop everything");
+    throw std::runtime_error("gain table has no entry for t = 0.1");
+  }
+
+ private:
+  bool abort_;
+};
+
+ControllerEntry throwing_entry(const std::string& name, bool abort) {
+  ControllerEntry e;
+  e.name = name;
+  e.description = "throws at t = 0.1 s";
+  e.make = [abort](const ParamSet&, const ControllerContext&) -> std::unique_ptr<Controller> {
+    return std::make_unique<ThrowingController>(abort);
+  };
+  return e;
+}
+
+Scenario short_exact_run() {
+  Scenario s = default_scenario();
+  s.sim.duration = 0.5;
+  s.select_plant("exact");
+  return s;
+}
+
+TEST(Registry, AControllerThatThrowsEndsItsRunAsControllerErrorWithTheText) {
+  Scenario s = with_controllers(short_exact_run(), {throwing_entry("test-throws", false)});
+  s.select_controller("test-throws");
+  const RunOutcome o = run_scenario(s);
+  EXPECT_EQ(o.result.status, RolloutStatus::kControllerError);
+  EXPECT_EQ(o.summary["status"], "controller_error");
+  EXPECT_EQ(o.summary["reason"], "gain table has no entry for t = 0.1");
+  ASSERT_TRUE(o.result.stopped_at.has_value());
+  EXPECT_NEAR(*o.result.stopped_at, 0.1, 1e-9);
+  EXPECT_TRUE(o.summary["diverged_at"].is_null());
+  EXPECT_TRUE(o.summary["metrics"]["settling_time"].is_null());
+  // The failing sample is the last row, without a command.
+  EXPECT_TRUE(std::isnan(o.result.trajectory.column(Column::kUCommand).back()));
+  EXPECT_EQ(o.summary["controller"], "test-throws");
+}
+
+TEST(Registry, AControllerAbortLeavesTheLoop) {
+  Scenario s = with_controllers(short_exact_run(), {throwing_entry("test-aborts", true)});
+  s.select_controller("test-aborts");
+  EXPECT_THROW((void)run_scenario(s), ControllerAbort);
+}
+
+TEST(Registry, WithControllersKeepsEveryRegisteredOneAndItsParameters) {
+  Scenario base = short_exact_run();
+  const Scenario s = with_controllers(base, {throwing_entry("python:Extra", false)});
+  EXPECT_EQ(s.registry->controllers.entries().size(), base.registry->controllers.entries().size() + 1);
+  EXPECT_EQ(s.controller.name, base.controller.name);
+  // The resolved text names the new controller among the choices and is otherwise the base's.
+  std::string toml = to_toml(s);
+  const std::string added = ", \"python:Extra\"";
+  const std::size_t at = toml.find(added);
+  ASSERT_NE(at, std::string::npos) << toml;
+  EXPECT_EQ(toml.erase(at, added.size()), to_toml(base));
+  EXPECT_THROW((void)with_controllers(base, {throwing_entry("lqr", false)}), std::logic_error);
+}
+
+TEST(Registry, ARunFolderOfAPythonControllerParsesAndRefusesToBeBuilt) {
+  Scenario s = with_controllers(short_exact_run(), {throwing_entry("python:SwingUp", false)});
+  s.select_controller("python:SwingUp");
+  const Scenario back = parse_run_scenario(to_toml(s), "run/scenario.toml");
+  EXPECT_EQ(back.controller.name, "python:SwingUp");
+  EXPECT_EQ(back.plant.name, "exact");
+  try {
+    (void)run_scenario(back);
+    FAIL() << "built a Python controller from a file";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "run/scenario.toml: controller.name = \"python:SwingUp\" was an object written "
+                                     "in Python; a run folder cannot re-create it (run it again from Python)");
+  }
+  // Another unknown name is the parser's usual message.
+  EXPECT_THROW((void)parse_run_scenario("[controller]\nname = \"test-damper\"\n", "x.toml"), InputError);
 }
 
 TEST(Registry, TheBuiltInRegistryDoesNotKnowTheTestController) {

@@ -219,7 +219,7 @@ TEST(Streaming, CompareMemoryDoesNotGrowWithATenfoldDuration) {
     Scenario scenario = load_builtin_scenario(kPaper);
     scenario.sim.duration = duration;
     spec.base = compile(scenario, kPaper);
-    spec.controllers = {"aftsmc-do"};
+    spec.controllers = {CompareController("aftsmc-do")};
     spec.plants = {"paper", "exact"};
     spec.out_dir = out;
     return run_compare(spec);

@@ -14,6 +14,7 @@
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/paper_claims.h"
@@ -299,7 +300,7 @@ std::string compare_report_markdown(const std::string& compare_dir) {
     const std::string path = run_file_path(r->run_dir, RunFile::kScenario);
     const std::string text = read_file(path);
     try {
-      setup.parsed = parse_scenario(text, path, builtin_registry());
+      setup.parsed = parse_run_scenario(text, path);
     } catch (const InputError&) {
       try {
         check_toml_nesting(text, path);

@@ -7,8 +7,8 @@
 
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/base/atomic_file.h"
-#include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/errors.h"
 
 namespace cartpole::analysis {
@@ -40,7 +40,7 @@ RunScenarioInfo read_run_scenario_info(const std::string& run_dir) {
   const std::string path = run_file_path(run_dir, RunFile::kScenario);
   if (!fs::is_regular_file(path)) return info;
   try {
-    const Scenario s = parse_scenario(read_file(path), path, builtin_registry());
+    const Scenario s = parse_run_scenario(read_file(path), path);
     info.known = true;
     info.reference_label = reference_display_label(s.reference_entry().label);
     info.has_cart = s.plant_entry().has_cart;

@@ -7,10 +7,10 @@
 #include <set>
 #include <span>
 
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/base/run_folder.h"
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/scenario_diff.h"
-#include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/sim/trajectory.h"
@@ -29,7 +29,7 @@ std::optional<Scenario> scenario_of(const std::string& run_dir) {
   const std::string path = run_file_path(run_dir, RunFile::kScenario);
   if (!fs::is_regular_file(path)) return std::nullopt;
   try {
-    return parse_scenario(read_file(path), path, builtin_registry());
+    return parse_run_scenario(read_file(path), path);
   } catch (const InputError&) {
     return std::nullopt;
   }

@@ -91,7 +91,8 @@ MetricValues metric_values(const Metrics& metrics) {
 }
 
 bool is_sweep_status(std::string_view status) {
-  for (RolloutStatus s : {RolloutStatus::kOk, RolloutStatus::kDiverged, RolloutStatus::kTrackLimit}) {
+  for (RolloutStatus s :
+       {RolloutStatus::kOk, RolloutStatus::kDiverged, RolloutStatus::kTrackLimit, RolloutStatus::kControllerError}) {
     if (status == to_string(s)) return true;
   }
   return status == kInvalidStatus;

@@ -32,7 +32,7 @@ std::vector<const char*> compare_metric_keys() {
   return keys;
 }
 
-std::string run_dir_name(const Scenario& s) { return s.controller.name + "-" + s.plant.name; }
+std::string run_dir_name(const std::string& label, const std::string& plant) { return label + "-" + plant; }
 
 // max |a - b| of theta, x and u over the rows both trajectory.csv files
 // have, read a block at a time in lockstep; null for a column either lacks.
@@ -72,16 +72,17 @@ std::string format_value(const nlohmann::ordered_json& v) {
   return text;
 }
 
-std::string trajectory_path(const std::string& out_dir, const RunOutcome& run) {
-  return run_file_path(out_dir + "/" + run_dir_name(run.scenario), RunFile::kTrajectory);
+std::string trajectory_path(const std::string& out_dir, const std::string& label, const RunOutcome& run) {
+  return run_file_path(out_dir + "/" + run_dir_name(label, run.scenario.plant.name), RunFile::kTrajectory);
 }
 
 }  // namespace
 
-nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::string& reference_csv,
-                                      const RunOutcome& engine, const std::string& engine_csv) {
+nlohmann::ordered_json run_divergence(const std::string& label, const RunOutcome& reference,
+                                      const std::string& reference_csv, const RunOutcome& engine,
+                                      const std::string& engine_csv) {
   nlohmann::ordered_json d;
-  d["controller"] = reference.scenario.controller.name;
+  d["controller"] = label;
   d["reference_plant"] = reference.scenario.plant.name;
   d["engine_plant"] = engine.scenario.plant.name;
   const ColumnDifferences diff = column_differences(reference_csv, engine_csv);
@@ -108,15 +109,15 @@ CompareResult run_compare(const CompareSpec& spec) {
   doc["seed"] = spec.base.scenario.disturbance_seed;
   doc["controllers"] = nlohmann::ordered_json::array();
   doc["plants"] = nlohmann::ordered_json::array();
-  for (const std::string& c : spec.controllers) doc["controllers"].push_back(c);
+  for (const CompareController& c : spec.controllers) doc["controllers"].push_back(c.label);
   for (const std::string& p : spec.plants) doc["plants"].push_back(p);
   doc["runs"] = nlohmann::ordered_json::array();
   doc["divergence"] = nlohmann::ordered_json::array();
 
   for (std::size_t i = 0; i < spec.controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (spec.controllers[i] == spec.controllers[j]) {
-        throw InputError("--controllers: " + spec.controllers[i] + " is listed twice");
+      if (spec.controllers[i].label == spec.controllers[j].label) {
+        throw InputError("--controllers: " + spec.controllers[i].label + " is listed twice");
       }
     }
   }
@@ -133,10 +134,10 @@ CompareResult run_compare(const CompareSpec& spec) {
   // Every pair compiled before any folder exists: a bad name or gain fails here.
   const RunPlan& base = spec.base;
   std::vector<RunPlan> plans;
-  for (const std::string& c : spec.controllers) {
+  for (const CompareController& c : spec.controllers) {
     for (const std::string& p : spec.plants) {
       Scenario s = base.scenario;
-      s.select_controller(c, "--controllers");
+      s.select_controller(c.name, "--controllers");
       s.select_plant(p, "--plants");
       plans.push_back(compile(base, s, spec.scenario_path));
     }
@@ -144,7 +145,7 @@ CompareResult run_compare(const CompareSpec& spec) {
   std::filesystem::create_directories(spec.out_dir);
   write_output_marker(spec.out_dir, "compare");
   std::size_t next = 0;
-  for (const std::string& c : spec.controllers) {
+  for (const CompareController& c : spec.controllers) {
     if (out.interrupted) break;
     for (const std::string& p : spec.plants) {
       const RunPlan& plan = plans[next++];
@@ -152,7 +153,7 @@ CompareResult run_compare(const CompareSpec& spec) {
         out.interrupted = true;
         break;
       }
-      const std::string dir = run_dir_name(plan.scenario);
+      const std::string dir = run_dir_name(c.label, p);
       // The rows stream into the run's folder, published whole (staged_dir.h).
       StagedDir staged(spec.out_dir + "/" + dir, "--out");
       RunOutcome run = run_plan_into(plan, staged.path(), spec.stop);
@@ -160,7 +161,7 @@ CompareResult run_compare(const CompareSpec& spec) {
       out.interrupted = run.result.status == RolloutStatus::kInterrupted;
       if (spec.on_run) spec.on_run(out.runs.size() + 1, spec.controllers.size() * spec.plants.size());
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
-      doc["runs"].push_back({{"controller", c},
+      doc["runs"].push_back({{"controller", c.label},
                              {"plant", p},
                              {"dir", dir},
                              {"status", run.summary["status"]},
@@ -180,8 +181,9 @@ CompareResult run_compare(const CompareSpec& spec) {
     }
     for (std::size_t i = first; i < out.runs.size(); ++i) {
       if (i == engine) continue;
-      doc["divergence"].push_back(run_divergence(out.runs[i], trajectory_path(spec.out_dir, out.runs[i]),
-                                                 out.runs[engine], trajectory_path(spec.out_dir, out.runs[engine])));
+      doc["divergence"].push_back(run_divergence(c.label, out.runs[i], trajectory_path(spec.out_dir, c.label, out.runs[i]),
+                                                 out.runs[engine],
+                                                 trajectory_path(spec.out_dir, c.label, out.runs[engine])));
     }
   }
   if (out.interrupted) doc["status"] = "interrupted";

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/atomic_file.h"
@@ -43,7 +43,7 @@ ReplayResult replay_run(const std::string& run_dir) {
     throw InputError("RUN_DIR " + run_dir + ": no " + run_file_name(RunFile::kScenario) +
                      " in it (is it a run folder?)");
   }
-  const RunOutcome outcome = run_plan(compile(load_builtin_scenario(scenario_path), scenario_path));
+  const RunOutcome outcome = run_plan(compile(parse_run_scenario(read_file(scenario_path), scenario_path), scenario_path));
   ReplayResult result;
   for (const RunFileInfo& file : run_files()) {
     const std::string name = file.name;

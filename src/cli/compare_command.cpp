@@ -29,7 +29,8 @@ void render_compare(const CompareSpec& spec, const RenderRequest& request, const
   }
   std::vector<RenderJob> jobs;
   std::vector<std::string> side_by_side;
-  for (const std::string& controller : spec.controllers) {
+  for (const CompareController& c : spec.controllers) {
+    const std::string& controller = c.label;
     side_by_side.push_back(spec.out_dir + "/" + controller + "-" + engine);
     if (spec.plants.size() < 2) continue;
     std::vector<std::string> model_vs_engine{side_by_side.back()};
@@ -51,7 +52,7 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   spec.base = compile(scenario, o.scenario);  // a bad URDF fails here, before any folder exists
   for (const std::string& c : o.controllers) {
-    spec.controllers.push_back(spec.base.scenario.registry->controllers.at(c, "--controllers").name);
+    spec.controllers.emplace_back(spec.base.scenario.registry->controllers.at(c, "--controllers").name);
   }
   for (const std::string& p : o.plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "--plants").name);
   check_render_tools(o.render);

@@ -26,6 +26,7 @@ std::string_view to_string(RolloutStatus status) {
     case RolloutStatus::kDiverged: return "diverged";
     case RolloutStatus::kTrackLimit: return "track_limit";
     case RolloutStatus::kInterrupted: return "interrupted";
+    case RolloutStatus::kControllerError: return "controller_error";
   }
   return "?";
 }
@@ -179,9 +180,24 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
       break;
     }
     const CartPoleState& state = sample.state;
-    if (sample.k == 0) controller.reset(sample.obs, sample.ref);
-    const double u_command = controller.update(sample.obs, sample.ref, period);
-    controller.telemetry(controller_signals);
+    double u_command = 0.0;
+    try {
+      if (sample.k == 0) controller.reset(sample.obs, sample.ref);
+      u_command = controller.update(sample.obs, sample.ref, period);
+      controller.telemetry(controller_signals);
+    } catch (const ControllerAbort&) {
+      throw;
+    } catch (const std::exception& e) {
+      // The failing sample is logged with its state and no command.
+      stop_at(result, StepCheck{RolloutStatus::kControllerError, t, e.what()});
+      constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+      std::fill(controller_signals.begin(), controller_signals.end(), kNone);
+      plant.bending(bending);
+      log_row(result.trajectory, t, state, sample.obs, sample.ref, kNone, kNone, stepper.delta_at_sample(), false,
+              telemetry);
+      rows.on_new_row();
+      break;
+    }
     plant.bending(bending);
     const bool regularized = controller.b_regularized();
 

@@ -1,6 +1,6 @@
 #pragma once
 // compare: every (controller, plant) pair of a scenario with the same seed,
-// each run in its own sub-folder "<controller>-<plant>/", plus compare.json
+// each run in its own sub-folder "<label>-<plant>/", plus compare.json
 // and compare.md with the metrics side by side and, per controller, the
 // model-vs-engine divergence (max |theta_a - theta_b|, max |x_a - x_b| where
 // both plants have a cart, and the metric deltas b - a).
@@ -19,10 +19,22 @@
 
 namespace cartpole {
 
+// One controller of a comparison. `label` names its run folders and its
+// runs in compare.json (and so in the report and the figures); `name` is its
+// entry in the base scenario's registry: a built-in controller, or one added
+// with with_controllers (app/outside_controllers.h), e.g. written in Python.
+struct CompareController {
+  std::string label;
+  std::string name;
+  // A registered controller under its own name, as the CLI lists them.
+  explicit CompareController(std::string registered) : label(registered), name(std::move(registered)) {}
+  CompareController(std::string label_, std::string name_) : label(std::move(label_)), name(std::move(name_)) {}
+};
+
 struct CompareSpec {
   std::string scenario_path;                 // for the record
   RunPlan base;                              // the scenario, overrides applied, compiled
-  std::vector<std::string> controllers;     // registered names
+  std::vector<CompareController> controllers;
   std::vector<std::string> plants;
   std::string out_dir;
   const std::atomic<bool>* stop = nullptr;  // stop token (may be null)
@@ -40,9 +52,10 @@ struct CompareResult {
   bool interrupted = false;  // stopped: compare.json has "status": "interrupted"
 };
 
-// Divergence between two runs of the same controller on different plants,
+// Divergence between two runs of the controller `label` on different plants,
 // their trajectory.csv files read a block at a time in lockstep.
-[[nodiscard]] nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::string& reference_csv,
+[[nodiscard]] nlohmann::ordered_json run_divergence(const std::string& label, const RunOutcome& reference,
+                                                    const std::string& reference_csv,
                                                     const RunOutcome& engine, const std::string& engine_csv);
 // Runs, writes every run folder, compare.json and compare.md.
 [[nodiscard]] CompareResult run_compare(const CompareSpec& spec);

@@ -10,6 +10,7 @@
 // named after the signals, so the loop knows no controller.
 
 #include <span>
+#include <stdexcept>
 #include <string_view>
 
 namespace cartpole {
@@ -37,6 +38,15 @@ struct SignalSpec {
   std::string_view name;         // trajectory.csv column, e.g. "sigma"
   std::string_view unit;         // e.g. "rad/s^2"
   std::string_view description;  // one line, with the paper's equation number
+};
+
+// Any exception a controller throws ends its run as "controller_error" with
+// the exception's text as the reason, except this one: thrown to stop the
+// whole program's work (Python's KeyboardInterrupt or SystemExit raised in a
+// controller written in Python), it leaves the loop untouched.
+class ControllerAbort : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class Controller {

@@ -34,8 +34,9 @@
 namespace cartpole {
 
 // kInterrupted: the stop token was set (SIGINT/SIGTERM); the trajectory ends
-// at the last control period run.
-enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted };
+// at the last control period run. kControllerError: the controller threw
+// (its reset, update or telemetry); the reason is the exception's text.
+enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted, kControllerError };
 
 // Where Delta enters the plant: exactly on theta_ddot, or as the matched
 // cart force Delta / b_true(theta).
