@@ -18,12 +18,14 @@
 // fit reports the rank of the scaled Jacobian, its condition number, and
 // every pair of keys whose estimated correlation exceeds 0.95.
 
+#include <atomic>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cartpole/analysis/prediction_study.h"
+#include "cartpole/app/run_plan.h"
 #include "cartpole/scenario/real_key.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/recording.h"
@@ -31,13 +33,17 @@
 namespace cartpole::analysis {
 
 struct IdentifySpec {
-  Scenario scenario;              // resolved; sim.plant is the plant fitted
+  RunPlan plan;                   // compiled; sim.plant is the plant fitted, every
+                                  // evaluation a variant of it (no file read)
   std::vector<std::string> keys;  // real-valued scenario keys
   std::vector<double> horizons;   // fitted horizons [s], increasing
   std::size_t stride = 5;
   unsigned jobs = 1;
   int max_iterations = 50;
   bool progress = true;           // a line per iteration on stderr
+  // Polled at every iteration's end: once set, the fit stops there with the
+  // best values so far (IdentifyResult::interrupted). Null: never.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct FittedKey {
@@ -65,6 +71,9 @@ struct IdentifyResult {
   double final_cost = 0.0;
   std::size_t residuals = 0;
   double seconds = 0.0;
+  // Stopped by spec.stop: `keys` hold the last accepted iterate and no
+  // standard error, rank or correlation is computed (an extra Jacobian).
+  bool interrupted = false;
 };
 
 // Checks the keys (real-valued, distinct, finite priors inside their ranges);
