@@ -114,6 +114,23 @@ std::string gains_text(const CompareSet& set, const std::string& controller, con
   return text;
 }
 
+// Where a controller's gains come from: its table, named by the controller
+// its runs record (the label may differ), or the Python object it was.
+std::string gains_source(const CompareSet& set, const std::string& label) {
+  std::string name = label;
+  for (const CompareRunEntry& r : set.runs) {
+    const std::string path = run_file_path(r.run_dir, RunFile::kSummary);
+    if (r.controller != label || !fs::is_regular_file(path)) continue;
+    const auto summary = parse_ordered_json(read_file(path), OnJsonError::kDiscarded);
+    if (!summary.is_discarded() && summary.contains("controller") && summary["controller"].is_string()) {
+      name = summary["controller"].get<std::string>();
+    }
+    break;
+  }
+  if (name.starts_with(kPythonControllerPrefix)) return "`" + name + "`, written in Python";
+  return "`[controller." + name + "]`";
+}
+
 void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScenario& setup) {
   md << "## Set-up\n\n";
   if (!setup.present()) {
@@ -151,7 +168,7 @@ void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScena
   for (const std::string& controller : set.controllers) {
     const std::string gains = gains_text(set, controller, setup);
     if (gains.empty()) continue;
-    md << "Gains of " << controller_label(controller) << " (`[controller." << controller << "]`): " << gains << ".\n\n";
+    md << "Gains of " << controller_label(controller) << " (" << gains_source(set, controller) << "): " << gains << ".\n\n";
   }
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
@@ -136,7 +137,7 @@ CompareResult run_compare(const CompareSpec& spec) {
   std::vector<RunPlan> plans;
   for (const CompareController& c : spec.controllers) {
     for (const std::string& p : spec.plants) {
-      Scenario s = base.scenario;
+      Scenario s = c.outside ? with_controllers(base.scenario, {*c.outside}) : base.scenario;
       s.select_controller(c.name, "--controllers");
       s.select_plant(p, "--plants");
       plans.push_back(compile(base, s, spec.scenario_path));

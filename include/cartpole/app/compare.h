@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,15 +21,20 @@
 namespace cartpole {
 
 // One controller of a comparison. `label` names its run folders and its
-// runs in compare.json (and so in the report and the figures); `name` is its
-// entry in the base scenario's registry: a built-in controller, or one added
-// with with_controllers (app/outside_controllers.h), e.g. written in Python.
+// runs in compare.json (and so in the report and the figures). It is either
+// registered (`name`, in the base scenario's registry) or built outside the
+// registry (`outside`, e.g. written in Python): its runs are then compiled on
+// the base's registry with that entry added (app/outside_controllers.h), so
+// that the registered controllers' runs are exactly the CLI's.
 struct CompareController {
   std::string label;
   std::string name;
+  std::optional<ControllerEntry> outside;
   // A registered controller under its own name, as the CLI lists them.
   explicit CompareController(std::string registered) : label(registered), name(std::move(registered)) {}
   CompareController(std::string label_, std::string name_) : label(std::move(label_)), name(std::move(name_)) {}
+  CompareController(std::string label_, ControllerEntry entry)
+      : label(std::move(label_)), name(entry.name), outside(std::move(entry)) {}
 };
 
 struct CompareSpec {
