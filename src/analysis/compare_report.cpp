@@ -14,6 +14,7 @@
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/paper_claims.h"
@@ -113,6 +114,23 @@ std::string gains_text(const CompareSet& set, const std::string& controller, con
   return text;
 }
 
+// Where a controller's gains come from: its table, named by the controller
+// its runs record (the label may differ), or the Python object it was.
+std::string gains_source(const CompareSet& set, const std::string& label) {
+  std::string name = label;
+  for (const CompareRunEntry& r : set.runs) {
+    const std::string path = run_file_path(r.run_dir, RunFile::kSummary);
+    if (r.controller != label || !fs::is_regular_file(path)) continue;
+    const auto summary = parse_ordered_json(read_file(path), OnJsonError::kDiscarded);
+    if (!summary.is_discarded() && summary.contains("controller") && summary["controller"].is_string()) {
+      name = summary["controller"].get<std::string>();
+    }
+    break;
+  }
+  if (name.starts_with(kPythonControllerPrefix)) return "`" + name + "`, written in Python";
+  return "`[controller." + name + "]`";
+}
+
 void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScenario& setup) {
   md << "## Set-up\n\n";
   if (!setup.present()) {
@@ -150,7 +168,7 @@ void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScena
   for (const std::string& controller : set.controllers) {
     const std::string gains = gains_text(set, controller, setup);
     if (gains.empty()) continue;
-    md << "Gains of " << controller_label(controller) << " (`[controller." << controller << "]`): " << gains << ".\n\n";
+    md << "Gains of " << controller_label(controller) << " (" << gains_source(set, controller) << "): " << gains << ".\n\n";
   }
 }
 
@@ -299,7 +317,7 @@ std::string compare_report_markdown(const std::string& compare_dir) {
     const std::string path = run_file_path(r->run_dir, RunFile::kScenario);
     const std::string text = read_file(path);
     try {
-      setup.parsed = parse_scenario(text, path, builtin_registry());
+      setup.parsed = parse_run_scenario(text, path);
     } catch (const InputError&) {
       try {
         check_toml_nesting(text, path);

@@ -73,17 +73,25 @@ class PredictionCost final : public ceres::CostFunction {
       }
     }
     const std::size_t n_rec = recordings_.size();
+    predictions_ += points.size();
     std::vector<std::vector<double>> values(points.size(), std::vector<double>(num_residuals(), 0.0));
+    std::vector<RunPlan> plans;
+    for (const std::vector<double>& point : points) {
+      Scenario s = spec_.plan.scenario;
+      for (std::size_t i = 0; i < p; ++i) set_real_key(s, keys_[i].key, point[i]);
+      try {
+        plans.push_back(compile(spec_.plan, s, "identify"));
+      } catch (const InputError&) {
+        return false;  // a point that breaks a cross-key rule: Ceres shortens the step
+      }
+    }
     ProgressLine quiet("identify", points.size() * n_rec, false);
     run_parallel(
         points.size() * n_rec, spec_.jobs,
         [&](std::size_t item) {
           const std::size_t pt = item / n_rec;
           const std::size_t r = item % n_rec;
-          Scenario s = spec_.scenario;
-          for (std::size_t i = 0; i < p; ++i) set_real_key(s, keys_[i].key, points[pt][i]);
-          Predictor predictor(s, PredictorModel::kTruth);
-          const PredictionErrors e = predictor.errors(recordings_[r], windows_[r]);
+          const PredictionErrors e = Predictor(plans[pt]).errors(recordings_[r], windows_[r]);
           double* out = values[pt].data() + offsets_[r];
           const std::size_t nh = windows_[r].horizons;
           for (std::size_t k = 0; k < e.theta.size(); ++k) {
@@ -106,6 +114,8 @@ class PredictionCost final : public ceres::CostFunction {
     }
     return true;
   }
+  // Predictions of all the recordings made so far.
+  [[nodiscard]] std::size_t predictions() const { return predictions_; }
 
  private:
   const IdentifySpec& spec_;
@@ -115,23 +125,28 @@ class PredictionCost final : public ceres::CostFunction {
   std::vector<double> theta_scale_;
   std::vector<double> x_scale_;
   std::vector<std::size_t> offsets_;
+  mutable std::size_t predictions_ = 0;  // Ceres calls Evaluate from one thread
 };
 
 class ProgressCallback final : public ceres::IterationCallback {
  public:
-  ProgressCallback(std::vector<IdentifyIteration>& log, bool print) : log_(log), print_(print) {}
+  ProgressCallback(std::vector<IdentifyIteration>& log, bool print, const std::atomic<bool>* stop)
+      : log_(log), print_(print), stop_(stop) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     log_.push_back({s.iteration, s.cost, s.cumulative_time_in_seconds});
     if (print_) {
       std::fprintf(stderr, "identify: iteration %d  cost %.6g  %s  %.1f s\n", s.iteration, s.cost,
                    s.step_is_successful ? "step taken" : "step refused", s.cumulative_time_in_seconds);
     }
-    return ceres::SOLVER_CONTINUE;
+    // Terminating "successfully" makes Ceres hand back the best iterate so far.
+    return stopped() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
+  [[nodiscard]] bool stopped() const { return stop_ != nullptr && stop_->load(); }
 
  private:
   std::vector<IdentifyIteration>& log_;
   bool print_;
+  const std::atomic<bool>* stop_;
 };
 
 }  // namespace
@@ -153,7 +168,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   const auto start = std::chrono::steady_clock::now();
   IdentifyResult result;
   std::vector<RealKey> keys;
-  for (const std::string& k : spec.keys) keys.push_back(find_real_key(spec.scenario, k, "--fit"));
+  for (const std::string& k : spec.keys) keys.push_back(find_real_key(spec.plan.scenario, k, "--fit"));
 
   // The prior's pooled RMSE per horizon scales the residuals.
   std::vector<PredictionWindows> windows;
@@ -162,7 +177,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   ProgressLine quiet("identify", recordings.size(), false);
   run_parallel(
       recordings.size(), spec.jobs,
-      [&](std::size_t r) { prior[r] = Predictor(spec.scenario, PredictorModel::kTruth).errors(recordings[r], windows[r]); },
+      [&](std::size_t r) { prior[r] = Predictor(spec.plan).errors(recordings[r], windows[r]); },
       quiet);
   std::vector<const PredictionErrors*> all;
   for (const PredictionErrors& e : prior) all.push_back(&e);
@@ -190,11 +205,18 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.max_num_iterations = spec.max_iterations;
+  // No projected line search (Ceres' default on a bounded problem; the
+  // bounds still hold, Ceres projects each step onto them): it evaluates the
+  // gradient, i.e. a whole Jacobian of 1 + 2p predictions, at every trial
+  // point, and on Bullet's noisy differences (an end-stop impact falls on a
+  // whole step) its sufficient-decrease tests shrank the steps to nothing.
+  // Without it a trial costs one prediction and a taken step one Jacobian.
+  options.max_num_line_search_step_size_iterations = 0;
   options.num_threads = 1;  // the cost function parallelises itself, in a fixed order
   options.function_tolerance = 1e-7;
   options.parameter_tolerance = 1e-9;
   options.logging_type = ceres::SILENT;
-  ProgressCallback callback(result.iterations, spec.progress);
+  ProgressCallback callback(result.iterations, spec.progress, spec.stop);
   options.callbacks.push_back(&callback);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
@@ -202,6 +224,17 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
   result.residuals = static_cast<std::size_t>(cost->num_residuals());
+  result.predictions = cost->predictions();
+  result.fitted = spec.plan.scenario;
+  if (callback.stopped()) {
+    result.interrupted = true;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      set_real_key(result.fitted, keys[i].key, x[i]);
+      result.keys.push_back({keys[i], x[i], std::nan("")});
+    }
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
 
   // The Gauss-Newton covariance at the optimum, from the column-scaled Jacobian.
   const std::size_t p = keys.size();
@@ -235,7 +268,6 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
   const Eigen::MatrixXd cov_s = V * s_inv2.asDiagonal() * V.transpose() * sigma2;
   const Eigen::MatrixXd cov = d.cwiseInverse().asDiagonal() * cov_s * d.cwiseInverse().asDiagonal();
 
-  result.fitted = spec.scenario;
   result.correlation.assign(p, std::vector<double>(p, 0.0));
   for (std::size_t i = 0; i < p; ++i) {
     set_real_key(result.fitted, keys[i].key, x[i]);
@@ -256,6 +288,7 @@ IdentifyResult identify(const IdentifySpec& spec, const std::vector<Recording>& 
 
 std::vector<std::string> identifiability_notes(const IdentifyResult& r) {
   std::vector<std::string> notes;
+  if (r.interrupted) return notes;  // no Jacobian at the last iterate
   const std::size_t p = r.keys.size();
   if (r.rank < static_cast<int>(p)) {
     std::string direction;
@@ -282,6 +315,7 @@ std::vector<std::string> identifiability_notes(const IdentifyResult& r) {
 
 nlohmann::ordered_json identify_json(const IdentifyResult& r) {
   nlohmann::ordered_json j;
+  j["status"] = r.interrupted ? "interrupted" : "complete";
   nlohmann::ordered_json keys = nlohmann::ordered_json::array();
   for (const FittedKey& k : r.keys) {
     keys.push_back({{"key", k.prior.key},
@@ -300,6 +334,7 @@ nlohmann::ordered_json identify_json(const IdentifyResult& r) {
   j["initial_cost"] = r.initial_cost;
   j["final_cost"] = r.final_cost;
   j["termination"] = r.termination;
+  j["predictions"] = r.predictions;
   nlohmann::ordered_json its = nlohmann::ordered_json::array();
   for (const IdentifyIteration& i : r.iterations) its.push_back({{"iteration", i.iteration}, {"cost", i.cost}, {"seconds", i.seconds}});
   j["iterations"] = its;

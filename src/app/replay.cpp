@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/json_text.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
@@ -197,7 +197,7 @@ ReplayResult replay_run(const std::string& run_dir) {
   }
   const std::string scenario_path = run_file_path(run_dir, RunFile::kScenario);
   const RunPlan plan =
-      compile(parse_scenario(saved[index(RunFile::kScenario)], scenario_path, builtin_registry()), scenario_path);
+      compile(parse_run_scenario(saved[index(RunFile::kScenario)], scenario_path), scenario_path);
   ReplayResult result;
   // A different scenario.toml: no need to run.
   if (differ(RunFile::kScenario, saved[index(RunFile::kScenario)], plan.toml, result)) return result;
