@@ -4,11 +4,11 @@
 //   steps/<model>        the same plant steps alone, in one thread, without
 //                        the predictor (reset, actuator, window bookkeeping):
 //                        the floor, and the baseline of the ratios below
-//   identify_iteration   one Levenberg-Marquardt iteration of identify's
-//                        default keys on Bullet (stride 5, horizons to 0.5 s):
-//                        the prior, one Jacobian by central differences, one
-//                        trial step; a fit takes ~10-20 such iterations
-// After the runs, predict/steps per model is printed: close to 1/2 (two
+//   identify_bullet      the whole fit of identify's default keys on Bullet
+//                        (stride 5, horizons to 0.5 s), as `cartpole identify
+//                        assets/recordings/*.csv --scenario <rig> --plant bullet`
+// After the runs, predict/steps per model and identify/steps (its steps:
+// its predictions times a fifth of predict's) are printed: close to 1/2 (two
 // threads) means the plant's steps dominate. Run from anywhere:
 //   bench_rig --benchmark_min_time=1
 #include <cstdio>
@@ -29,6 +29,7 @@ namespace cartpole {
 namespace {
 
 const std::vector<double> kHorizons{0.1, 0.2, 0.5};
+constexpr std::size_t kIdentifyStride = 5;  // identify's default --stride
 
 RunPlan rig() {
   const std::filesystem::path root(CARTPOLE_SOURCE_DIR);
@@ -48,6 +49,11 @@ const std::vector<Recording>& recordings() {
 std::map<std::string, double>& seconds() {
   static std::map<std::string, double> s;
   return s;
+}
+
+double& identify_predictions() {
+  static double n = 0.0;
+  return n;
 }
 
 void BM_Predict(benchmark::State& state, const std::string& model) {
@@ -89,18 +95,29 @@ void BM_Steps(benchmark::State& state, const std::string& model) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 
-void BM_IdentifyIteration(benchmark::State& state) {
+// The whole fit `cartpole identify` makes with the rig's default keys on
+// Bullet, all 40 recordings, stride 5, 2 threads (the speed target: < 3 min).
+void BM_IdentifyBullet(benchmark::State& state) {
   const analysis::IdentifySpec spec{
-      analysis::model_plan(rig(), "bullet"), {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous", "actuator.lag", "truth.pole_length"},
-      kHorizons, 5, 2, 1, false};
-  for (auto _ : state) benchmark::DoNotOptimize(analysis::identify(spec, recordings()));
+      analysis::model_plan(rig(), "bullet"),
+      {"actuator.gain", "truth.cart_viscous", "truth.pivot_viscous", "actuator.lag", "truth.pole_length"},
+      kHorizons, kIdentifyStride, 2, 50, false};
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const analysis::IdentifyResult r = analysis::identify(spec, recordings());
+    seconds()["identify/bullet"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.counters["iterations"] = static_cast<double>(r.iterations.size() - 1);
+    // The fit's predictions, plus the covariance's final Jacobian (1 + 2p).
+    state.counters["predictions"] = static_cast<double>(r.predictions + 1 + 2 * spec.keys.size());
+    identify_predictions() = state.counters["predictions"];
+  }
 }
 
 BENCHMARK_CAPTURE(BM_Predict, exact, "exact")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_Steps, exact, "exact")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_Predict, bullet, "bullet")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Steps, bullet, "bullet")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_IdentifyIteration)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_IdentifyBullet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace cartpole
@@ -116,6 +133,16 @@ int main(int argc, char** argv) {
       std::printf("predict/%s over its plant steps alone: %.2f (2 threads; 0.5 = the steps are all)\n", m,
                   p->second / f->second);
     }
+  }
+  // identify predicts every kIdentifyStride-th window: per prediction, 1/kIdentifyStride of predict's steps.
+  const auto& s = cartpole::seconds();
+  const auto i = s.find("identify/bullet");
+  const auto f = s.find("steps/bullet");
+  if (i != s.end() && f != s.end()) {
+    const double n = cartpole::identify_predictions();
+    const double steps_alone = n * f->second / cartpole::kIdentifyStride;
+    std::printf("identify/bullet over its plant steps alone: %.2f (%.0f predictions; 2 threads; 0.5 = the steps are all)\n",
+                i->second / steps_alone, n);
   }
   benchmark::Shutdown();
   return 0;

@@ -34,6 +34,7 @@ add_library(cartpole_analysis STATIC
   src/analysis/axis_text.cpp
   src/analysis/fixed_time_outputs.cpp
   src/analysis/prediction_study.cpp
+  src/analysis/prediction_report.cpp
 )
 target_link_libraries(cartpole_analysis PUBLIC cartpole_studies)
 

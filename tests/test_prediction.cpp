@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include "cartpole/analysis/identification.h"
+#include "cartpole/analysis/prediction_report.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_plan.h"
@@ -113,6 +115,31 @@ TEST(Prediction, PoolsTheRootMeanSquarePerHorizon) {
   EXPECT_EQ(r.windows[0], 2u);
   EXPECT_EQ(r.windows[1], 1u);
   EXPECT_DOUBLE_EQ(r.x[1], 0.04);
+}
+
+TEST(Prediction, TheGapBetweenTwoModelsIsTheirPredictionsDifference) {
+  // Two models' errors (predicted minus recorded) on one recording, two
+  // windows of one horizon; the second window has no row for the horizon.
+  analysis::PredictionStudy study;
+  study.horizons = {0.1};
+  study.windows.resize(1);
+  study.windows[0].horizons = 1;
+  study.windows[0].start = {0, 1};
+  study.models.resize(2);
+  study.models[0].model = "exact";
+  study.models[1].model = "bullet";
+  study.models[0].errors = {PredictionErrors{{0.1, std::nan("")}, {0.004, std::nan("")}}};
+  study.models[1].errors = {PredictionErrors{{-0.2, std::nan("")}, {0.001, std::nan("")}}};
+  // Across the wrap: 3.1 and -3.1 rad errors are 0.083 rad apart, not 6.2.
+  study.models[0].errors[0].theta[0] = 3.1;
+  study.models[1].errors[0].theta[0] = -3.1;
+  const std::vector<analysis::ModelGap> gaps = analysis::model_gaps(study);
+  ASSERT_EQ(gaps.size(), 1u);
+  EXPECT_EQ(gaps[0].a, "exact");
+  EXPECT_EQ(gaps[0].b, "bullet");
+  EXPECT_EQ(gaps[0].rmse.windows[0], 1u);
+  EXPECT_NEAR(gaps[0].rmse.theta[0], 2.0 * std::numbers::pi - 6.2, 1e-12);
+  EXPECT_NEAR(gaps[0].rmse.x[0], 0.003, 1e-15);
 }
 
 TEST(Identify, RecoversKnownGainAndFrictionsWithinOnePercent) {

@@ -67,6 +67,9 @@ TEST(PredictCli, PrintsThePooledErrorsAsJsonAndWritesItsFiles) {
   ASSERT_EQ(file["recordings"].size(), 2u);
   EXPECT_EQ(file["recordings"][1]["recording"], recording(1));
   EXPECT_TRUE(fs::exists(out + "/prediction-error.csv"));
+  const std::string md = slurp(out + "/predict.md");
+  EXPECT_NE(md.find("against the recording (reality)"), std::string::npos) << md;
+  EXPECT_NE(md.find("`nominal` vs `exact`"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out + "/window-1.csv"));
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cartpole/app/run_plan.h"
+#include "cartpole/analysis/prediction_report.h"
 #include "cartpole/analysis/prediction_study.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/plants.h"
@@ -50,13 +51,14 @@ int predict_command(const PredictOptions& o) {
   doc["scenario"] = o.scenario;
   doc["stride"] = o.stride;
   write_file_atomically(folder.path + "/predict.json", doc.dump(2) + "\n");
+  write_file_atomically(folder.path + "/predict.md", analysis::prediction_report_md(study, o.scenario));
   write_output_marker(folder.path, "predict");
   const bool drawn = analysis::write_prediction_figures(folder.path, spec, study, recordings);
   if (o.json) {
     std::printf("%s\n", analysis::pooled_json(study).dump(2).c_str());
   } else {
     std::printf("%s", analysis::prediction_table(study).c_str());
-    std::printf("-> %s/predict.json%s\n", folder.path.c_str(),
+    std::printf("-> %s/predict.md, predict.json%s\n", folder.path.c_str(),
                 drawn ? ", prediction-error.png, window-*.png" : " (figures: gnuplot missing, scripts only)");
   }
   return 0;
