@@ -13,7 +13,7 @@ set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 set(CARTPOLE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/cartpole_smc)
 file(GLOB CARTPOLE_PYTHON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/python/*.cpp)
 pybind11_add_module(cartpole_smc_core MODULE ${CARTPOLE_PYTHON_SOURCES})
-target_link_libraries(cartpole_smc_core PRIVATE cartpole_app cartpole_render)
+target_link_libraries(cartpole_smc_core PRIVATE cartpole_analysis cartpole_app cartpole_render)
 set_target_properties(cartpole_smc_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CARTPOLE_PYTHON_DIR})

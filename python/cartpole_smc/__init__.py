@@ -8,13 +8,16 @@ The C++ testbed's scenarios, runs and loop, bound with pybind11:
     r.trajectory["theta"]      # numpy float64, a column of trajectory.csv
     r.summary["metrics"]       # summary.json as a dict
     r.save("renders/py-run")   # the run folder `cartpole run --out` writes
+    cp.compare(s, {"mine": MyController(), "lqr": "lqr"}, out="renders/py-compare")
 
 Simulator steps the loop by hand; CartPoleEnv wraps it in the Gymnasium API.
 Bad input raises ValueError (InputError) with the line the CLI prints.
 """
 
 from ._core import (  # noqa: F401
+    Constraints,
     Controller,
+    ControllerContext,
     InputError,
     NominalModel,
     Observation,
@@ -24,6 +27,7 @@ from ._core import (  # noqa: F401
     Scenario,
     Simulator,
     State,
+    compare,
     load_scenario,
     make_controller,
     metric_table,
@@ -35,7 +39,9 @@ from .env import CartPoleEnv  # noqa: F401
 
 __all__ = [
     "CartPoleEnv",
+    "Constraints",
     "Controller",
+    "ControllerContext",
     "InputError",
     "NominalModel",
     "Observation",
@@ -45,6 +51,7 @@ __all__ = [
     "Scenario",
     "Simulator",
     "State",
+    "compare",
     "load_scenario",
     "make_controller",
     "metric_table",

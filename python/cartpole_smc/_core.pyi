@@ -44,8 +44,26 @@ class State:
     def to_numpy(self) -> npt.NDArray[np.float64]: ...
 
 class NominalModel:
+    def __init__(self, kind: str = "paper", cart_mass: float = 1.0, pole_mass: float = 0.1, pole_length: float = 0.5,
+                 gravity: float = 9.81) -> None: ...
+    @property
+    def kind(self) -> str: ...
     def f(self, theta: float, theta_dot: float) -> float: ...
     def b(self, theta: float) -> float: ...
+
+class Constraints:
+    x_max: float
+    x_dot_max: float
+    theta_max: float
+    theta_dot_max: float
+    u_max: float
+    du_max: float
+    def to_dict(self) -> dict[str, float]: ...
+
+class ControllerContext:
+    model: NominalModel
+    control_period: float
+    constraints: Constraints
 
 Value = Union[bool, int, float, str]
 
@@ -65,7 +83,9 @@ class Scenario:
 def load_scenario(path: Union[str, "os.PathLike[str]"], overrides: Optional[Mapping[str, Value]] = None) -> Scenario: ...
 
 class PythonController(Protocol):
-    def reset(self, obs: Observation, reference: ReferenceSample) -> None: ...
+    # Optional: reset(obs, reference); configure(context: ControllerContext), called once before the run;
+    # signals (names, or (name, unit, description)) with telemetry() -> one float each, written as
+    # trajectory.csv columns; nominal_model: NominalModel, the model the lumped-Delta column is measured against.
     def update(self, obs: Observation, reference: ReferenceSample, dt: float) -> float: ...
 
 ControllerArg = Union[None, str, PythonController, Callable[[Observation, ReferenceSample, float], float]]
@@ -100,6 +120,16 @@ def metric_table() -> list[MetricInfo]: ...
 def run(scenario: Union[Scenario, str, "os.PathLike[str]"], controller: ControllerArg = None, plant: Optional[str] = None,
         overrides: Optional[Mapping[str, Value]] = None,
         out: Union[None, str, "os.PathLike[str]"] = None) -> Result: ...
+
+class CompareResult(TypedDict):
+    dir: str
+    compare: dict[str, Any]
+    all_ok: bool
+
+def compare(scenario: Union[Scenario, str, "os.PathLike[str]"],
+            controllers: Union[Mapping[str, Union[str, PythonController]], list[Union[str, PythonController]]],
+            plants: list[str] = ["paper", "exact", "bullet"], overrides: Optional[Mapping[str, Value]] = None,
+            out: Union[None, str, "os.PathLike[str]"] = None) -> CompareResult: ...
 
 class Controller:
     @property

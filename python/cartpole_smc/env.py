@@ -10,17 +10,22 @@ Action       float64 array of shape (1,): the cart force [N], clipped to
              dict, NaN or inf) raises ValueError. It is held for one control period
              (sim.control_period; 1 ms in upright.toml) and goes through the
              scenario's actuator (delay, saturation, lag).
-Reward       1.0 for every step that does not terminate, 0.0 for the one that does.
+Reward       1.0 for every step, the terminating one included: Gymnasium's
+             CartPole convention (the return counts the steps taken).
 Terminated   |theta| > theta_limit (default 0.8 rad), or the run stops as
              the CLI's run would: "track_limit" (cart beyond
              track.half_length) or "diverged" (non-finite state).
 Truncated    the episode reached t = sim.duration without terminating.
-Info         t, the true state, the reference value, status; reason when status is not "ok".
+Info         t, the true state, the reference value, status; "reason" when
+             the step terminates: the run's reason when status is not "ok",
+             else "theta_limit: |theta| = ... rad > ... rad".
 
 reset(seed=s) sets disturbance.seed = s and sensor.seed = s + 1; reset()
 without a seed continues with the previous seed + 1, so episodes differ and
 are all reproducible. render() (render_mode="rgb_array") draws the true state
-with the OSMesa renderer of `cartpole render` as an (H, W, 3) uint8 array.
+with the OSMesa renderer of `cartpole render` as an (H, W, 3) uint8 array; its
+overlay shows the last action (the force after clipping), none before the
+first step of an episode.
 """
 
 from __future__ import annotations
@@ -132,6 +137,7 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
         self._renderer: Optional[_core.Renderer] = None
         self._next_seed = 0
         self._over = False
+        self._last_u = np.nan  # the last action's force [N], for the overlay
 
     def _info(self) -> dict:
         return {"t": self.sim.t, "state": self.sim.state.to_numpy(), "reference": self.sim.reference.value,
@@ -146,6 +152,7 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
         obs = self.sim.reset(self._next_seed)
         self._next_seed += 1
         self._over = False
+        self._last_u = np.nan
         return obs.to_numpy(), self._info()
 
     def step(self, action):
@@ -153,14 +160,18 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
         if self._over:
             raise RuntimeError("step() after the episode ended: call reset()")
         u = min(max(force(action), -self.max_force), self.max_force)
+        self._last_u = u
         obs, state, t, reference, done, status = self.sim.step_arrays(u)
-        terminated = bool(done and status != "ok" or abs(float(state[2])) > self.theta_limit)
+        theta = abs(float(state[2]))
+        terminated = bool(done and status != "ok" or theta > self.theta_limit)
         truncated = not terminated and done
         self._over = terminated or truncated
         info = {"t": t, "state": state, "reference": reference, "status": status}
         if status != "ok":
             info["reason"] = self.sim.reason
-        return obs, 0.0 if terminated else 1.0, terminated, truncated, info
+        elif terminated:
+            info["reason"] = f"theta_limit: |theta| = {theta:.6g} rad > {self.theta_limit:.6g} rad"
+        return obs, 1.0, terminated, truncated, info
 
     def render(self):
         """The true state as an (height, width, 3) uint8 array when render_mode == 'rgb_array'."""
@@ -171,7 +182,7 @@ class CartPoleEnv(_EnvBase):  # type: ignore[misc, valid-type]
             self._renderer = _core.Renderer(width, height, self.sim.pole_length,
                                             self.sim.track_half_length, "CartPoleEnv")
         s = self.sim.state
-        return self._renderer.render(self.sim.t, s.x, s.x_dot, s.theta, self.sim.reference.value, np.nan)
+        return self._renderer.render(self.sim.t, s.x, s.x_dot, s.theta, self.sim.reference.value, self._last_u)
 
     def close(self) -> None:
         self._renderer = None

@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/plants.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_scenario.h"
@@ -16,6 +17,7 @@
 #include "cartpole/base/staged_dir.h"
 #include "cartpole/base/run_folder.h"
 #include "cartpole/sim/metric_table.h"
+#include "interruptible.h"
 #include "python_controller.h"
 
 namespace py = pybind11;
@@ -23,10 +25,6 @@ namespace py = pybind11;
 namespace cartpole::python {
 
 namespace {
-
-py::object to_python(const nlohmann::ordered_json& j) {
-  return py::module_::import("json").attr("loads")(j.dump());
-}
 
 py::dict trajectory_dict(const Trajectory& tr) {
   py::dict columns;
@@ -37,65 +35,49 @@ py::dict trajectory_dict(const Trajectory& tr) {
   return columns;
 }
 
-// run_scenario with a Python controller in place of the selected one; the
-// summary names it, and its exception (if any) is the reason.
-RunOutcome run_with_python(const RunPlan& plan, PythonController& controller, TrajectorySink* sink) {
-  RunOutcome outcome = run_plan(plan, nullptr, sink, &controller);
-  if (!controller.error().empty()) {
-    outcome.result.reason = controller.error();
-    outcome.summary["reason"] = controller.error();
-  }
-  outcome.summary["controller"] = controller.label();
-  outcome.summary["gains"] = nlohmann::ordered_json::object();
-  return outcome;
-}
-
 // `cartpole run --out DIR`'s claim on DIR: a run's folder or a new one,
 // locked against every other writer (the CLI, another thread) until the
 // returned folder is destroyed; refused with the CLI's message.
 OutputFolder claim_run_folder(const std::string& dir) { return claim_output_folder({dir, "", "run"}); }
 
 // The run streamed into a staging folder published as `out` (the CLI's
-// `run --out`): the folder holds either the old run or this one.
-PyResult run_into(const PyScenario& s, const RunPlan& plan, const std::string& out,
-                  PythonController* python_controller) {
+// `run --out`): the folder holds either the old run or this one, and stays
+// as it was when `stop` is set (Ctrl-C: the run is dropped).
+RunOutcome run_into(const RunPlan& plan, const std::string& out, const std::atomic<bool>* stop) {
   const OutputFolder folder = claim_run_folder(out);
   StagedDir staged(out, "--out");
-  PyResult result{{}, s.origin, out};
-  if (python_controller != nullptr) {
-    // Formatting and writing need no GIL: they overlap the loop, which
-    // holds it to call the controller.
-    result.outcome = run_into_csv(run_file_path(staged.path(), RunFile::kTrajectory), [&](TrajectorySink* sink) {
-      return run_with_python(plan, *python_controller, sink);
-    });
-    write_run_metadata(staged.path(), result.outcome);
-  } else {
-    py::gil_scoped_release release;
-    result.outcome = run_plan_into(plan, staged.path());
-  }
-  staged.publish();
-  return result;
+  RunOutcome outcome = run_plan_into(plan, staged.path(), stop);
+  if (!stop->load()) staged.publish();
+  return outcome;
 }
 
 PyResult run(const py::object& scenario, const py::object& controller, const py::object& plant,
              const py::object& overrides, const py::object& out) {
   PyScenario s = as_scenario(scenario);
   apply_overrides(s.scenario, overrides);
-  const bool python_controller = !controller.is_none() && !py::isinstance<py::str>(controller);
-  if (!controller.is_none() && !python_controller) s.scenario.select_controller(controller.cast<std::string>());
+  if (!controller.is_none()) select_controller(s.scenario, controller);
   if (!plant.is_none()) s.scenario.select_plant(plant.cast<std::string>());
   const RunPlan plan = compile(s.scenario, s.origin);
-  std::unique_ptr<PythonController> adapter =
-      python_controller ? std::make_unique<PythonController>(controller) : nullptr;
-  if (!out.is_none()) {
-    return run_into(s, plan, py::module_::import("os").attr("fspath")(out).cast<std::string>(), adapter.get());
-  }
-  if (adapter != nullptr) return {run_with_python(plan, *adapter, nullptr), s.origin, {}};
-  py::gil_scoped_release release;
-  return {run_plan(plan), s.origin, {}};
+  const std::string dir = out.is_none() ? std::string() : py::module_::import("os").attr("fspath")(out).cast<std::string>();
+  // The loop runs without the GIL; a Python controller takes it for each call.
+  RunOutcome outcome = run_interruptibly<RunOutcome>([&](const std::atomic<bool>* stop) {
+    return dir.empty() ? run_plan(plan, stop) : run_into(plan, dir, stop);
+  });
+  return {std::move(outcome), s.origin, dir};
 }
 
 }  // namespace
+
+void select_controller(Scenario& scenario, const py::handle& controller) {
+  if (py::isinstance<py::str>(controller)) {
+    scenario.select_controller(controller.cast<std::string>());
+    return;
+  }
+  const std::string name = python_controller_name(controller);
+  scenario = with_controllers(
+      scenario, {python_controller_entry(name, py::reinterpret_borrow<py::object>(controller), false)});
+  scenario.select_controller(name);
+}
 
 Trajectory PyResult::trajectory() const {
   return dir.empty() ? outcome.result.trajectory : read_trajectory_csv(run_file_path(dir, RunFile::kTrajectory));
@@ -113,7 +95,7 @@ void bind_run(py::module_& m) {
       .def_property_readonly("metrics", [](const PyResult& r) { return to_python(r.outcome.summary["metrics"]); },
                              "summary['metrics'].")
       .def_property_readonly("status", [](const PyResult& r) { return std::string(to_string(r.outcome.result.status)); },
-                             "'ok', 'diverged' or 'track_limit'.")
+                             "'ok', 'diverged', 'track_limit' or 'controller_error'.")
       .def_property_readonly("reason", [](const PyResult& r) { return r.outcome.result.reason; },
                              "Why the run stopped; empty when ok.")
       .def_property_readonly("scenario", [](const PyResult& r) { return PyScenario{r.outcome.scenario, r.origin}; },
@@ -156,10 +138,14 @@ void bind_run(py::module_& m) {
         py::arg("overrides") = py::none(), py::arg("out") = py::none(),
         "One rollout, as `cartpole run`: scenario (a Scenario or a file's path), overrides ({key: value}, as --set), then controller and plant\n"
         "selected by name, validated and run. `controller` may also be a Python controller: an object with\n"
-        "reset(obs, reference) and update(obs, reference, dt) -> float, or a callable f(obs, reference, dt);\n"
-        "an exception in it stops the run as 'diverged' with the exception as the reason. With out=DIR the rows\n"
-        "stream into DIR/trajectory.csv as `cartpole run --out DIR` writes it (memory does not grow with the\n"
-        "duration) and Result.trajectory reads them from there; DIR is claimed as that command claims it (see Result.save).");
+        "update(obs, reference, dt) -> float (and optionally reset, configure, signals/telemetry, nominal_model: see\n"
+        "PythonController in _core.pyi), or a callable f(obs, reference, dt); it is recorded as 'python:<Class>' (a\n"
+        "function: 'python:<name>') in summary.json and scenario.toml, which `cartpole replay` refuses. An exception in\n"
+        "it stops the run as 'controller_error' with the exception as the reason; KeyboardInterrupt and SystemExit\n"
+        "propagate. With out=DIR the rows stream into DIR/trajectory.csv as `cartpole run --out DIR` writes it (memory\n"
+        "does not grow with the duration) and Result.trajectory reads them from there; DIR is claimed as that command\n"
+        "claims it (see Result.save). The loop runs without the GIL (a Python controller takes it for each call);\n"
+        "Ctrl-C stops it within a control period and raises KeyboardInterrupt, publishing nothing.");
 
   py::class_<Controller, std::unique_ptr<Controller>>(m, "Controller", "A registered C++ controller.")
       .def_property_readonly("name", [](const Controller& c) { return std::string(c.name()); })

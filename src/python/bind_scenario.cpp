@@ -2,8 +2,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <toml++/toml.h>
-
 #include "bindings.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/errors.h"
@@ -21,25 +19,10 @@ std::string override_text(const py::handle& value) {
   return py::str(value).cast<std::string>();
 }
 
-// A TOML value's text (describe_keys) as a Python object.
-py::object toml_value(const Scenario& scenario, const KeyInfo& info) {
-  const toml::table table = toml::parse("v = " + info.value);
-  const toml::node& node = *table.get("v");
-  if (const auto* b = node.as_boolean()) return py::bool_(b->get());
-  if (const auto* i = node.as_integer()) {
-    return is_integer_key(scenario, info.key) ? py::object(py::int_(i->get()))
-                                              : py::object(py::float_(static_cast<double>(i->get())));
-  }
-  if (const auto* f = node.as_floating_point()) return py::float_(f->get());
-  if (const auto* s = node.as_string()) return py::str(s->get());
-  return py::str(info.value);
-}
-
 py::object get_key(const PyScenario& s, const std::string& key) {
-  for (const KeyInfo& info : describe_keys(s.scenario)) {
-    if (info.key == key) return toml_value(s.scenario, info);
-  }
-  throw py::key_error("no scenario key " + key + " (Scenario.keys() lists them)");
+  const std::optional<KeyValue> value = key_value(s.scenario, key);
+  if (!value) throw py::key_error("no scenario key " + key + " (Scenario.keys() lists them)");
+  return std::visit([](const auto& v) -> py::object { return py::cast(v); }, *value);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.h"
+#include "cartpole/control/constraints.h"
 #include "cartpole/control/controller.h"
+#include "cartpole/control/controller_entry.h"
 #include "cartpole/model/exact_model.h"
 #include "cartpole/model/nominal_model.h"
 
@@ -64,8 +66,43 @@ void bind_types(py::module_& m) {
       });
 
   py::class_<NominalModel>(m, "NominalModel", "The controllers' model theta_ddot = f(theta, theta_dot) + b(theta) u.")
+      .def(py::init([](const std::string& kind, double cart_mass, double pole_mass, double pole_length,
+                       double gravity) {
+             NominalKind k = NominalKind::kPaper;
+             for (NominalKind c : {NominalKind::kPaper, NominalKind::kExact, NominalKind::kDoubleIntegrator}) {
+               if (to_string(c) == kind) k = c;
+             }
+             if (to_string(k) != kind) {
+               throw py::value_error("kind must be paper, exact or double-integrator (as nominal.model), got " + kind);
+             }
+             return NominalModel(k, CartPoleParams{cart_mass, pole_mass, pole_length, gravity});
+           }),
+           py::arg("kind") = "paper", py::arg("cart_mass") = 1.0, py::arg("pole_mass") = 0.1,
+           py::arg("pole_length") = 0.5, py::arg("gravity") = 9.81,
+           "A model as [nominal] declares one (pole_length is the full length 2l [m]); a Python controller's\n"
+           "nominal_model attribute names the model its command is computed from (the lumped-Delta column).")
+      .def_property_readonly("kind", [](const NominalModel& n) { return std::string(to_string(n.kind())); })
       .def("f", &NominalModel::f, py::arg("theta"), py::arg("theta_dot"), "f(x) [rad/s^2]")
       .def("b", &NominalModel::b, py::arg("theta"), "b(x) [rad/(s^2 N)]");
+
+  py::class_<Constraints>(m, "Constraints", "The scenario's [constraints]: magnitudes, 0 = no bound.")
+      .def("__getattr__", [](const Constraints& c, const std::string& key) {
+        for (const BoundInfo& b : kBounds) {
+          if (key == b.key) return c[b.bound];
+        }
+        throw py::attribute_error("Constraints has no bound " + key);
+      })
+      .def("to_dict", [](const Constraints& c) {
+        py::dict d;
+        for (const BoundInfo& b : kBounds) d[b.key] = c[b.bound];
+        return d;
+      }, "{x_max, x_dot_max, theta_max, theta_dot_max, u_max, du_max}");
+
+  py::class_<ControllerContext>(m, "ControllerContext",
+                                "What a controller is built with: handed to a Python controller's configure(context).")
+      .def_readonly("model", &ControllerContext::model, "the scenario's [nominal] model")
+      .def_readonly("control_period", &ControllerContext::control_period, "[s]")
+      .def_readonly("constraints", &ControllerContext::constraints, "the scenario's [constraints]");
 }
 
 }  // namespace cartpole::python

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -34,6 +35,13 @@ struct PyResult {
 // load_scenario does; TypeError for anything else.
 [[nodiscard]] PyScenario as_scenario(const pybind11::handle& scenario);
 
+// Selects `controller` in `scenario`: a registered name (str), or a Python
+// controller (python_controller.h), added to a copy of the scenario's
+// registry as "python:<Class>" and run on the object itself.
+void select_controller(Scenario& scenario, const pybind11::handle& controller);
+// A JSON document as Python objects (dict, list, float, int, str, bool, None).
+[[nodiscard]] pybind11::object to_python(const nlohmann::ordered_json& j);
+
 // Applies a dict of dotted keys through apply_override, as --set does.
 void apply_overrides(Scenario& scenario, const pybind11::object& overrides);
 // [x, x_dot, theta, theta_dot] as a float64 array of 4 (states, observations).
@@ -42,6 +50,7 @@ pybind11::array_t<double> state_array(double x, double x_dot, double theta, doub
 void bind_types(pybind11::module_& m);      // Observation, ReferenceSample, state, nominal model
 void bind_scenario(pybind11::module_& m);   // Scenario, load_scenario
 void bind_run(pybind11::module_& m);        // run, Result, make_controller
+void bind_compare(pybind11::module_& m);    // compare
 void bind_simulator(pybind11::module_& m);  // Simulator
 void bind_renderer(pybind11::module_& m);   // Renderer, render_frames, render_video
 

@@ -363,24 +363,34 @@ ControllerContext controller_context(const Scenario& s) {
   return ControllerContext{NominalModel(s.nominal.kind, s.nominal.params), s.sim.control_period, s.constraints};
 }
 
-bool is_integer_key(const Scenario& scenario, std::string_view key) {
-  class IntegerFinder final : public ParamVisitor {
+std::optional<KeyValue> key_value(const Scenario& scenario, std::string_view key) {
+  class ValueFinder final : public ParamVisitor {
    public:
-    explicit IntegerFinder(std::string_view k) : key_(k) {}
-    bool found = false;
-    void real(const std::string&, double&, const Range&, std::string_view) override {}
-    void integer(const std::string& k, std::uint64_t&, std::uint64_t) override { found = found || k == key_; }
-    void choice(const std::string&, int&, const std::vector<std::string_view>&) override {}
-    void text(const std::string&, std::string&) override {}
-    void boolean(const std::string&, bool&) override {}
+    explicit ValueFinder(std::string_view k) : key_(k) {}
+    std::optional<KeyValue> value;
+    void real(const std::string& k, double& v, const Range&, std::string_view) override { take(k, v); }
+    void integer(const std::string& k, std::uint64_t& v, std::uint64_t) override { take(k, v); }
+    void choice(const std::string& k, int& index, const std::vector<std::string_view>& names) override {
+      take(k, std::string(names.at(static_cast<std::size_t>(index))));
+    }
+    void text(const std::string& k, std::string& v) override { take(k, v); }
+    void boolean(const std::string& k, bool& v) override { take(k, v); }
 
    private:
+    void take(const std::string& k, KeyValue v) {
+      if (k == key_) value = std::move(v);
+    }
     std::string_view key_;
   };
   Scenario copy = scenario;
-  IntegerFinder finder(key);
+  ValueFinder finder(key);
   visit_scenario(copy, finder);
-  return finder.found;
+  return finder.value;
+}
+
+bool is_integer_key(const Scenario& scenario, std::string_view key) {
+  const std::optional<KeyValue> value = key_value(scenario, key);
+  return value && std::holds_alternative<std::uint64_t>(*value);
 }
 
 std::string to_toml(const Scenario& scenario) {

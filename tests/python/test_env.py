@@ -46,8 +46,10 @@ def test_falling_terminates():
         _, reward, terminated, truncated, info = env.step([env.max_force])
         if terminated:
             break
-    assert terminated and reward == 0.0 and not truncated
-    assert abs(info["state"][2]) > 0.25 or info["status"] != "ok"
+    # Gymnasium's CartPole: the terminating step is rewarded too.
+    assert terminated and reward == 1.0 and not truncated
+    assert info["status"] == "ok" and abs(info["state"][2]) > 0.25
+    assert info["reason"] == f"theta_limit: |theta| = {abs(info['state'][2]):.6g} rad > 0.25 rad"
 
 
 def test_seeds_reproduce_episodes():
@@ -77,6 +79,23 @@ def test_render_rgb_array():
     env.step([5.0])
     assert env.render().shape == (120, 160, 3)
     env.close()
+
+
+def test_the_rendered_overlay_shows_the_last_action():
+    env = cp.CartPoleEnv(render_mode="rgb_array", width=320, height=240)
+    env.reset(seed=0)
+    env.step([1e6])  # clipped to max_force
+    s = env.sim.state
+    drawn = cp.Renderer(320, 240, env.sim.pole_length, env.sim.track_half_length, "CartPoleEnv")
+    with_u = drawn.render(env.sim.t, s.x, s.x_dot, s.theta, env.sim.reference.value, env.max_force)
+    without_u = drawn.render(env.sim.t, s.x, s.x_dot, s.theta, env.sim.reference.value, float("nan"))
+    frame = env.render()
+    assert np.array_equal(frame, with_u)
+    assert not np.array_equal(frame, without_u)
+    env.reset(seed=0)  # a new episode has no last action
+    s = env.sim.state
+    assert np.array_equal(env.render(), drawn.render(env.sim.t, s.x, s.x_dot, s.theta, env.sim.reference.value,
+                                                     float("nan")))
     assert cp.CartPoleEnv().render() is None
 
 

@@ -84,6 +84,16 @@ def test_scenario_accessors():
         s.get("sim.nope")
 
 
+def test_scenario_get_returns_each_key_typed_and_exact():
+    s = cp.load_scenario(PAPER, {"sim.duration": 0.1 + 0.2, "truth.pole_contact": True,
+                                 "initial.theta": 5e-324, "disturbance.seed": 2**63 - 1})
+    assert s.get("sim.duration") == 0.1 + 0.2 and type(s.get("sim.duration")) is float
+    assert s.get("initial.theta") == 5e-324
+    assert s.get("truth.pole_contact") is True
+    assert s.get("disturbance.seed") == 2**63 - 1
+    assert type(s.get("truth.urdf")) is str and type(s.get("sim.plant")) is str
+
+
 def test_trajectory_columns_are_float64_arrays():
     result = cp.run(cp.load_scenario(PAPER, {"sim.duration": 0.1}))
     traj = result.trajectory

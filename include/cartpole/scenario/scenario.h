@@ -12,8 +12,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "cartpole/model/exact_model.h"
@@ -140,6 +142,11 @@ void apply_override(Scenario& scenario, std::string_view assignment);
 void validate_scenario(const Scenario& scenario, const std::string& origin);
 // Every schema key, e.g. "truth.cart_static", in the schema's order.
 [[nodiscard]] std::vector<std::string> schema_keys(const Scenario& scenario);
+// A schema key's value, typed: a real, an integer (seeds, delay_periods), a
+// boolean, or text (a file name, or the chosen name of a choice).
+using KeyValue = std::variant<double, std::uint64_t, bool, std::string>;
+// The value of `key`; nullopt when it is not a schema key.
+[[nodiscard]] std::optional<KeyValue> key_value(const Scenario& scenario, std::string_view key);
 // True when `key` is a schema key holding an integer (seeds, delay_periods).
 [[nodiscard]] bool is_integer_key(const Scenario& scenario, std::string_view key);
 // The scenario as TOML with every key, so that a run can be repeated exactly.

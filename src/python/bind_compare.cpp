@@ -1,0 +1,95 @@
+// compare(): the CLI's `compare`, with controllers given by label: registered
+// names or Python controllers, run by the same engine (app/compare.h) into the
+// same folder: run folders, compare.json, compare.md, figures/, report.md.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "cartpole/analysis/compare_figures.h"
+#include "cartpole/analysis/compare_report.h"
+#include "cartpole/app/compare.h"
+#include "cartpole/base/errors.h"
+#include "cartpole/base/output_folder.h"
+#include "interruptible.h"
+#include "python_controller.h"
+
+namespace py = pybind11;
+
+namespace cartpole::python {
+
+namespace {
+
+// {label: registered name or Python controller}, or a list of either (a
+// name labels itself, a Python controller is labelled "python:<Class>").
+std::vector<std::pair<std::string, py::object>> labelled(const py::object& controllers) {
+  std::vector<std::pair<std::string, py::object>> out;
+  if (py::isinstance<py::dict>(controllers)) {
+    for (const auto& [label, value] : controllers.cast<py::dict>()) {
+      out.emplace_back(py::str(label).cast<std::string>(), py::reinterpret_borrow<py::object>(value));
+    }
+    return out;
+  }
+  for (const py::handle value : controllers) {
+    const std::string label = py::isinstance<py::str>(value) ? value.cast<std::string>() : python_controller_name(value);
+    out.emplace_back(label, py::reinterpret_borrow<py::object>(value));
+  }
+  return out;
+}
+
+py::dict compare(const py::object& scenario, const py::object& controllers, const std::vector<std::string>& plants,
+                 const py::object& overrides, const py::object& out) {
+  PyScenario s = as_scenario(scenario);
+  apply_overrides(s.scenario, overrides);
+  CompareSpec spec;
+  spec.scenario_path = s.origin;
+  for (const auto& [label, value] : labelled(controllers)) {
+    if (py::isinstance<py::str>(value)) {
+      spec.controllers.emplace_back(label, s.scenario.registry->controllers.at(value.cast<std::string>(), "controllers").name);
+    } else {
+      // Each run gets its own copy of the object: runs do not share a controller's state.
+      spec.controllers.emplace_back(label, python_controller_entry(python_controller_name(value), value, true));
+    }
+  }
+  spec.base = compile(s.scenario, s.origin);
+  for (const std::string& p : plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "plants").name);
+  const std::string out_dir = out.is_none() ? std::string() : py::module_::import("os").attr("fspath")(out).cast<std::string>();
+  const std::string default_dir = "renders/" + std::filesystem::path(s.origin).stem().string() + "/compare";
+  std::string chosen;
+  const CompareResult result = run_interruptibly<CompareResult>([&](const std::atomic<bool>* stop) {
+    const OutputFolder folder = claim_output_folder({out_dir, default_dir, "compare"});
+    CompareSpec run = spec;
+    run.out_dir = chosen = folder.path;
+    run.stop = stop;
+    CompareResult done = run_compare(run);
+    if (done.interrupted) return done;
+    (void)analysis::write_compare_figures(run.out_dir);
+    analysis::write_compare_report(run.out_dir);
+    return done;
+  });
+  py::dict d;
+  d["dir"] = chosen;
+  d["compare"] = to_python(result.document);
+  d["all_ok"] = result.all_ok;
+  return d;
+}
+
+}  // namespace
+
+void bind_compare(py::module_& m) {
+  m.def("compare", &compare, py::arg("scenario"), py::arg("controllers"),
+        py::arg("plants") = std::vector<std::string>{"paper", "exact", "bullet"}, py::arg("overrides") = py::none(),
+        py::arg("out") = py::none(),
+        "`cartpole compare`: every controller on every plant with the scenario's seed, into the folder that command\n"
+        "writes (out, default renders/<scenario>/compare): '<label>-<plant>/' run folders, compare.json, compare.md,\n"
+        "figures/ and report.md. controllers: {label: registered name or Python controller} (or a list of names).\n"
+        "A Python controller is copied (copy.deepcopy) for each run and recorded as 'python:<Class>'. The runs are\n"
+        "made one after another; the loop and the files run without the GIL, which a Python controller takes for each\n"
+        "call. Returns {'dir', 'compare' (compare.json as a dict), 'all_ok'}. Ctrl-C stops it within a control period\n"
+        "and raises KeyboardInterrupt; the folder is then left as an interrupted CLI compare leaves it.");
+}
+
+}  // namespace cartpole::python

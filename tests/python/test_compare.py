@@ -1,0 +1,84 @@
+"""compare() from Python: registered and Python controllers in the CLI's engine, into the CLI's folder."""
+
+import json
+import math
+
+import pytest
+
+import cartpole_smc as cp
+from conftest import PAPER, cli
+
+OVERRIDES = {"sim.duration": 2.0, "controller.open-loop.amplitude": 2.5, "controller.open-loop.omega": 3.0}
+PLANTS = ["paper", "exact"]
+
+
+class Sine:
+    """The registered open-loop controller, written in Python: the same commands, bit for bit."""
+
+    def update(self, obs, ref, dt):
+        return 2.5 * math.sin(3.0 * obs.t)
+
+
+def text_files(folder):
+    return {p.relative_to(folder).as_posix(): p.read_text() for p in sorted(folder.rglob("*"))
+            if p.is_file() and p.suffix in (".md", ".json", ".csv", ".toml") and not p.name.startswith(".")}
+
+
+def test_one_python_and_two_registered_controllers_write_the_cli_report(tmp_path):
+    sets = [arg for key, value in OVERRIDES.items() for arg in ("--set", f"{key}={value}")]
+    cli("compare", PAPER, "--controllers", "aftsmc-do,lqr,open-loop", "--plants", ",".join(PLANTS),
+        "--out", tmp_path / "cli", *sets)
+    result = cp.compare(PAPER, {"aftsmc-do": "aftsmc-do", "lqr": "lqr", "open-loop": Sine()}, plants=PLANTS,
+                        overrides=OVERRIDES, out=tmp_path / "py")
+    assert result["dir"] == str(tmp_path / "py")
+    expected, actual = text_files(tmp_path / "cli"), text_files(tmp_path / "py")
+    assert sorted(expected) == sorted(actual)
+    assert "report.md" in actual and "compare.json" in actual
+    figures = sorted(p.name for p in (tmp_path / "py" / "figures").iterdir())
+    assert figures and figures == sorted(p.name for p in (tmp_path / "cli" / "figures").iterdir())
+    assert result["compare"] == json.loads(actual["compare.json"])
+    for name in expected:
+        if name.startswith("open-loop-") and name.endswith(("summary.json", "scenario.toml")):
+            continue  # the Python run names its class where the registered one names its table
+        exp, act = expected[name], actual[name]
+        if name.endswith("summary.json"):  # the version and the hash of the text differ between builds
+            exp, act = (json.loads(t) for t in (exp, act))
+            for d in (exp, act):
+                del d["provenance"]
+        if name == "report.md":  # the gains line names where the gains come from
+            assert "Gains of OPEN-LOOP (`python:Sine`, written in Python): none." in act
+            exp = exp.replace("Gains of OPEN-LOOP (`[controller.open-loop]`): amplitude = 2.5, omega = 3.",
+                              "Gains of OPEN-LOOP (`python:Sine`, written in Python): none.")
+        assert exp == act, name
+    for plant in PLANTS:
+        summary = json.loads(actual[f"open-loop-{plant}/summary.json"])
+        assert summary["controller"] == "python:Sine"
+        assert 'name = "python:Sine"' in actual[f"open-loop-{plant}/scenario.toml"]
+        assert (tmp_path / "cli" / f"open-loop-{plant}" / "trajectory.csv").read_bytes() == \
+            (tmp_path / "py" / f"open-loop-{plant}" / "trajectory.csv").read_bytes()
+
+
+def test_each_run_gets_its_own_copy_of_a_python_controller(tmp_path):
+    class Counter:
+        def __init__(self):
+            self.calls = 0
+
+        def update(self, obs, ref, dt):
+            self.calls += 1
+            return 0.0
+
+    shared = Counter()
+    result = cp.compare(PAPER, {"a": shared, "b": shared}, plants=PLANTS, overrides={"sim.duration": 0.5},
+                        out=tmp_path / "c")
+    assert shared.calls == 0  # copied for each run, never called itself
+    runs = result["compare"]["runs"]
+    assert [(r["controller"], r["plant"]) for r in runs] == [("a", "paper"), ("a", "exact"), ("b", "paper"), ("b", "exact")]
+    assert len({r["metrics"]["iae"] for r in runs if r["plant"] == "exact"}) == 1
+
+
+def test_bad_controllers_and_plants_are_refused_before_any_folder(tmp_path):
+    with pytest.raises(ValueError, match='controllers nope: must be one of "aftsmc-do"'):
+        cp.compare(PAPER, {"x": "nope"}, plants=PLANTS, out=tmp_path / "c")
+    with pytest.raises(ValueError, match='plants moon: must be one of'):
+        cp.compare(PAPER, ["lqr"], plants=["moon"], out=tmp_path / "c")
+    assert not (tmp_path / "c").exists()
