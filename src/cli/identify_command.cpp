@@ -29,18 +29,18 @@ struct BeforeAfter {
   HorizonRmse after;
 };
 
-BeforeAfter compare_fit(const Scenario& prior, const Scenario& fitted, const std::vector<Recording>& recordings,
+BeforeAfter compare_fit(const RunPlan& prior, const Scenario& fitted, const std::vector<Recording>& recordings,
                         const std::vector<double>& horizons, unsigned jobs) {
   BeforeAfter ba;
   if (recordings.empty()) return ba;
-  const std::string plant = prior.plant.name;
+  const std::string plant = prior.scenario.plant.name;
   analysis::ProgressLine quiet("identify", 1, false);
-  const auto pooled = [&](const Scenario& s) {
-    const analysis::PredictionSpec spec{s, {plant}, horizons, 1, jobs};
+  const auto pooled = [&](const RunPlan& plan) {
+    const analysis::PredictionSpec spec{plan, {plant}, horizons, 1, jobs};
     return analysis::run_prediction_study(spec, recordings, quiet).models.front().pooled;
   };
   ba.before = pooled(prior);
-  ba.after = pooled(fitted);
+  ba.after = pooled(compile(prior, fitted, "the fitted scenario"));
   return ba;
 }
 
@@ -98,10 +98,11 @@ std::string report_md(const IdentifyOptions& o, const analysis::IdentifyResult& 
     md += "\n";
   }
   md += "\n## Prediction error before and after\n\n" + error_table(horizons, fit, holdout, n_fit, n_holdout);
-  md += "\n## Iterations\n\n" + format_printf("%zu residuals; cost %.6g -> %.6g in %zu iterations, %.1f s; Ceres: %s\n\n",
+  md += "\n## Iterations\n\n" + format_printf("%zu residuals; cost %.6g -> %.6g in %zu iterations, %zu predictions of the "
+                                               "fitting recordings, %.1f s; Ceres: %s\n\n",
                                                r.residuals, r.initial_cost, r.final_cost,
                                                r.iterations.empty() ? std::size_t{0} : r.iterations.size() - 1,
-                                               r.seconds, r.termination.c_str());
+                                               r.predictions, r.seconds, r.termination.c_str());
   md += "| iteration | cost | time [s] |\n|---:|---:|---:|\n";
   for (const analysis::IdentifyIteration& i : r.iterations) {
     md += format_printf("| %d | %.6g | %.1f |\n", i.iteration, i.cost, i.seconds);
@@ -150,13 +151,34 @@ void write_figures(const std::string& dir, const analysis::IdentifyResult& r, co
   }
 }
 
+// What an interrupted fit keeps: the iterations and the values reached, no fitted scenario.
+int write_interrupted(const std::string& dir, const IdentifyOptions& o, const analysis::IdentifyResult& r) {
+  nlohmann::ordered_json doc = analysis::identify_json(r);
+  doc["scenario"] = o.scenario;
+  doc["command"] = o.command_line;
+  write_file_atomically(dir + "/identify.json", doc.dump(2) + "\n");
+  std::string md = "# Identification of " + o.scenario + ": interrupted\n\nStopped after " +
+                   std::to_string(r.iterations.empty() ? 0 : r.iterations.size() - 1) +
+                   " iterations (cost " + format_printf("%.6g -> %.6g", r.initial_cost, r.final_cost) +
+                   "); no fitted scenario is written. The values reached:\n\n| key | prior | reached |\n|---|---:|---:|\n";
+  for (const analysis::FittedKey& k : r.keys) {
+    md += "| `" + k.prior.key + "` | " + format_printf("%.6g", k.prior.value) + " | " + format_printf("%.6g", k.fitted) + " |\n";
+  }
+  write_file_atomically(dir + "/identify.md", md);
+  write_output_marker(dir, "identify");
+  std::printf("interrupted: identify.json and identify.md (\"status\": \"interrupted\", the values reached) are in "
+              "%s; no fitted.toml\n", dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
-int identify_command(const IdentifyOptions& o) {
+int identify_command(const IdentifyOptions& o, const std::atomic<bool>* stop) {
   Scenario scenario = load_builtin_scenario(o.scenario);
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   if (!o.plant.empty()) scenario.select_plant(o.plant);
-  scenario = compile(scenario, o.scenario).scenario;  // validated, its truth resolved
+  const RunPlan plan = compile(scenario, o.scenario);  // validated, its truth resolved: the one URDF read
+  scenario = plan.scenario;
   analysis::check_model_name(scenario, scenario.plant.name, "--plant");
   check_horizons(o.horizons);
   if (!(std::isfinite(o.horizon) && o.horizon > 0.0)) throw InputError("--horizon: allowed: a finite horizon > 0 s");
@@ -176,11 +198,12 @@ int identify_command(const IdentifyOptions& o) {
   const OutputFolder folder = claim_output_folder({o.out, "", "identify"});
   std::filesystem::create_directories(folder.path);
 
-  analysis::IdentifySpec spec{scenario, o.fit, fitted_horizons, static_cast<std::size_t>(o.stride), o.jobs,
-                              static_cast<int>(o.max_iterations), true};
+  analysis::IdentifySpec spec{plan, o.fit, fitted_horizons, static_cast<std::size_t>(o.stride), o.jobs,
+                              static_cast<int>(o.max_iterations), true, stop};
   const analysis::IdentifyResult result = analysis::identify(spec, fitting);
-  const BeforeAfter fit = compare_fit(scenario, result.fitted, fitting, o.horizons, o.jobs);
-  const BeforeAfter held = compare_fit(scenario, result.fitted, holdout, o.horizons, o.jobs);
+  if (result.interrupted) return write_interrupted(folder.path, o, result);
+  const BeforeAfter fit = compare_fit(plan, result.fitted, fitting, o.horizons, o.jobs);
+  const BeforeAfter held = compare_fit(plan, result.fitted, holdout, o.horizons, o.jobs);
 
   write_file_atomically(folder.path + "/fitted.toml",
                         "# Fitted by: " + o.command_line + "\n# (identify.md beside this file has the fit's report)\n" +
