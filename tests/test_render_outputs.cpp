@@ -184,6 +184,23 @@ TEST(RenderOutputs, AMissingFfmpegPathIsNamedAsMissing) {
   }
 }
 
+// A program that exists but is no ffmpeg is refused before any frame.
+TEST(RenderOutputs, AProgramThatIsNoFfmpegIsRefusedBeforeTheWork) {
+  test::TempDir tmp;
+  const std::vector<RunToRender> runs = {swinging_run(tmp, "run")};
+  RenderOptions o = small_options();
+  o.write_video = true;
+  o.ffmpeg_program = "/bin/false";
+  const std::string out = tmp.path() + "/out";
+  try {
+    (void)render_runs_into_folder(runs, o, out, "--out");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--ffmpeg /bin/false: `/bin/false -version` exited 1: not a working ffmpeg");
+  }
+  EXPECT_FALSE(fs::exists(out + "/frames/frame_000001.png")) << "fails before rendering";
+}
+
 TEST(RenderOutputs, WithoutFfmpegOnPathFramesStillWork) {
   test::TempDir tmp;
   const std::vector<RunToRender> runs = {swinging_run(tmp, "run")};

@@ -47,7 +47,7 @@ void draw_sweep_plots(const std::string& dir, const analysis::SweepTable& table,
   if (plots.gnuplot_missing && !plots.drawn.empty()) {
     std::fprintf(stderr, "note: %s\n", analysis::Gnuplot::missing_message().c_str());
   }
-  if (!plots.drawn.empty()) std::printf("plots: %s/plots (%zu figures)\n", dir.c_str(), plots.drawn.size());
+  if (!plots.drawn.empty()) std::printf("plots: %s/plots (%zu figure%s)\n", dir.c_str(), plots.drawn.size(), plots.drawn.size() == 1 ? "" : "s");
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
 #include "cartpole/base/program_path.h"
+#include "cartpole/render/subprocess.h"
 #include "yuv420.h"
 
 namespace cartpole {
@@ -77,6 +78,20 @@ std::vector<std::string> mp4_encoder_arguments(const VideoSettings& s, const std
 
 void require_video_encoder(const std::string& program) {
   if (!program_exists(program)) throw InputError(missing_encoder(program));
+  // A program that is there but is no working ffmpeg (--ffmpeg /bin/false)
+  // is refused now too, not after the first frame.
+  CaptureResult version;
+  try {
+    version = run_and_capture({program, "-version"});
+  } catch (const SpawnError& e) {
+    throw InputError("--ffmpeg " + program + ": cannot start it (" + e.what() + ")");
+  }
+  if (version.exit_code != 0 || version.out.rfind("ffmpeg version", 0) != 0) {
+    throw InputError("--ffmpeg " + program + ": `" + program + " -version` " +
+                     (version.exit_code != 0 ? "exited " + std::to_string(version.exit_code)
+                                             : std::string("does not say \"ffmpeg version\"")) +
+                     ": not a working ffmpeg");
+  }
 }
 
 VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)

@@ -38,7 +38,8 @@ struct VideoSettings {
                                                              const std::string& output);
 
 // Throws VideoWriter's InputError for a missing `program` (not on PATH, or
-// a path that does not exist), so a command can fail before its work.
+// a path that does not exist), and InputError for one whose `-version`
+// fails or does not say "ffmpeg version", so a command fails before its work.
 void require_video_encoder(const std::string& program);
 
 class VideoWriter {
