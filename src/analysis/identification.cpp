@@ -73,7 +73,6 @@ class PredictionCost final : public ceres::CostFunction {
       }
     }
     const std::size_t n_rec = recordings_.size();
-    predictions_ += points.size();
     std::vector<std::vector<double>> values(points.size(), std::vector<double>(num_residuals(), 0.0));
     std::vector<RunPlan> plans;
     for (const std::vector<double>& point : points) {
@@ -85,6 +84,7 @@ class PredictionCost final : public ceres::CostFunction {
         return false;  // a point that breaks a cross-key rule: Ceres shortens the step
       }
     }
+    predictions_ += points.size();
     ProgressLine quiet("identify", points.size() * n_rec, false);
     run_parallel(
         points.size() * n_rec, spec_.jobs,
