@@ -34,10 +34,17 @@ T run_interruptibly(const std::function<T(const std::atomic<bool>* stop)>& work)
   std::optional<T> result;
   std::exception_ptr failure;
   std::thread worker([&] {
-    try {
-      result.emplace(work(&stop));
-    } catch (...) {
-      failure = std::current_exception();
+    {
+      // One Python thread state for the whole work, so that each call into
+      // Python (a controller's update) only takes the GIL: a fresh thread
+      // state per call costs ~40x a Python controller's call.
+      pybind11::gil_scoped_acquire thread_state;
+      pybind11::gil_scoped_release without_gil;
+      try {
+        result.emplace(work(&stop));
+      } catch (...) {
+        failure = std::current_exception();
+      }
     }
     const std::lock_guard<std::mutex> lock(mutex);
     done = true;
