@@ -49,6 +49,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's Student t (analysis/statistics.cpp)
 
 if(CARTPOLE_BUILD_TESTS)
   enable_testing()

@@ -51,6 +51,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_report_setup.cpp
     tests/test_report_markdown.cpp
     tests/test_report_verdicts.cpp
+    tests/test_claims.cpp
     tests/test_report_outcome.cpp
     tests/test_report_labels.cpp
     tests/test_report_sweep_plots.cpp

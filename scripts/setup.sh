@@ -7,7 +7,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
-  libbullet-dev liburdfdom-dev libceres-dev
+  libbullet-dev liburdfdom-dev libceres-dev libboost-dev
   libosmesa6-dev libstb-dev libpng-dev
   ffmpeg gnuplot-nox
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib

@@ -10,6 +10,7 @@
 
 #include "cartpole/analysis/sample_stream.h"
 #include "cartpole/analysis/statistics.h"
+#include "cartpole/base/mean_interval.h"
 #include "cartpole/sim/disturbance.h"
 #include "cartpole/sim/sensor.h"
 
@@ -116,6 +117,33 @@ TEST(SampleStream, MomentsAreRight) {
   EXPECT_NEAR(sdu, 2.0 / std::sqrt(12.0), 0.01);
   EXPECT_NEAR(mn, 1.0, 4 * 0.5 / std::sqrt(n));
   EXPECT_NEAR(sdn, 0.5, 0.01);
+}
+
+TEST(Statistics, MeanIntervalIsStudentTOnTheMean) {
+  // {1, 2, 3, 4, 5}: mean 3, s = sqrt(10 / 4) = 1.5811; t(0.975, 4 dof) = 2.776445
+  // (tables), half width 2.776445 * 1.5811 / sqrt(5) = 1.96324.
+  const MeanInterval m = mean_interval({5, 1, 4, 2, 3});
+  EXPECT_EQ(m.n, 5u);
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_NEAR(m.sd, std::sqrt(2.5), 1e-12);
+  EXPECT_NEAR(m.lo, 3.0 - 1.96324, 1e-5);
+  EXPECT_NEAR(m.hi, 3.0 + 1.96324, 1e-5);
+  // Ten values, 9 dof: t(0.975, 9) = 2.262157; a 90 % interval uses t(0.95, 9) = 1.833113.
+  std::vector<double> ten;
+  for (int k = 0; k < 10; ++k) ten.push_back(k % 2 == 0 ? 1.0 : -1.0);  // mean 0, s = sqrt(10 / 9)
+  EXPECT_NEAR(mean_interval(ten).hi, 2.262157 * std::sqrt(10.0 / 9.0) / std::sqrt(10.0), 1e-6);
+  EXPECT_NEAR(mean_interval(ten, 0.90).hi, 1.833113 * std::sqrt(10.0 / 9.0) / std::sqrt(10.0), 1e-6);
+  // One value: no spread, the interval is the value.
+  const MeanInterval one = mean_interval({0.7});
+  EXPECT_DOUBLE_EQ(one.sd, 0.0);
+  EXPECT_DOUBLE_EQ(one.lo, 0.7);
+  EXPECT_DOUBLE_EQ(one.hi, 0.7);
+  // A never-settled seed (+inf) makes the mean infinite, with no interval around it.
+  const MeanInterval inf = mean_interval({1.0, INFINITY});
+  EXPECT_TRUE(std::isinf(inf.mean));
+  EXPECT_TRUE(std::isinf(inf.lo));
+  EXPECT_THROW((void)mean_interval({}), std::invalid_argument);
+  EXPECT_THROW((void)mean_interval({1.0, 2.0}, 1.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Closed-loop outcomes on the analytic plants, with the numbers they judged.
 #include <nlohmann/json.hpp>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <span>
 #include <string>
 
@@ -143,6 +145,35 @@ TEST(ClosedLoop, DivergenceIsReportedWithTimeAndReason) {
   EXPECT_TRUE(std::isfinite(m.u_energy));
   EXPECT_TRUE(std::isnan(m.rms_e1_tail));  // stopped before the tail: no tail metrics
   EXPECT_EQ(m.horizon, *r.stopped_at);
+}
+
+TEST(ClosedLoop, APoleLostOnAnUprightTaskIsFellNotOk) {
+  // No force from 0.3 rad: the pole falls past pi/2 and stays down; the run
+  // lasts its duration. On the upright tasks that is "fell".
+  Scenario s = paper_scenario("passive");
+  s.sim.duration = 3.0;
+  for (const Task task : {Task::kBalance, Task::kTrack}) {
+    s.task = task;
+    const RolloutResult r = run_on_paper_plant(s);
+    ASSERT_EQ(r.status, RolloutStatus::kFell);
+    EXPECT_EQ(to_string(r.status), "fell");
+    ASSERT_TRUE(r.metrics.time_to_fall.has_value());
+    EXPECT_FALSE(r.stopped_at.has_value());  // it lasted its duration: its metrics cover the horizon
+    EXPECT_DOUBLE_EQ(r.metrics.horizon, 3.0);
+    EXPECT_GE(r.metrics.max_abs_e1_tail, std::numbers::pi / 2);
+    EXPECT_NE(r.reason.find("not held"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("at t >= 1.5 s"), std::string::npos) << r.reason;
+    EXPECT_EQ(make_summary(s, r, r.metrics)["status"], "fell");
+  }
+  // A swing-up starts hanging: it fell when it does not end upright.
+  s.task = Task::kSwingUp;
+  s.initial.theta = 3.0;
+  s.initial.theta_dot = 0.0;
+  const RolloutResult hanging = run_on_paper_plant(s);
+  EXPECT_EQ(hanging.status, RolloutStatus::kFell);
+  EXPECT_NE(hanging.reason.find("did not end upright"), std::string::npos) << hanging.reason;
+  // The paper's controller on its own task keeps the pole: ok.
+  EXPECT_EQ(run_on_paper_plant(paper_scenario("aftsmc-do")).status, RolloutStatus::kOk);
 }
 
 TEST(ClosedLoop, RegularisationIsRecordedWhenThePoleCrossesHorizontal) {

@@ -24,8 +24,12 @@ TEST(LabScenario, EveryControllerRunsAndTheFeedbackOnesBalance) {
     s.select_controller(entry.name);
     s.sim.duration = 4.0;
     const RunOutcome run = run_scenario(s);
+    // Without feedback the pole falls and stays down: the run lasts its duration, status fell.
+    if (entry.name == "open-loop" || entry.name == "passive" || entry.name == "replay") {
+      EXPECT_EQ(run.result.status, RolloutStatus::kFell) << entry.name << ": " << run.result.reason;
+      continue;
+    }
     EXPECT_EQ(run.result.status, RolloutStatus::kOk) << entry.name << ": " << run.result.reason;
-    if (entry.name == "open-loop" || entry.name == "passive" || entry.name == "replay") continue;  // no feedback
     ASSERT_TRUE(run.metrics.settling_time.has_value()) << entry.name;
     EXPECT_LT(*run.metrics.settling_time, 3.0) << entry.name;
   }

@@ -161,5 +161,27 @@ TEST(Metrics, APoleThatNeverFallsHasNoTimeToFallAndIsUprightThroughout) {
   EXPECT_DOUBLE_EQ(m.upright_fraction.value(), 1.0);
 }
 
+TEST(Metrics, PoleFellByTheTaskMeasure) {
+  MetricsSetup setup;
+  setup.duration = 2.0;
+  // Upright tasks (t = 0, 0.5, 1, 1.5, 2; the tail is t >= 1): |e1| >= pi/2 in
+  // the tail is a fall; past pi/2 while catching the pole, before the tail, is not.
+  const Trajectory caught = make_cart({0.1, 1.6, 0.5, 0.1, 0.0}, {0.0, 0.0, 0.0, 0.0, 0.0});
+  const Trajectory lost = make_cart({0.1, 0.3, 0.5, 1.6, 0.2}, {0.0, 0.0, 0.0, 0.0, 0.0});
+  for (const Task task : {Task::kTrack, Task::kBalance}) {
+    setup.task = task;
+    EXPECT_FALSE(pole_fell(task, compute_metrics(caught, setup)));
+    EXPECT_TRUE(compute_metrics(caught, setup).time_to_fall.has_value());  // the metric still says when
+    EXPECT_TRUE(pole_fell(task, compute_metrics(lost, setup)));
+  }
+  // A swing-up passes pi/2 on its way up: only how it ends counts.
+  setup.task = Task::kSwingUp;
+  const Metrics up = compute_metrics(make_cart({kPi, 1.5 * kPi, 2.0 * kPi + 0.01}, {0.0, 0.0, 0.0}), setup);
+  EXPECT_NEAR(up.final_abs_e1, 0.01, 1e-12);
+  EXPECT_FALSE(pole_fell(Task::kSwingUp, up));
+  const Metrics down = compute_metrics(make_cart({kPi, 1.5 * kPi, 2.0 * kPi - kPi / 2}, {0.0, 0.0, 0.0}), setup);
+  EXPECT_TRUE(pole_fell(Task::kSwingUp, down));  // |e1| = pi/2 at the end: not upright
+}
+
 }  // namespace
 }  // namespace cartpole

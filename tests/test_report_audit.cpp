@@ -12,6 +12,8 @@
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/app/claims_file.h"
+#include "cartpole/app/claims_output.h"
 #include "cli_runner.h"
 
 namespace cartpole::analysis {
@@ -21,7 +23,11 @@ namespace fs = std::filesystem;
 
 AuditCell cell(const std::string& variant, const std::string& claim, const std::string& verdict,
                std::optional<double> margin) {
-  return {variant, "exact", claim, verdict, margin, ""};
+  const Verdict kind = verdict == "reproduced"       ? Verdict::kHolds
+                       : verdict == "not reproduced" ? Verdict::kFails
+                       : verdict == "tie"            ? Verdict::kTie
+                                                     : Verdict::kNotDecidable;
+  return {variant, "exact", claim, verdict, margin, "", kind};
 }
 
 TEST(Audit, AVariantThatFlipsAClaimIsNamedAndCounted) {
@@ -76,6 +82,7 @@ TEST(Audit, AShortAuditWritesEveryClaimForEveryPlantAndAValidTable) {
   spec.base = compile(scenario, "paper.toml");
   spec.scenario_path = "paper.toml";
   spec.plants = {"exact", "paper"};
+  spec.claims = read_claims_file(paper_claims_path());
   spec.out_dir = ::cartpole::testing::fresh_dir("audit_short");
   spec.jobs = 2;
   ProgressLine progress("audit", audit_runs(spec), false);
@@ -100,6 +107,42 @@ TEST(Audit, TheCommandRefusesAnUnknownPlantBeforeRunning) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("nope"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Audit, AUsersClaimsFileIsAuditedAndABadOneRefusedBeforeRunning) {
+  const std::string dir = ::cartpole::testing::fresh_dir("audit_claims");
+  fs::create_directories(dir);
+  const std::string bad = dir + "/bad.toml";
+  write_file_atomically(bad, "[[claim]]\nname = \"x\"\ncontroller = \"lqr\"\nmetric = \"speed\"\nbelow = 1\n");
+  auto r = ::cartpole::testing::run_cli({"audit", ::cartpole::testing::kPaperScenario, "--plants", "exact", "--claims",
+                                         bad, "--out", dir + "/a"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("bad.toml: claim 1 (\"x\"): metric: \"speed\" is not a metric (allowed: "), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/a"));
+  // A plant the audit does not run is refused the same way.
+  const std::string elsewhere = dir + "/elsewhere.toml";
+  write_file_atomically(elsewhere, "[[claim]]\nname = \"b\"\ncontroller = \"lqr\"\nmetric = \"iae\"\nbelow = 1\n"
+                                   "plant = \"bullet\"\n");
+  r = ::cartpole::testing::run_cli({"audit", ::cartpole::testing::kPaperScenario, "--plants", "exact", "--claims",
+                                    elsewhere, "--out", dir + "/b"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("plant: \"bullet\" is not one of the plants compared (allowed: exact)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/b"));
+
+  const std::string mine = dir + "/mine.toml";
+  write_file_atomically(mine, "[[claim]]\nname = \"PID tracks better than SMC\"\nmetric = \"iae\"\n"
+                              "better = \"pid\"\nthan = \"smc\"\n");
+  r = ::cartpole::testing::run_cli({"audit", ::cartpole::testing::kPaperScenario, "--plants", "exact", "--claims", mine,
+                                    "--set", "sim.duration=1", "--jobs", "2", "--out", dir + "/c"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::ordered_json::parse(read_file(dir + "/c/audit.json"));
+  EXPECT_EQ(doc["controllers"], (std::vector<std::string>{"pid", "smc"}));
+  ASSERT_EQ(doc["claims"].size(), 1u);
+  EXPECT_EQ(doc["claims"][0]["claim"], "PID tracks better than SMC");
+  EXPECT_EQ(doc["claims"][0]["variants"], audit_variants().size());
+  const std::string md = read_file(dir + "/c/audit.md");
+  EXPECT_NE(md.find("| PID tracks better than SMC | exact |"), std::string::npos) << md;
 }
 
 }  // namespace

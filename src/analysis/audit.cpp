@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <utility>
 
 #include "cartpole/analysis/markdown.h"
 #include "cartpole/analysis/paper_claims.h"
+#include "cartpole/app/claims_file.h"
+#include "cartpole/sim/metric_table.h"
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/progress.h"
 #include "cartpole/app/run_plan.h"
@@ -23,8 +26,6 @@ namespace cartpole::analysis {
 
 namespace {
 
-constexpr const char* kProposed = "aftsmc-do";
-constexpr const char* kBaseline = "afotvsmc";
 constexpr const char* kBaselineVariant = "baseline";
 
 // RMS of the injected and the lumped Delta over t >= 1 s (the window of
@@ -59,8 +60,9 @@ class DeltaRms final : public TrajectorySink {
 
 struct AuditRun {
   RunPlan plan;
-  nlohmann::ordered_json metrics;
+  std::vector<std::optional<double>> metrics;  // metric_table() order
   std::string status;
+  std::optional<double> stopped_at;
   std::optional<double> delta_rms;
   std::optional<double> lumped_rms;
 };
@@ -121,9 +123,23 @@ std::vector<AuditVariant> audit_variants() {
   return v;
 }
 
+std::vector<std::string> claim_controllers(const ClaimSet& claims) {
+  std::vector<std::string> out;
+  const auto add = [&out](const std::string& c) {
+    if (!c.empty() && std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  };
+  for (const Claim& c : claims.claims) {
+    add(c.better);
+    add(c.than);
+    add(c.controller);
+  }
+  return out;
+}
+
 std::vector<ClaimSurvival> summarize_audit(const std::vector<AuditCell>& cells, const std::string& baseline) {
   std::vector<ClaimSurvival> out;
   std::map<std::pair<std::string, std::string>, std::size_t> index;
+  std::map<std::size_t, Verdict> baseline_kind;
   for (const AuditCell& c : cells) {
     const auto key = std::make_pair(c.claim, c.plant);
     auto it = index.find(key);
@@ -133,17 +149,23 @@ std::vector<ClaimSurvival> summarize_audit(const std::vector<AuditCell>& cells, 
     }
     ClaimSurvival& s = out[it->second];
     ++s.variants;
-    if (c.verdict != "not decidable") ++s.decided;
-    if (c.verdict == "reproduced") ++s.holds;
-    if (c.variant == baseline) s.baseline_verdict = c.verdict;
+    if (c.kind != Verdict::kNotDecidable) ++s.decided;
+    if (c.kind == Verdict::kHolds) ++s.holds;
+    if (c.variant == baseline) {
+      s.baseline_verdict = c.verdict;
+      baseline_kind[it->second] = c.kind;
+    }
     if (c.margin) {
       s.min_margin = s.min_margin ? std::min(*s.min_margin, *c.margin) : *c.margin;
       s.max_margin = s.max_margin ? std::max(*s.max_margin, *c.margin) : *c.margin;
     }
   }
-  for (ClaimSurvival& s : out) {
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    ClaimSurvival& s = out[i];
+    const auto kind = baseline_kind.find(i);
     for (const AuditCell& c : cells) {
-      if (c.claim == s.claim && c.plant == s.plant && c.variant != baseline && c.verdict != s.baseline_verdict) {
+      const bool flips = kind == baseline_kind.end() || c.kind != kind->second;
+      if (c.claim == s.claim && c.plant == s.plant && c.variant != baseline && flips) {
         s.flipped_by.push_back(c.variant + " (" + c.verdict + ")");
       }
     }
@@ -157,17 +179,20 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
     throw std::logic_error("run_audit: the first variant must be the baseline");
   }
   const RunPlan& base = spec.base;
+  const std::vector<std::string> controllers = claim_controllers(spec.claims);
+  if (controllers.empty()) throw InputError(spec.claims.source + ": its claims name no controller");
+  check_claims_against(spec.claims, controllers, spec.plants);
   // Every run's scenario, checked before the first runs.
   std::vector<AuditRun> runs;
   for (const AuditVariant& variant : spec.variants) {
     for (const std::string& plant : spec.plants) {
-      for (const char* controller : {kProposed, kBaseline}) {
+      for (const std::string& controller : controllers) {
         Scenario s = base.scenario;
         for (const std::string& o : variant.overrides) apply_override(s, o);
-        s.select_controller(controller);
+        s.select_controller(controller, spec.claims.source);
         s.select_plant(plant, "--plants");
         runs.push_back({compile(base, s, spec.scenario_path + " (" + variant.name + ")"), {}, "", std::nullopt,
-                        std::nullopt});
+                        std::nullopt, std::nullopt});
       }
     }
   }
@@ -178,8 +203,9 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
       [&](std::size_t i) {
         DeltaRms delta;
         const RunOutcome outcome = run_plan(runs[i].plan, spec.stop, &delta);
-        runs[i].metrics = outcome.summary["metrics"];
-        runs[i].status = outcome.summary["status"].get<std::string>();
+        for (const MetricInfo& m : metric_table()) runs[i].metrics.push_back(m.value(outcome.metrics));
+        runs[i].status = std::string(to_string(outcome.result.status));
+        runs[i].stopped_at = outcome.result.stopped_at;
         runs[i].delta_rms = delta.rms(false);
         runs[i].lumped_rms = delta.rms(true);
       },
@@ -191,6 +217,9 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
   std::vector<AuditCell> cells;
   nlohmann::ordered_json doc;
   doc["scenario"] = spec.scenario_path;
+  doc["claims_file"] = spec.claims.source;
+  doc["title"] = spec.claims.title;
+  doc["controllers"] = controllers;
   doc["plants"] = spec.plants;
   doc["status"] = interrupted ? "interrupted" : "complete";
   doc["variants"] = nlohmann::ordered_json::array();
@@ -200,18 +229,21 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
   std::size_t r = 0;
   for (const AuditVariant& variant : spec.variants) {
     for (const std::string& plant : spec.plants) {
-      const AuditRun& a = runs[r++];
-      const AuditRun& b = runs[r++];
-      ClaimInput in;
-      in.proposed = a.metrics;
-      in.proposed_status = a.status;
-      in.baseline = b.metrics;
-      in.baseline_status = b.status;
-      in.estimation = estimation_metric(a.metrics);
-      in.disturbance_rms = in.estimation == MetricId::kLumpedDeltaRmsError ? a.lumped_rms : a.delta_rms;
-      in.estimation_floor = floor;
-      for (const ClaimVerdict& v : evaluate_paper_claims(in)) {
-        cells.push_back({variant.name, plant, v.claim, verdict_word(v), v.margin, v.evidence});
+      ClaimEvidence evidence;
+      evidence.plants = {plant};
+      evidence.estimation_floor = floor;
+      for (const std::string& controller : controllers) {
+        const AuditRun& run = runs[r++];
+        ClaimSeed seed;
+        seed.status = run.status;
+        seed.stopped_at = run.stopped_at;
+        seed.values = run.metrics;
+        seed.delta_rms = run.delta_rms;
+        seed.lumped_rms = run.lumped_rms;
+        evidence.runs.push_back({controller, plant, {std::move(seed)}});
+      }
+      for (const ClaimOutcome& o : evaluate_claims(spec.claims, evidence)) {
+        cells.push_back({variant.name, plant, o.claim, o.verdict_text, o.margin, o.evidence, o.verdict});
       }
     }
   }
@@ -244,12 +276,15 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
 
 std::string audit_markdown(const nlohmann::ordered_json& doc) {
   std::ostringstream md;
-  md << "# Audit of the paper's claims: " << doc["scenario"].get<std::string>() << "\n\n";
+  md << "# Audit: " << doc["title"].get<std::string>() << ", " << doc["scenario"].get<std::string>() << "\n\n";
   if (doc["status"] == "interrupted") md << "**Interrupted**: runs that did not finish count as such.\n\n";
-  md << "AFTSMC-DO against AFOTVSMC (paper_claims.h) under " << doc["variants"].size()
+  std::string controllers;
+  for (const auto& c : doc["controllers"]) controllers += (controllers.empty() ? "" : ", ") + c.get<std::string>();
+  md << "The claims of `" << doc["claims_file"].get<std::string>() << "` (" << controllers << ") under "
+     << doc["variants"].size()
      << " variants of the choices the paper leaves open (docs/paper-notes.md). *Holds* is the share of "
-        "variants with a verdict in which the claim is reproduced; *margin* is AFTSMC-DO's relative advantage "
-        "on the claim's measure (> 0: better), its range over the variants.\n\n";
+        "variants with a verdict in which the claim holds; *margin* is the claim's margin (> 0: it passes; "
+        "docs/claims.md), its range over the variants.\n\n";
   md << "| claim | plant | baseline | holds | margin min .. max | flipped by |\n|---|---|---|---|---|---|\n";
   for (const auto& c : doc["claims"]) {
     std::string flips;

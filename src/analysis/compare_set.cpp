@@ -125,12 +125,6 @@ CompareSet read_compare_set(const std::string& compare_dir) {
   return set;
 }
 
-std::string controller_label(const std::string& controller) {
-  std::string label = controller;
-  std::transform(label.begin(), label.end(), label.begin(), [](unsigned char c) { return std::toupper(c); });
-  return label;
-}
-
 std::string controller_colour(const std::string& controller, std::size_t order) {
   // A registered controller keeps its colour in every figure: the palette
   // entry of its place in the registry; others take theirs in plot order.

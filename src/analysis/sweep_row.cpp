@@ -91,7 +91,7 @@ MetricValues metric_values(const Metrics& metrics) {
 }
 
 bool is_sweep_status(std::string_view status) {
-  for (RolloutStatus s : {RolloutStatus::kOk, RolloutStatus::kDiverged, RolloutStatus::kTrackLimit}) {
+  for (RolloutStatus s : {RolloutStatus::kOk, RolloutStatus::kDiverged, RolloutStatus::kTrackLimit, RolloutStatus::kFell}) {
     if (status == to_string(s)) return true;
   }
   return status == kInvalidStatus;

@@ -47,9 +47,11 @@ nlohmann::ordered_json gains_json(const ParamSet& params) {
 nlohmann::ordered_json make_summary(const Scenario& s, const RolloutResult& r, const Metrics& m) {
   nlohmann::ordered_json j;
   j["status"] = std::string(to_string(r.status));
-  // Settled: the run finished and |e1| entered the settle band for good;
-  // metrics.settling_time stays null when it did not.
-  j["settled"] = r.status == RolloutStatus::kOk && m.settling_time.has_value();
+  // Settled: the run lasted its duration and |e1| entered the settle band
+  // for good (a run that fell and was caught again can settle);
+  // metrics.settling_time stays null when it did not, and for every run that
+  // stopped early.
+  j["settled"] = m.settling_time.has_value();
   const bool diverged = r.status == RolloutStatus::kDiverged;
   j["diverged_at"] = diverged ? optional_number(r.stopped_at) : nlohmann::ordered_json(nullptr);
   if (r.status == RolloutStatus::kTrackLimit) j["track_limit_at"] = optional_number(r.stopped_at);

@@ -228,6 +228,7 @@ void add_audit(CLI::App& app, const Registry& registry, int& exit_code, const st
       ->capture_default_str();
   cmd->add_option("--set", o->overrides, kSetHelp);
   cmd->add_option("--jobs", o->jobs, "Parallel runs")->capture_default_str();
+  cmd->add_option("--claims", o->claims, "Claims file (TOML, docs/claims.md; default: assets/claims/paper.toml)");
   cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/audit[-N])");
   cmd->callback([o, &exit_code, stop]() { exit_code = audit_command(*o, stop); });
 }

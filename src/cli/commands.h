@@ -133,6 +133,7 @@ struct AuditOptions {
   std::string scenario;
   std::vector<std::string> plants{"exact", "bullet"};
   std::vector<std::string> overrides;
+  std::string claims;  // --claims FILE; empty: the paper's
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string out;
 };

@@ -57,6 +57,11 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
                 metrics.max_abs_u, out.c_str());
     return 0;
   }
+  if (result.status == RolloutStatus::kFell) {
+    std::printf("%s on %s: fell: %s -> %s\n", scenario.controller.name.c_str(), scenario.plant.name.c_str(),
+                result.reason.c_str(), out.c_str());
+    return 3;
+  }
   std::printf("%s on %s: %s at t = %.4f s: %s -> %s\n",
               scenario.controller.name.c_str(),
               scenario.plant.name.c_str(),

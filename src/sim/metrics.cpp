@@ -11,6 +11,11 @@ double wrapped_angle_error(double a, double b) {
   return e == -std::numbers::pi ? std::numbers::pi : e;
 }
 
+bool pole_fell(Task task, const Metrics& m) {
+  if (task == Task::kSwingUp) return m.final_abs_e1 >= std::numbers::pi / 2;
+  return m.max_abs_e1_tail >= std::numbers::pi / 2;  // NaN (no tail) compares false
+}
+
 MetricsAccumulator::MetricsAccumulator(const MetricsSetup& setup) : setup_(setup) {}
 
 void MetricsAccumulator::add(const Trajectory& tr, std::size_t k, double t_next) {
@@ -39,6 +44,7 @@ void MetricsAccumulator::add(const Trajectory& tr, std::size_t k, double t_next)
   }
   if (std::abs(wrapped_angle_error(theta, 0.0)) < kHalfPi) upright_time_ += period;
   if (setup_.task != Task::kSwingUp && !m_.time_to_fall && ae >= kHalfPi) m_.time_to_fall = t;
+  m_.final_abs_e1 = ae;
   if (!(ae < setup_.settle_band)) {
     ever_outside_ = true;
     settled_at_ = std::isnan(t_next) ? std::nullopt : std::optional<double>(t_next);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -26,6 +27,7 @@ std::string_view to_string(RolloutStatus status) {
     case RolloutStatus::kDiverged: return "diverged";
     case RolloutStatus::kTrackLimit: return "track_limit";
     case RolloutStatus::kInterrupted: return "interrupted";
+    case RolloutStatus::kFell: return "fell";
   }
   return "?";
 }
@@ -218,6 +220,18 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   // A run that did not last its duration never settled: |e1| was not seen
   // to stay in the band to the end.
   if (result.status != RolloutStatus::kOk) result.metrics.settling_time.reset();
+  if (result.status == RolloutStatus::kOk && pole_fell(config.task, result.metrics)) {
+    result.status = RolloutStatus::kFell;
+    char why[96];
+    if (config.task == Task::kSwingUp) {
+      std::snprintf(why, sizeof why, "the pole did not end upright (final |e1| %.3g rad >= pi/2)",
+                    result.metrics.final_abs_e1);
+    } else {
+      std::snprintf(why, sizeof why, "the pole was not held: |e1| reached %.3g rad >= pi/2 at t >= %.4g s",
+                    result.metrics.max_abs_e1_tail, 0.5 * config.duration);
+    }
+    result.reason = why;
+  }
   result.constraints = rows.constraints();
   result.samples = rows.samples();
   result.impacts = plant.impacts();

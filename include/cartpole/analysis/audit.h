@@ -1,15 +1,17 @@
 #pragma once
-// audit: which of the paper's claims (paper_claims.h) survive the choices the
-// paper leaves open (docs/paper-notes.md, "What the paper leaves open").
+// audit: which claims (app/claims.h; by default the paper's,
+// assets/claims/paper.toml) survive the choices the paper leaves open
+// (docs/paper-notes.md, "What the paper leaves open").
 //
-// The comparison AFTSMC-DO against AFOTVSMC is re-run on each plant under a
+// Every controller the claims name (for the paper's: AFTSMC-DO and
+// AFOTVSMC) is re-run on each plant under a
 // documented set of plausible variants (audit_variants): the baseline (the
 // project's defaults), each open choice moved one at a time to a lower and a
 // higher plausible value, and a small combined grid of the two choices that
 // move the verdicts most. For each claim and plant the audit reports the
 // fraction of decided variants in which the claim holds, the variants that
-// flip the baseline's verdict, and AFTSMC-DO's margin on the claim's
-// measure (ClaimVerdict::margin) across the variants.
+// flip the baseline's verdict, and the claim's margin (ClaimOutcome::margin)
+// across the variants.
 //
 // Out: OUT/audit.json (every cell and the summary) and OUT/audit.md.
 
@@ -21,6 +23,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "cartpole/app/claims.h"
 #include "cartpole/app/run_plan.h"
 
 #include "cartpole/analysis/progress.h"
@@ -42,9 +45,10 @@ struct AuditCell {
   std::string variant;
   std::string plant;
   std::string claim;
-  std::string verdict;            // verdict_word: reproduced / not reproduced / tie / not decidable
-  std::optional<double> margin;   // ClaimVerdict::margin
+  std::string verdict;            // ClaimOutcome::verdict_text: the set's words, tie, not decidable, stopped ...
+  std::optional<double> margin;   // ClaimOutcome::margin
   std::string evidence;
+  Verdict kind = Verdict::kNotDecidable;
 };
 
 // A claim on a plant across the variants.
@@ -71,18 +75,22 @@ struct AuditSpec {
   std::string scenario_path;
   std::vector<std::string> plants;
   std::vector<AuditVariant> variants = audit_variants();
+  ClaimSet claims;  // e.g. read_claims_file(paper_claims_path())
   std::string out_dir;
   unsigned jobs = 1;
   const std::atomic<bool>* stop = nullptr;
 };
 
+// The controllers the claims name, in the order they first appear.
+[[nodiscard]] std::vector<std::string> claim_controllers(const ClaimSet& claims);
+
 // The number of runs run_audit makes (for its progress line).
 [[nodiscard]] inline std::size_t audit_runs(const AuditSpec& spec) {
-  return spec.variants.size() * spec.plants.size() * 2;
+  return spec.variants.size() * spec.plants.size() * claim_controllers(spec.claims).size();
 }
 
-// Runs every variant on every plant (2 runs each, metrics only: no
-// trajectory is kept), writes audit.json and audit.md, returns audit.json's
+// Runs every variant on every plant (one run per claimed controller,
+// metrics only: no trajectory is kept), writes audit.json and audit.md, returns audit.json's
 // document. Throws InputError for a bad scenario or plant before any run.
 nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress);
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cartpole/app/controller_label.h"
 #include "cartpole/base/run_folder.h"
 
 namespace cartpole::analysis {
@@ -69,8 +70,6 @@ struct CompareSet {
 // Throws InputError naming compare.json when it is missing or malformed.
 [[nodiscard]] CompareSet read_compare_set(const std::string& compare_dir);
 
-// "AFTSMC-DO", "AFOTVSMC", ...: a controller's name for legends.
-[[nodiscard]] std::string controller_label(const std::string& controller);
 // A controller's line colour ('#rrggbb'): AFTSMC-DO blue, AFOTVSMC red,
 // others from a palette by `order`.
 [[nodiscard]] std::string controller_colour(const std::string& controller, std::size_t order);

@@ -55,7 +55,18 @@ struct Metrics {
   std::optional<double> max_impact_speed;   // [m/s]; likewise
   std::optional<double> time_to_fall;     // [s]; none if it never fell or the task is a swing-up
   std::optional<double> upright_fraction; // [1]; none for a run of one sample
+  // |e1| at the last sample [rad] (NaN before any): a swing-up that ends
+  // with it >= pi/2 fell (pole_fell). Not a metric of the table.
+  double final_abs_e1 = std::numeric_limits<double>::quiet_NaN();
 };
+
+// Whether the pole is lost by the task's measure (the status "fell" of a run
+// that lasted its duration): track and balance, when |e1| >= pi/2 anywhere
+// in the tail (t >= duration / 2: the pole was not held, whatever happened
+// while catching it; a run that starts far from its reference and
+// converges is not a fall); a swing-up, when it does not end upright
+// (final |e1| >= pi/2).
+[[nodiscard]] bool pole_fell(Task task, const Metrics& metrics);
 
 // What the metrics need to know of the run besides its rows.
 struct MetricsSetup {

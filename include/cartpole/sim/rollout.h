@@ -34,8 +34,10 @@
 namespace cartpole {
 
 // kInterrupted: the stop token was set (SIGINT/SIGTERM); the trajectory ends
-// at the last control period run.
-enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted };
+// at the last control period run. kFell: the run lasted its duration but
+// lost the pole by its task's measure (pole_fell, metrics.h); its metrics
+// cover the whole horizon, so unlike the others it has no stopped_at.
+enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted, kFell };
 
 // Where Delta enters the plant: exactly on theta_ddot, or as the matched
 // cart force Delta / b_true(theta).

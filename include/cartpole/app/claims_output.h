@@ -1,0 +1,43 @@
+#pragma once
+// The claims of a comparison as its files show them, and which claims a
+// comparison judges by default.
+//
+// compare.json "claims": {"title", "seeds", "verdicts": {NAME: [one object
+// per plant: plant, verdict, margin, margin_unit, interval (null with one
+// seed), evidence]}}, under each claim's name. compare.md and report.md:
+// a section with the set's title and description, one list per plant,
+// each line "name: **verdict**, margin M (evidence)". A comparison without
+// claims has no claims section at all.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cartpole/app/claims.h"
+#include "cartpole/app/run_scenario.h"
+#include "cartpole/scenario/scenario.h"
+
+namespace cartpole {
+
+// The paper's claims file, assets/claims/paper.toml.
+[[nodiscard]] std::string paper_claims_path();
+// The claims a comparison judges without --claims: the paper's for the
+// paper's scenario (its reference (34) and disturbance (33), with both
+// AFTSMC-DO and AFOTVSMC compared), else none.
+[[nodiscard]] std::optional<ClaimSet> default_claims(const Scenario& scenario,
+                                                     const std::vector<std::string>& controllers);
+
+// One seed of a run as the claims read it: its status, metrics and the RMS
+// of the injected and lumped Delta over t >= 1 s, read a block at a time
+// from its trajectory.csv (none when the file has no such rows).
+[[nodiscard]] ClaimSeed claim_seed(const RunOutcome& run, const std::string& trajectory_csv);
+
+[[nodiscard]] nlohmann::ordered_json claims_json(const ClaimSet& set, const std::vector<ClaimOutcome>& outcomes);
+// `plant_title` names a plant in the per-plant headings ("the exact model").
+[[nodiscard]] std::string claims_markdown(const ClaimSet& set, const std::vector<ClaimOutcome>& outcomes,
+                                          const std::function<std::string(const std::string&)>& plant_title);
+
+}  // namespace cartpole
