@@ -25,7 +25,6 @@ add_library(cartpole_analysis STATIC
   src/analysis/audit.cpp
   src/analysis/compare_set.cpp
   src/analysis/compare_figures.cpp
-  src/analysis/paper_claims.cpp
   src/analysis/markdown.cpp
   src/analysis/scenario_diff.cpp
   src/analysis/compare_report.cpp
@@ -50,7 +49,6 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_sweep_cli.cpp
     tests/test_report_setup.cpp
     tests/test_report_markdown.cpp
-    tests/test_report_verdicts.cpp
     tests/test_claims.cpp
     tests/test_report_outcome.cpp
     tests/test_report_labels.cpp

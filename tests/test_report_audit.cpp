@@ -145,5 +145,79 @@ TEST(Audit, AUsersClaimsFileIsAuditedAndABadOneRefusedBeforeRunning) {
   EXPECT_NE(md.find("| PID tracks better than SMC | exact |"), std::string::npos) << md;
 }
 
+// The issue's acceptance: three claims of one's own over ten seeds give
+// three verdicts with margins in report.md; bad claims or seeds write nothing.
+TEST(CompareClaims, ThreeOwnClaimsOverTenSeedsGiveThreeVerdictsWithMargins) {
+  const std::string dir = ::cartpole::testing::fresh_dir("compare_claims");
+  fs::create_directories(dir);
+  const std::string mine = dir + "/mine.toml";
+  write_file_atomically(mine, R"(title = "My claims"
+[[claim]]
+name = "PID settles within 1 s"
+controller = "pid"
+metric = "settling_time"
+below = 1.0
+[[claim]]
+name = "PID tracks better than SMC"
+metric = "iae"
+better = "pid"
+than = "smc"
+[[claim]]
+name = "SMC keeps its peak force under 100 N"
+controller = "smc"
+metric = "max_abs_u"
+below = 100
+)");
+  const std::vector<std::string> base = {"compare", ::cartpole::testing::kPaperScenario, "--controllers", "pid,smc",
+                                         "--plants", "exact", "--set", "sim.duration=1.5"};
+  auto with = [&base](std::vector<std::string> more) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), more.begin(), more.end());
+    return ::cartpole::testing::run_cli(args);
+  };
+  // Refused before any folder: a bad claims file, a controller not compared, a bad seed count.
+  const std::string bad = dir + "/bad.toml";
+  write_file_atomically(bad, "[[claim]]\nname = \"x\"\nmetric = \"iae\"\nbetter = \"pid\"\nthan = \"pid\"\n");
+  auto r = with({"--claims", bad, "--out", dir + "/bad"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("bad.toml: claim 1 (\"x\"): than: names the same controller as better"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad"));
+  write_file_atomically(bad, "[[claim]]\nname = \"x\"\nmetric = \"iae\"\nbetter = \"pid\"\nthan = \"lqr\"\n");
+  r = with({"--claims", bad, "--out", dir + "/bad"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("than: \"lqr\" is not one of the controllers compared (allowed: pid, smc)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad"));
+  r = with({"--seeds", "0", "--out", dir + "/bad"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--seeds = 0: must be in [1, 1000]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad"));
+
+  r = with({"--claims", mine, "--seeds", "10", "--out", dir + "/c"});
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+  const std::string md = read_file(dir + "/c/report.md");
+  EXPECT_NE(md.find("## My claims"), std::string::npos) << md;
+  EXPECT_NE(md.find("Over 10 seeds"), std::string::npos) << md;
+  for (const char* name : {"- PID settles within 1 s: **", "- PID tracks better than SMC: **",
+                           "- SMC keeps its peak force under 100 N: **"}) {
+    const std::size_t at = md.find(name);
+    ASSERT_NE(at, std::string::npos) << name << "\n" << md;
+    const std::string line = md.substr(at, md.find('\n', at) - at);
+    EXPECT_NE(line.find("95 % interval"), std::string::npos) << line;
+    EXPECT_NE(line.find("over 10 seeds"), std::string::npos) << line;
+  }
+  // Ten seeds per run: seed k's folders under seeds/<k>/, their seeds k apart.
+  EXPECT_TRUE(fs::exists(dir + "/c/pid-exact/summary.json"));
+  EXPECT_TRUE(fs::exists(dir + "/c/seeds/9/smc-exact/summary.json"));
+  const auto doc = nlohmann::ordered_json::parse(read_file(dir + "/c/compare.json"));
+  EXPECT_EQ(doc["seeds"], 10);
+  ASSERT_EQ(doc["runs"][0]["seeds"].size(), 10u);
+  EXPECT_EQ(doc["runs"][0]["seeds"][3]["disturbance_seed"], 3);
+  EXPECT_TRUE(doc["runs"][0]["statistics"]["iae"]["ci95_lo"].is_number());
+  EXPECT_EQ(doc["claims"]["verdicts"].size(), 3u);
+  const std::string compare_md = read_file(dir + "/c/compare.md");
+  EXPECT_NE(compare_md.find("## Over 10 seeds"), std::string::npos) << compare_md;
+  EXPECT_NE(compare_md.find("| iae [rad s] |"), std::string::npos) << compare_md;
+}
+
 }  // namespace
 }  // namespace cartpole::analysis

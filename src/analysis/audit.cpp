@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "cartpole/analysis/markdown.h"
-#include "cartpole/analysis/paper_claims.h"
+#include "cartpole/app/claims_output.h"
 #include "cartpole/app/claims_file.h"
 #include "cartpole/sim/metric_table.h"
 #include "cartpole/analysis/parallel.h"
@@ -213,7 +213,7 @@ nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) 
   bool interrupted = false;
   for (const AuditRun& r : runs) interrupted = interrupted || r.status == "interrupted";
 
-  const std::optional<double> floor = estimation_floor(base.scenario);
+  const std::optional<double> floor = cartpole::estimation_floor(base.scenario);
   std::vector<AuditCell> cells;
   nlohmann::ordered_json doc;
   doc["scenario"] = spec.scenario_path;

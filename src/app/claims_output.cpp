@@ -29,11 +29,21 @@ std::optional<ClaimSet> default_claims(const Scenario& scenario, const std::vect
   return read_claims_file(paper_claims_path());
 }
 
-ClaimSeed claim_seed(const RunOutcome& run, const std::string& trajectory_csv) {
+ClaimSeed claim_seed(const RunOutcome& run) {
   ClaimSeed s;
   s.status = std::string(to_string(run.result.status));
   s.stopped_at = run.result.stopped_at;
   for (const MetricInfo& m : metric_table()) s.values.push_back(m.value(run.metrics));
+  return s;
+}
+
+std::optional<double> estimation_floor(const Scenario& scenario) {
+  if (scenario.disturbance.name != "paper") return std::nullopt;
+  return std::abs(scenario.selected_disturbance_params().get<PaperDisturbanceParams>().rand_scale) / std::sqrt(12.0);
+}
+
+ClaimSeed claim_seed(const RunOutcome& run, const std::string& trajectory_csv) {
+  ClaimSeed s = claim_seed(run);
   double injected = 0.0, lumped = 0.0;
   std::size_t n_injected = 0, n_lumped = 0;
   TrajectoryCsvReader reader(trajectory_csv);  // a block at a time: no whole trajectory in memory
@@ -61,6 +71,7 @@ ClaimSeed claim_seed(const RunOutcome& run, const std::string& trajectory_csv) {
 nlohmann::ordered_json claims_json(const ClaimSet& set, const std::vector<ClaimOutcome>& outcomes) {
   nlohmann::ordered_json j;
   j["title"] = set.title;
+  j["description"] = set.description;
   j["file"] = set.source;
   j["seeds"] = outcomes.empty() ? 0 : outcomes.front().seeds;
   nlohmann::ordered_json verdicts = nlohmann::ordered_json::object();
@@ -74,6 +85,7 @@ nlohmann::ordered_json claims_json(const ClaimSet& set, const std::vector<ClaimO
                                                                  {"lo", optional_number(o.margin_interval->lo)},
                                                                  {"hi", optional_number(o.margin_interval->hi)}}
                                         : nlohmann::ordered_json(nullptr);
+    one["margin_text"] = margin_text(o);
     one["seeds"] = o.seeds;
     one["evidence"] = o.evidence;
     if (!verdicts.contains(o.claim)) verdicts[o.claim] = nlohmann::ordered_json::array();
@@ -85,26 +97,38 @@ nlohmann::ordered_json claims_json(const ClaimSet& set, const std::vector<ClaimO
 
 std::string claims_markdown(const ClaimSet& set, const std::vector<ClaimOutcome>& outcomes,
                             const std::function<std::string(const std::string&)>& plant_title) {
+  return claims_markdown(claims_json(set, outcomes), plant_title);
+}
+
+std::string claims_markdown(const nlohmann::ordered_json& claims,
+                            const std::function<std::string(const std::string&)>& plant_title) {
   std::ostringstream md;
-  md << "## " << set.title << "\n\n";
-  if (!set.description.empty()) md << set.description << "\n\n";
-  const std::size_t seeds = outcomes.empty() ? 0 : outcomes.front().seeds;
+  md << "## " << claims.value("title", std::string("Claims")) << "\n\n";
+  const std::string description = claims.value("description", std::string());
+  if (!description.empty()) md << description << "\n\n";
+  const std::size_t seeds = claims.value("seeds", std::size_t{1});
   if (seeds > 1) {
     md << "Over " << seeds << " seeds: each claim is judged on the 95 % Student-t interval of the mean of its "
           "per-seed values (a bound) or advantages (a comparison); it holds only when the whole interval passes "
           "(docs/claims.md).\n\n";
   }
+  const nlohmann::ordered_json& verdicts = claims["verdicts"];
   std::vector<std::string> plants;
-  for (const ClaimOutcome& o : outcomes) {
-    if (std::find(plants.begin(), plants.end(), o.plant) == plants.end()) plants.push_back(o.plant);
+  for (const auto& [name, list] : verdicts.items()) {
+    for (const auto& v : list) {
+      const std::string p = v["plant"].get<std::string>();
+      if (std::find(plants.begin(), plants.end(), p) == plants.end()) plants.push_back(p);
+    }
   }
   for (const std::string& plant : plants) {
     md << "### On the " << plant_title(plant) << "\n\n";
-    for (const ClaimOutcome& o : outcomes) {
-      if (o.plant != plant) continue;
-      md << "- " << o.claim << ": **" << o.verdict_text << "**";
-      if (o.margin) md << ", margin " << margin_text(o);
-      md << " (" << o.evidence << ")\n";
+    for (const auto& [name, list] : verdicts.items()) {
+      for (const auto& v : list) {
+        if (v["plant"] != plant) continue;
+        md << "- " << name << ": **" << v["verdict"].get<std::string>() << "**";
+        if (v["margin"].is_number()) md << ", margin " << v["margin_text"].get<std::string>();
+        md << " (" << v["evidence"].get<std::string>() << ")\n";
+      }
     }
     md << '\n';
   }

@@ -7,7 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cartpole/app/outside_controllers.h"
+#include "cartpole/app/claims_file.h"
+#include "cartpole/app/claims_output.h"
 #include "cartpole/app/run_plan.h"
+#include "cartpole/app/seed_statistics.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
@@ -32,7 +36,32 @@ std::vector<const char*> compare_metric_keys() {
   return keys;
 }
 
-std::string run_dir_name(const Scenario& s) { return s.controller.name + "-" + s.plant.name; }
+// compare.json's record of one seed of a run.
+nlohmann::ordered_json seed_entry(const RunOutcome& run, std::size_t k, const std::string& dir) {
+  return {{"seed", k},
+          {"disturbance_seed", run.scenario.disturbance_seed},
+          {"sensor_seed", run.scenario.sensor.seed},
+          {"dir", dir},
+          {"status", run.summary["status"]},
+          {"stopped_at", run.result.stopped_at ? nlohmann::ordered_json(*run.result.stopped_at)
+                                               : nlohmann::ordered_json(nullptr)},
+          {"metrics", run.summary["metrics"]}};
+}
+
+// A run's record for the statistics and the claims; the Delta RMS (read back
+// from its trajectory.csv) only where claims are judged.
+ClaimSeed record(const RunOutcome& run, const std::string& run_dir, bool with_delta) {
+  return with_delta ? claim_seed(run, run_file_path(run_dir, RunFile::kTrajectory)) : claim_seed(run);
+}
+
+// The same order as metric ids.
+std::vector<MetricId> compare_metric_order() {
+  std::vector<MetricId> ids;
+  for (const char* key : compare_metric_keys()) ids.push_back(find_metric(key)->id);
+  return ids;
+}
+
+std::string run_dir_name(const std::string& label, const std::string& plant) { return label + "-" + plant; }
 
 // max |a - b| of theta, x and u over the rows both trajectory.csv files
 // have, read a block at a time in lockstep; null for a column either lacks.
@@ -72,16 +101,17 @@ std::string format_value(const nlohmann::ordered_json& v) {
   return text;
 }
 
-std::string trajectory_path(const std::string& out_dir, const RunOutcome& run) {
-  return run_file_path(out_dir + "/" + run_dir_name(run.scenario), RunFile::kTrajectory);
+std::string trajectory_path(const std::string& out_dir, const std::string& label, const RunOutcome& run) {
+  return run_file_path(out_dir + "/" + run_dir_name(label, run.scenario.plant.name), RunFile::kTrajectory);
 }
 
 }  // namespace
 
-nlohmann::ordered_json run_divergence(const RunOutcome& reference, const std::string& reference_csv,
-                                      const RunOutcome& engine, const std::string& engine_csv) {
+nlohmann::ordered_json run_divergence(const std::string& label, const RunOutcome& reference,
+                                      const std::string& reference_csv, const RunOutcome& engine,
+                                      const std::string& engine_csv) {
   nlohmann::ordered_json d;
-  d["controller"] = reference.scenario.controller.name;
+  d["controller"] = label;
   d["reference_plant"] = reference.scenario.plant.name;
   d["engine_plant"] = engine.scenario.plant.name;
   const ColumnDifferences diff = column_differences(reference_csv, engine_csv);
@@ -108,15 +138,15 @@ CompareResult run_compare(const CompareSpec& spec) {
   doc["seed"] = spec.base.scenario.disturbance_seed;
   doc["controllers"] = nlohmann::ordered_json::array();
   doc["plants"] = nlohmann::ordered_json::array();
-  for (const std::string& c : spec.controllers) doc["controllers"].push_back(c);
+  for (const CompareController& c : spec.controllers) doc["controllers"].push_back(c.label);
   for (const std::string& p : spec.plants) doc["plants"].push_back(p);
   doc["runs"] = nlohmann::ordered_json::array();
   doc["divergence"] = nlohmann::ordered_json::array();
 
   for (std::size_t i = 0; i < spec.controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (spec.controllers[i] == spec.controllers[j]) {
-        throw InputError("--controllers: " + spec.controllers[i] + " is listed twice");
+      if (spec.controllers[i].label == spec.controllers[j].label) {
+        throw InputError("--controllers: " + spec.controllers[i].label + " is listed twice");
       }
     }
   }
@@ -130,44 +160,82 @@ CompareResult run_compare(const CompareSpec& spec) {
   if (spec.controllers.empty() || spec.plants.empty()) {
     throw InputError("--controllers and --plants need at least one name each");
   }
-  // Every pair compiled before any folder exists: a bad name or gain fails here.
+  if (spec.seeds < 1 || spec.seeds > kMaxSeeds) {
+    throw InputError("--seeds = " + std::to_string(spec.seeds) + ": must be in [1, " + std::to_string(kMaxSeeds) + "]");
+  }
+  if (spec.claims) {
+    std::vector<std::string> labels;
+    for (const CompareController& c : spec.controllers) labels.push_back(c.label);
+    check_claims_against(*spec.claims, labels, spec.plants);
+  }
+  if (spec.seeds > 1) doc["seeds"] = spec.seeds;
+  // Every pair and seed compiled before any folder exists: a bad name or gain fails here.
   const RunPlan& base = spec.base;
-  std::vector<RunPlan> plans;
-  for (const std::string& c : spec.controllers) {
+  std::vector<std::vector<RunPlan>> plans;  // per pair, per seed
+  for (const CompareController& c : spec.controllers) {
     for (const std::string& p : spec.plants) {
-      Scenario s = base.scenario;
-      s.select_controller(c, "--controllers");
+      Scenario s = c.outside ? with_controllers(base.scenario, {*c.outside}) : base.scenario;
+      s.select_controller(c.name, "--controllers");
       s.select_plant(p, "--plants");
-      plans.push_back(compile(base, s, spec.scenario_path));
+      plans.emplace_back();
+      for (std::size_t k = 0; k < spec.seeds; ++k) plans.back().push_back(compile(base, with_seed(s, k), spec.scenario_path));
     }
   }
+  const std::size_t all_runs = spec.controllers.size() * spec.plants.size() * spec.seeds;
+  std::size_t done = 0;
   std::filesystem::create_directories(spec.out_dir);
   write_output_marker(spec.out_dir, "compare");
   std::size_t next = 0;
-  for (const std::string& c : spec.controllers) {
+  for (const CompareController& c : spec.controllers) {
     if (out.interrupted) break;
     for (const std::string& p : spec.plants) {
-      const RunPlan& plan = plans[next++];
+      const std::vector<RunPlan>& seeded = plans[next++];
+      const RunPlan& plan = seeded.front();
       if (spec.stop != nullptr && spec.stop->load()) {
         out.interrupted = true;
         break;
       }
-      const std::string dir = run_dir_name(plan.scenario);
+      const std::string dir = run_dir_name(c.label, p);
       // The rows stream into the run's folder, published whole (staged_dir.h).
       StagedDir staged(spec.out_dir + "/" + dir, "--out");
       RunOutcome run = run_plan_into(plan, staged.path(), spec.stop);
       staged.publish();
       out.interrupted = run.result.status == RolloutStatus::kInterrupted;
-      if (spec.on_run) spec.on_run(out.runs.size() + 1, spec.controllers.size() * spec.plants.size());
+      if (spec.on_run) spec.on_run(++done, all_runs);
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
-      doc["runs"].push_back({{"controller", c},
-                             {"plant", p},
-                             {"dir", dir},
-                             {"status", run.summary["status"]},
-                             {"stopped_at", run.result.stopped_at ? nlohmann::ordered_json(*run.result.stopped_at)
-                                                                  : nlohmann::ordered_json(nullptr)},
-                             {"metrics", run.summary["metrics"]}});
+      const bool with_delta = spec.claims.has_value();
+      out.seeds.push_back({record(run, spec.out_dir + "/" + dir, with_delta)});
+      nlohmann::ordered_json entry = {{"controller", c.label},
+                                      {"plant", p},
+                                      {"dir", dir},
+                                      {"status", run.summary["status"]},
+                                      {"stopped_at", run.result.stopped_at ? nlohmann::ordered_json(*run.result.stopped_at)
+                                                                           : nlohmann::ordered_json(nullptr)},
+                                      {"metrics", run.summary["metrics"]}};
       out.runs.push_back(std::move(run));
+      // The other seeds of the same pair: their folders under seeds/<k>/, their records beside seed 0's.
+      nlohmann::ordered_json seed_entries = nlohmann::ordered_json::array();
+      if (spec.seeds > 1) seed_entries.push_back(seed_entry(out.runs.back(), 0, dir));
+      for (std::size_t k = 1; k < spec.seeds && !out.interrupted; ++k) {
+        if (spec.stop != nullptr && spec.stop->load()) {
+          out.interrupted = true;
+          break;
+        }
+        const std::string seed_dir = seed_folder(k) + "/" + dir;
+        std::filesystem::create_directories(spec.out_dir + "/" + seed_folder(k));
+        StagedDir staged_seed(spec.out_dir + "/" + seed_dir, "--out");
+        const RunOutcome seed_run = run_plan_into(seeded[k], staged_seed.path(), spec.stop);
+        staged_seed.publish();
+        out.interrupted = seed_run.result.status == RolloutStatus::kInterrupted;
+        if (spec.on_run) spec.on_run(++done, all_runs);
+        out.seeds.back().push_back(record(seed_run, spec.out_dir + "/" + seed_dir, with_delta));
+        seed_entries.push_back(seed_entry(seed_run, k, seed_dir));
+      }
+      if (spec.seeds > 1) {
+        entry["seeds"] = std::move(seed_entries);
+        entry["statistics"] = seed_statistics_json(out.seeds.back());
+      }
+      doc["runs"].push_back(std::move(entry));
       if (out.interrupted) break;
     }
     if (out.interrupted) break;
@@ -180,13 +248,34 @@ CompareResult run_compare(const CompareSpec& spec) {
     }
     for (std::size_t i = first; i < out.runs.size(); ++i) {
       if (i == engine) continue;
-      doc["divergence"].push_back(run_divergence(out.runs[i], trajectory_path(spec.out_dir, out.runs[i]),
-                                                 out.runs[engine], trajectory_path(spec.out_dir, out.runs[engine])));
+      doc["divergence"].push_back(run_divergence(c.label, out.runs[i], trajectory_path(spec.out_dir, c.label, out.runs[i]),
+                                                 out.runs[engine],
+                                                 trajectory_path(spec.out_dir, c.label, out.runs[engine])));
     }
   }
   if (out.interrupted) doc["status"] = "interrupted";
+  std::string extra;  // compare.md's sections beyond compare_markdown(doc)
+  if (spec.seeds > 1 && !out.interrupted) {
+    std::vector<std::string> columns;
+    for (const auto& run : doc["runs"]) {
+      columns.push_back(run["controller"].get<std::string>() + " / " + run["plant"].get<std::string>());
+    }
+    extra += "\n## Over " + std::to_string(spec.seeds) + " seeds\n\n" + seed_statistics_note(spec.seeds) + "\n\n" +
+             seed_statistics_markdown(columns, out.seeds, compare_metric_order());
+  }
+  if (spec.claims && !out.interrupted) {
+    ClaimEvidence evidence;
+    evidence.plants = spec.plants;
+    evidence.estimation_floor = estimation_floor(base.scenario);
+    for (std::size_t i = 0; i < out.runs.size(); ++i) {
+      evidence.runs.push_back({doc["runs"][i]["controller"].get<std::string>(), out.runs[i].scenario.plant.name, out.seeds[i]});
+    }
+    out.claims = evaluate_claims(*spec.claims, evidence);
+    doc["claims"] = claims_json(*spec.claims, out.claims);
+    extra += "\n" + claims_markdown(*spec.claims, out.claims, [](const std::string& p) { return p + " plant"; });
+  }
   write_file_atomically(spec.out_dir + "/compare.json", doc.dump(2) + "\n");
-  write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(doc));
+  write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(doc) + extra);
   return out;
 }
 

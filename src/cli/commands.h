@@ -84,6 +84,8 @@ struct CompareOptions {
   std::vector<std::string> plants{"paper", "exact", "bullet"};
   std::vector<std::string> overrides;
   std::string out;
+  std::string claims;      // --claims FILE; empty: the paper's for the paper's scenario, else none
+  std::size_t seeds = 1;   // --seeds N
   RenderRequest render;
 };
 int compare_command(const CompareOptions& o, const std::atomic<bool>* stop);
@@ -189,6 +191,9 @@ struct IdentifyOptions {
   std::string out;
   std::string command_line;  // the command as typed, for the report
 };
-int identify_command(const IdentifyOptions& o);
+// `stop` (SIGINT, SIGTERM) ends the fit at an iteration's end: identify.json
+// and identify.md then say "interrupted" with the values reached, and no
+// fitted.toml is written.
+int identify_command(const IdentifyOptions& o, const std::atomic<bool>* stop);
 
 }  // namespace cartpole::cli

@@ -27,6 +27,7 @@ std::string_view to_string(RolloutStatus status) {
     case RolloutStatus::kDiverged: return "diverged";
     case RolloutStatus::kTrackLimit: return "track_limit";
     case RolloutStatus::kInterrupted: return "interrupted";
+    case RolloutStatus::kControllerError: return "controller_error";
     case RolloutStatus::kFell: return "fell";
   }
   return "?";
@@ -168,7 +169,7 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
   if (options.log_every == 0 || options.block_rows == 0) {
     throw std::invalid_argument("run_rollout: log_every and block_rows must be >= 1");
   }
-  Stepper stepper(config, plant, reference, disturbance, options.stop);
+  Stepper stepper(config, plant, reference, disturbance, options.stop, options.interrupt_at_period);
   const std::size_t logged = stepper.periods() / options.log_every + 2;
   result.trajectory.reserve(options.sink != nullptr ? std::min(logged, options.block_rows + 2) : logged);
   RowPipeline rows(config, controller, result.trajectory, options);
@@ -181,9 +182,24 @@ RolloutResult run_rollout(const RolloutConfig& config, Plant& plant, Controller&
       break;
     }
     const CartPoleState& state = sample.state;
-    if (sample.k == 0) controller.reset(sample.obs, sample.ref);
-    const double u_command = controller.update(sample.obs, sample.ref, period);
-    controller.telemetry(controller_signals);
+    double u_command = 0.0;
+    try {
+      if (sample.k == 0) controller.reset(sample.obs, sample.ref);
+      u_command = controller.update(sample.obs, sample.ref, period);
+      controller.telemetry(controller_signals);
+    } catch (const ControllerAbort&) {
+      throw;
+    } catch (const std::exception& e) {
+      // The failing sample is logged with its state and no command.
+      stop_at(result, StepCheck{RolloutStatus::kControllerError, t, e.what()});
+      constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+      std::fill(controller_signals.begin(), controller_signals.end(), kNone);
+      plant.bending(bending);
+      log_row(result.trajectory, t, state, sample.obs, sample.ref, kNone, kNone, stepper.delta_at_sample(), false,
+              telemetry);
+      rows.on_new_row();
+      break;
+    }
     plant.bending(bending);
     const bool regularized = controller.b_regularized();
 

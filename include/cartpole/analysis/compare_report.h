@@ -7,8 +7,9 @@
 //   - the figures of compare_figures.h as image links (a note instead where
 //     a PNG was not drawn),
 //   - the model-vs-engine divergence of compare.json,
-//   - one verdict line per paper claim and plant (paper_claims.h),
-//     "reproduced" or "not reproduced", with the numbers.
+//   - the claims compare judged (compare.json "claims", app/claims.h): one
+//     verdict line per claim and plant with its margin and numbers; no
+//     section when the comparison judged none.
 // Works with whatever controllers and plants are present.
 
 #include <string>

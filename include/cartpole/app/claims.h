@@ -17,7 +17,7 @@
 //               margin adv - by. With several metrics it holds when none
 //               fails and at least one holds (a tie on the others), and its
 //               margin is the least of theirs.
-//   estimation  the paper's accurate-estimation claim (paper_claims.h), the
+//   estimation  the paper's accurate-estimation claim (docs/paper-notes.md §5), the
 //               only special evaluation, because its measure is a ratio to
 //               the disturbance and its floor, not one metric: on
 //               lumped_delta_rms_error where the run has it, else
@@ -56,8 +56,8 @@
 namespace cartpole {
 
 // The estimation claim's defaults (the paper's): the error at most
-// kFloorFactor x the floor where Delta has an unpredictable part, else at
-// most kEstimationRatio x RMS(Delta) (96 % of its mean square removed).
+// kClaimFloorFactor x the floor where Delta has an unpredictable part, else at
+// most kClaimEstimationRatio x RMS(Delta) (96 % of its mean square removed).
 inline constexpr double kClaimFloorFactor = 1.5;
 inline constexpr double kClaimEstimationRatio = 0.2;
 
@@ -75,7 +75,7 @@ struct Claim {
   std::string than;
   double by = 0.0;   // a comparison: the relative advantage it needs
   double tie = 0.0;  // a comparison: |adv| <= tie is a tie
-  double floor_factor = kClaimFloorFactor;  // estimation: error <= floor_factor x floor (paper_claims.h)
+  double floor_factor = kClaimFloorFactor;  // estimation: error <= floor_factor x floor
   double ratio = kClaimEstimationRatio;    // estimation without a floor: error <= ratio x RMS(Delta)
 };
 

@@ -34,10 +34,19 @@ namespace cartpole {
 // of the injected and lumped Delta over t >= 1 s, read a block at a time
 // from its trajectory.csv (none when the file has no such rows).
 [[nodiscard]] ClaimSeed claim_seed(const RunOutcome& run, const std::string& trajectory_csv);
+// The same without the Delta RMS.
+[[nodiscard]] ClaimSeed claim_seed(const RunOutcome& run);
+
+// The floor of the estimation claim for a scenario: rand_scale / sqrt(12),
+// the std of the held rand(1) term, for the paper's disturbance (33), else none.
+[[nodiscard]] std::optional<double> estimation_floor(const Scenario& scenario);
 
 [[nodiscard]] nlohmann::ordered_json claims_json(const ClaimSet& set, const std::vector<ClaimOutcome>& outcomes);
 // `plant_title` names a plant in the per-plant headings ("the exact model").
 [[nodiscard]] std::string claims_markdown(const ClaimSet& set, const std::vector<ClaimOutcome>& outcomes,
+                                          const std::function<std::string(const std::string&)>& plant_title);
+// The same section from compare.json's "claims" (the report of a compare folder).
+[[nodiscard]] std::string claims_markdown(const nlohmann::ordered_json& claims,
                                           const std::function<std::string(const std::string&)>& plant_title);
 
 }  // namespace cartpole
