@@ -208,12 +208,10 @@ TEST(CompareReport, RunsWithZeroOrOneRowAndNullMetrics) {
   }
   ASSERT_NO_THROW(write_compare_report(dir));
   const std::string md = read_file(dir + "/report.md");
-  std::printf("%s", md.substr(md.find("## The paper's claims")).c_str());
   EXPECT_TRUE(contains(md, "| status | diverged | diverged |")) << md;
   EXPECT_TRUE(contains(md, "| rms_e1_tail [rad] | — | — |")) << md;
-  EXPECT_TRUE(contains(md, "- faster convergence: **not decidable** (settling time: AFTSMC-DO diverged vs "
-                           "AFOTVSMC diverged)"))
-      << md;
+  // Claims on stopped runs are judged by compare (Claims.AStoppedOrFallenRunNeverPasses); this folder has none.
+  EXPECT_FALSE(contains(md, "## The paper's claims")) << md;
 }
 
 // A figure gnuplot fails on is a warning and a line in `failed`; the other
