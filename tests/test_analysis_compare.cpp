@@ -8,12 +8,15 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "cartpole/app/compare.h"
+
+#include "cartpole/app/claims_output.h"
 #include <nlohmann/json.hpp>
 
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
-#include "cartpole/analysis/paper_claims.h"
 #include "cartpole/app/json_text.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/base/atomic_file.h"
@@ -126,27 +129,14 @@ TEST(CompareReport, SetUpMetricsFiguresDivergenceAndVerdicts) {
   (void)write_compare_figures(dir);
   write_compare_report(dir);
   const std::string md = read_file(dir + "/report.md");
-  std::printf("%s\n", md.substr(md.find("## The paper's claims")).c_str());
   EXPECT_TRUE(contains(md, "| sim.duration | 1.5 |"));
   EXPECT_FALSE(contains(md, "| sim.dt |"));  // the default: not part of the difference
   EXPECT_TRUE(contains(md, "Gains of AFTSMC-DO (`[controller.aftsmc-do]`): alpha1 = 3"));
   EXPECT_TRUE(contains(md, "k1 = 5"));
   EXPECT_TRUE(contains(md, "| settling_time [s] |"));
   EXPECT_TRUE(contains(md, "| AFTSMC-DO | paper | exact |"));
-  EXPECT_TRUE(contains(md, "### On the paper model (32)"));
-  EXPECT_TRUE(contains(md, "### On the exact rigid-body model"));
-  for (const char* claim : {"- faster convergence: **", "- lower steady-state error: **",
-                            "- better tracking under disturbance: **", "- lower control effort: **",
-                            "- accurate disturbance estimation: **"}) {
-    std::size_t count = 0;
-    for (std::size_t at = md.find(claim); at != std::string::npos; at = md.find(claim, at + 1)) {
-      ++count;
-      const std::string line = md.substr(at, md.find('\n', at) - at);
-      EXPECT_TRUE(contains(line, "**reproduced**") || contains(line, "**not reproduced**") || contains(line, "**tie**")) << line;
-      EXPECT_TRUE(contains(line, "AFTSMC-DO") || contains(line, "RMS(")) << line;
-    }
-    EXPECT_EQ(count, 2u) << claim;  // one per plant
-  }
+  // compare.json judged no claims: no claims section.
+  EXPECT_FALSE(contains(md, "claims")) << md;
   if (fs::exists(dir + "/figures/fig2_theta_paper.png")) {
     EXPECT_TRUE(contains(md, "](figures/fig2_theta_paper.png)"));
     EXPECT_TRUE(contains(md, "](figures/model_vs_engine_aftsmc-do_paper_exact.png)"));
@@ -161,7 +151,8 @@ TEST(CompareReport, WorksWithWhateverRunsArePresent) {
   EXPECT_EQ(r.drawn.size(), 6u);
   write_compare_report(dir);
   const std::string md = read_file(dir + "/report.md");
-  EXPECT_TRUE(contains(md, "Not evaluated: no plant has both an AFTSMC-DO and an AFOTVSMC run."));
+  EXPECT_FALSE(contains(md, "Not evaluated"));
+  EXPECT_FALSE(contains(md, "## The paper's claims"));
   EXPECT_TRUE(contains(md, "compare.json lists no model-vs-engine pairs."));
   // A run folder that went missing is skipped, not fatal.
   fs::remove_all(dir + "/aftsmc-do-paper");
@@ -217,12 +208,10 @@ TEST(CompareReport, RunsWithZeroOrOneRowAndNullMetrics) {
   }
   ASSERT_NO_THROW(write_compare_report(dir));
   const std::string md = read_file(dir + "/report.md");
-  std::printf("%s", md.substr(md.find("## The paper's claims")).c_str());
   EXPECT_TRUE(contains(md, "| status | diverged | diverged |")) << md;
   EXPECT_TRUE(contains(md, "| rms_e1_tail [rad] | — | — |")) << md;
-  EXPECT_TRUE(contains(md, "- faster convergence: **not decidable** (settling time: AFTSMC-DO diverged vs "
-                           "AFOTVSMC diverged)"))
-      << md;
+  // Claims on stopped runs are judged by compare (Claims.AStoppedOrFallenRunNeverPasses); this folder has none.
+  EXPECT_FALSE(contains(md, "## The paper's claims")) << md;
 }
 
 // A figure gnuplot fails on is a warning and a line in `failed`; the other
@@ -261,31 +250,46 @@ TEST(CompareFigures, AGnuplotFailureIsAWarningNotAnError) {
   EXPECT_TRUE(contains(md, "](figures/fig2_theta_paper.png)")) << md;
 }
 
-TEST(PaperClaims, VerdictsFollowTheNumbers) {
-  ClaimInput in;
-  in.proposed = {{"settling_time", 1.0}, {"rms_e1_tail", 1e-5}, {"iae", 0.4}, {"u_energy", 100.0},
-                 {"max_abs_u", 50.0}, {"delta_rms_error", 0.05}};
-  in.proposed_status = "ok";
-  in.baseline = {{"settling_time", nullptr}, {"rms_e1_tail", 1e-4}, {"iae", 0.5}, {"u_energy", 90.0},
-                 {"max_abs_u", 60.0}};
-  in.baseline_status = "ok";
-  in.disturbance_rms = 0.5;
-  in.estimation_floor = 0.2887;
-  const std::vector<ClaimVerdict> v = evaluate_paper_claims(in);
-  ASSERT_EQ(v.size(), 5u);
-  for (const ClaimVerdict& c : v) std::printf("%s: %s (%s)\n", c.claim.c_str(), c.reproduced ? (*c.reproduced ? "reproduced" : "not reproduced") : "?", c.evidence.c_str());
-  EXPECT_TRUE(*v[0].reproduced);   // 1 s vs never
-  EXPECT_TRUE(*v[1].reproduced);
-  EXPECT_TRUE(*v[2].reproduced);
-  EXPECT_FALSE(*v[3].reproduced);  // more energy though a lower peak
-  EXPECT_TRUE(*v[4].reproduced);   // 0.05 / 0.5 = 0.1 <= 0.2
-  in.proposed_status = "diverged";
-  for (const ClaimVerdict& c : evaluate_paper_claims(in)) EXPECT_FALSE(c.reproduced.value_or(true)) << c.claim;
-  // Neither run finished: the comparisons are not decidable (estimation still fails).
-  in.baseline_status = "track_limit";
-  const std::vector<ClaimVerdict> both = evaluate_paper_claims(in);
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_FALSE(both[i].reproduced.has_value()) << both[i].claim;
-  EXPECT_FALSE(both[4].reproduced.value_or(true));
+
+// compare judges the paper's claims by default for the paper's scenario,
+// writes them under their names in compare.json, and the report shows each
+// claim on each plant with its verdict and margin.
+TEST(CompareReport, ThePaperScenarioGivesThePapersFiveClaimsWithMargins) {
+  Scenario scenario = load_builtin_scenario(kPaper);
+  apply_override(scenario, "sim.duration=1.5");
+  CompareSpec spec;
+  spec.scenario_path = "paper.toml";
+  spec.base = compile(scenario, "paper.toml");
+  spec.controllers = {CompareController("aftsmc-do"), CompareController("afotvsmc")};
+  spec.plants = {"paper", "exact"};
+  spec.claims = default_claims(spec.base.scenario, {"aftsmc-do", "afotvsmc"});
+  ASSERT_TRUE(spec.claims.has_value());
+  spec.out_dir = ::cartpole::testing::fresh_dir("compare_paper_claims");
+  const CompareResult result = run_compare(spec);
+  ASSERT_EQ(result.claims.size(), 10u);  // five claims on two plants
+  const auto doc = nlohmann::ordered_json::parse(read_file(spec.out_dir + "/compare.json"));
+  ASSERT_TRUE(doc.contains("claims"));
+  EXPECT_EQ(doc["claims"]["verdicts"]["faster convergence"].size(), 2u);
+  write_compare_report(spec.out_dir);
+  const std::string md = read_file(spec.out_dir + "/report.md");
+  EXPECT_TRUE(contains(md, "## The paper's claims"));
+  EXPECT_TRUE(contains(md, "### On the paper model (32)"));
+  EXPECT_TRUE(contains(md, "### On the exact rigid-body model"));
+  for (const char* claim : {"- faster convergence: **", "- lower steady-state error: **",
+                            "- better tracking under disturbance: **", "- lower control effort: **",
+                            "- accurate disturbance estimation: **"}) {
+    std::size_t count = 0;
+    for (std::size_t at = md.find(claim); at != std::string::npos; at = md.find(claim, at + 1)) {
+      ++count;
+      const std::string line = md.substr(at, md.find('\n', at) - at);
+      EXPECT_TRUE(contains(line, "**reproduced**") || contains(line, "**not reproduced**") || contains(line, "**tie**")) << line;
+      EXPECT_TRUE(contains(line, ", margin ")) << line;
+      EXPECT_TRUE(contains(line, "AFTSMC-DO") || contains(line, "RMS(")) << line;
+    }
+    EXPECT_EQ(count, 2u) << claim;  // one per plant
+  }
+  // Another scenario, or the paper's without both controllers, judges none by default.
+  EXPECT_FALSE(default_claims(spec.base.scenario, {"aftsmc-do", "lqr"}).has_value());
 }
 
 }  // namespace

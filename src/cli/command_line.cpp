@@ -104,6 +104,13 @@ void add_compare(CLI::App& app, const Registry& registry, int& exit_code, const 
       ->capture_default_str();
   cmd->add_option("--set", o->overrides, kSetHelp);
   cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/compare[-N])");
+  cmd->add_option("--claims", o->claims,
+                  "Claims file (TOML, docs/claims.md) judged in report.md, compare.md and compare.json "
+                  "(default: assets/claims/paper.toml for the paper's scenario, else none)");
+  cmd->add_option("--seeds", o->seeds,
+                  "Seeds of the disturbance and the sensor noise per run: seed k adds k to disturbance.seed and "
+                  "sensor.seed; the tables give mean, sd and a 95 % interval")
+      ->capture_default_str();
   add_render_flags(*cmd, o->render);
   cmd->callback([o, &exit_code, stop]() { exit_code = compare_command(*o, stop); });
 }
@@ -228,6 +235,7 @@ void add_audit(CLI::App& app, const Registry& registry, int& exit_code, const st
       ->capture_default_str();
   cmd->add_option("--set", o->overrides, kSetHelp);
   cmd->add_option("--jobs", o->jobs, "Parallel runs")->capture_default_str();
+  cmd->add_option("--claims", o->claims, "Claims file (TOML, docs/claims.md; default: assets/claims/paper.toml)");
   cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/audit[-N])");
   cmd->callback([o, &exit_code, stop]() { exit_code = audit_command(*o, stop); });
 }

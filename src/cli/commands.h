@@ -84,6 +84,8 @@ struct CompareOptions {
   std::vector<std::string> plants{"paper", "exact", "bullet"};
   std::vector<std::string> overrides;
   std::string out;
+  std::string claims;      // --claims FILE; empty: the paper's for the paper's scenario, else none
+  std::size_t seeds = 1;   // --seeds N
   RenderRequest render;
 };
 int compare_command(const CompareOptions& o, const std::atomic<bool>* stop);
@@ -133,6 +135,7 @@ struct AuditOptions {
   std::string scenario;
   std::vector<std::string> plants{"exact", "bullet"};
   std::vector<std::string> overrides;
+  std::string claims;  // --claims FILE; empty: the paper's
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::string out;
 };

@@ -8,7 +8,11 @@
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/claims_file.h"
+#include "cartpole/app/claims_output.h"
 #include "cartpole/app/compare.h"
+#include "cartpole/app/seed_statistics.h"
+#include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "commands.h"
@@ -57,6 +61,13 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
     spec.controllers.emplace_back(spec.base.scenario.registry->controllers.at(c, "--controllers").name);
   }
   for (const std::string& p : o.plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "--plants").name);
+  // The seeds and the claims checked before any folder exists.
+  if (o.seeds < 1 || o.seeds > kMaxSeeds) {
+    throw InputError("--seeds = " + std::to_string(o.seeds) + ": must be in [1, " + std::to_string(kMaxSeeds) + "]");
+  }
+  spec.seeds = o.seeds;
+  spec.claims = o.claims.empty() ? default_claims(spec.base.scenario, o.controllers) : read_claims_file(o.claims);
+  if (spec.claims) check_claims_against(*spec.claims, o.controllers, spec.plants);
   check_render_tools(o.render);
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare", "compare"});
@@ -66,10 +77,10 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   const std::string& out = folder.path;
   spec.out_dir = staged.path();
   spec.stop = stop;
-  analysis::ProgressLine progress("compare", spec.controllers.size() * spec.plants.size());
+  analysis::ProgressLine progress("compare", spec.controllers.size() * spec.plants.size() * spec.seeds);
   spec.on_run = [&progress](std::size_t done, std::size_t) { progress.update(done); };
   const CompareResult result = run_compare(spec);
-  progress.finish(result.runs.size());
+  progress.finish(spec.controllers.size() * spec.plants.size() * spec.seeds);
   if (result.interrupted) {
     staged.publish();
     std::printf("interrupted: the finished runs and the partial one (status \"interrupted\") are in %s; "
@@ -93,6 +104,10 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
                 std::string(to_string(run.result.status)).c_str(),
                 m.settling_time ? std::to_string(*m.settling_time).substr(0, 6).c_str() : "never", m.rms_e1_tail,
                 m.max_abs_u);
+  }
+  for (const ClaimOutcome& c : result.claims) {
+    std::printf("claim \"%s\" on %s: %s, margin %s\n", c.claim.c_str(), c.plant.c_str(), c.verdict_text.c_str(),
+                margin_text(c).c_str());
   }
   std::printf("-> %s/compare.md, %s/report.md, %s/figures/\n", out.c_str(), out.c_str(), out.c_str());
   return result.all_ok ? 0 : 3;

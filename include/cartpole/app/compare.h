@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/claims.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
@@ -46,6 +47,12 @@ struct CompareSpec {
   const std::atomic<bool>* stop = nullptr;  // stop token (may be null)
   // Called after each run with (runs done, runs in all); may be empty.
   std::function<void(std::size_t, std::size_t)> on_run;
+  // Seeds per run (seed_statistics.h: seed k adds k to disturbance.seed and
+  // sensor.seed; seed k >= 1 runs in seeds/<k>/<label>-<plant>/).
+  std::size_t seeds = 1;
+  // Judged on the runs (claims.h) into compare.json "claims" and compare.md;
+  // none: no claims section.
+  std::optional<ClaimSet> claims;
 };
 
 struct CompareResult {
@@ -53,6 +60,9 @@ struct CompareResult {
   // folder, so result.trajectory is empty: memory does not grow with the
   // duration.
   std::vector<RunOutcome> runs;
+  // Per run (as runs), every seed's record, seed 0 first.
+  std::vector<std::vector<ClaimSeed>> seeds;
+  std::vector<ClaimOutcome> claims;  // spec.claims judged
   nlohmann::ordered_json document;  // compare.json
   bool all_ok = true;
   bool interrupted = false;  // stopped: compare.json has "status": "interrupted"
@@ -63,7 +73,8 @@ struct CompareResult {
 [[nodiscard]] nlohmann::ordered_json run_divergence(const std::string& label, const RunOutcome& reference,
                                                     const std::string& reference_csv,
                                                     const RunOutcome& engine, const std::string& engine_csv);
-// Runs, writes every run folder, compare.json and compare.md.
+// Runs, writes every run folder, compare.json and compare.md (with the
+// statistics over seeds and the claims' verdicts where there are any).
 [[nodiscard]] CompareResult run_compare(const CompareSpec& spec);
 // Markdown tables of compare.json.
 [[nodiscard]] std::string compare_markdown(const nlohmann::ordered_json& document);

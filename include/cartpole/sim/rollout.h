@@ -37,7 +37,10 @@ namespace cartpole {
 // kInterrupted: the stop token was set (SIGINT/SIGTERM); the trajectory ends
 // at the last control period run. kControllerError: the controller threw
 // (its reset, update or telemetry); the reason is the exception's text.
-enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted, kControllerError };
+// kFell: the run lasted its duration but lost the pole by its task's
+// measure (pole_fell, metrics.h); its metrics cover the whole horizon, so
+// unlike the others it has no stopped_at.
+enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted, kControllerError, kFell };
 
 // Where Delta enters the plant: exactly on theta_ddot, or as the matched
 // cart force Delta / b_true(theta).
