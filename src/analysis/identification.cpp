@@ -1,5 +1,7 @@
 #include "cartpole/analysis/identification.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>

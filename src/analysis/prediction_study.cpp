@@ -1,5 +1,7 @@
 #include "cartpole/analysis/prediction_study.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

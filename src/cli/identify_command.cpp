@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/identification.h"
 #include "cartpole/analysis/markdown.h"

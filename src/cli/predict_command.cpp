@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cartpole/app/run_plan.h"
 #include "cartpole/analysis/prediction_report.h"
 #include "cartpole/analysis/prediction_study.h"

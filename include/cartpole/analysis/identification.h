@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "cartpole/analysis/prediction_study.h"
 #include "cartpole/app/run_plan.h"
