@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -32,6 +34,18 @@ void expect_no_temporaries(const std::string& root) {
     EXPECT_EQ(name.find(".staging."), std::string::npos) << e.path();
     EXPECT_EQ(name.find(".tmp."), std::string::npos) << e.path();
   }
+}
+
+// The staging folder a command writes `out` in (base/staged_dir.h), once it exists; else "".
+std::string staging_of(const std::string& out) {
+  const fs::path target(out);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(target.parent_path(), ec)) {
+    if (e.path().filename().string().rfind("." + target.filename().string() + ".staging.", 0) == 0) {
+      return e.path().string();
+    }
+  }
+  return "";
 }
 
 // Signals the process and returns its result; it must have stopped by itself.
@@ -115,7 +129,11 @@ TEST_P(Interrupt, ACompareStopsAllItsVideos) {
                                            "sim.duration=8", "--video", "--out", out},
                                           "int_compare");
   const std::string first = out + "/video-aftsmc-do-model-vs-engine";
-  ASSERT_TRUE(wait_until([&] { return fs::exists(first); }));
+  // Drawn in the compare's staging folder, published when it stops.
+  ASSERT_TRUE(wait_until([&] {
+    const std::string staging = staging_of(out);
+    return !staging.empty() && fs::exists(staging + "/video-aftsmc-do-model-vs-engine");
+  }));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto r = stop_with(running, GetParam());
   EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
@@ -126,6 +144,88 @@ TEST_P(Interrupt, ACompareStopsAllItsVideos) {
   }
   EXPECT_TRUE(fs::exists(out + "/compare.md"));
   expect_no_temporaries(out);
+}
+
+// The processes whose working folder is `dir` (gnuplot runs in figures/).
+std::vector<std::string> processes_in(const std::string& dir) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    std::error_code link_ec;
+    const fs::path cwd = fs::read_symlink(e.path() / "cwd", link_ec);
+    if (!link_ec && cwd == fs::path(dir)) found.push_back(e.path().filename().string());
+  }
+  return found;
+}
+
+// A signal while the figures are drawn stops the compare: the gnuplot
+// processes (here one that would never finish) are ended, no other figure
+// is started, and no report is written over a half-drawn set of figures.
+TEST_P(Interrupt, ACompareStopsWhileDrawingItsFigures) {
+  const std::string out = fresh_dir("interrupt_figures_" + std::to_string(GetParam()));
+  const fs::path bin = fs::path(out + "-bin");
+  fs::create_directories(bin);
+  {
+    std::ofstream(bin / "gnuplot") << "#!/bin/sh\nexec sleep 600\n";
+  }
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const std::string saved_path = std::getenv("PATH") != nullptr ? std::getenv("PATH") : "";
+  setenv("PATH", (bin.string() + ":" + saved_path).c_str(), 1);
+  const auto running = testing::start_cli(
+      {"compare", testing::kPaperScenario, "--plants", "paper", "--set", "sim.duration=0.5", "--out", out},
+      "int_figures");
+  setenv("PATH", saved_path.c_str(), 1);
+  // Some gnuplot is running in figures/ of the compare's staging folder.
+  std::string figures;
+  ASSERT_TRUE(wait_until([&] {
+    figures = staging_of(out) + "/figures";
+    return !processes_in(figures).empty();
+  }));
+  const auto r = stop_with(running, GetParam());
+  EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
+  EXPECT_NE(r.out.find("interrupted while drawing the figures"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out + "/report.md"));
+  EXPECT_TRUE(wait_until([&] { return processes_in(figures).empty() && processes_in(out + "/figures").empty(); }))
+      << "a gnuplot outlived the compare";
+  fs::remove_all(bin);
+}
+
+// A compare over an earlier one, SIGKILLed once its new runs exist: the
+// folder still holds the earlier compare whole (its compare.json and every
+// run of 0.5 s), and the next compare clears the killed one's staging folder.
+TEST(Kill, ACompareKilledOverAnEarlierOneLeavesTheEarlierWhole) {
+  const std::string root = fresh_dir("kill_compare");
+  const std::string out = root + "/c";
+  const auto compare = [&](const char* duration) {
+    return std::vector<std::string>{"compare", testing::kPaperScenario, "--plants", "paper,exact", "--set",
+                                    std::string("sim.duration=") + duration, "--out", out};
+  };
+  ASSERT_EQ(run_cli(compare("0.5")).exit_code, 0);
+  const auto running = testing::start_cli(compare("300"), "kill_compare");
+  // The new compare's first run is under way in its staging folder.
+  const auto staged_run = [&] {
+    for (const auto& e : fs::directory_iterator(root)) {
+      if (e.path().filename().string().rfind(".c.staging.", 0) == 0 && fs::exists(e.path() / "compare.json")) return true;
+      if (e.path().filename().string().rfind(".c.staging.", 0) == 0) {
+        for (const auto& run : fs::directory_iterator(e.path())) {
+          if (run.path().filename().string().find(".staging.") != std::string::npos) return true;
+        }
+      }
+    }
+    return false;
+  };
+  ASSERT_TRUE(wait_until(staged_run));
+  kill(running.pid, SIGKILL);
+  EXPECT_EQ(testing::wait_cli(running).exit_code, 128 + SIGKILL);
+  const auto doc = parse_json(slurp(out + "/compare.json"));
+  ASSERT_EQ(doc["runs"].size(), 4u);
+  for (const char* run : {"aftsmc-do-paper", "aftsmc-do-exact", "afotvsmc-paper", "afotvsmc-exact"}) {
+    // 0.5 s at 1 ms: 501 rows and the header.
+    EXPECT_EQ(line_count(slurp(out + "/" + run + "/trajectory.csv")), 502) << run;
+  }
+  EXPECT_TRUE(fs::exists(out + "/report.md"));
+  ASSERT_EQ(run_cli(compare("0.5")).exit_code, 0);
+  expect_no_temporaries(root);
 }
 
 INSTANTIATE_TEST_SUITE_P(IntAndTerm, Interrupt, ::testing::Values(SIGINT, SIGTERM));

@@ -331,11 +331,11 @@ ComparePlan plan_compare_figures(const CompareSet& set) {
   return plan;
 }
 
-CompareFiguresResult write_compare_figures(const std::string& compare_dir) {
-  return write_compare_figures(read_compare_set(compare_dir));
+CompareFiguresResult write_compare_figures(const std::string& compare_dir, const std::atomic<bool>* stop) {
+  return write_compare_figures(read_compare_set(compare_dir), stop);
 }
 
-CompareFiguresResult write_compare_figures(const CompareSet& set) {
+CompareFiguresResult write_compare_figures(const CompareSet& set, const std::atomic<bool>* stop) {
   const ComparePlan plan = plan_compare_figures(set);
   CompareFiguresResult result;
   result.folder = set.dir + "/" + kFolder;
@@ -344,9 +344,9 @@ CompareFiguresResult write_compare_figures(const CompareSet& set) {
   const Gnuplot gnuplot;
   std::vector<Figure> figures;
   for (const CompareFigure& f : plan.figures) figures.push_back(f.figure);
-  for (DrawOutcome& o : gnuplot.draw_all(result.folder, figures, std::thread::hardware_concurrency())) {
+  for (DrawOutcome& o : gnuplot.draw_all(result.folder, figures, std::thread::hardware_concurrency(), stop)) {
     // One figure gnuplot cannot draw costs that figure, not the report.
-    if (!o.error.empty()) {
+    if (!o.error.empty() && !(stop != nullptr && stop->load())) {
       result.failed.push_back(o.error);
       std::fprintf(stderr, "warning: %s\n", o.error.c_str());
     }

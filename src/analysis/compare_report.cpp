@@ -14,9 +14,10 @@
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_plan.h"
-#include "cartpole/analysis/paper_claims.h"
+#include "cartpole/app/claims_output.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/toml_nesting.h"
@@ -107,6 +108,19 @@ std::string gains_text(const CompareSet& set, const std::string& controller, con
   return text;
 }
 
+// Where a controller's gains come from: its table, named by the controller
+// its runs record (the label may differ), or the Python object it was.
+std::string gains_source(const CompareSet& set, const std::string& label) {
+  std::string name = label;
+  for (const CompareRunEntry& r : set.runs) {
+    if (r.controller != label || !r.recorded_controller) continue;
+    name = *r.recorded_controller;
+    break;
+  }
+  if (name.starts_with(kPythonControllerPrefix)) return "`" + name + "`, written in Python";
+  return "`[controller." + name + "]`";
+}
+
 void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScenario& setup) {
   md << "## Set-up\n\n";
   if (!setup.present()) {
@@ -144,7 +158,7 @@ void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScena
   for (const std::string& controller : set.controllers) {
     const std::string gains = gains_text(set, controller, setup);
     if (gains.empty()) continue;
-    md << "Gains of " << controller_label(controller) << " (`[controller." << controller << "]`): " << gains << ".\n\n";
+    md << "Gains of " << controller_label(controller) << " (" << gains_source(set, controller) << "): " << gains << ".\n\n";
   }
 }
 
@@ -221,59 +235,9 @@ void write_divergence(std::ostringstream& md, const CompareSet& set, const std::
   }
 }
 
-// RMS of a disturbance column over t >= 1 s (the window of delta_rms_error).
-std::optional<double> disturbance_rms(const CompareRunEntry& run, Column column) {
-  if (!run.has_trajectory) return std::nullopt;
-  TrajectoryCsvReader reader(run.trajectory_path());  // a block at a time: no whole trajectory in memory
-  Trajectory block = reader.make_block();
-  double sum = 0.0;
-  std::size_t n = 0;
-  while (const std::size_t rows = reader.read(block, kCsvBlockRows)) {
-    for (std::size_t k = 0; k < rows; ++k) {
-      const double d = block.get(k, column);
-      if (block.get(k, Column::kT) >= 1.0 && !std::isnan(d)) {
-        sum += d * d;
-        ++n;
-      }
-    }
-  }
-  return n > 0 ? std::optional<double>(std::sqrt(sum / static_cast<double>(n))) : std::nullopt;
-}
-
-void write_claims(std::ostringstream& md, const CompareSet& set, const SetupScenario& setup) {
-  md << "## The paper's claims\n\n"
-        "AFTSMC-DO against AFOTVSMC on each plant (paper_claims.h): a claim is reproduced when AFTSMC-DO is "
-        "better on its measure by more than "
-     << tolerance_text() << " (closer is a tie); a run that diverged loses; lower effort means no higher u energy, "
-        "u total variation or max |u| and at least one lower; accurate estimation means RMS(Δ - estimate) <= "
-     << kFloorFactor << " x the noise floor (the std of the held rand(1) term of (33), rand_scale/sqrt(12), which no "
-        "causal observer predicts) where Δ has that term, else <= " << kEstimationRatio
-     << " RMS(Δ), over t >= 1 s, with Δ the lumped uncertainty the observer (16) estimates (model error included) "
-        "where the summary has "
-     << metric_key(MetricId::kLumpedDeltaRmsError) << ".\n\n";
-  bool any = false;
-  for (const std::string& plant : set.plants) {
-    const CompareRunEntry* a = set.find("aftsmc-do", plant);
-    const CompareRunEntry* b = set.find("afotvsmc", plant);
-    if (a == nullptr || b == nullptr) continue;
-    any = true;
-    ClaimInput in;
-    in.proposed = a->metrics;
-    in.proposed_status = a->status;
-    in.baseline = b->metrics;
-    in.baseline_status = b->status;
-    in.estimation = estimation_metric(a->metrics);
-    in.disturbance_rms =
-        disturbance_rms(*a, in.estimation == MetricId::kLumpedDeltaRmsError ? Column::kDeltaLumped : Column::kDelta);
-    in.estimation_floor = setup.parsed ? estimation_floor(*setup.parsed)
-                                       : estimation_floor(setup.table ? &*setup.table : nullptr);
-    md << "### On the " << plant_label(plant) << "\n\n";
-    for (const ClaimVerdict& v : evaluate_paper_claims(in)) {
-      md << "- " << v.claim << ": **" << verdict_word(v) << "** (" << v.evidence << ")\n";
-    }
-    md << '\n';
-  }
-  if (!any) md << "Not evaluated: no plant has both an AFTSMC-DO and an AFOTVSMC run.\n\n";
+// The claims compare judged; none: no section.
+void write_claims(std::ostringstream& md, const CompareSet& set) {
+  if (set.claims) md << claims_markdown(*set.claims, [](const std::string& p) { return plant_label(p); });
 }
 
 }  // namespace
@@ -328,7 +292,7 @@ std::string compare_report_markdown(const CompareSet& set) {
     }
   }
   write_divergence(md, set, plan.figures);
-  write_claims(md, set, setup);
+  write_claims(md, set);
   return md.str();
 }
 

@@ -7,6 +7,7 @@
 
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/json_text.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 
@@ -56,7 +57,7 @@ std::optional<Scenario> read_run_scenario(const std::string& run_dir) {
   const std::string path = run_file_path(run_dir, RunFile::kScenario);
   if (!fs::is_regular_file(path)) return std::nullopt;
   try {
-    return parse_scenario(read_file(path), path, builtin_registry());
+    return parse_run_scenario(read_file(path), path);
   } catch (const InputError&) {
     return std::nullopt;
   }
@@ -70,7 +71,7 @@ CompareSet compare_set(const CompareSpec& spec, const CompareResult& result) {
   for (std::size_t i = 0; i < result.runs.size(); ++i) {
     const RunOutcome& run = result.runs[i];
     CompareRunEntry e;
-    e.controller = run.scenario.controller.name;
+    e.controller = result.labels[i];
     e.plant = run.scenario.plant.name;
     e.dir = result.run_dirs[i];
     e.status = to_string(run.result.status);
@@ -80,6 +81,7 @@ CompareSet compare_set(const CompareSpec& spec, const CompareResult& result) {
     e.settle_band = run.scenario.metrics.settle_band;
     e.horizon = run.metrics.horizon;
     e.gains = gain_values(run.gains);
+    e.recorded_controller = run.controller;
     e.run_dir = spec.out_dir + "/" + e.dir;
     e.has_trajectory = fs::is_regular_file(e.trajectory_path());
     e.has_scenario_file = true;
@@ -89,6 +91,7 @@ CompareSet compare_set(const CompareSpec& spec, const CompareResult& result) {
     if (!contains(set.plants, e.plant)) set.plants.push_back(e.plant);
     set.runs.push_back(std::move(e));
   }
+  if (spec.claims && !result.interrupted) set.claims = claims_section(*spec.claims, result.claims);
   for (const RunDivergence& d : result.divergence) {
     set.pairs.push_back(ComparePair{d.controller, d.reference_plant, d.engine_plant, d});
   }
@@ -108,12 +111,17 @@ RecordedMetrics recorded_metrics(const nlohmann::ordered_json& j) {
   return values;
 }
 
-// summary.json "gains", when the run's summary.json parses and has them.
-std::optional<std::vector<GainValue>> read_gains(const std::string& run_dir) {
-  const std::string path = run_file_path(run_dir, RunFile::kSummary);
-  if (!fs::is_regular_file(path)) return std::nullopt;
+// What the run's summary.json records of its controller, when it parses:
+// "controller" and "gains".
+void read_summary_controller(CompareRunEntry& e) {
+  const std::string path = run_file_path(e.run_dir, RunFile::kSummary);
+  if (!fs::is_regular_file(path)) return;
   const auto summary = parse_ordered_json(read_file(path), OnJsonError::kDiscarded);
-  if (summary.is_discarded() || !summary.contains("gains") || !summary["gains"].is_object()) return std::nullopt;
+  if (summary.is_discarded()) return;
+  if (summary.contains("controller") && summary["controller"].is_string()) {
+    e.recorded_controller = summary["controller"].get<std::string>();
+  }
+  if (!summary.contains("gains") || !summary["gains"].is_object()) return;
   std::vector<GainValue> gains;
   for (const auto& [key, value] : summary["gains"].items()) {
     if (value.is_boolean()) {
@@ -126,7 +134,7 @@ std::optional<std::vector<GainValue>> read_gains(const std::string& run_dir) {
       gains.push_back({key, value.get<std::string>()});
     }
   }
-  return gains;
+  e.gains = std::move(gains);
 }
 
 }  // namespace
@@ -154,7 +162,7 @@ CompareSet read_compare_set(const std::string& compare_dir) {
         e.horizon = number_or_none(m, "horizon");
       }
       e.run_dir = fs::path(e.dir).is_absolute() ? e.dir : compare_dir + "/" + e.dir;
-      e.gains = read_gains(e.run_dir);
+      read_summary_controller(e);
       e.has_trajectory = fs::is_regular_file(e.trajectory_path());
       e.has_scenario_file = fs::is_regular_file(run_file_path(e.run_dir, RunFile::kScenario));
       e.scenario = read_run_scenario(e.run_dir);
@@ -180,6 +188,7 @@ CompareSet read_compare_set(const std::string& compare_dir) {
       for (const std::string& p : set.plants) if (!contains(ordered, p)) ordered.push_back(p);
       set.plants = ordered;
     }
+    if (document.contains("claims") && document["claims"].is_object()) set.claims = claims_section(document["claims"]);
     if (document.contains("divergence") && document["divergence"].is_array()) {
       for (const auto& d : document["divergence"]) {
         RunDivergence divergence;
@@ -214,12 +223,6 @@ CompareSet read_compare_set(const std::string& compare_dir) {
     throw InputError(path + ": not a compare.json: " + e.what());
   }
   return set;
-}
-
-std::string controller_label(const std::string& controller) {
-  std::string label = controller;
-  std::transform(label.begin(), label.end(), label.begin(), [](unsigned char c) { return std::toupper(c); });
-  return label;
 }
 
 std::string controller_colour(const std::string& controller, std::size_t order) {

@@ -7,6 +7,7 @@
 #include <set>
 #include <span>
 
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/base/run_folder.h"
 #include "cartpole/analysis/compare_set.h"
 #include "cartpole/analysis/scenario_diff.h"

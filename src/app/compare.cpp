@@ -7,7 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cartpole/app/claims_file.h"
+#include "cartpole/app/claims_output.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/app/run_plan.h"
+#include "cartpole/app/seed_statistics.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
@@ -22,7 +26,13 @@ namespace cartpole {
 
 namespace {
 
-std::string run_dir_name(const Scenario& s) { return s.controller.name + "-" + s.plant.name; }
+std::string run_dir_name(const std::string& label, const std::string& plant) { return label + "-" + plant; }
+
+// A run's record for the statistics and the claims; the Delta RMS (read back
+// from its trajectory.csv) only where claims are judged.
+ClaimSeed record(const RunOutcome& run, const std::string& run_dir, bool with_delta) {
+  return with_delta ? claim_seed(run, run_file_path(run_dir, RunFile::kTrajectory)) : claim_seed(run);
+}
 
 // max |a - b| of theta, x and u over the rows both trajectory.csv files
 // have, read a block at a time in lockstep; none for a column either lacks.
@@ -65,8 +75,15 @@ std::string format_value(const std::optional<double>& v) {
   return text;
 }
 
-std::string trajectory_path(const std::string& out_dir, const RunOutcome& run) {
-  return run_file_path(out_dir + "/" + run_dir_name(run.scenario), RunFile::kTrajectory);
+std::string trajectory_path(const std::string& out_dir, const std::string& run_dir) {
+  return run_file_path(out_dir + "/" + run_dir, RunFile::kTrajectory);
+}
+
+// compare.json's record of how a run (or one seed of it) ended and its metrics.
+nlohmann::ordered_json outcome_entry(const RunOutcome& run) {
+  return {{"status", std::string(to_string(run.result.status))},
+          {"stopped_at", optional_number(run.result.stopped_at)},
+          {"metrics", metrics_json(run)}};
 }
 
 }  // namespace
@@ -79,10 +96,10 @@ std::vector<MetricId> compare_metric_order() {
   return ids;
 }
 
-RunDivergence run_divergence(const RunOutcome& reference, const std::string& reference_csv,
+RunDivergence run_divergence(const std::string& label, const RunOutcome& reference, const std::string& reference_csv,
                              const RunOutcome& engine, const std::string& engine_csv) {
   RunDivergence d;
-  d.controller = reference.scenario.controller.name;
+  d.controller = label;
   d.reference_plant = reference.scenario.plant.name;
   d.engine_plant = engine.scenario.plant.name;
   const ColumnDifferences diff = column_differences(reference_csv, engine_csv);
@@ -102,8 +119,8 @@ CompareResult run_compare(const CompareSpec& spec) {
   CompareResult out;
   for (std::size_t i = 0; i < spec.controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (spec.controllers[i] == spec.controllers[j]) {
-        throw InputError("--controllers: " + spec.controllers[i] + " is listed twice");
+      if (spec.controllers[i].label == spec.controllers[j].label) {
+        throw InputError("--controllers: " + spec.controllers[i].label + " is listed twice");
       }
     }
   }
@@ -117,37 +134,69 @@ CompareResult run_compare(const CompareSpec& spec) {
   if (spec.controllers.empty() || spec.plants.empty()) {
     throw InputError("--controllers and --plants need at least one name each");
   }
-  // Every pair compiled before any folder exists: a bad name or gain fails here.
+  if (spec.seeds < 1 || spec.seeds > kMaxSeeds) {
+    throw InputError("--seeds = " + std::to_string(spec.seeds) + ": must be in [1, " + std::to_string(kMaxSeeds) + "]");
+  }
+  if (spec.claims) {
+    std::vector<std::string> labels;
+    for (const CompareController& c : spec.controllers) labels.push_back(c.label);
+    check_claims_against(*spec.claims, labels, spec.plants);
+  }
+  // Every pair and seed compiled before any folder exists: a bad name or gain fails here.
   const RunPlan& base = spec.base;
-  std::vector<RunPlan> plans;
-  for (const std::string& c : spec.controllers) {
+  std::vector<std::vector<RunPlan>> plans;  // per pair, per seed
+  for (const CompareController& c : spec.controllers) {
     for (const std::string& p : spec.plants) {
-      Scenario s = base.scenario;
-      s.select_controller(c, "--controllers");
+      Scenario s = c.outside ? with_controllers(base.scenario, {*c.outside}) : base.scenario;
+      s.select_controller(c.name, "--controllers");
       s.select_plant(p, "--plants");
-      plans.push_back(compile(base, s, spec.scenario_path));
+      plans.emplace_back();
+      for (std::size_t k = 0; k < spec.seeds; ++k) plans.back().push_back(compile(base, with_seed(s, k), spec.scenario_path));
     }
   }
+  const std::size_t all_runs = spec.controllers.size() * spec.plants.size() * spec.seeds;
+  const bool with_delta = spec.claims.has_value();
+  std::size_t done = 0;
   std::filesystem::create_directories(spec.out_dir);
   write_output_marker(spec.out_dir, "compare");
   std::size_t next = 0;
-  for (std::size_t c = 0; c < spec.controllers.size() && !out.interrupted; ++c) {
-    for (std::size_t p = 0; p < spec.plants.size(); ++p) {
-      const RunPlan& plan = plans[next++];
+  for (const CompareController& c : spec.controllers) {
+    if (out.interrupted) break;
+    for (const std::string& p : spec.plants) {
+      const std::vector<RunPlan>& seeded = plans[next++];
       if (spec.stop != nullptr && spec.stop->load()) {
         out.interrupted = true;
         break;
       }
-      const std::string dir = run_dir_name(plan.scenario);
+      const std::string dir = run_dir_name(c.label, p);
       // The rows stream into the run's folder, published whole (staged_dir.h).
       StagedDir staged(spec.out_dir + "/" + dir, "--out");
-      RunOutcome run = run_plan_into(plan, staged.path(), spec.stop);
+      RunOutcome run = run_plan_into(seeded.front(), staged.path(), spec.stop);
       staged.publish();
       out.interrupted = run.result.status == RolloutStatus::kInterrupted;
-      if (spec.on_run) spec.on_run(out.runs.size() + 1, spec.controllers.size() * spec.plants.size());
+      if (spec.on_run) spec.on_run(++done, all_runs);
       out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
+      out.seeds.push_back({record(run, spec.out_dir + "/" + dir, with_delta)});
       out.runs.push_back(std::move(run));
+      out.labels.push_back(c.label);
       out.run_dirs.push_back(dir);
+      out.seed_runs.emplace_back();
+      // The other seeds of the same pair: their folders under seeds/<k>/, their records beside seed 0's.
+      for (std::size_t k = 1; k < spec.seeds && !out.interrupted; ++k) {
+        if (spec.stop != nullptr && spec.stop->load()) {
+          out.interrupted = true;
+          break;
+        }
+        const std::string seed_dir = seed_folder(k) + "/" + dir;
+        std::filesystem::create_directories(spec.out_dir + "/" + seed_folder(k));
+        StagedDir staged_seed(spec.out_dir + "/" + seed_dir, "--out");
+        RunOutcome seed_run = run_plan_into(seeded[k], staged_seed.path(), spec.stop);
+        staged_seed.publish();
+        out.interrupted = seed_run.result.status == RolloutStatus::kInterrupted;
+        if (spec.on_run) spec.on_run(++done, all_runs);
+        out.seeds.back().push_back(record(seed_run, spec.out_dir + "/" + seed_dir, with_delta));
+        out.seed_runs.back().push_back(std::move(seed_run));
+      }
       if (out.interrupted) break;
     }
     if (out.interrupted) break;
@@ -160,9 +209,18 @@ CompareResult run_compare(const CompareSpec& spec) {
     }
     for (std::size_t i = first; i < out.runs.size(); ++i) {
       if (i == engine) continue;
-      out.divergence.push_back(run_divergence(out.runs[i], trajectory_path(spec.out_dir, out.runs[i]),
-                                              out.runs[engine], trajectory_path(spec.out_dir, out.runs[engine])));
+      out.divergence.push_back(run_divergence(c.label, out.runs[i], trajectory_path(spec.out_dir, out.run_dirs[i]),
+                                              out.runs[engine], trajectory_path(spec.out_dir, out.run_dirs[engine])));
     }
+  }
+  if (spec.claims && !out.interrupted) {
+    ClaimEvidence evidence;
+    evidence.plants = spec.plants;
+    evidence.estimation_floor = estimation_floor(base.scenario);
+    for (std::size_t i = 0; i < out.runs.size(); ++i) {
+      evidence.runs.push_back({out.labels[i], out.runs[i].scenario.plant.name, out.seeds[i]});
+    }
+    out.claims = evaluate_claims(*spec.claims, evidence);
   }
   write_file_atomically(spec.out_dir + "/compare.json", compare_json_text(spec, out));
   write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(spec, out));
@@ -173,17 +231,32 @@ std::string compare_json_text(const CompareSpec& spec, const CompareResult& resu
   nlohmann::ordered_json doc;
   doc["scenario"] = spec.scenario_path;
   doc["seed"] = spec.base.scenario.disturbance_seed;
-  doc["controllers"] = spec.controllers;
+  doc["controllers"] = nlohmann::ordered_json::array();
+  for (const CompareController& c : spec.controllers) doc["controllers"].push_back(c.label);
   doc["plants"] = spec.plants;
   doc["runs"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < result.runs.size(); ++i) {
     const RunOutcome& run = result.runs[i];
-    doc["runs"].push_back({{"controller", run.scenario.controller.name},
-                           {"plant", run.scenario.plant.name},
-                           {"dir", result.run_dirs[i]},
-                           {"status", std::string(to_string(run.result.status))},
-                           {"stopped_at", optional_number(run.result.stopped_at)},
-                           {"metrics", metrics_json(run)}});
+    nlohmann::ordered_json entry = {{"controller", result.labels[i]},
+                                    {"plant", run.scenario.plant.name},
+                                    {"dir", result.run_dirs[i]}};
+    entry.update(outcome_entry(run));
+    if (spec.seeds > 1) {
+      // Every seed's record, seed 0 (the run itself) first.
+      nlohmann::ordered_json seeds = nlohmann::ordered_json::array();
+      for (std::size_t k = 0; k <= result.seed_runs[i].size(); ++k) {
+        const RunOutcome& seed_run = k == 0 ? run : result.seed_runs[i][k - 1];
+        nlohmann::ordered_json one = {{"seed", k},
+                                      {"disturbance_seed", seed_run.scenario.disturbance_seed},
+                                      {"sensor_seed", seed_run.scenario.sensor.seed},
+                                      {"dir", k == 0 ? result.run_dirs[i] : seed_folder(k) + "/" + result.run_dirs[i]}};
+        one.update(outcome_entry(seed_run));
+        seeds.push_back(std::move(one));
+      }
+      entry["seeds"] = std::move(seeds);
+      entry["statistics"] = seed_statistics_json(result.seeds[i]);
+    }
+    doc["runs"].push_back(std::move(entry));
   }
   doc["divergence"] = nlohmann::ordered_json::array();
   for (const RunDivergence& d : result.divergence) {
@@ -197,7 +270,9 @@ std::string compare_json_text(const CompareSpec& spec, const CompareResult& resu
                                  {"max_abs_u_diff", optional_number(d.max_abs_u_diff)},
                                  {"metric_deltas", deltas}});
   }
+  if (spec.seeds > 1) doc["seeds"] = spec.seeds;
   if (result.interrupted) doc["status"] = "interrupted";
+  if (spec.claims && !result.interrupted) doc["claims"] = claims_json(*spec.claims, result.claims);
   return doc.dump(2) + "\n";
 }
 
@@ -205,8 +280,10 @@ std::string compare_markdown(const CompareSpec& spec, const CompareResult& resul
   std::ostringstream md;
   md << "# Comparison: " << spec.scenario_path << " (seed " << spec.base.scenario.disturbance_seed << ")\n\n";
   md << "## Metrics\n\n| metric |";
-  for (const RunOutcome& run : result.runs) {
-    md << ' ' << run.scenario.controller.name << " / " << run.scenario.plant.name << " |";
+  std::vector<std::string> columns;
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    columns.push_back(result.labels[i] + " / " + result.runs[i].scenario.plant.name);
+    md << ' ' << columns.back() << " |";
   }
   md << "\n|---|";
   for (std::size_t i = 0; i < result.runs.size(); ++i) md << "---|";
@@ -240,6 +317,14 @@ std::string compare_markdown(const CompareSpec& spec, const CompareResult& resul
   }
   md << "\nDeltas are engine minus model. The paper plant has no cart, so x is compared only between plants "
         "that have one.\n";
+  if (spec.seeds > 1 && !result.interrupted) {
+    md << "\n## Over " << spec.seeds << " seeds\n\n"
+       << seed_statistics_note(spec.seeds) << "\n\n"
+       << seed_statistics_markdown(columns, result.seeds, compare_metric_order());
+  }
+  if (spec.claims && !result.interrupted) {
+    md << "\n" << claims_markdown(claims_section(*spec.claims, result.claims), [](const std::string& p) { return p + " plant"; });
+  }
   return md.str();
 }
 

@@ -104,6 +104,13 @@ void add_compare(CLI::App& app, const Registry& registry, int& exit_code, const 
       ->capture_default_str();
   cmd->add_option("--set", o->overrides, kSetHelp);
   cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/compare[-N])");
+  cmd->add_option("--claims", o->claims,
+                  "Claims file (TOML, docs/claims.md) judged in report.md, compare.md and compare.json "
+                  "(default: assets/claims/paper.toml for the paper's scenario, else none)");
+  cmd->add_option("--seeds", o->seeds,
+                  "Seeds of the disturbance and the sensor noise per run: seed k adds k to disturbance.seed and "
+                  "sensor.seed; the tables give mean, sd and a 95 % interval")
+      ->capture_default_str();
   add_render_flags(*cmd, o->render);
   cmd->callback([o, &exit_code, stop]() { exit_code = compare_command(*o, stop); });
 }
@@ -165,7 +172,7 @@ std::string typed_command(int argc, const char* const* argv) {
   return out;
 }
 
-void add_identify(CLI::App& app, int& exit_code, const std::string& typed) {
+void add_identify(CLI::App& app, int& exit_code, const std::string& typed, const std::atomic<bool>* stop) {
   auto o = std::make_shared<IdentifyOptions>();
   o->command_line = typed;
   CLI::App* cmd = app.add_subcommand(
@@ -184,7 +191,7 @@ void add_identify(CLI::App& app, int& exit_code, const std::string& typed) {
   cmd->add_option("--set", o->overrides, kSetHelp);
   cmd->add_option("--jobs", o->jobs, "Worker threads")->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->required();
-  cmd->callback([o, &exit_code]() { exit_code = identify_command(*o); });
+  cmd->callback([o, &exit_code, stop]() { exit_code = identify_command(*o, stop); });
 }
 
 void add_list(CLI::App& app, int& exit_code) {
@@ -228,6 +235,7 @@ void add_audit(CLI::App& app, const Registry& registry, int& exit_code, const st
       ->capture_default_str();
   cmd->add_option("--set", o->overrides, kSetHelp);
   cmd->add_option("--jobs", o->jobs, "Parallel runs")->capture_default_str();
+  cmd->add_option("--claims", o->claims, "Claims file (TOML, docs/claims.md; default: assets/claims/paper.toml)");
   cmd->add_option("--out", o->out, "Output folder (default: a new renders/<scenario>/audit[-N])");
   cmd->callback([o, &exit_code, stop]() { exit_code = audit_command(*o, stop); });
 }
@@ -272,7 +280,7 @@ int run_command_line(int argc, const char* const* argv, const std::atomic<bool>*
     add_linearize(app, *registry, exit_code);
     add_list(app, exit_code);
     add_predict(app, exit_code);
-    add_identify(app, exit_code, typed_command(argc, argv));
+    add_identify(app, exit_code, typed_command(argc, argv), stop);
     add_replay(app, exit_code);
     add_plot(app, exit_code);
     add_audit(app, *registry, exit_code, stop);

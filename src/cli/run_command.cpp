@@ -39,7 +39,7 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
   const Metrics& metrics = outcome.metrics;
   const bool interrupted = result.status == RolloutStatus::kInterrupted;
   if (o.render.any() && result.samples >= 2 && !interrupted) {
-    render_jobs({{{staged.path()}, Layout::kOverlay, staged.path()}}, o.render, stop);
+    render_jobs({{{staged.path()}, Layout::kOverlay, staged.path()}}, o.render, stop, {staged.path(), out});
   } else if (o.render.any() && !interrupted) {
     std::printf("nothing to render: the run stopped at its first sample\n");
   }
@@ -56,6 +56,11 @@ int run_command(const RunOptions& o, const std::atomic<bool>* stop) {
                 scenario.controller.name.c_str(), scenario.plant.name.c_str(), settled, metrics.rms_e1_tail,
                 metrics.max_abs_u, out.c_str());
     return 0;
+  }
+  if (result.status == RolloutStatus::kFell) {
+    std::printf("%s on %s: fell: %s -> %s\n", scenario.controller.name.c_str(), scenario.plant.name.c_str(),
+                result.reason.c_str(), out.c_str());
+    return 3;
   }
   std::printf("%s on %s: %s at t = %.4f s: %s -> %s\n",
               scenario.controller.name.c_str(),

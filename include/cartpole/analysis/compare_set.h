@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/app/claims_output.h"
 #include "cartpole/app/compare.h"
+#include "cartpole/app/controller_label.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/run_folder.h"
 #include "cartpole/scenario/scenario.h"
@@ -55,6 +57,9 @@ struct CompareRunEntry {
   // The controller's parameters as summary.json records them; none when its
   // summary.json is absent or has no "gains".
   std::optional<std::vector<GainValue>> gains;
+  // The controller summary.json names ("controller": the registered name, which
+  // the label may differ from, or "python:<Class>"); none without one.
+  std::optional<std::string> recorded_controller;
   std::string run_dir;     // COMPARE_DIR/dir (or dir when absolute)
   bool has_trajectory = false;
   bool has_scenario_file = false;  // run_dir/scenario.toml exists
@@ -76,6 +81,7 @@ struct CompareSet {
   std::string dir;                       // COMPARE_DIR
   std::string scenario = "(unnamed scenario)";  // compare.json "scenario": the scenario file compared
   std::optional<std::uint64_t> seed;     // compare.json "seed"
+  std::optional<ClaimsSection> claims;   // compare.json "claims": the claims judged; none without
   std::vector<std::string> controllers;  // in compare.json order
   std::vector<std::string> plants;
   std::vector<CompareRunEntry> runs;
@@ -91,8 +97,6 @@ struct CompareSet {
 // when it is missing or malformed.
 [[nodiscard]] CompareSet read_compare_set(const std::string& compare_dir);
 
-// "AFTSMC-DO", "AFOTVSMC", ...: a controller's name for legends.
-[[nodiscard]] std::string controller_label(const std::string& controller);
 // A controller's line colour ('#rrggbb'): AFTSMC-DO blue, AFOTVSMC red,
 // others from a palette by `order`.
 [[nodiscard]] std::string controller_colour(const std::string& controller, std::size_t order);

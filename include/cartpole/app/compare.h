@@ -1,6 +1,6 @@
 #pragma once
 // compare: every (controller, plant) pair of a scenario with the same seed,
-// each run in its own sub-folder "<controller>-<plant>/", plus compare.json
+// each run in its own sub-folder "<label>-<plant>/", plus compare.json
 // and compare.md with the metrics side by side and, per controller, the
 // model-vs-engine divergence (max |theta_a - theta_b|, max |x_a - x_b| where
 // both plants have a cart, and the metric deltas b - a).
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/claims.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/app/run_scenario.h"
 #include "cartpole/scenario/scenario.h"
@@ -19,15 +20,38 @@
 
 namespace cartpole {
 
+// One controller of a comparison. `label` names its run folders and its
+// runs in compare.json (and so in the report and the figures). It is either
+// registered (`name`, in the base scenario's registry) or built outside the
+// registry (`outside`, e.g. written in Python): its runs are then compiled on
+// the base's registry with that entry added (app/outside_controllers.h), so
+// that the registered controllers' runs are exactly the CLI's.
+struct CompareController {
+  std::string label;
+  std::string name;
+  std::optional<ControllerEntry> outside;
+  // A registered controller under its own name, as the CLI lists them.
+  explicit CompareController(std::string registered) : label(registered), name(std::move(registered)) {}
+  CompareController(std::string label_, std::string name_) : label(std::move(label_)), name(std::move(name_)) {}
+  CompareController(std::string label_, ControllerEntry entry)
+      : label(std::move(label_)), name(entry.name), outside(std::move(entry)) {}
+};
+
 struct CompareSpec {
   std::string scenario_path;                 // for the record
   RunPlan base;                              // the scenario, overrides applied, compiled
-  std::vector<std::string> controllers;     // registered names
+  std::vector<CompareController> controllers;
   std::vector<std::string> plants;
   std::string out_dir;
   const std::atomic<bool>* stop = nullptr;  // stop token (may be null)
   // Called after each run with (runs done, runs in all); may be empty.
   std::function<void(std::size_t, std::size_t)> on_run;
+  // Seeds per run (seed_statistics.h: seed k adds k to disturbance.seed and
+  // sensor.seed; seed k >= 1 runs in seeds/<k>/<label>-<plant>/).
+  std::size_t seeds = 1;
+  // Judged on the runs (claims.h) into compare.json "claims" and compare.md;
+  // none: no claims section.
+  std::optional<ClaimSet> claims;
 };
 
 // One model-vs-engine pair of compare.json "divergence": the same
@@ -48,17 +72,26 @@ struct CompareResult {
   // folder, so result.trajectory is empty: memory does not grow with the
   // duration.
   std::vector<RunOutcome> runs;
+  std::vector<std::string> labels;        // each run's controller label (spec.controllers)
   std::vector<std::string> run_dirs;      // each run's folder, relative to spec.out_dir
   std::vector<RunDivergence> divergence;  // per controller, every other plant against the engine
+  // Per run (as runs), its runs of seeds 1 .. spec.seeds - 1 (seed 0 is the
+  // run itself; their folders under seeds/<k>/), and every seed's record
+  // for the statistics and the claims, seed 0 first.
+  std::vector<std::vector<RunOutcome>> seed_runs;
+  std::vector<std::vector<ClaimSeed>> seeds;
+  std::vector<ClaimOutcome> claims;  // spec.claims judged
   bool all_ok = true;
   bool interrupted = false;  // stopped: compare.json has "status": "interrupted"
 };
 
-// Divergence between two runs of the same controller on different plants,
+// Divergence between two runs of the controller `label` on different plants,
 // their trajectory.csv files read a block at a time in lockstep.
-[[nodiscard]] RunDivergence run_divergence(const RunOutcome& reference, const std::string& reference_csv,
-                                           const RunOutcome& engine, const std::string& engine_csv);
-// Runs, writes every run folder, compare.json and compare.md.
+[[nodiscard]] RunDivergence run_divergence(const std::string& label, const RunOutcome& reference,
+                                           const std::string& reference_csv, const RunOutcome& engine,
+                                           const std::string& engine_csv);
+// Runs, writes every run folder, compare.json and compare.md (with the
+// statistics over seeds and the claims' verdicts where there are any).
 [[nodiscard]] CompareResult run_compare(const CompareSpec& spec);
 // compare.json and compare.md of a comparison.
 [[nodiscard]] std::string compare_json_text(const CompareSpec& spec, const CompareResult& result);

@@ -5,7 +5,9 @@
 // a file is written (run_output.h).
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 
 #include "cartpole/app/provenance.h"
@@ -42,10 +44,12 @@ struct RunOutcome {
 // "interrupted"); with a `sink` the rows stream to it (the result's
 // trajectory is then empty; result.samples counts them); a `controller` (not
 // owned, e.g. one written in Python) runs in place of the plan's (the
-// caller names it in the record). Throws InputError when the plant
+// caller names it in the record); at period `interrupt_at_period` the run
+// stops as interrupted (RolloutOptions). Throws InputError when the plant
 // refuses a step (e.g. a step Bullet cannot take).
 [[nodiscard]] RunOutcome run_plan(const RunPlan& plan, const std::atomic<bool>* stop = nullptr,
-                                  TrajectorySink* sink = nullptr, Controller* controller = nullptr);
+                                  TrajectorySink* sink = nullptr, Controller* controller = nullptr,
+                                  std::size_t interrupt_at_period = std::numeric_limits<std::size_t>::max());
 // run_plan(compile(scenario, "scenario"), ...): one scenario run once, for
 // tests and embedding programs (the commands compile their plans themselves).
 [[nodiscard]] RunOutcome run_scenario(const Scenario& scenario, const std::atomic<bool>* stop = nullptr,

@@ -16,6 +16,7 @@
 // and with a sink streams out in blocks, so memory is bounded by the block.
 
 #include <atomic>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -34,8 +35,12 @@
 namespace cartpole {
 
 // kInterrupted: the stop token was set (SIGINT/SIGTERM); the trajectory ends
-// at the last control period run.
-enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted };
+// at the last control period run. kControllerError: the controller threw
+// (its reset, update or telemetry); the reason is the exception's text.
+// kFell: the run lasted its duration but lost the pole by its task's
+// measure (pole_fell, metrics.h); its metrics cover the whole horizon, so
+// unlike the others it has no stopped_at.
+enum class RolloutStatus { kOk, kDiverged, kTrackLimit, kInterrupted, kControllerError, kFell };
 
 // Where Delta enters the plant: exactly on theta_ddot, or as the matched
 // cart force Delta / b_true(theta).
@@ -93,6 +98,9 @@ struct RolloutOptions {
   TrajectorySink* sink = nullptr;
   std::size_t block_rows = 512;
   std::size_t log_every = 1;  // keep every N-th period's row (log.every), and the last
+  // Stops at this period's sample as if the stop token had been set there:
+  // the replay of an interrupted run stops where the signal stopped it.
+  std::size_t interrupt_at_period = std::numeric_limits<std::size_t>::max();
 };
 
 // Runs the loop on `plant` with `controller`, `reference` and
