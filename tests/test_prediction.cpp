@@ -61,7 +61,8 @@ Recording synthetic_recording(const RunPlan& plan) {
   std::unique_ptr<Plant> plant = make_plant(plan);
   ReplayController controller(command_only());
   const RolloutResult result = run_rollout(plan, *plant, controller);
-  EXPECT_EQ(result.status, RolloutStatus::kOk);
+  // Open loop the pole may fall: the recording only needs the whole duration.
+  EXPECT_TRUE(lasted_its_duration(result.status)) << result.reason;
   std::string csv;
   write_trajectory_csv(result.trajectory, csv);
   return parse_recording(csv, "synthetic.csv", RecordingFormat{});

@@ -5,6 +5,9 @@
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/analysis/scenario_diff.h"
 #include "cartpole/app/builtin_registry.h"
+#include "cartpole/app/claims_output.h"
+#include "cartpole/app/compare.h"
+#include "fresh_dir.h"
 #include "report_fixture.h"
 
 namespace cartpole::analysis {
@@ -75,8 +78,20 @@ TEST(ReportSetup, TheTitleNamesEveryControllerCompared) {
 }
 
 TEST(ReportSetup, TheEstimationVerdictUsesTheNoiseFloorOfThePaperDisturbance) {
-  const std::string dir = build_report_dir("floor", {"aftsmc-do", "afotvsmc"}, {"paper"}, {"sim.duration=2"});
-  const std::string md = compare_report_markdown(dir);
+  // The claims are judged by compare (compare.json "claims"), so the report
+  // is of a real compare of the paper's scenario.
+  Scenario scenario = load_builtin_scenario(testing::kPaperScenario);
+  apply_override(scenario, "sim.duration=2");
+  CompareSpec spec;
+  spec.scenario_path = "paper.toml";
+  spec.base = compile(scenario, "paper.toml");
+  spec.controllers = {CompareController("aftsmc-do"), CompareController("afotvsmc")};
+  spec.plants = {"paper"};
+  spec.claims = default_claims(spec.base.scenario, {"aftsmc-do", "afotvsmc"});
+  ASSERT_TRUE(spec.claims.has_value());
+  spec.out_dir = ::cartpole::testing::fresh_dir("report_floor");
+  (void)run_compare(spec);
+  const std::string md = compare_report_markdown(spec.out_dir);
   EXPECT_TRUE(has(md, "sets a floor of 0.2887 rad/s^2")) << md;
   EXPECT_TRUE(has(md, "x floor, criterion <= 1.5 x floor")) << md;
 }

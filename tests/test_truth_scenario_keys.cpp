@@ -129,7 +129,8 @@ TEST(TruthScenarioKeys, WithBumpersTheRunGoesOnAndTheSummaryCountsTheImpacts) {
   apply_override(bumper, "track.end_stop=bumper");
   apply_override(bumper, "track.restitution=0.5");
   const RunOutcome bounced = run_scenario(bumper);
-  EXPECT_EQ(bounced.result.status, RolloutStatus::kOk) << bounced.result.reason;
+  // It lasts its duration (the pole, left hanging, counts as fallen).
+  EXPECT_TRUE(lasted_its_duration(bounced.result.status)) << bounced.result.reason;
   EXPECT_GE(bounced.summary.at("end_stops").at("impacts").get<int>(), 1);
   EXPECT_GT(bounced.summary.at("end_stops").at("max_impact_speed").get<double>(), 0.5);
   // The metrics say the same, and the cart went to the stops: no track left.

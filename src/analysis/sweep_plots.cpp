@@ -15,6 +15,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/number_format.h"
 #include "cartpole/sim/metric_table.h"
+#include "cartpole/sim/rollout.h"
 
 namespace cartpole::analysis {
 
@@ -24,10 +25,10 @@ namespace {
 std::string key_text(const std::string& key) { return gnuplot_plain(key) + key_unit(key); }
 
 // The value a row contributes for `metric`: the capped settling time, or the
-// metric of an ok row.
+// metric of a row that lasted its duration.
 std::optional<double> row_value(const SweepRow& row, std::size_t metric, std::size_t settling) {
   if (metric == settling) return row.capped_settling_time(settling);
-  if (row.status != "ok" || metric >= row.metrics.size()) return std::nullopt;
+  if (!lasted_its_duration(row.status) || metric >= row.metrics.size()) return std::nullopt;
   return row.metrics[metric];
 }
 
@@ -316,8 +317,9 @@ void add_line_plot(const SweepTable& table, const SweepSpec& spec, const std::st
       const std::size_t g = (row.index % points) / spec.samples;
       if (g >= axis.n) continue;
       if (const auto v = row_value(row, m, settling)) values[g].push_back(*v);
-      const bool stopped = row.status != "ok" && row.status != kInvalidStatus;
-      const bool never = row.status == "ok" && settling < row.metrics.size() && !row.metrics[settling];
+      const bool lasted = lasted_its_duration(row.status);
+      const bool stopped = !lasted && row.status != kInvalidStatus;
+      const bool never = lasted && settling < row.metrics.size() && !row.metrics[settling];
       if (stopped || never) marked.emplace_back(g, &row);
     }
     std::string csv = axis.key + ",median,p5,p95,n\n";
@@ -337,7 +339,7 @@ void add_line_plot(const SweepTable& table, const SweepSpec& spec, const std::st
       if (!y && !values[g].empty()) y = median(values[g]);
       if (!y) continue;
       const std::string line = format_number(axis.value(g)) + "," + format_number(*y) + "\n";
-      if (row->status == "ok") {
+      if (lasted_its_duration(row->status)) {
         unsettled += line;
         ++n_unsettled;
       } else {

@@ -162,7 +162,7 @@ SweepRow parse_sweep_csv_line(std::string_view line, const SweepColumns& c, cons
   for (const std::string& key : c.keys) row.parameters.push_back(parse_number(f[i++], where, key));
   row.status = f[i++];
   if (!is_sweep_status(row.status)) {
-    throw InputError(where + ": status '" + row.status + "' must be ok, diverged, track_limit or invalid");
+    throw InputError(where + ": status '" + row.status + "' must be ok, fell, diverged, track_limit, controller_error or invalid");
   }
   for (const std::string& m : c.metrics) row.metrics.push_back(parse_optional(f[i++], where, m));
   row.stopped_at = parse_optional(f[i++], where, "stopped_at");

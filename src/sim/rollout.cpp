@@ -33,6 +33,14 @@ std::string_view to_string(RolloutStatus status) {
   return "?";
 }
 
+bool lasted_its_duration(RolloutStatus status) {
+  return status == RolloutStatus::kOk || status == RolloutStatus::kFell;
+}
+
+bool lasted_its_duration(std::string_view status) {
+  return status == to_string(RolloutStatus::kOk) || status == to_string(RolloutStatus::kFell);
+}
+
 namespace {
 
 // The run stops where `check` says, for its reason.

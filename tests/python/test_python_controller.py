@@ -9,6 +9,9 @@ import cartpole_smc as cp
 from conftest import PAPER, assert_same_columns, cli
 
 SHORT = {"sim.duration": 1.0}
+# The statuses of a run that lasted its duration: "fell" when the pole is lost
+# by the task's measure (docs/scenarios.md), which these tests are not about.
+LASTED = ("ok", "fell")
 OPEN_LOOP = {"controller.open-loop.amplitude": 2.5, "controller.open-loop.omega": 3.0}
 
 
@@ -37,7 +40,7 @@ def test_python_open_loop_equals_the_cpp_one(plant):
     obj = Sine()
     for controller in (sine, obj):
         py = cp.run(s, controller=controller, plant=plant)
-        assert py.status == "ok"
+        assert py.status == cpp.status  # open loop the pole falls: "fell", on both sides
         assert_same_columns(cpp.trajectory, py.trajectory)
         assert py.summary["metrics"] == cpp.summary["metrics"]
     assert obj.resets == 1
@@ -87,7 +90,7 @@ def test_nan_and_non_numbers_give_clear_errors():
     r = cp.run(s, controller=lambda obs, ref, dt: None)
     assert r.reason == "controller returned NoneType, not a number (the cart force in N)"
     r = cp.run(s, controller=lambda obs, ref, dt: np.float64(1.0))
-    assert r.status == "ok"
+    assert r.status in LASTED  # accepted as a number: the run lasts its duration
 
 
 def test_a_non_controller_is_refused():
@@ -103,7 +106,7 @@ def test_python_pd_sees_the_reference():
         return -(40.0 * (obs.theta - ref.value) + 8.0 * obs.theta_dot)
 
     r = cp.run(cp.load_scenario(PAPER, SHORT), controller=pd, plant="exact")
-    assert r.status == "ok"
+    assert r.status in LASTED
     assert seen[0][0] == 0.0 and len(seen) == 1001
     assert np.array_equal(r.trajectory["theta_ref"], np.array([v for _, v in seen]))
 
@@ -148,7 +151,7 @@ def test_a_python_controller_exports_signals_declares_a_model_and_reads_the_cons
 
     s = cp.load_scenario(PAPER, {**SHORT, "constraints.u_max": 12.5})
     r = cp.run(s, controller=Pd(), plant="exact")
-    assert r.status == "ok"
+    assert r.status in LASTED
     assert seen == {"u_max": 12.5, "period": s.get("sim.control_period"), "model": s.get("nominal.model")}
     traj = r.trajectory
     assert np.array_equal(traj["p_term"] + traj["d_term"], traj["u_command"])

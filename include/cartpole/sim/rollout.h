@@ -66,6 +66,10 @@ struct RolloutConfig {
 };
 
 [[nodiscard]] std::string_view to_string(RolloutStatus status);
+// The run lasted its duration (ok, or fell): its metrics are a whole run's.
+// The second form takes the status as written (summary.json, sweep.csv).
+[[nodiscard]] bool lasted_its_duration(RolloutStatus status);
+[[nodiscard]] bool lasted_its_duration(std::string_view status);
 
 // When the controller's nominal b(x) was regularised near |theta| = pi/2.
 struct RegularizationLog {
