@@ -133,7 +133,8 @@ TEST(TruthScenarioKeys, WithBumpersTheRunGoesOnAndTheSummaryCountsTheImpacts) {
   apply_override(bumper, "track.end_stop=bumper");
   apply_override(bumper, "track.restitution=0.5");
   const RunOutcome bounced_run = run_scenario(bumper);
-  EXPECT_EQ(bounced_run.result.status, RolloutStatus::kOk) << bounced_run.result.reason;
+  // It lasts its duration (the pole, left hanging, counts as fallen).
+  EXPECT_TRUE(lasted_its_duration(bounced_run.result.status)) << bounced_run.result.reason;
   const nlohmann::ordered_json bounced = summary_json(bounced_run);
   EXPECT_GE(bounced.at("end_stops").at("impacts").get<int>(), 1);
   EXPECT_GT(bounced.at("end_stops").at("max_impact_speed").get<double>(), 0.5);
