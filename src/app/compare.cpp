@@ -114,9 +114,7 @@ RunDivergence run_divergence(const std::string& label, const RunOutcome& referen
   return d;
 }
 
-CompareResult run_compare(const CompareSpec& spec) {
-  if (spec.base.scenario.registry == nullptr) throw std::logic_error("run_compare: spec.base is not compiled");
-  CompareResult out;
+void check_compare_spec(const CompareSpec& spec) {
   for (std::size_t i = 0; i < spec.controllers.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (spec.controllers[i].label == spec.controllers[j].label) {
@@ -142,6 +140,12 @@ CompareResult run_compare(const CompareSpec& spec) {
     for (const CompareController& c : spec.controllers) labels.push_back(c.label);
     check_claims_against(*spec.claims, labels, spec.plants);
   }
+}
+
+CompareResult run_compare(const CompareSpec& spec) {
+  if (spec.base.scenario.registry == nullptr) throw std::logic_error("run_compare: spec.base is not compiled");
+  CompareResult out;
+  check_compare_spec(spec);
   // Every pair and seed compiled before any folder exists: a bad name or gain fails here.
   const RunPlan& base = spec.base;
   std::vector<std::vector<RunPlan>> plans;  // per pair, per seed

@@ -12,8 +12,6 @@
 #include "cartpole/app/claims_file.h"
 #include "cartpole/app/claims_output.h"
 #include "cartpole/app/compare.h"
-#include "cartpole/app/seed_statistics.h"
-#include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "commands.h"
@@ -63,12 +61,9 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   }
   for (const std::string& p : o.plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "--plants").name);
   // The seeds and the claims checked before any folder exists.
-  if (o.seeds < 1 || o.seeds > kMaxSeeds) {
-    throw InputError("--seeds = " + std::to_string(o.seeds) + ": must be in [1, " + std::to_string(kMaxSeeds) + "]");
-  }
   spec.seeds = o.seeds;
   spec.claims = o.claims.empty() ? default_claims(spec.base.scenario, o.controllers) : read_claims_file(o.claims);
-  if (spec.claims) check_claims_against(*spec.claims, o.controllers, spec.plants);
+  check_compare_spec(spec);
   check_render_tools(o.render);
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/compare", "compare"});

@@ -13,6 +13,8 @@
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/analysis/compare_set.h"
+#include "cartpole/app/claims_file.h"
+#include "cartpole/app/claims_output.h"
 #include "cartpole/app/compare.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
@@ -42,8 +44,10 @@ std::vector<std::pair<std::string, py::object>> labelled(const py::object& contr
   return out;
 }
 
+std::string fspath(const py::object& path) { return py::module_::import("os").attr("fspath")(path).cast<std::string>(); }
+
 py::dict compare(const py::object& scenario, const py::object& controllers, const std::vector<std::string>& plants,
-                 const py::object& overrides, const py::object& out) {
+                 const py::object& overrides, std::size_t seeds, const py::object& claims, const py::object& out) {
   PyScenario s = as_scenario(scenario);
   apply_overrides(s.scenario, overrides);
   CompareSpec spec;
@@ -58,7 +62,13 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
   }
   spec.base = compile(s.scenario, s.origin);
   for (const std::string& p : plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "plants").name);
-  const std::string out_dir = out.is_none() ? std::string() : py::module_::import("os").attr("fspath")(out).cast<std::string>();
+  // The seeds and the claims checked before any folder exists, as the CLI checks them.
+  spec.seeds = seeds;
+  std::vector<std::string> labels;
+  for (const CompareController& c : spec.controllers) labels.push_back(c.label);
+  spec.claims = claims.is_none() ? default_claims(spec.base.scenario, labels) : read_claims_file(fspath(claims));
+  check_compare_spec(spec);
+  const std::string out_dir = out.is_none() ? std::string() : fspath(out);
   const std::string default_dir = "renders/" + std::filesystem::path(s.origin).stem().string() + "/compare";
   std::string chosen;
   std::string compare_json;  // compare.json's text, as written
@@ -87,10 +97,14 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
 void bind_compare(py::module_& m) {
   m.def("compare", &compare, py::arg("scenario"), py::arg("controllers"),
         py::arg("plants") = std::vector<std::string>{"paper", "exact", "bullet"}, py::arg("overrides") = py::none(),
-        py::arg("out") = py::none(),
-        "`cartpole compare`: every controller on every plant with the scenario's seed, into the folder that command\n"
-        "writes (out, default renders/<scenario>/compare): '<label>-<plant>/' run folders, compare.json, compare.md,\n"
-        "figures/ and report.md. controllers: {label: registered name or Python controller} (or a list of names).\n"
+        py::arg("seeds") = 1, py::arg("claims") = py::none(), py::arg("out") = py::none(),
+        "`cartpole compare`: every controller on every plant, into the folder that command writes (out, default\n"
+        "renders/<scenario>/compare): '<label>-<plant>/' run folders, compare.json, compare.md, figures/ and report.md.\n"
+        "controllers: {label: registered name or Python controller} (or a list of names). seeds: as --seeds, runs each\n"
+        "pair with seeds 0 .. seeds-1 (seed k adds k to disturbance.seed and sensor.seed; seed k >= 1 in\n"
+        "seeds/<k>/) and reports mean, sd and 95 % interval. claims: a claims file's path, as --claims (the claims name\n"
+        "controllers by label); None: the paper's claims for the paper's scenario with 'aftsmc-do' and 'afotvsmc'\n"
+        "compared, else none. A bad seed count or claims file raises ValueError with the CLI's line, before any folder.\n"
         "A Python controller is copied (copy.deepcopy) for each run and recorded as 'python:<Class>'. The runs are\n"
         "made one after another; the loop and the files run without the GIL, which a Python controller takes for each\n"
         "call. Returns {'dir', 'compare' (compare.json as a dict), 'all_ok'}. Ctrl-C stops it within a control period\n"

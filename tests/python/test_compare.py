@@ -82,3 +82,66 @@ def test_bad_controllers_and_plants_are_refused_before_any_folder(tmp_path):
     with pytest.raises(ValueError, match='plants moon: must be one of'):
         cp.compare(PAPER, ["lqr"], plants=["moon"], out=tmp_path / "c")
     assert not (tmp_path / "c").exists()
+
+
+CLAIMS = """title = "Our claims"
+
+[[claim]]
+name = "LQR settles"
+controller = "lqr"
+metric = "max_abs_u"
+below = 100.0
+
+[[claim]]
+name = "AFTSMC-DO tracks better than LQR"
+metric = "iae"
+better = "aftsmc-do"
+than = "lqr"
+
+[[claim]]
+name = "AFTSMC-DO keeps its effort"
+controller = "aftsmc-do"
+metric = "u_energy"
+above = 0.0
+plant = "exact"
+"""
+
+
+def masked(text, *folders):
+    for folder in folders:
+        text = text.replace(str(folder), "OUT")
+    return text
+
+
+def test_seeds_and_claims_write_the_cli_files(tmp_path):
+    claims = tmp_path / "ours.toml"
+    claims.write_text(CLAIMS)
+    sets = [arg for key, value in OVERRIDES.items() for arg in ("--set", f"{key}={value}")]
+    cli("compare", PAPER, "--controllers", "aftsmc-do,lqr", "--plants", ",".join(PLANTS), "--seeds", 3,
+        "--claims", claims, "--out", tmp_path / "cli", *sets)
+    result = cp.compare(PAPER, {"aftsmc-do": "aftsmc-do", "lqr": "lqr"}, plants=PLANTS, overrides=OVERRIDES,
+                        seeds=3, claims=claims, out=tmp_path / "py")
+    for name in ("report.md", "compare.md", "compare.json"):
+        expected = masked((tmp_path / "cli" / name).read_text(), tmp_path / "cli")
+        actual = masked((tmp_path / "py" / name).read_text(), tmp_path / "py")
+        assert expected == actual, name
+    doc = result["compare"]
+    assert doc["seeds"] == 3 and all(len(r["seeds"]) == 3 for r in doc["runs"])
+    assert list(doc["claims"]["verdicts"]) == ["LQR settles", "AFTSMC-DO tracks better than LQR",
+                                               "AFTSMC-DO keeps its effort"]
+    assert (tmp_path / "py" / "seeds" / "2" / "lqr-exact" / "trajectory.csv").is_file()
+
+
+def test_a_bad_claims_file_or_seed_count_raises_the_cli_line_before_any_folder(tmp_path):
+    claims = tmp_path / "bad.toml"
+    claims.write_text('[[claim]]\nname = "x"\ncontroller = "lqr"\nmetric = "no_such_metric"\nbelow = 1.0\n')
+    done = cli("compare", PAPER, "--controllers", "lqr", "--plants", "exact", "--claims", claims,
+               "--out", tmp_path / "cli", check=False)
+    assert done.returncode == 2
+    with pytest.raises(ValueError) as error:
+        cp.compare(PAPER, ["lqr"], plants=["exact"], claims=claims, out=tmp_path / "py")
+    assert done.stderr.strip() == f"error: {error.value}"  # the CLI's one line
+    assert str(error.value).startswith(f'{claims}: claim 1 ("x"): metric: "no_such_metric" is not a metric')
+    with pytest.raises(ValueError, match=r"seeds = 0: must be in \[1, 1000\]"):
+        cp.compare(PAPER, ["lqr"], plants=["exact"], seeds=0, out=tmp_path / "py")
+    assert not (tmp_path / "cli").exists() and not (tmp_path / "py").exists()

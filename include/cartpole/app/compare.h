@@ -90,7 +90,11 @@ struct CompareResult {
 [[nodiscard]] RunDivergence run_divergence(const std::string& label, const RunOutcome& reference,
                                            const std::string& reference_csv, const RunOutcome& engine,
                                            const std::string& engine_csv);
-// Runs, writes every run folder, compare.json and compare.md (with the
+// Throws InputError, before any folder exists, for what run_compare refuses:
+// a label or plant listed twice, none of either, seeds outside [1,
+// kMaxSeeds], claims naming a controller label or plant not compared.
+void check_compare_spec(const CompareSpec& spec);
+// Runs (check_compare_spec first), writes every run folder, compare.json and compare.md (with the
 // statistics over seeds and the claims' verdicts where there are any).
 [[nodiscard]] CompareResult run_compare(const CompareSpec& spec);
 // compare.json and compare.md of a comparison.
