@@ -226,12 +226,12 @@ CompareResult run_compare(const CompareSpec& spec) {
     }
     out.claims = evaluate_claims(*spec.claims, evidence);
   }
-  write_file_atomically(spec.out_dir + "/compare.json", compare_json_text(spec, out));
+  write_file_atomically(spec.out_dir + "/compare.json", compare_json(spec, out).dump(2) + "\n");
   write_file_atomically(spec.out_dir + "/compare.md", compare_markdown(spec, out));
   return out;
 }
 
-std::string compare_json_text(const CompareSpec& spec, const CompareResult& result) {
+nlohmann::ordered_json compare_json(const CompareSpec& spec, const CompareResult& result) {
   nlohmann::ordered_json doc;
   doc["scenario"] = spec.scenario_path;
   doc["seed"] = spec.base.scenario.disturbance_seed;
@@ -277,7 +277,7 @@ std::string compare_json_text(const CompareSpec& spec, const CompareResult& resu
   if (spec.seeds > 1) doc["seeds"] = spec.seeds;
   if (result.interrupted) doc["status"] = "interrupted";
   if (spec.claims && !result.interrupted) doc["claims"] = claims_json(*spec.claims, result.claims);
-  return doc.dump(2) + "\n";
+  return doc;
 }
 
 std::string compare_markdown(const CompareSpec& spec, const CompareResult& result) {

@@ -71,7 +71,6 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
   const std::string out_dir = out.is_none() ? std::string() : fspath(out);
   const std::string default_dir = "renders/" + std::filesystem::path(s.origin).stem().string() + "/compare";
   std::string chosen;
-  std::string compare_json;  // compare.json's text, as written
   const CompareResult result = run_interruptibly<CompareResult>([&](const std::atomic<bool>* stop) {
     const OutputFolder folder = claim_output_folder({out_dir, default_dir, "compare"});
     CompareSpec run = spec;
@@ -82,12 +81,11 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
     const analysis::CompareSet set = analysis::compare_set(run, done);
     (void)analysis::write_compare_figures(set);
     analysis::write_compare_report(set);
-    compare_json = compare_json_text(run, done);
     return done;
   });
   py::dict d;
   d["dir"] = chosen;
-  d["compare"] = to_python(nlohmann::ordered_json::parse(compare_json));
+  d["compare"] = to_python(compare_json(spec, result));  // the document compare.json holds, node by node
   d["all_ok"] = result.all_ok;
   return d;
 }

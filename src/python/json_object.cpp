@@ -1,4 +1,7 @@
-// A JSON document (summary.json, compare.json) as Python objects, node by node.
+// A JSON document (summary.json, compare.json) as Python objects, node by
+// node, with the values its file holds.
+#include <cmath>
+
 #include <pybind11/pybind11.h>
 
 #include "bindings.h"
@@ -13,7 +16,11 @@ py::object to_python(const nlohmann::ordered_json& j) {
     case nlohmann::ordered_json::value_t::boolean: return py::bool_(j.get<bool>());
     case nlohmann::ordered_json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
     case nlohmann::ordered_json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
-    case nlohmann::ordered_json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::ordered_json::value_t::number_float: {
+      // As the file holds it: JSON has no NaN or infinity, the document's dump writes null.
+      const double v = j.get<double>();
+      return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+    }
     case nlohmann::ordered_json::value_t::string: return py::str(j.get_ref<const std::string&>());
     case nlohmann::ordered_json::value_t::array: {
       py::list out;

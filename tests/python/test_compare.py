@@ -126,6 +126,7 @@ def test_seeds_and_claims_write_the_cli_files(tmp_path):
         actual = masked((tmp_path / "py" / name).read_text(), tmp_path / "py")
         assert expected == actual, name
     doc = result["compare"]
+    assert doc == json.loads((tmp_path / "py" / "compare.json").read_text())  # the file's values, built in memory
     assert doc["seeds"] == 3 and all(len(r["seeds"]) == 3 for r in doc["runs"])
     assert list(doc["claims"]["verdicts"]) == ["LQR settles", "AFTSMC-DO tracks better than LQR",
                                                "AFTSMC-DO keeps its effort"]

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/claims.h"
 #include "cartpole/app/run_plan.h"
@@ -97,8 +99,8 @@ void check_compare_spec(const CompareSpec& spec);
 // Runs (check_compare_spec first), writes every run folder, compare.json and compare.md (with the
 // statistics over seeds and the claims' verdicts where there are any).
 [[nodiscard]] CompareResult run_compare(const CompareSpec& spec);
-// compare.json and compare.md of a comparison.
-[[nodiscard]] std::string compare_json_text(const CompareSpec& spec, const CompareResult& result);
+// compare.json's document and compare.md's text of a comparison.
+[[nodiscard]] nlohmann::ordered_json compare_json(const CompareSpec& spec, const CompareResult& result);
 [[nodiscard]] std::string compare_markdown(const CompareSpec& spec, const CompareResult& result);
 // compare.json and compare.md list the settling time first, then the other
 // metrics in the table's order.
