@@ -18,6 +18,7 @@
 #include "cartpole/app/compare.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "interruptible.h"
 #include "python_controller.h"
 
@@ -71,16 +72,23 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
   const std::string out_dir = out.is_none() ? std::string() : fspath(out);
   const std::string default_dir = "renders/" + std::filesystem::path(s.origin).stem().string() + "/compare";
   std::string chosen;
+  // Written in a staging folder and published whole once everything is
+  // written, as the CLI does; stopped (Ctrl-C), nothing is published: `out`
+  // keeps what it held, as run() leaves it.
   const CompareResult result = run_interruptibly<CompareResult>([&](const std::atomic<bool>* stop) {
     const OutputFolder folder = claim_output_folder({out_dir, default_dir, "compare"});
+    StagedDir staged(folder.path, "--out");
     CompareSpec run = spec;
-    run.out_dir = chosen = folder.path;
+    run.out_dir = staged.path();
     run.stop = stop;
     CompareResult done = run_compare(run);
     if (done.interrupted) return done;
     const analysis::CompareSet set = analysis::compare_set(run, done);
-    (void)analysis::write_compare_figures(set);
+    (void)analysis::write_compare_figures(set, stop);
+    if (stop->load()) return done;
     analysis::write_compare_report(set);
+    staged.publish();
+    chosen = folder.path;
     return done;
   });
   py::dict d;
@@ -105,8 +113,9 @@ void bind_compare(py::module_& m) {
         "compared, else none. A bad seed count or claims file raises ValueError with the CLI's line, before any folder.\n"
         "A Python controller is copied (copy.deepcopy) for each run and recorded as 'python:<Class>'. The runs are\n"
         "made one after another; the loop and the files run without the GIL, which a Python controller takes for each\n"
-        "call. Returns {'dir', 'compare' (compare.json as a dict), 'all_ok'}. Ctrl-C stops it within a control period\n"
-        "and raises KeyboardInterrupt; the folder is then left as an interrupted CLI compare leaves it.");
+        "call. The folder is written in a staging folder beside it and published whole at the end. Returns {'dir',\n"
+        "'compare' (compare.json's document), 'all_ok'}. Ctrl-C stops it within a control period and raises\n"
+        "KeyboardInterrupt, publishing nothing: out is left as it was (absent, or the earlier folder untouched).");
 }
 
 }  // namespace cartpole::python
