@@ -1,11 +1,13 @@
 // Settled is part of the outcome: summary.json "settled", run's result line,
 // and a sweep's settled_rate beside completed_rate.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cartpole/analysis/compare_report.h"
 #include "cartpole/app/json_text.h"
 #include "cli_runner.h"
 
@@ -77,6 +79,38 @@ TEST(ReportOutcome, ASweepReportsSettledRateBesideCompletedRate) {
   EXPECT_EQ(p["settled_rate"], 0.0) << p.dump();
   EXPECT_EQ(p["success_rate"], p["completed_rate"]);  // the old name, one more release
   EXPECT_NE(r.out.find("settled 0"), std::string::npos) << r.out;
+}
+
+TEST(ReportOutcome, AReportOverSeedsGivesEachRunsMeanAndHalfIntervalOverTheSeeds) {
+  const std::string out = fresh_dir("report_over_seeds");
+  const auto r = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,lqr", "--plants", "paper", "--seeds", "3",
+                          "--set", "sim.duration=2", "--out", out});
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+  const std::string report = slurp(out + "/report.md");
+  EXPECT_NE(report.find("Seed 0, 3 seeds per run;"), std::string::npos) << report;
+  EXPECT_NE(report.find("over N = 3 seeds"), std::string::npos) << report;
+  const auto doc = parse_json(slurp(out + "/compare.json"));
+  ASSERT_EQ(doc["runs"].size(), 2u);
+  // Each iae cell by hand: the mean of the three seeds' values ± t(0.975, 2) s / sqrt(3).
+  constexpr double kT975With2Dof = 4.302652729911275;
+  const auto iae_row = report.find("| iae [");
+  ASSERT_NE(iae_row, std::string::npos) << report;
+  std::string expected = "| iae [rad s] |";
+  for (const auto& run : doc["runs"]) {
+    ASSERT_EQ(run["seeds"].size(), 3u);
+    double v[3];
+    for (std::size_t k = 0; k < 3; ++k) v[k] = run["seeds"][k]["metrics"]["iae"].get<double>();
+    EXPECT_NE(v[0], v[1]);  // the seeds differ
+    const double mean = (v[0] + v[1] + v[2]) / 3.0;
+    const double sd = std::sqrt(((v[0] - mean) * (v[0] - mean) + (v[1] - mean) * (v[1] - mean) +
+                                 (v[2] - mean) * (v[2] - mean)) / 2.0);
+    char cell[64];
+    std::snprintf(cell, sizeof cell, " %.4g ± %.2g |", mean, kT975With2Dof * sd / std::sqrt(3.0));
+    expected += cell;
+  }
+  EXPECT_EQ(report.substr(iae_row, report.find('\n', iae_row) - iae_row), expected);
+  // The report of the folder read back from disk gives the same statistics.
+  EXPECT_EQ(compare_report_markdown(out), report);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "cartpole/analysis/compare_report.h"
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/run_plan.h"
 #include "cartpole/app/claims_output.h"
+#include "cartpole/app/seed_statistics.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/toml_nesting.h"
@@ -162,19 +164,66 @@ void write_setup(std::ostringstream& md, const CompareSet& set, const SetupScena
   }
 }
 
+// Every run has its every seed's record: the table gives statistics over them.
+bool over_seeds(const CompareSet& set) {
+  if (set.seeds < 2) return false;
+  for (const CompareRunEntry& r : set.runs) {
+    if (r.seeds.size() != set.seeds) return false;
+  }
+  return true;
+}
+
+// How a run's seeds ended: "ok" when all alike, else "2 ok, 1 fell".
+std::string status_over_seeds(const std::vector<ClaimSeed>& seeds) {
+  std::vector<std::pair<std::string, std::size_t>> counts;
+  for (const ClaimSeed& s : seeds) {
+    auto it = std::find_if(counts.begin(), counts.end(), [&s](const auto& c) { return c.first == s.status; });
+    if (it == counts.end()) {
+      counts.emplace_back(s.status, 1);
+    } else {
+      ++it->second;
+    }
+  }
+  if (counts.size() == 1) return counts.front().first;
+  std::string text;
+  for (const auto& [status, n] : counts) text += (text.empty() ? "" : ", ") + std::to_string(n) + " " + status;
+  return text;
+}
+
+bool settled(const std::string& status, const RecordedMetrics& metrics) {
+  return status == "ok" && metrics[MetricId::kSettlingTime].has_value();
+}
+
+// "yes", "**never**", or on how many seeds it settled.
+std::string settled_over_seeds(const std::vector<ClaimSeed>& seeds) {
+  const auto n = static_cast<std::size_t>(
+      std::count_if(seeds.begin(), seeds.end(), [](const ClaimSeed& s) { return settled(s.status, s.metrics); }));
+  if (n == seeds.size()) return "yes";
+  if (n == 0) return "**never**";
+  return "on " + std::to_string(n) + " of " + std::to_string(seeds.size()) + " seeds";
+}
+
 void write_metrics(std::ostringstream& md, const CompareSet& set) {
+  const bool seeds = over_seeds(set);
   md << "## Metrics\n\nFrom compare.json; e1 = θ - θ_d; the settling time is the first time after which |e1| stays "
-        "in the settle band; the tail is the second half of the run.\n\n| metric [unit] |";
+        "in the settle band; the tail is the second half of the run.";
+  if (seeds) {
+    md << " Over " << set.seeds << " seeds (seed k adds k to disturbance.seed and to sensor.seed; seed k's run "
+       << "folders are in `seeds/<k>/`): each cell is the mean ± half the 95 % Student-t interval of the mean over "
+       << "N = " << set.seeds << " seeds (compare.json and compare.md have each seed's values, the standard "
+       << "deviations and the intervals); a run with a seed that stopped early has none. The figures show seed 0.";
+  } else if (set.seeds > 1) {
+    md << " Seed 0 only: compare.json does not hold every seed of every run.";
+  }
+  md << "\n\n| metric [unit] |";
   for (const CompareRunEntry& r : set.runs) md << ' ' << controller_label(r.controller) << " / " << r.plant << " |";
   md << "\n|---|";
   for (std::size_t i = 0; i < set.runs.size(); ++i) md << "---|";
   md << "\n| status |";
-  for (const CompareRunEntry& r : set.runs) md << ' ' << r.status << " |";
+  for (const CompareRunEntry& r : set.runs) md << ' ' << (seeds ? status_over_seeds(r.seeds) : r.status) << " |";
   md << "\n| settled |";
   for (const CompareRunEntry& r : set.runs) {
-    const char* settling = metric_key(MetricId::kSettlingTime);
-    const bool settled = r.status == "ok" && r.metrics[MetricId::kSettlingTime].has_value();
-    md << ' ' << (settled ? "yes" : "**never**") << " |";
+    md << ' ' << (seeds ? settled_over_seeds(r.seeds) : settled(r.status, r.metrics) ? "yes" : "**never**") << " |";
   }
   md << '\n';
   bool any = false;
@@ -184,7 +233,10 @@ void write_metrics(std::ostringstream& md, const CompareSet& set) {
       md << "| " << m.key << " [" << m.unit << "] |";
       for (const CompareRunEntry& r : set.runs) {
         // A stopped run's metrics cover only what it ran: never beside a completed run's.
-        md << ' ' << (r.status != "ok" && r.stopped_at ? stopped_text(r.status, *r.stopped_at) : number(r.metrics[m.id]))
+        md << ' '
+           << (seeds                           ? seed_mean_text(r.seeds, m.id)
+               : r.status != "ok" && r.stopped_at ? stopped_text(r.status, *r.stopped_at)
+                                                  : number(r.metrics[m.id]))
            << " |";
       }
       md << '\n';
@@ -273,8 +325,9 @@ std::string compare_report_markdown(const CompareSet& set) {
     md << (i == 0 ? "" : i + 1 == set.controllers.size() ? " and " : ", ") << controller_label(set.controllers[i]);
   }
   md << ": " << name << "\n\n";
-  md << "Seed " << (set.seed ? std::to_string(*set.seed) : std::string("?"))
-     << "; controllers:";
+  md << "Seed " << (set.seed ? std::to_string(*set.seed) : std::string("?"));
+  if (set.seeds > 1) md << ", " << set.seeds << " seeds per run";
+  md << "; controllers:";
   for (const std::string& c : set.controllers) md << ' ' << controller_label(c);
   md << "; plants:";
   for (const std::string& p : set.plants) md << ' ' << p;

@@ -68,6 +68,7 @@ CompareSet compare_set(const CompareSpec& spec, const CompareResult& result) {
   set.dir = spec.out_dir;
   set.scenario = spec.scenario_path;
   set.seed = spec.base.scenario.disturbance_seed;
+  set.seeds = spec.seeds;
   for (std::size_t i = 0; i < result.runs.size(); ++i) {
     const RunOutcome& run = result.runs[i];
     CompareRunEntry e;
@@ -87,6 +88,7 @@ CompareSet compare_set(const CompareSpec& spec, const CompareResult& result) {
     e.has_scenario_file = true;
     e.scenario = run.scenario;
     e.info = run_scenario_info(run.scenario);
+    if (spec.seeds > 1) e.seeds = result.seeds[i];
     if (!contains(set.controllers, e.controller)) set.controllers.push_back(e.controller);
     if (!contains(set.plants, e.plant)) set.plants.push_back(e.plant);
     set.runs.push_back(std::move(e));
@@ -147,6 +149,7 @@ CompareSet read_compare_set(const std::string& compare_dir) {
     const nlohmann::ordered_json document = parse_ordered_json(read_file(path));
     set.scenario = string_or(document, "scenario", set.scenario);
     if (document.contains("seed") && document["seed"].is_number_unsigned()) set.seed = document["seed"].get<std::uint64_t>();
+    if (document.contains("seeds") && document["seeds"].is_number_unsigned()) set.seeds = document["seeds"].get<std::size_t>();
     for (const auto& run : document.at("runs")) {
       CompareRunEntry e;
       e.controller = run.at("controller").get<std::string>();
@@ -160,6 +163,15 @@ CompareSet read_compare_set(const std::string& compare_dir) {
         e.metrics = recorded_metrics(m);
         e.settle_band = number_or_none(m, "settle_band");
         e.horizon = number_or_none(m, "horizon");
+      }
+      if (run.contains("seeds") && run["seeds"].is_array()) {
+        for (const auto& one : run["seeds"]) {
+          ClaimSeed seed;
+          seed.status = string_or(one, "status", "unknown");
+          seed.stopped_at = number_or_none(one, "stopped_at");
+          if (one.contains("metrics") && one["metrics"].is_object()) seed.metrics = recorded_metrics(one["metrics"]);
+          e.seeds.push_back(std::move(seed));
+        }
       }
       e.run_dir = fs::path(e.dir).is_absolute() ? e.dir : compare_dir + "/" + e.dir;
       read_summary_controller(e);

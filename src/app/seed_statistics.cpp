@@ -38,6 +38,18 @@ std::vector<double> values(const std::vector<ClaimSeed>& seeds, MetricId id, std
   return out;
 }
 
+// A cell over the seeds: what stopped it or what is missing, else the
+// statistics as `format` writes them.
+template <class Format>
+std::string statistics_cell(const std::vector<ClaimSeed>& seeds, MetricId id, const Format& format) {
+  if (const auto s = stopped(seeds)) return *s;
+  std::size_t missing = 0;
+  const std::vector<double> v = values(seeds, id, missing);
+  if (v.empty()) return "—";
+  if (missing > 0) return "none on " + std::to_string(missing) + " of " + std::to_string(seeds.size()) + " seeds";
+  return format(mean_interval(v));
+}
+
 }  // namespace
 
 Scenario with_seed(Scenario scenario, std::size_t k) {
@@ -56,15 +68,19 @@ std::string seed_statistics_note(std::size_t seeds) {
 }
 
 std::string seed_statistics_text(const std::vector<ClaimSeed>& seeds, MetricId id) {
-  if (const auto s = stopped(seeds)) return *s;
-  std::size_t missing = 0;
-  const std::vector<double> v = values(seeds, id, missing);
-  if (v.empty()) return "—";
-  if (missing > 0) return "none on " + std::to_string(missing) + " of " + std::to_string(seeds.size()) + " seeds";
-  const MeanInterval m = mean_interval(v);
-  char text[96];
-  std::snprintf(text, sizeof text, "%.4g ± %.2g (%.4g .. %.4g)", m.mean, m.sd, m.lo, m.hi);
-  return text;
+  return statistics_cell(seeds, id, [](const MeanInterval& m) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%.4g ± %.2g (%.4g .. %.4g)", m.mean, m.sd, m.lo, m.hi);
+    return std::string(text);
+  });
+}
+
+std::string seed_mean_text(const std::vector<ClaimSeed>& seeds, MetricId id) {
+  return statistics_cell(seeds, id, [](const MeanInterval& m) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.4g ± %.2g", m.mean, (m.hi - m.lo) / 2.0);
+    return std::string(text);
+  });
 }
 
 nlohmann::ordered_json seed_statistics_json(const std::vector<ClaimSeed>& seeds) {

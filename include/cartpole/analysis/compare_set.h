@@ -65,6 +65,9 @@ struct CompareRunEntry {
   bool has_scenario_file = false;  // run_dir/scenario.toml exists
   std::optional<Scenario> scenario;  // as run; none when scenario.toml is absent or does not parse
   RunScenarioInfo info;    // from the scenario; the defaults without one
+  // Every seed's record, seed 0 (this run) first, when the comparison ran
+  // more than one seed (compare.json "seeds"); else empty.
+  std::vector<ClaimSeed> seeds;
 
   [[nodiscard]] std::string trajectory_path() const { return run_file_path(run_dir, RunFile::kTrajectory); }
 };
@@ -81,6 +84,7 @@ struct CompareSet {
   std::string dir;                       // COMPARE_DIR
   std::string scenario = "(unnamed scenario)";  // compare.json "scenario": the scenario file compared
   std::optional<std::uint64_t> seed;     // compare.json "seed"
+  std::size_t seeds = 1;                 // seeds per run (compare --seeds)
   std::optional<ClaimsSection> claims;   // compare.json "claims": the claims judged; none without
   std::vector<std::string> controllers;  // in compare.json order
   std::vector<std::string> plants;

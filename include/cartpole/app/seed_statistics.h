@@ -38,6 +38,9 @@ inline constexpr std::size_t kMaxSeeds = 1000;  // --seeds at most
 // One cell of the tables: "0.412 ± 0.031 (0.39 .. 0.434)", "stopped at
 // 0.85 s (track_limit) on seed 3", "none on 2 of 10 seeds" or "—".
 [[nodiscard]] std::string seed_statistics_text(const std::vector<ClaimSeed>& seeds, MetricId id);
+// report.md's cell: "0.412 ± 0.039", the mean ± half its 95 % interval
+// (mean_interval.h), or what seed_statistics_text says instead of numbers.
+[[nodiscard]] std::string seed_mean_text(const std::vector<ClaimSeed>& seeds, MetricId id);
 // compare.json "statistics" of a run: {key: {n, mean, sd, ci95_lo, ci95_hi}
 // or null}.
 [[nodiscard]] nlohmann::ordered_json seed_statistics_json(const std::vector<ClaimSeed>& seeds);
