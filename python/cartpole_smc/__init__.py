@@ -9,6 +9,7 @@ The C++ testbed's scenarios, runs and loop, bound with pybind11:
     r.summary["metrics"]       # summary.json as a dict
     r.save("renders/py-run")   # the run folder `cartpole run --out` writes
     cp.compare(s, {"mine": MyController(), "lqr": "lqr"}, out="renders/py-compare")
+    cp.audit(s, plants=["exact"], out="renders/py-audit")   # `cartpole audit`'s folder
 
 Simulator steps the loop by hand; CartPoleEnv wraps it in the Gymnasium API.
 Bad input raises ValueError (InputError) with the line the CLI prints.
@@ -27,6 +28,7 @@ from ._core import (  # noqa: F401
     Scenario,
     Simulator,
     State,
+    audit,
     compare,
     load_scenario,
     make_controller,
@@ -51,6 +53,7 @@ __all__ = [
     "Scenario",
     "Simulator",
     "State",
+    "audit",
     "compare",
     "load_scenario",
     "make_controller",

@@ -135,6 +135,21 @@ def compare(scenario: Union[Scenario, str, "os.PathLike[str]"],
     controllers by label), None for the CLI's default (the paper's claims for the paper's scenario with
     'aftsmc-do' and 'afotvsmc' compared, else none). Bad input raises ValueError with the CLI's line."""
 
+class AuditResult(TypedDict):
+    dir: str
+    audit: dict[str, Any]
+
+def audit(scenario: Union[Scenario, str, "os.PathLike[str]"], plants: list[str] = ["exact", "bullet"],
+          overrides: Optional[Mapping[str, Value]] = None, claims: Union[None, str, "os.PathLike[str]"] = None,
+          controllers: Optional[Mapping[str, Union[str, PythonController]]] = None, jobs: Optional[int] = None,
+          out: Union[None, str, "os.PathLike[str]"] = None) -> AuditResult:
+    """`cartpole audit --plants ... --claims CLAIMS --jobs JOBS --out OUT`: the claims (None: the paper's) re-judged
+    under the audit's variants. The controllers are those the claims name, by label; `controllers` chooses what
+    runs under some of those labels (a registered name or a Python controller; a label the claims do not name
+    raises ValueError; a label not given runs the registered controller of that name). The variants move only
+    the paper's controllers' open choices (controller.aftsmc-do.*, controller.afotvsmc.*): any other controller,
+    a Python one included, runs the same in every variant. Returns audit.json's document as 'audit'."""
+
 class Controller:
     @property
     def name(self) -> str: ...

@@ -12,6 +12,7 @@
 #include "cartpole/analysis/markdown.h"
 #include "cartpole/app/claims_output.h"
 #include "cartpole/app/claims_file.h"
+#include "cartpole/app/outside_controllers.h"
 #include "cartpole/sim/metric_table.h"
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/progress.h"
@@ -173,23 +174,45 @@ std::vector<ClaimSurvival> summarize_audit(const std::vector<AuditCell>& cells, 
   return out;
 }
 
-nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) {
+void check_audit_spec(const AuditSpec& spec) {
   if (spec.plants.empty()) throw InputError("--plants needs at least one name");
+  if (spec.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
+  const std::vector<std::string> controllers = claim_controllers(spec.claims);
+  if (controllers.empty()) throw InputError(spec.claims.source + ": its claims name no controller");
+  std::string named;
+  for (const std::string& c : controllers) named += (named.empty() ? "\"" : ", \"") + c + "\"";
+  for (const CompareController& c : spec.controllers) {
+    if (std::find(controllers.begin(), controllers.end(), c.label) == controllers.end()) {
+      throw InputError("controllers " + c.label + ": not a controller the claims of " + spec.claims.source +
+                       " name (they name " + named + ")");
+    }
+  }
+  for (const std::string& c : controllers) {
+    const bool listed = std::any_of(spec.controllers.begin(), spec.controllers.end(),
+                                    [&c](const CompareController& l) { return l.label == c; });
+    if (!listed) (void)spec.base.scenario.registry->controllers.at(c, spec.claims.source);
+  }
+  check_claims_against(spec.claims, controllers, spec.plants);
+}
+
+nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress) {
   if (spec.variants.empty() || spec.variants.front().name != kBaselineVariant) {
     throw std::logic_error("run_audit: the first variant must be the baseline");
   }
+  check_audit_spec(spec);
   const RunPlan& base = spec.base;
   const std::vector<std::string> controllers = claim_controllers(spec.claims);
-  if (controllers.empty()) throw InputError(spec.claims.source + ": its claims name no controller");
-  check_claims_against(spec.claims, controllers, spec.plants);
   // Every run's scenario, checked before the first runs.
   std::vector<AuditRun> runs;
   for (const AuditVariant& variant : spec.variants) {
     for (const std::string& plant : spec.plants) {
       for (const std::string& controller : controllers) {
-        Scenario s = base.scenario;
+        const auto listed = std::find_if(spec.controllers.begin(), spec.controllers.end(),
+                                         [&controller](const CompareController& c) { return c.label == controller; });
+        const bool outside = listed != spec.controllers.end() && listed->outside;
+        Scenario s = outside ? with_controllers(base.scenario, {*listed->outside}) : base.scenario;
         for (const std::string& o : variant.overrides) apply_override(s, o);
-        s.select_controller(controller, spec.claims.source);
+        s.select_controller(listed != spec.controllers.end() ? listed->name : controller, spec.claims.source);
         s.select_plant(plant, "--plants");
         runs.push_back({compile(base, s, spec.scenario_path + " (" + variant.name + ")"), {}, "", std::nullopt,
                         std::nullopt, std::nullopt});

@@ -23,14 +23,10 @@ int audit_command(const AuditOptions& o, const std::atomic<bool>* stop) {
   for (const std::string& assignment : o.overrides) apply_override(scenario, assignment);
   spec.base = compile(scenario, o.scenario);  // a bad URDF fails here, before any run
   for (const std::string& p : o.plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "--plants").name);
-  if (o.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
   spec.jobs = o.jobs;
   // The claims, their controllers and plants checked before any folder exists.
   spec.claims = read_claims_file(o.claims.empty() ? paper_claims_path() : o.claims);
-  for (const std::string& c : analysis::claim_controllers(spec.claims)) {
-    (void)spec.base.scenario.registry->controllers.at(c, spec.claims.source);
-  }
-  check_claims_against(spec.claims, analysis::claim_controllers(spec.claims), spec.plants);
+  analysis::check_audit_spec(spec);
   spec.stop = stop;
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/audit", "audit"});

@@ -20,7 +20,7 @@
 #include "cartpole/base/output_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "interruptible.h"
-#include "python_controller.h"
+#include "labelled_controllers.h"
 
 namespace py = pybind11;
 
@@ -28,39 +28,13 @@ namespace cartpole::python {
 
 namespace {
 
-// {label: registered name or Python controller}, or a list of either (a
-// name labels itself, a Python controller is labelled "python:<Class>").
-std::vector<std::pair<std::string, py::object>> labelled(const py::object& controllers) {
-  std::vector<std::pair<std::string, py::object>> out;
-  if (py::isinstance<py::dict>(controllers)) {
-    for (const auto& [label, value] : controllers.cast<py::dict>()) {
-      out.emplace_back(py::str(label).cast<std::string>(), py::reinterpret_borrow<py::object>(value));
-    }
-    return out;
-  }
-  for (const py::handle value : controllers) {
-    const std::string label = py::isinstance<py::str>(value) ? value.cast<std::string>() : python_controller_name(value);
-    out.emplace_back(label, py::reinterpret_borrow<py::object>(value));
-  }
-  return out;
-}
-
-std::string fspath(const py::object& path) { return py::module_::import("os").attr("fspath")(path).cast<std::string>(); }
-
 py::dict compare(const py::object& scenario, const py::object& controllers, const std::vector<std::string>& plants,
                  const py::object& overrides, std::size_t seeds, const py::object& claims, const py::object& out) {
   PyScenario s = as_scenario(scenario);
   apply_overrides(s.scenario, overrides);
   CompareSpec spec;
   spec.scenario_path = s.origin;
-  for (const auto& [label, value] : labelled(controllers)) {
-    if (py::isinstance<py::str>(value)) {
-      spec.controllers.emplace_back(label, s.scenario.registry->controllers.at(value.cast<std::string>(), "controllers").name);
-    } else {
-      // Each run gets its own copy of the object: runs do not share a controller's state.
-      spec.controllers.emplace_back(label, python_controller_entry(python_controller_name(value), value, true));
-    }
-  }
+  spec.controllers = labelled_controllers(controllers, *s.scenario.registry);
   spec.base = compile(s.scenario, s.origin);
   for (const std::string& p : plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "plants").name);
   // The seeds and the claims checked before any folder exists, as the CLI checks them.
@@ -69,7 +43,7 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
   for (const CompareController& c : spec.controllers) labels.push_back(c.label);
   spec.claims = claims.is_none() ? default_claims(spec.base.scenario, labels) : read_claims_file(fspath(claims));
   check_compare_spec(spec);
-  const std::string out_dir = out.is_none() ? std::string() : fspath(out);
+  const std::string out_dir = fspath(out);
   const std::string default_dir = "renders/" + std::filesystem::path(s.origin).stem().string() + "/compare";
   std::string chosen;
   // Written in a staging folder and published whole once everything is

@@ -84,7 +84,7 @@ RunToRender to_run(const py::handle& item) {
     return run;
   }
   if (py::isinstance<py::str>(item) || py::hasattr(item, "__fspath__")) {
-    return load_run(py::module_::import("os").attr("fspath")(item).cast<std::string>());
+    return load_run(fspath(item));
   }
   throw InputError("runs: each item must be a Result or a run folder's path, got " +
                    py::str(py::type::of(item).attr("__name__")).cast<std::string>());

@@ -58,7 +58,7 @@ PyResult run(const py::object& scenario, const py::object& controller, const py:
   if (!controller.is_none()) select_controller(s.scenario, controller);
   if (!plant.is_none()) s.scenario.select_plant(plant.cast<std::string>());
   const RunPlan plan = compile(s.scenario, s.origin);
-  const std::string dir = out.is_none() ? std::string() : py::module_::import("os").attr("fspath")(out).cast<std::string>();
+  const std::string dir = fspath(out);
   // The loop runs without the GIL; a Python controller takes it for each call.
   RunOutcome outcome = run_interruptibly<RunOutcome>([&](const std::atomic<bool>* stop) {
     return dir.empty() ? run_plan(plan, stop) : run_into(plan, dir, stop);

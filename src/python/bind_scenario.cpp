@@ -34,10 +34,14 @@ void apply_overrides(Scenario& scenario, const py::object& overrides) {
   }
 }
 
+std::string fspath(const py::handle& path) {
+  return path.is_none() ? std::string() : py::module_::import("os").attr("fspath")(path).cast<std::string>();
+}
+
 PyScenario as_scenario(const py::handle& scenario) {
   if (py::isinstance<PyScenario>(scenario)) return scenario.cast<PyScenario>();
   if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
-    const std::string path = py::module_::import("os").attr("fspath")(scenario).cast<std::string>();
+    const std::string path = fspath(scenario);
     return PyScenario{load_builtin_scenario(path), path};
   }
   throw py::type_error("scenario must be a Scenario or a scenario file's path, got " +

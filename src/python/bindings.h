@@ -39,6 +39,8 @@ struct PyResult {
 // controller (python_controller.h), added to a copy of the scenario's
 // registry as "python:<Class>" and run on the object itself.
 void select_controller(Scenario& scenario, const pybind11::handle& controller);
+// A path (str or os.PathLike) as os.fspath gives it; None: "" (the default).
+[[nodiscard]] std::string fspath(const pybind11::handle& path);
 // A JSON document as Python objects (dict, list, float, int, str, bool, None).
 [[nodiscard]] pybind11::object to_python(const nlohmann::ordered_json& j);
 
@@ -51,6 +53,7 @@ void bind_types(pybind11::module_& m);      // Observation, ReferenceSample, sta
 void bind_scenario(pybind11::module_& m);   // Scenario, load_scenario
 void bind_run(pybind11::module_& m);        // run, Result, make_controller
 void bind_compare(pybind11::module_& m);    // compare
+void bind_audit(pybind11::module_& m);      // audit
 void bind_simulator(pybind11::module_& m);  // Simulator
 void bind_renderer(pybind11::module_& m);   // Renderer, render_frames, render_video
 

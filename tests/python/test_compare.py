@@ -2,14 +2,11 @@
 
 import json
 import math
-import os
-import signal
-import threading
 
 import pytest
 
 import cartpole_smc as cp
-from conftest import PAPER, cli
+from conftest import ENDLESS, PAPER, Announcing, cli, ctrl_c_once_started, folder_bytes, staging_folders
 
 OVERRIDES = {"sim.duration": 2.0, "controller.open-loop.amplitude": 2.5, "controller.open-loop.omega": 3.0}
 PLANTS = ["paper", "exact"]
@@ -151,47 +148,16 @@ def test_a_bad_claims_file_or_seed_count_raises_the_cli_line_before_any_folder(t
     assert not (tmp_path / "cli").exists() and not (tmp_path / "py").exists()
 
 
-class Announcing:
-    """Sets `started` at its first command: the compare is then in its loop."""
-
-    def __init__(self, started):
-        self.started = started
-
-    def __deepcopy__(self, memo):
-        return Announcing(self.started)  # the copies share the event
-
-    def update(self, obs, ref, dt):
-        self.started.set()
-        return 0.0
-
-
 def interrupted_compare(out):
-    """A compare that would not end (1e8 periods), Ctrl-C'd from a timer thread once its loop runs."""
-    started = threading.Event()
-
-    def interrupt():
-        if started.wait(timeout=120.0):  # generous bound; the outcome is what is asserted
-            os.kill(os.getpid(), signal.SIGINT)
-
-    timer = threading.Thread(target=interrupt)
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            cp.compare(PAPER, {"slow": Announcing(started), "lqr": "lqr"}, plants=["paper"],
-                       overrides={"sim.duration": 1e5, "log.every": 100000}, out=out)
-    finally:
-        started.set()
-        timer.join()
-
-
-def folder_bytes(folder):
-    return {p.relative_to(folder).as_posix(): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+    """A compare that would not end (1e8 periods), Ctrl-C'd once its loop runs."""
+    with ctrl_c_once_started() as started, pytest.raises(KeyboardInterrupt):
+        cp.compare(PAPER, {"slow": Announcing(started), "lqr": "lqr"}, plants=["paper"], overrides=ENDLESS, out=out)
 
 
 def test_ctrl_c_publishes_nothing_where_there_was_nothing(tmp_path):
     interrupted_compare(tmp_path / "c")
     assert not (tmp_path / "c").exists()
-    assert [p.name for p in tmp_path.iterdir() if ".staging." in p.name] == []
+    assert staging_folders(tmp_path) == []
 
 
 def test_ctrl_c_leaves_an_earlier_compare_untouched(tmp_path):
@@ -200,4 +166,4 @@ def test_ctrl_c_leaves_an_earlier_compare_untouched(tmp_path):
     assert "compare.json" in before and "report.md" in before
     interrupted_compare(tmp_path / "c")
     assert folder_bytes(tmp_path / "c") == before
-    assert [p.name for p in tmp_path.iterdir() if ".staging." in p.name] == []
+    assert staging_folders(tmp_path) == []

@@ -24,6 +24,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "cartpole/app/claims.h"
+#include "cartpole/app/compare.h"
 #include "cartpole/app/run_plan.h"
 
 #include "cartpole/analysis/progress.h"
@@ -76,6 +77,13 @@ struct AuditSpec {
   std::vector<std::string> plants;
   std::vector<AuditVariant> variants = audit_variants();
   ClaimSet claims;  // e.g. read_claims_file(paper_claims_path())
+  // What runs under a label the claims name (app/compare.h): a registered
+  // controller (`name`) or one built outside the registry (`outside`, e.g.
+  // written in Python). A label not listed runs the registered controller of
+  // that name, as the CLI's audit does. The variants move the paper's
+  // controllers' open choices (controller.<name>.<key>): any other
+  // controller runs the same in every variant.
+  std::vector<CompareController> controllers;
   std::string out_dir;
   unsigned jobs = 1;
   const std::atomic<bool>* stop = nullptr;
@@ -84,6 +92,12 @@ struct AuditSpec {
 // The controllers the claims name, in the order they first appear.
 [[nodiscard]] std::vector<std::string> claim_controllers(const ClaimSet& claims);
 
+// Throws InputError, before any folder exists, for what run_audit refuses:
+// no plant, jobs 0, claims that name no controller, a label the claims name
+// that is neither listed nor registered, a listed label the claims do not
+// name, a claim on a plant not audited.
+void check_audit_spec(const AuditSpec& spec);
+
 // The number of runs run_audit makes (for its progress line).
 [[nodiscard]] inline std::size_t audit_runs(const AuditSpec& spec) {
   return spec.variants.size() * spec.plants.size() * claim_controllers(spec.claims).size();
@@ -91,7 +105,7 @@ struct AuditSpec {
 
 // Runs every variant on every plant (one run per claimed controller,
 // metrics only: no trajectory is kept), writes audit.json and audit.md, returns audit.json's
-// document. Throws InputError for a bad scenario or plant before any run.
+// document. Throws InputError (check_audit_spec, a bad variant) before any run.
 nlohmann::ordered_json run_audit(const AuditSpec& spec, ProgressLine& progress);
 
 [[nodiscard]] std::string audit_markdown(const nlohmann::ordered_json& doc);
