@@ -7,7 +7,7 @@ namespace cartpole {
 
 namespace {
 
-RolloutConfig make_rollout_config(const Scenario& s) {
+RolloutConfig make_rollout_config(const Scenario& s, const ControllerContext& context) {
   RolloutConfig c;
   c.duration = s.sim.duration;
   c.dt = s.sim.dt;
@@ -18,7 +18,7 @@ RolloutConfig make_rollout_config(const Scenario& s) {
   c.actuator = s.actuator;
   c.sensor = s.sensor;
   c.track_half_length = s.track.half_length;
-  c.nominal = NominalModel(s.nominal.kind, s.nominal.params);
+  c.nominal = context.model;
   c.settle_band = s.metrics.settle_band;
   c.task = s.task;
   c.constraints = s.constraints;
@@ -35,11 +35,12 @@ TruthSpec make_plant_truth(const Scenario& s) {
   return truth;
 }
 
-RunPlan finish(Scenario scenario) {
+RunPlan finish(Scenario scenario, ControllerContext context) {
   RunPlan plan;
   plan.scenario = std::move(scenario);
+  plan.context = std::move(context);
   const Scenario& s = plan.scenario;
-  plan.rollout = make_rollout_config(s);
+  plan.rollout = make_rollout_config(s, plan.context);
   plan.plant_truth = make_plant_truth(s);
   plan.toml = to_toml(s);
   plan.hash = fnv1a64_tag(plan.toml);
@@ -52,18 +53,22 @@ RunPlan finish(Scenario scenario) {
 
 }  // namespace
 
+// The nominal model is the scenario's [nominal] table, not the truth:
+// built once, before the truth is resolved, for the check and the run.
 RunPlan compile(const Scenario& scenario, const std::string& origin) {
-  validate_scenario(scenario, origin);
+  ControllerContext context = controller_context(scenario);
+  validate_scenario(scenario, context, origin);
   Scenario resolved = scenario;
   resolve_truth(resolved, nullptr);
-  return finish(std::move(resolved));
+  return finish(std::move(resolved), std::move(context));
 }
 
 RunPlan compile(const RunPlan& base, const Scenario& variant, const std::string& origin) {
-  validate_scenario(variant, origin);
+  ControllerContext context = controller_context(variant);
+  validate_scenario(variant, context, origin);
   Scenario resolved = variant;
   resolve_truth(resolved, &base.scenario.truth);
-  return finish(std::move(resolved));
+  return finish(std::move(resolved), std::move(context));
 }
 
 }  // namespace cartpole

@@ -12,7 +12,7 @@
 namespace cartpole {
 
 std::unique_ptr<Controller> make_controller(const RunPlan& plan) {
-  return plan.controller->make(plan.scenario.selected_controller_params(), controller_context(plan.scenario));
+  return plan.controller->make(plan.scenario.selected_controller_params(), plan.context);
 }
 
 RolloutResult run_rollout(const RunPlan& plan, Plant& plant, Controller& controller, const RolloutOptions& options) {

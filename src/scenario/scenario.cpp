@@ -330,6 +330,10 @@ void apply_override(Scenario& scenario, std::string_view assignment) {
 }
 
 void validate_scenario(const Scenario& s, const std::string& origin) {
+  validate_scenario(s, controller_context(s), origin);
+}
+
+void validate_scenario(const Scenario& s, const ControllerContext& context, const std::string& origin) {
   const auto fail = [&origin](const std::string& what) { throw InputError(origin + ": " + what); };
   const double ratio = s.sim.control_period / s.sim.dt;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
@@ -355,7 +359,7 @@ void validate_scenario(const Scenario& s, const std::string& origin) {
   }
   const ControllerEntry& controller = s.controller_entry();
   const std::string problem =
-      controller.check(s.selected_controller_params(), controller_context(s), "controller." + controller.name + ".");
+      controller.check(s.selected_controller_params(), context, "controller." + controller.name + ".");
   if (!problem.empty()) fail(problem);
 }
 

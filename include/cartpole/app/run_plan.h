@@ -9,6 +9,7 @@
 
 #include <string>
 
+#include "cartpole/control/controller_entry.h"
 #include "cartpole/plant/truth.h"
 #include "cartpole/scenario/scenario.h"
 #include "cartpole/sim/rollout.h"
@@ -17,7 +18,9 @@ namespace cartpole {
 
 struct RunPlan {
   Scenario scenario;       // validated, truth resolved: what runs and what scenario.toml holds
-  RolloutConfig rollout;   // the loop's configuration; rollout.nominal is the controllers' model
+  RolloutConfig rollout;   // the loop's configuration; rollout.nominal is context.model
+  // What the controller is checked and built with: the nominal model, built once.
+  ControllerContext context{NominalModel{NominalKind::kPaper, CartPoleParams{}}, 0.0, {}};
   TruthSpec plant_truth;   // the truth the plant is built with: the track's end stops included
   std::string toml;        // to_toml(scenario): the run folder's scenario.toml
   std::string hash;        // FNV-1a 64 of toml: summary.json's provenance.scenario_hash

@@ -137,8 +137,11 @@ void apply_override(Scenario& scenario, std::string_view assignment);
 // control period, the constraints.
 [[nodiscard]] ControllerContext controller_context(const Scenario& scenario);
 // Cross-field checks (control period a multiple of dt, the selected
-// controller's own check, ...). compile() (app/run_plan.h) calls it, once
-// per run.
+// controller's own check against `context`, the scenario's
+// controller_context). compile() (app/run_plan.h) calls it, once per run,
+// with the context it builds the controller with.
+void validate_scenario(const Scenario& scenario, const ControllerContext& context, const std::string& origin);
+// The same with the scenario's controller_context built here.
 void validate_scenario(const Scenario& scenario, const std::string& origin);
 // Every schema key, e.g. "truth.cart_static", in the schema's order.
 [[nodiscard]] std::vector<std::string> schema_keys(const Scenario& scenario);
