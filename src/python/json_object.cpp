@@ -25,12 +25,12 @@ py::object to_python(const nlohmann::ordered_json& j) {
     case nlohmann::ordered_json::value_t::array: {
       py::list out;
       for (const auto& item : j) out.append(to_python(item));
-      return std::move(out);
+      return out;
     }
     case nlohmann::ordered_json::value_t::object: {
       py::dict out;
       for (const auto& [key, value] : j.items()) out[py::str(key)] = to_python(value);
-      return std::move(out);
+      return out;
     }
     default: return py::none();  // binary and discarded values do not occur in these documents
   }
