@@ -2,7 +2,8 @@
 
 Each trial makes a finished output (run, compare, sweep, merge or render --frames),
 starts the same command over it with other arguments, SIGKILLs it after a random
-delay, and then checks:
+delay (or, with --kill-at first-write, as soon as it has written its first file:
+the moment a folder replaced in place is mixed for certain), and then checks:
   mixed    the output folder holds files of the old and of the new command at once
            (files older than the killed command's start beside files newer than it);
   orphan   a process of the killed command (gnuplot, ffmpeg) still runs a second after
@@ -10,7 +11,7 @@ delay, and then checks:
   debris   after the next command on the folder has finished, a staging folder,
            temporary, gnuplot picture temporary or ffmpeg log is left under the root.
 
-    /usr/bin/python3 tests/kill_probe.py --kills 40 [--kinds run,compare] [--seed 1]
+    /usr/bin/python3 tests/kill_probe.py --kills 40 [--kinds run,compare] [--seed 1] [--kill-at first-write]
 
 prints one line per trial and a table of counts per kind; exit 1 when any trial
 found something. tests/python/test_kill_probe.py runs a few trials in the suite.
@@ -69,7 +70,9 @@ def commands(kind, cli, root, new):
 
 
 def files_under(folder):
-    return [p for p in Path(folder).rglob("*") if p.is_file() and not DEBRIS.search(p.name)]
+    """The published files under `folder`: none that is, or is inside, a staging folder or temporary."""
+    return [p for p in Path(folder).rglob("*")
+            if p.is_file() and not any(DEBRIS.search(part) for part in p.relative_to(folder).parts)]
 
 
 def mixed(folder, started_ns):
@@ -104,7 +107,26 @@ def debris(root):
     return [str(p.relative_to(root)) for p in Path(root).rglob("*") if DEBRIS.search(p.name)]
 
 
-def trial(kind, cli, rng, max_delay):
+def new_files(root, started_ns):
+    """Files the killed command wrote under `root`, staged or published (not its lock, marker or temporaries)."""
+    return [p for p in Path(root).rglob("*")
+            if p.is_file() and not DEBRIS.search(p.name) and p.name != ".cartpole-output"
+            and not p.name.endswith(".lock") and p.stat().st_mtime_ns >= started_ns]
+
+
+def wait_for_first_write(proc, root, started_ns, bound=30.0):
+    """Until the command has written a file or ended; polls up to `bound` seconds."""
+    deadline = time.monotonic() + bound
+    while proc.poll() is None and time.monotonic() < deadline:
+        try:
+            if new_files(root, started_ns):
+                return
+        except OSError:  # a file renamed or removed while listed
+            pass
+        time.sleep(0.005)
+
+
+def trial(kind, cli, rng, max_delay, kill_at="random"):
     """One kill; returns the list of findings (empty: clean)."""
     with tempfile.TemporaryDirectory(prefix=f"kill_probe_{kind}_") as tmp:
         root = Path(tmp)
@@ -116,7 +138,10 @@ def trial(kind, cli, rng, max_delay):
         time.sleep(0.01)  # the earlier files' mtimes before the start
         started = time.time_ns()
         proc = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(rng.uniform(0.0, max_delay))
+        if kill_at == "first-write":
+            wait_for_first_write(proc, root, started)
+        else:
+            time.sleep(rng.uniform(0.0, max_delay))
         finished = proc.poll() is not None
         proc.send_signal(signal.SIGKILL)
         proc.wait()
@@ -141,6 +166,8 @@ def main(argv=None):
     parser.add_argument("--kinds", default=",".join(KINDS))
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--max-delay", type=float, default=1.5, help="longest wait before the kill [s]")
+    parser.add_argument("--kill-at", choices=("random", "first-write"), default="random",
+                        help="kill after a random delay, or once the command has written its first file")
     parser.add_argument("--cli", default=str(ROOT / "build" / "cartpole"))
     args = parser.parse_args(argv)
     rng = random.Random(args.seed)
@@ -148,7 +175,7 @@ def main(argv=None):
     for kind in args.kinds.split(","):
         counts = table.setdefault(kind, {"trials": 0, "mixed": 0, "orphan": 0, "debris": 0, "other": 0})
         for i in range(args.kills):
-            findings = [f for f in trial(kind, args.cli, rng, args.max_delay) if not f.startswith("(")]
+            findings = [f for f in trial(kind, args.cli, rng, args.max_delay, args.kill_at) if not f.startswith("(")]
             counts["trials"] += 1
             for f in findings:
                 counts[f.split(" ")[0] if f.split(" ")[0] in counts else "other"] += 1

@@ -105,7 +105,11 @@ TEST_P(Interrupt, ARenderKeepsItsFinishedFrames) {
                 .exit_code, 0);
   const auto running = testing::start_cli({"render", run, "--frames", "--width", "64", "--height", "48", "--fps",
                                            "1000"}, "int_render");
-  ASSERT_TRUE(wait_until([&] { return fs::exists(run + "/frames/frame_000010.png"); }));
+  // The frames are staged until the render ends (render_runs.h).
+  ASSERT_TRUE(wait_until([&] {
+    const std::string staging = staging_of(run + "/frames");
+    return !staging.empty() && fs::exists(staging + "/frame_000010.png");
+  }));
   const auto r = stop_with(running, GetParam());
   EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
   std::size_t frames = 0;

@@ -5,16 +5,15 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <thread>
 
 #include "cartpole/render/frame_sampler.h"
 #include "cartpole/render/png_sequence_writer.h"
 #include "cartpole/render/renderer.h"
 #include "cartpole/render/video_writer.h"
-#include "cartpole/base/dir_lock.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 
 namespace cartpole {
 
@@ -27,19 +26,6 @@ void make_output_directory(const fs::path& dir) {
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
     throw InputError("--out " + dir.string() + ": cannot create the directory (" + ec.message() + ")");
-  }
-}
-
-// frame_NNNNNN.png left from an earlier, longer render would make the
-// sequence look longer than it is.
-void remove_stale_frames(const fs::path& dir, std::size_t count) {
-  const std::regex pattern(R"(frame_(\d{6,})\.png(\.tmp(\.\d+\.\d+)?)?)");
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
-    std::smatch match;
-    const std::string name = entry.path().filename().string();
-    if (!std::regex_match(name, match, pattern)) continue;
-    if (match[2].matched || std::stoull(match[1].str()) > count) fs::remove(entry.path(), ec);
   }
 }
 
@@ -160,12 +146,15 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
     report.video_path = (out / "video.mp4").string();
     video = std::make_unique<VideoWriter>(settings, report.video_path);
   }
+  // The frames are written in a staging folder and replace frames/ whole
+  // (an interrupted render's too, with the frames it finished): never new
+  // frames beside an earlier render's.
+  std::optional<StagedDir> staged_frames;
   std::unique_ptr<PngSequenceWriter> frames;
   if (options.write_frames) {
-    const fs::path dir = out / "frames";
-    make_output_directory(dir);
-    report.frames_dir = dir.string();
-    frames = std::make_unique<PngSequenceWriter>(report.frames_dir, png_threads(options));
+    report.frames_dir = (out / "frames").string();
+    staged_frames.emplace(report.frames_dir, "--out");
+    frames = std::make_unique<PngSequenceWriter>(staged_frames->path(), png_threads(options));
   }
 
   const std::size_t rendered = render_each_frame(runs, options, clock, [&](std::size_t k, const Image& image) {
@@ -175,7 +164,7 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
   report.interrupted = rendered < clock.count;
   if (frames) {
     frames->finish();
-    remove_stale_frames(report.frames_dir, rendered);
+    staged_frames->publish();
   }
   if (video && !report.interrupted) video->finish();
   if (report.interrupted) report.video_path.clear();
@@ -187,12 +176,10 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
 RenderReport render_runs_into_folder(const std::vector<RunToRender>& runs, const RenderOptions& options,
                                      const std::string& out_dir, const std::string& option) {
   if (options.write_video) require_video_encoder(options.ffmpeg_program);  // before a folder is made
-  check_output_path(out_dir, option);
-  const DirLock lock(out_dir, option);  // no other cartpole writes it meanwhile
-  if (const auto kind = read_output_marker(out_dir); kind && *kind != "run" && *kind != "render") {
-    throw InputError(option + " " + out_dir + ": is the output of `" + *kind +
-                     "`, not of `render`: choose another folder");
-  }
+  if (out_dir.empty()) throw InputError(option + ": the folder name is empty");
+  // Checked, locked (no other cartpole writes it meanwhile), its kind "run"
+  // or "render", what killed renders left removed.
+  const OutputFolder folder = claim_output_folder({out_dir, "", "render", option});
   std::error_code ec;
   if (!fs::exists(out_dir, ec)) {
     fs::create_directories(out_dir, ec);

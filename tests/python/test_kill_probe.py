@@ -1,7 +1,6 @@
-"""A few trials of tests/kill_probe.py (SIGKILL of commands over their earlier outputs):
+"""Trials of tests/kill_probe.py (SIGKILL of commands over their earlier outputs):
 no mixed folder, no process left running, no debris once the next command has run.
-`sweep` and `render --frames` are left out: over a finished output they are not staged yet
-(the probe finds them mixed)."""
+`sweep` is left out: over a finished sweep it is not staged yet (the probe finds it mixed)."""
 
 import sys
 from pathlib import Path
@@ -13,6 +12,14 @@ import kill_probe  # noqa: E402
 
 
 def test_killed_commands_leave_whole_folders_and_no_debris(capsys):
-    code = kill_probe.main(["--kills", "1", "--kinds", "run,compare,merge", "--seed", "7",
+    code = kill_probe.main(["--kills", "1", "--kinds", "run,compare,merge,render", "--seed", "7",
+                            "--cli", str(BUILD / "cartpole")])
+    assert code == 0, capsys.readouterr().out
+
+
+def test_a_render_killed_after_its_first_frame_leaves_the_earlier_frames_whole(capsys):
+    # Killed once it has written a file: frames written in place would be new
+    # frame 1 beside the earlier render's frames 2, 3, ...
+    code = kill_probe.main(["--kills", "2", "--kinds", "render", "--kill-at", "first-write",
                             "--cli", str(BUILD / "cartpole")])
     assert code == 0, capsys.readouterr().out

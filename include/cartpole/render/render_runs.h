@@ -5,6 +5,10 @@
 //   video.mp4                     when options.write_video
 // Options and runs are validated before anything is written; ffmpeg is
 // started before the first frame is rendered, so a missing ffmpeg fails fast.
+// frames/ is written in a staging folder and replaces an earlier frames/
+// whole when the render ends (base/staged_dir.h); video.mp4 is written as a
+// temporary and renamed into place. Each is therefore the old or the new
+// one, never a mix.
 
 #include <cstddef>
 #include <functional>
@@ -34,10 +38,10 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
                          const std::string& out_dir);
 
 // render_runs into a folder the caller names, as `cartpole render --out`
-// does: the path checked (output_folder.h), the folder locked for the
-// render, created and marked "render" when new; a folder another command
-// wrote (other than a run's, which takes its video beside the trajectory)
-// is refused. `option` names the folder in messages ("--out", "out_dir").
+// does: the folder claimed (base/output_folder.h: the path checked, the
+// folder locked for the render, a killed render's debris removed), created
+// and marked "render" when new; a folder another command wrote (other than
+// a run's, which takes its video beside the trajectory) is refused. `option` names the folder in messages ("--out", "out_dir").
 RenderReport render_runs_into_folder(const std::vector<RunToRender>& runs, const RenderOptions& options,
                                      const std::string& out_dir, const std::string& option);
 
