@@ -1,5 +1,6 @@
 // Output folders: one writer at a time, a run folder replaced whole, default
 // folders never overwritten, kinds not mixed, bad --out paths refused.
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -87,6 +88,33 @@ TEST(OutputFolders, ARerunReplacesTheWholeFolder) {
   EXPECT_EQ(names_in(out), (std::set<std::string>{".cartpole-output", "scenario.toml", "summary.json", "trajectory.csv"}));
   EXPECT_NE(slurp(out + "/scenario.toml").find("duration = 2.0"), std::string::npos);
   EXPECT_TRUE(leftovers(out).empty());
+}
+
+// --out LINK (a symbolic link to a run folder) stands for the folder it
+// points to: that folder is locked and replaced, the link stays a link to it.
+TEST(OutputFolders, ARunThroughALinkReplacesTheFolderItPointsTo) {
+  const std::string root = fresh_dir("through_link");
+  const std::string real = root + "/real";
+  const std::string link = root + "/link";
+  ASSERT_EQ(run_cli({"run", kPaper, "--plant", "paper", "--set", "sim.duration=1", "--out", real}).exit_code, 0);
+  fs::create_symlink("real", link);
+  const auto r = run_cli({"run", kPaper, "--plant", "paper", "--set", "sim.duration=2", "--out", link});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(fs::read_symlink(link), fs::path("real"));
+  EXPECT_NE(slurp(real + "/scenario.toml").find("duration = 2.0"), std::string::npos);
+  EXPECT_NE(r.out.find("-> " + fs::canonical(real).string() + "\n"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(root + "/.link.lock"));  // the target's lock, not one of the link's name
+  EXPECT_TRUE(leftovers(real).empty());
+  // A writer of the target holds it for the link too.
+  const testing::RunningCli holder = testing::start_cli(
+      {"run", kPaper, "--plant", "bullet", "--set", "sim.duration=300", "--out", real}, "link_holder");
+  const std::string lock = root + "/.real.lock";
+  ASSERT_TRUE(testing::wait_until([&] { return fs::exists(lock) && slurp(lock) == std::to_string(holder.pid) + "\n"; }));
+  const auto second = run_cli({"run", kPaper, "--plant", "paper", "--set", "sim.duration=1", "--out", link});
+  kill(holder.pid, SIGKILL);
+  (void)testing::wait_cli(holder);
+  expect_one_error_line(second, "(pid " + std::to_string(holder.pid) + ")");
 }
 
 TEST(OutputFolders, DefaultFoldersNeverOverwrite) {

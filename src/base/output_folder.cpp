@@ -53,6 +53,15 @@ std::string numbered(const std::string& base, unsigned n) {
   return n == 1 ? base : base + "-" + std::to_string(n);
 }
 
+// A --out that is a symbolic link names the folder it points to: that
+// folder is locked, checked and replaced, and the link is left as it is.
+std::string through_link(const std::string& out) {
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(out, ec))) return out;
+  const fs::path target = fs::canonical(out, ec);
+  return ec ? out : target.string();
+}
+
 bool path_taken(const std::string& p) {
   std::error_code ec;
   return fs::exists(fs::symlink_status(p, ec));
@@ -88,8 +97,8 @@ OutputFolder claim_output_folder(const OutputRequest& r) {
   OutputFolder folder;
   if (!r.out.empty()) {
     check_output_path(r.out, r.option);
-    folder.lock = DirLock(r.out, r.option);
-    folder.path = r.out;
+    folder.path = through_link(r.out);
+    folder.lock = DirLock(folder.path, r.option);
   } else if (r.latest_default) {
     unsigned last = 0;
     for (unsigned n = 1; path_taken(numbered(r.default_base, n)); ++n) last = n;

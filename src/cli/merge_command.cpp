@@ -55,13 +55,13 @@ int merge_command(const MergeOptions& o) {
   const analysis::SweepTable table = analysis::merge_sweep_dirs(o.dirs);
   // The shards may come from another build: the metric must be one of theirs.
   (void)analysis::metric_index(table.metrics(), o.metric);
-  StagedDir staged(o.out, "--out");  // the merged folder appears whole
+  StagedDir staged(folder.path, "--out");  // the merged folder appears whole
   write_output_marker(staged.path(), "sweep");
   analysis::write_sweep_outputs(staged.path(), table);
   std::fputs(analysis::sweep_summary_text(table).c_str(), stdout);
   if (!o.no_plots) draw_sweep_plots(staged.path(), table, o.metric);
   staged.publish();
-  std::printf("merged %zu folders, %zu rollouts -> %s\n", o.dirs.size(), table.rows.size(), o.out.c_str());
+  std::printf("merged %zu folders, %zu rollouts -> %s\n", o.dirs.size(), table.rows.size(), folder.path.c_str());
   return 0;
 }
 

@@ -25,7 +25,7 @@ int validate_command(const ValidateOptions& o) {
               report.table().c_str(), report.passed() ? "all checks passed" : "SOME CHECKS FAILED");
   if (!o.out.empty()) {
     const OutputFolder folder = claim_output_folder({o.out, "", "validate"});
-    StagedDir staged(o.out, "--out");
+    StagedDir staged(folder.path, "--out");
     write_output_marker(staged.path(), "validate");
     write_file_atomically(staged.path() + "/validate.json", report.json().dump(2) + "\n");
     write_file_atomically(staged.path() + "/validate.md", report.table());

@@ -45,7 +45,7 @@ OutputFolder claim_run_folder(const std::string& dir) { return claim_output_fold
 // as it was when `stop` is set (Ctrl-C: the run is dropped).
 RunOutcome run_into(const RunPlan& plan, const std::string& out, const std::atomic<bool>* stop) {
   const OutputFolder folder = claim_run_folder(out);
-  StagedDir staged(out, "--out");
+  StagedDir staged(folder.path, "--out");
   RunOutcome outcome = run_plan_into(plan, staged.path(), stop);
   if (!stop->load()) staged.publish();
   return outcome;
@@ -105,7 +105,7 @@ void bind_run(py::module_& m) {
              const OutputFolder folder = claim_run_folder(dir);
              RunOutcome run = r.outcome;
              if (!r.dir.empty()) run.result.trajectory = r.trajectory();
-             write_run(dir, run);
+             write_run(folder.path, run);
            },
            py::arg("dir"), "Writes trajectory.csv, summary.json and scenario.toml into dir, as `cartpole run --out dir`:\n"
            "a folder that command refuses (another command's, one of other files, one another writer holds)\n"

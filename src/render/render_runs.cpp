@@ -181,11 +181,11 @@ RenderReport render_runs_into_folder(const std::vector<RunToRender>& runs, const
   // or "render", what killed renders left removed.
   const OutputFolder folder = claim_output_folder({out_dir, "", "render", option});
   std::error_code ec;
-  if (!fs::exists(out_dir, ec)) {
-    fs::create_directories(out_dir, ec);
-    if (!ec) write_output_marker(out_dir, "render");
+  if (!fs::exists(folder.path, ec)) {
+    fs::create_directories(folder.path, ec);
+    if (!ec) write_output_marker(folder.path, "render");
   }
-  return render_runs(runs, options, out_dir);
+  return render_runs(runs, options, folder.path);
 }
 
 }  // namespace cartpole

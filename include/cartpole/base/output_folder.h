@@ -13,6 +13,11 @@
 // first of "<name>-2", "<name>-3", ... that does not exist yet, so an
 // earlier result is never overwritten.
 //
+// A --out that is a symbolic link to a folder stands for that folder: the
+// claimed path is the link's target (resolved), which is locked, checked and
+// written (a run replaces it), while the link itself is left pointing at it.
+// Callers write to OutputFolder::path, never to the --out as given.
+//
 // Refused with the path named: a --out that is a file, a dangling symbolic
 // link, under a file, or in a folder that cannot be written (read-only,
 // no permission); and a folder another cartpole process holds (dir_lock.h).
