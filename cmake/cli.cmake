@@ -68,7 +68,8 @@ if(CARTPOLE_BUILD_TESTS)
 
   add_executable(test_cli tests/test_cli.cpp tests/test_linearize_cli.cpp tests/test_registry_cli.cpp
     tests/test_cli_output_folders.cpp tests/test_cli_inputs.cpp tests/test_cli_interrupt.cpp
-    tests/test_cli_replay.cpp tests/test_sweep_resume.cpp tests/test_cli_startup.cpp)
+    tests/test_cli_replay.cpp tests/test_sweep_resume.cpp tests/test_cli_startup.cpp tests/test_cli_children.cpp
+    tests/test_cli_full_disk.cpp)
   target_link_libraries(test_cli PRIVATE cartpole_app GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE CARTPOLE_CLI_PATH="$<TARGET_FILE:cartpole>")
   add_dependencies(test_cli cartpole)

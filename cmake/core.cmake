@@ -67,6 +67,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_base_files.cpp
     tests/test_stream_compare.cpp
     tests/test_output_debris.cpp
+    tests/test_child_process.cpp
   )
   target_link_libraries(test_core PRIVATE cartpole_core GTest::gtest_main)
   gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)

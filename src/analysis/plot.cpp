@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +18,7 @@
 #include "cartpole/analysis/parallel.h"
 #include "cartpole/analysis/progress.h"
 #include "cartpole/base/atomic_file.h"
+#include "cartpole/base/child_process.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
 #include "cartpole/base/program_path.h"
@@ -38,25 +38,18 @@ struct ProcessResult {
 constexpr int kStopPollMs = 50;
 
 // Runs argv[0] (searched on PATH) in `dir` with stdin and stdout on
-// /dev/null, capturing stderr. Once `stop` (may be null) is set, the
-// program is sent SIGTERM and waited for.
+// /dev/null, capturing stderr; it dies with this process. Once `stop` (may
+// be null) is set, the program is sent SIGTERM and waited for.
 ProcessResult run_program(const std::vector<std::string>& args, const std::string& dir,
                           const std::atomic<bool>* stop) {
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 2);
-  std::vector<std::string> owned = args;
-  std::vector<char*> argv;
-  for (std::string& a : owned) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  ChildSpec spec;  // base/child_process.h
+  spec.argv = args;
+  spec.cwd = dir;
+  spec.stdio[2] = ChildFd::of(pipe_fds[1]);
   pid_t pid = 0;
-  const int spawn_error = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int spawn_error = start_child(spec, pid);
   close(pipe_fds[1]);
   ProcessResult result;
   if (spawn_error != 0) {

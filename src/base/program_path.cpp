@@ -17,18 +17,23 @@ bool executable(const std::string& file) {
 
 }  // namespace
 
-bool program_exists(const std::string& program) {
-  if (program.find('/') != std::string::npos) return executable(program);
+std::optional<std::string> find_program(const std::string& program) {
+  if (program.find('/') != std::string::npos) {
+    return executable(program) ? std::optional<std::string>(program) : std::nullopt;
+  }
   const char* path = std::getenv("PATH");
-  if (path == nullptr) return false;
+  if (path == nullptr) return std::nullopt;
   std::string_view rest(path);
   while (true) {
     const std::size_t colon = rest.find(':');
     const std::string dir(rest.substr(0, colon));
-    if (executable((dir.empty() ? std::string(".") : dir) + "/" + program)) return true;
-    if (colon == std::string_view::npos) return false;
+    std::string file = (dir.empty() ? std::string(".") : dir) + "/" + program;
+    if (executable(file)) return file;
+    if (colon == std::string_view::npos) return std::nullopt;
     rest.remove_prefix(colon + 1);
   }
 }
+
+bool program_exists(const std::string& program) { return find_program(program).has_value(); }
 
 }  // namespace cartpole

@@ -2,11 +2,10 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <stdexcept>
 #include <utility>
 
 #include "cartpole/base/atomic_file.h"
+#include "cartpole/base/io_error.h"
 
 namespace cartpole {
 
@@ -73,11 +72,12 @@ void PngSequenceWriter::work() {
       job.image = Image{};
       tmp = make_unique_temp(path);
       std::FILE* file = std::fopen(tmp.c_str(), "wb");
-      if (file == nullptr) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+      if (file == nullptr) throw_io_error("cannot write " + path, errno);
       const bool written = std::fwrite(png.data(), 1, png.size(), file) == png.size();
       if (std::fclose(file) != 0 || !written) {
+        const int code = errno;
         std::remove(tmp.c_str());
-        throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+        throw_io_error("cannot write " + path, code);  // a full disk is exit 2 (io_error.h)
       }
       // Rename in index order: the folder only ever holds frames 1..k.
       std::unique_lock lock(mutex_);
@@ -87,7 +87,7 @@ void PngSequenceWriter::work() {
       } else if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         const int code = errno;
         std::remove(tmp.c_str());
-        throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(code));
+        throw_io_error("cannot rename " + tmp + " to " + path, code);
       } else {
         ++next_commit_;
       }

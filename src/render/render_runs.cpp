@@ -181,11 +181,17 @@ RenderReport render_runs_into_folder(const std::vector<RunToRender>& runs, const
   // or "render", what killed renders left removed.
   const OutputFolder folder = claim_output_folder({out_dir, "", "render", option});
   std::error_code ec;
-  if (!fs::exists(folder.path, ec)) {
+  const bool created = !fs::exists(folder.path, ec);
+  if (created) {
     fs::create_directories(folder.path, ec);
     if (!ec) write_output_marker(folder.path, "render");
   }
-  return render_runs(runs, options, folder.path);
+  try {
+    return render_runs(runs, options, folder.path);
+  } catch (...) {
+    if (created) fs::remove_all(folder.path, ec);  // a failed render leaves no folder of its own
+    throw;
+  }
 }
 
 }  // namespace cartpole

@@ -4,12 +4,11 @@
 #include <cstring>
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-extern char** environ;
+#include "cartpole/base/child_process.h"
 
 namespace cartpole {
 
@@ -21,28 +20,12 @@ int exit_code_of(int status) {
   return -1;
 }
 
-// Owns a posix_spawn_file_actions_t for one spawn.
-class FileActions {
- public:
-  FileActions() { posix_spawn_file_actions_init(&actions_); }
-  ~FileActions() { posix_spawn_file_actions_destroy(&actions_); }
-  FileActions(const FileActions&) = delete;
-  FileActions& operator=(const FileActions&) = delete;
-  posix_spawn_file_actions_t* get() { return &actions_; }
-
- private:
-  posix_spawn_file_actions_t actions_;
-};
-
-pid_t spawn(const std::vector<std::string>& argv, FileActions& actions) {
-  if (argv.empty()) throw SpawnError("cannot start a program from an empty argument vector", EINVAL);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
+// Starts the child (base/child_process.h: it dies with this process).
+pid_t spawn(const ChildSpec& spec) {
+  if (spec.argv.empty()) throw SpawnError("cannot start a program from an empty argument vector", EINVAL);
   pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, args[0], actions.get(), nullptr, args.data(), environ);
-  if (rc != 0) {
-    throw SpawnError("cannot start " + argv[0] + ": " + std::strerror(rc), rc);
+  if (const int rc = start_child(spec, pid); rc != 0) {
+    throw SpawnError("cannot start " + spec.argv.front() + ": " + std::strerror(rc), rc);
   }
   return pid;
 }
@@ -50,7 +33,8 @@ pid_t spawn(const std::vector<std::string>& argv, FileActions& actions) {
 }  // namespace
 
 Subprocess::Subprocess(const std::vector<std::string>& argv, const SpawnOptions& options) {
-  FileActions actions;
+  ChildSpec spec;
+  spec.argv = argv;
   int child_end = -1;
   if (options.pipe_stdin) {
     int sv[2];
@@ -61,17 +45,14 @@ Subprocess::Subprocess(const std::vector<std::string>& argv, const SpawnOptions&
     child_end = sv[1];
     shutdown(stdin_fd_, SHUT_RD);
     shutdown(child_end, SHUT_WR);
-    // dup2 onto fd 0 clears close-on-exec for the child's copy only.
-    posix_spawn_file_actions_adddup2(actions.get(), child_end, STDIN_FILENO);
-  } else {
-    posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    spec.stdio[STDIN_FILENO] = ChildFd::of(child_end);  // the child's copy loses close-on-exec
   }
-  posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, options.stdout_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, options.stderr_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  spec.stdio[STDOUT_FILENO] = ChildFd::file(options.stdout_path, O_WRONLY | O_CREAT | O_TRUNC);
+  spec.stdio[STDERR_FILENO] = options.stderr_fd >= 0
+                                  ? ChildFd::of(options.stderr_fd)
+                                  : ChildFd::file(options.stderr_path, O_WRONLY | O_CREAT | O_TRUNC);
   try {
-    pid_ = spawn(argv, actions);
+    pid_ = spawn(spec);
   } catch (...) {
     if (child_end >= 0) close(child_end);
     if (stdin_fd_ >= 0) close(stdin_fd_);
@@ -127,13 +108,12 @@ int Subprocess::wait() {
 CaptureResult run_and_capture(const std::vector<std::string>& argv) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw SpawnError(std::string("pipe failed: ") + std::strerror(errno), errno);
-  FileActions actions;
-  posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(actions.get(), fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addopen(actions.get(), STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  ChildSpec spec;
+  spec.argv = argv;
+  spec.stdio[STDOUT_FILENO] = ChildFd::of(fds[1]);
   pid_t pid = -1;
   try {
-    pid = spawn(argv, actions);
+    pid = spawn(spec);
   } catch (...) {
     close(fds[0]);
     close(fds[1]);

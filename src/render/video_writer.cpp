@@ -1,8 +1,11 @@
 #include "cartpole/render/video_writer.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -10,6 +13,7 @@
 #include "async_stdin_writer.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/io_error.h"
 #include "cartpole/base/number_format.h"
 #include "cartpole/base/program_path.h"
 #include "cartpole/render/subprocess.h"
@@ -23,9 +27,23 @@ namespace {
 // written, one waiting): how far rendering may run ahead of ffmpeg.
 constexpr std::size_t kFramesInFlight = 2;
 
+// Everything ffmpeg wrote to its log so far.
+std::string log_text(int fd) {
+  std::string text;
+  char buffer[4096];
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(fd, buffer, sizeof buffer, at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+    at += n;
+  }
+  return text;
+}
+
 // The last few lines of ffmpeg's log, for an error message.
-std::string log_tail(const std::string& path) {
-  std::ifstream in(path);
+std::string log_tail(const std::string& text) {
+  std::istringstream in(text);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) {
     if (!line.empty()) lines.push_back(line);
@@ -56,6 +74,22 @@ std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const std::str
   const std::vector<std::string> encoder = mp4_encoder_arguments(s, output);
   argv.insert(argv.end(), encoder.begin(), encoder.end());
   return argv;
+}
+
+// The error ffmpeg's log names that the user can fix (the disk full, a
+// quota, a read-only file system, no permission), as an errno value; 0 if none.
+int fixable_write_error(const std::string& log) {
+  for (const int err : {ENOSPC, EDQUOT, EFBIG, EROFS, EACCES, EPERM}) {
+    if (log.find(std::strerror(err)) != std::string::npos) return err;
+  }
+  return 0;
+}
+
+// Whether ffmpeg says it could not write the file's end. ffmpeg 5.1 exits 0
+// then (a full disk: "Error writing trailer of ...: No space left on
+// device"), leaving a truncated video.
+bool end_not_written(const std::string& log) {
+  return log.find("Error writing trailer") != std::string::npos || log.find("Error closing file") != std::string::npos;
 }
 
 // The message for an encoder that cannot be started because it is missing.
@@ -97,21 +131,26 @@ void require_video_encoder(const std::string& program) {
 VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
     : settings_(settings),
       path_(std::move(path)),
-      tmp_path_(make_unique_temp(path_)),
-      log_path_(tmp_path_ + ".log") {
+      tmp_path_(make_unique_temp(path_)) {
   if (settings_.width % 2 != 0 || settings_.height % 2 != 0) {
     std::remove(tmp_path_.c_str());
     throw InputError("--video needs an even --width and --height (H.264 yuv420p), got " +
                      std::to_string(settings_.width) + "x" + std::to_string(settings_.height));
   }
+  log_fd_ = ::memfd_create("ffmpeg-log", MFD_CLOEXEC);
+  if (log_fd_ < 0) {
+    const int err = errno;
+    std::remove(tmp_path_.c_str());
+    throw_io_error("--video: cannot make a log for ffmpeg", err);
+  }
   SpawnOptions options;
   options.pipe_stdin = true;
-  options.stderr_path = log_path_;
+  options.stderr_fd = log_fd_;
   try {
     ffmpeg_ = std::make_unique<Subprocess>(ffmpeg_arguments(settings_, tmp_path_), options);
     sender_ = std::make_unique<AsyncStdinWriter>(*ffmpeg_, kFramesInFlight, settings_.stop);
   } catch (const SpawnError& e) {
-    std::remove(log_path_.c_str());
+    ::close(log_fd_);
     std::remove(tmp_path_.c_str());
     if (e.code() == ENOENT) throw InputError(missing_encoder(settings_.ffmpeg_program));
     throw InputError("--video: " + std::string(e.what()));
@@ -120,6 +159,7 @@ VideoWriter::VideoWriter(const VideoSettings& settings, std::string path)
 
 VideoWriter::~VideoWriter() {
   if (!finished_) discard();
+  ::close(log_fd_);
 }
 
 void VideoWriter::discard() {
@@ -133,14 +173,14 @@ void VideoWriter::discard() {
     ffmpeg_.reset();
   }
   std::remove(tmp_path_.c_str());
-  std::remove(log_path_.c_str());
   finished_ = true;
 }
 
 void VideoWriter::fail(const std::string& what) {
-  const std::string log = log_tail(log_path_);
+  const std::string log = log_text(log_fd_);
   discard();
-  throw std::runtime_error(what + " (" + settings_.ffmpeg_program + ": " + log + ")");
+  if (const int err = fixable_write_error(log); err != 0) throw_io_error("cannot write " + path_, err);
+  throw std::runtime_error(what + " (" + settings_.ffmpeg_program + ": " + log_tail(log) + ")");
 }
 
 void VideoWriter::write(const Image& frame) {
@@ -167,11 +207,11 @@ void VideoWriter::finish() {
   const int code = ffmpeg_->wait();
   if (!sent) fail("ffmpeg stopped reading frames (exit code " + std::to_string(code) + ")");
   if (code != 0) fail("ffmpeg failed with exit code " + std::to_string(code));
+  if (end_not_written(log_text(log_fd_))) fail("ffmpeg could not finish the video");
   ffmpeg_.reset();
   if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
     fail("cannot rename " + tmp_path_ + " to " + path_);
   }
-  std::remove(log_path_.c_str());
   finished_ = true;
 }
 

@@ -11,7 +11,7 @@
 // paths relative to its own folder, and writes <name>.png, .svg, .pdf unless
 // the variables `outfile`, `svgfile`, `pdffile` are set (`formats`, default
 // 'png svg pdf', picks which), so `cd <dir> && gnuplot <name>.gp` redraws the
-// figure. draw() runs gnuplot with an argument vector (posix_spawnp, no
+// figure. draw() runs gnuplot with an argument vector (base/child_process.h, no
 // shell) in <dir>, with each output named '<name>.<ext>.tmp', and renames
 // them into place only when gnuplot succeeded: a reader never sees half a
 // figure.

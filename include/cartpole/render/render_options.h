@@ -36,7 +36,7 @@ struct RenderOptions {
   int msaa_samples = 4;         // multisampling, 0 (off) .. 16; clamped to what GL offers
   int png_threads = 0;          // PNG encoder threads, 0 = one per hardware thread, max 64
   int video_crf = 18;           // x264 constant rate factor, 0 (lossless) .. 51
-  std::string ffmpeg_program = "ffmpeg";  // looked up on PATH (posix_spawnp)
+  std::string ffmpeg_program = "ffmpeg";  // looked up on PATH (base/program_path.h)
   const std::atomic<bool>* stop = nullptr;  // set: stop after the current frame (stop_signal.h)
   // The video's corner line of non-default options (SceneSetup::options_note).
   std::string options_note;

@@ -1,6 +1,7 @@
 #pragma once
-// Subprocess: a program started from an argument vector with posix_spawnp
-// (PATH lookup, never a shell), optionally fed through its stdin.
+// Subprocess: a program started from an argument vector (PATH lookup, never
+// a shell; base/child_process.h: it is killed when this process dies),
+// optionally fed through its stdin.
 // In: argv; out: a running child, its exit status from wait().
 //
 // stdin is a socketpair rather than a pipe so that writes can use
@@ -31,6 +32,7 @@ struct SpawnOptions {
   bool pipe_stdin = false;                // false: stdin is /dev/null
   std::string stdout_path = "/dev/null";  // file the child's stdout goes to (truncated)
   std::string stderr_path = "/dev/null";  // file the child's stderr goes to (truncated)
+  int stderr_fd = -1;                     // >= 0: this fd instead of stderr_path
 };
 
 class Subprocess {

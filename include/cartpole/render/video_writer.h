@@ -4,10 +4,13 @@
 // MP4 at `path`, encoded into "<path>.tmp" and renamed by finish(); on any
 // failure the .tmp is removed and nothing appears at `path`.
 //
-// ffmpeg is started with an argument vector (posix_spawnp, no shell) as
+// ffmpeg is started with an argument vector (base/child_process.h, no shell) as
 //   ffmpeg -f rawvideo -pixel_format yuv420p -video_size WxH -framerate F -i pipe:0
 //          -c:v libx264 -preset veryfast -crf C -pix_fmt yuv420p -f mp4 <path>.tmp
-// and its stderr goes to "<path>.log", quoted in the error if it fails.
+// and its stderr goes to an in-memory file (memfd: not the disk it may have
+// filled), quoted in the error if it fails. A failure to write the video
+// that ffmpeg reports as a full disk, a quota, a read-only file system or a
+// missing permission is an InputError naming the video (io_error.h, exit 2).
 
 #include <atomic>
 #include <memory>
@@ -69,7 +72,7 @@ class VideoWriter {
   VideoSettings settings_;
   std::string path_;
   std::string tmp_path_;
-  std::string log_path_;
+  int log_fd_ = -1;  // ffmpeg's stderr (memfd)
   std::unique_ptr<Subprocess> ffmpeg_;
   std::unique_ptr<AsyncStdinWriter> sender_;  // feeds ffmpeg_ from its own thread
   std::size_t frames_ = 0;
