@@ -7,6 +7,7 @@ add_library(cartpole_studies STATIC
   src/analysis/statistics.cpp
   src/analysis/sample_stream.cpp
   src/analysis/sweep_spec.cpp
+  src/analysis/sweep_description.cpp
   src/analysis/sweep_row.cpp
   src/analysis/sweep_summary.cpp
   src/analysis/progress.cpp

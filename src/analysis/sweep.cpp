@@ -9,7 +9,6 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/base/number_format.h"
 #include "cartpole/sim/metric_table.h"
-#include <nlohmann/json.hpp>
 
 namespace cartpole::analysis {
 
@@ -132,19 +131,9 @@ SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<st
   return plan;
 }
 
-nlohmann::ordered_json describe_sweep(const SweepPlan& plan) {
-  nlohmann::ordered_json j;
-  j["scenario"] = plan.scenario_path;
-  j["overrides"] = plan.overrides;
-  j["plant"] = plan.plant;
-  j["controllers"] = plan.controllers;
-  j["parameters"] = plan.spec.keys();
-  j["metrics"] = metric_names();
-  j["spec"] = to_json(plan.spec);
-  j["points_per_controller"] = plan.spec.points();
-  j["rollouts"] = plan.rollouts();
-  j["base_scenario"] = plan.base.toml;
-  return j;
+SweepDescription describe_sweep(const SweepPlan& plan) {
+  return {plan.scenario_path, plan.overrides, plan.plant,       plan.controllers,   plan.spec.keys(),
+          metric_names(),     plan.spec,      plan.spec.points(), plan.rollouts(), plan.base.toml};
 }
 
 SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::atomic<bool>* stop) {

@@ -13,16 +13,6 @@
 
 namespace cartpole::analysis {
 
-std::vector<std::string> SweepTable::keys() const { return sweep.at("parameters").get<std::vector<std::string>>(); }
-
-std::vector<std::string> SweepTable::metrics() const { return sweep.at("metrics").get<std::vector<std::string>>(); }
-
-std::vector<std::string> SweepTable::controllers() const {
-  return sweep.at("controllers").get<std::vector<std::string>>();
-}
-
-SweepSpec SweepTable::spec() const { return sweep_spec_from_json(sweep.at("spec"), "sweep.json"); }
-
 std::string sweep_csv_text(const SweepTable& table) {
   std::string text = sweep_csv_header(table.columns()) + "\n";
   for (const SweepRow& row : table.rows) text += sweep_csv_line(row) + "\n";
@@ -31,7 +21,7 @@ std::string sweep_csv_text(const SweepTable& table) {
 
 std::string sweep_json_text(const SweepTable& table) {
   nlohmann::ordered_json j;
-  j["sweep"] = table.sweep;
+  j["sweep"] = to_json(table.sweep);
   if (table.shard) {
     j["shard"] = {{"k", table.shard->k}, {"n", table.shard->n}, {"rollouts", table.rows.size()}};
   } else {
@@ -79,11 +69,7 @@ SweepTable read_sweep_dir(const std::string& dir) {
   nlohmann::ordered_json j;
   try {
     j = parse_ordered_json(read_file(json_path));
-    table.sweep = j.at("sweep");
-    (void)table.keys();
-    (void)table.metrics();
-    (void)table.controllers();
-    (void)table.spec();
+    table.sweep = sweep_description_from_json(j.at("sweep"), "sweep.json");
     if (!j.at("shard").is_null()) {
       table.shard = Shard{j.at("shard").at("k").get<std::size_t>(), j.at("shard").at("n").get<std::size_t>()};
     }
@@ -156,7 +142,7 @@ SweepTable merge_sweep_dirs(const std::vector<std::string>& dirs) {
   }
   std::sort(merged.rows.begin(), merged.rows.end(),
             [](const SweepRow& a, const SweepRow& b) { return a.index < b.index; });
-  const std::size_t total = merged.sweep.at("rollouts").get<std::size_t>();
+  const std::size_t total = merged.sweep.rollouts;
   std::vector<std::size_t> missing;
   std::size_t expect = 0;
   for (const SweepRow& row : merged.rows) {

@@ -59,7 +59,7 @@ std::string describe_shard(const std::optional<analysis::Shard>& shard) {
 // What a pending sweep must match on --resume: everything that decides the
 // rows (not --jobs, --metric or --no-plots).
 nlohmann::ordered_json sweep_identity(const analysis::SweepPlan& plan, const std::optional<analysis::Shard>& shard) {
-  return {{"sweep", analysis::describe_sweep(plan)}, {"shard", describe_shard(shard)}};
+  return {{"sweep", analysis::to_json(analysis::describe_sweep(plan))}, {"shard", describe_shard(shard)}};
 }
 
 // The first top-level key of "sweep" whose value differs, for the message.

@@ -11,9 +11,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "cartpole/analysis/progress.h"
+#include "cartpole/analysis/sweep_description.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_spec.h"
 #include "cartpole/app/run_plan.h"
@@ -48,10 +47,10 @@ struct SweepPlan {
                                         const std::string& controllers, const std::string& plant,
                                         SweepSpec spec);
 
-// The "sweep" object of sweep.json: everything needed to repeat the sweep
+// The "sweep" object of sweep.json (sweep_description.h): everything needed to repeat the sweep
 // (scenario path, overrides, plant, controllers, parameter keys, spec,
 // point and rollout counts, the resolved base scenario as TOML).
-[[nodiscard]] nlohmann::ordered_json describe_sweep(const SweepPlan& plan);
+[[nodiscard]] SweepDescription describe_sweep(const SweepPlan& plan);
 
 // Rollout `index` < plan.rollouts(). A value outside its key's range (a
 // normal draw's tail) gives an "invalid" row; errors of the set-up itself (e.g. a plant this build lacks)

@@ -14,23 +14,22 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "cartpole/analysis/sweep_description.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_spec.h"
 
 namespace cartpole::analysis {
 
 struct SweepTable {
-  nlohmann::ordered_json sweep;      // the "sweep" object of sweep.json
-  std::vector<SweepRow> rows;        // ascending index
-  std::optional<Shard> shard;        // set for a shard's folder
+  SweepDescription sweep;       // the "sweep" object of sweep.json
+  std::vector<SweepRow> rows;   // ascending index
+  std::optional<Shard> shard;   // set for a shard's folder
 
-  [[nodiscard]] std::vector<std::string> keys() const;         // parameter keys
-  [[nodiscard]] std::vector<std::string> metrics() const;      // metric names
+  [[nodiscard]] const std::vector<std::string>& keys() const { return sweep.parameters; }
+  [[nodiscard]] const std::vector<std::string>& metrics() const { return sweep.metrics; }
   [[nodiscard]] SweepColumns columns() const { return {keys(), metrics()}; }
-  [[nodiscard]] std::vector<std::string> controllers() const;  // in sweep order
-  [[nodiscard]] SweepSpec spec() const;
+  [[nodiscard]] const std::vector<std::string>& controllers() const { return sweep.controllers; }
+  [[nodiscard]] const SweepSpec& spec() const { return sweep.spec; }
 };
 
 [[nodiscard]] std::string sweep_csv_text(const SweepTable& table);

@@ -38,6 +38,7 @@ struct GridAxis {
   double hi = 0.0;
   std::size_t n = 1;
   [[nodiscard]] double value(std::size_t i) const;
+  bool operator==(const GridAxis&) const = default;
 };
 
 enum class Distribution { kUniform, kNormal };
@@ -48,6 +49,7 @@ struct RandomParam {
   Distribution distribution = Distribution::kUniform;
   double a = 0.0;
   double b = 0.0;
+  bool operator==(const RandomParam&) const = default;
 };
 
 struct SweepSpec {
@@ -63,6 +65,7 @@ struct SweepSpec {
   [[nodiscard]] std::vector<std::string> keys() const;
   // The values of point p < points(), in keys() order.
   [[nodiscard]] std::vector<double> point(std::size_t p) const;
+  bool operator==(const SweepSpec&) const = default;
 };
 
 // "KEY=LO:HI:N". Throws InputError: "--grid <text>: <what>".
