@@ -31,6 +31,7 @@ add_library(cartpole_analysis STATIC
   src/analysis/compare_report.cpp
   src/analysis/run_overlay.cpp
   src/analysis/sweep_plots.cpp
+  src/analysis/sweep_flow.cpp
   src/analysis/axis_text.cpp
   src/analysis/fixed_time_outputs.cpp
   src/analysis/prediction_study.cpp

@@ -7,6 +7,9 @@
 #include <cerrno>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
+#include "cartpole/app/json_text.h"
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/io_error.h"
@@ -14,6 +17,44 @@
 namespace cartpole::analysis {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// What a pending sweep must match on --resume: everything that decides the
+// rows (not --jobs, --metric or --no-plots).
+nlohmann::ordered_json pending_identity(const SweepDescription& sweep, const std::optional<Shard>& shard) {
+  const std::string slice = shard ? std::to_string(shard->k) + "/" + std::to_string(shard->n) : std::string("none");
+  return {{"sweep", to_json(sweep)}, {"shard", slice}};
+}
+
+// The first top-level key of "sweep" whose value differs, for the message.
+std::string first_difference(const nlohmann::ordered_json& saved, const nlohmann::ordered_json& now) {
+  if (saved.value("shard", "") != now.value("shard", "")) return "--shard";
+  if (!saved.contains("sweep") || !saved["sweep"].is_object()) return "sweep";
+  for (const auto& [key, value] : now["sweep"].items()) {
+    if (!saved["sweep"].contains(key) || saved["sweep"][key] != value) return key;
+  }
+  return "sweep";
+}
+
+}  // namespace
+
+void write_sweep_pending(const std::string& dir, const SweepDescription& sweep, const std::optional<Shard>& shard) {
+  write_file_atomically((fs::path(dir) / kSweepPendingFile).string(), pending_identity(sweep, shard).dump(2) + "\n");
+}
+
+std::string pending_sweep_difference(const std::string& dir, const SweepDescription& sweep,
+                                     const std::optional<Shard>& shard) {
+  const std::string pending = (fs::path(dir) / kSweepPendingFile).string();
+  nlohmann::ordered_json saved;
+  try {
+    saved = parse_ordered_json(read_file(pending));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(pending + ": not valid JSON (" + e.what() + ")");
+  }
+  const nlohmann::ordered_json now = pending_identity(sweep, shard);
+  return saved == now ? std::string() : first_difference(saved, now);
+}
 
 SweepJournal::SweepJournal(const std::string& dir, const SweepColumns& columns)
     : path_((fs::path(dir) / kSweepJournalFile).string()), last_sync_(std::chrono::steady_clock::now()) {

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "cartpole/analysis/sweep_flow.h"
 #include "cartpole/render/render_options.h"
 #include "cartpole/sim/metric_table.h"
 #include "render_after_run.h"
@@ -52,6 +53,8 @@ struct SweepOptions {
   bool resume = false;
 };
 int sweep_command(const SweepOptions& o, const std::atomic<bool>* stop);
+// The sweep's messages on stdout and stderr (sweep and merge).
+[[nodiscard]] analysis::SweepMessages printed_messages();
 
 // cartpole merge DIR... --out DIR [--metric NAME] [--no-plots]
 struct MergeOptions {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/analysis/sweep_flow.h"
 #include "cartpole/analysis/sweep_io.h"
 #include "cartpole/analysis/sweep_row.h"
 #include "cartpole/analysis/sweep_summary.h"
@@ -18,8 +19,6 @@
 
 namespace cartpole::cli {
 
-// In sweep_command.cpp.
-void draw_sweep_plots(const std::string& dir, const analysis::SweepTable& table, const std::string& metric);
 
 namespace {
 
@@ -59,7 +58,7 @@ int merge_command(const MergeOptions& o) {
   write_output_marker(staged.path(), "sweep");
   analysis::write_sweep_outputs(staged.path(), table);
   std::fputs(analysis::sweep_summary_text(table).c_str(), stdout);
-  if (!o.no_plots) draw_sweep_plots(staged.path(), table, o.metric);
+  if (!o.no_plots) analysis::draw_sweep_plots(staged.path(), table, o.metric, printed_messages());
   staged.publish();
   std::printf("merged %zu folders, %zu rollouts -> %s\n", o.dirs.size(), table.rows.size(), o.out.c_str());
   return 0;

@@ -17,10 +17,13 @@
 
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cartpole/analysis/sweep_description.h"
 #include "cartpole/analysis/sweep_row.h"
+#include "cartpole/analysis/sweep_spec.h"
 
 namespace cartpole::analysis {
 
@@ -53,6 +56,16 @@ struct JournalContents {
   std::vector<SweepRow> rows;  // ascending index, each index once
   bool dropped_torn_line = false;
 };
+
+// Writes `dir`/sweep.pending.json for (sweep, shard), atomically. Throws
+// like write_file_atomically.
+void write_sweep_pending(const std::string& dir, const SweepDescription& sweep, const std::optional<Shard>& shard);
+// Empty when `dir`/sweep.pending.json describes (sweep, shard); otherwise
+// what differs first, for the message: "--shard", the first key of "sweep"
+// whose value differs, or "sweep". Throws InputError naming the file when it
+// is not valid JSON.
+[[nodiscard]] std::string pending_sweep_difference(const std::string& dir, const SweepDescription& sweep,
+                                                   const std::optional<Shard>& shard);
 
 // Reads `dir`/rollouts.csv (absent: no rows). Throws InputError naming the
 // file and line when a complete line is malformed or the header differs.
