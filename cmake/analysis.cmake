@@ -50,6 +50,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_sweep_spec.cpp
     tests/test_sweep_run.cpp
     tests/test_sweep_cli.cpp
+    tests/test_sweep_flow.cpp
     tests/test_report_setup.cpp
     tests/test_report_markdown.cpp
     tests/test_claims.cpp

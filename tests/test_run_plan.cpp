@@ -21,47 +21,36 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/hash.h"
 #include "cartpole/base/run_folder.h"
+#include "counting_registry.h"
 #include "fresh_dir.h"
 
 namespace cartpole {
 namespace {
 
-// The built-in registry with "counted-lqr": LQR whose check counts its calls.
-std::shared_ptr<const Registry> counting_registry(const std::shared_ptr<int>& checks) {
-  Registry r = copy_builtin_registry();
-  ControllerEntry e = r.controllers.at("lqr", "test");
-  e.name = "counted-lqr";
-  e.check = [checks, inner = e.check](const ParamSet& p, const ControllerContext& c, const std::string& prefix) {
-    ++*checks;
-    return inner(p, c, prefix);
-  };
-  r.controllers.add(std::move(e));
-  return std::make_shared<const Registry>(std::move(r));
-}
-
-Scenario counted_scenario(const std::shared_ptr<int>& checks) {
+Scenario counted_scenario(const std::shared_ptr<testing::Counts>& counts) {
   return parse_scenario("[sim]\nduration = 0.2\nplant = \"exact\"\n[controller]\nname = \"counted-lqr\"\n",
-                        "counted.toml", counting_registry(checks));
+                        "counted.toml", testing::counting_registry(counts));
 }
 
 TEST(RunPlan, ValidationRunsOncePerRunInCompileOnly) {
-  const auto checks = std::make_shared<int>(0);
-  const Scenario s = counted_scenario(checks);
-  EXPECT_EQ(*checks, 0);  // reading the file checks keys and ranges, not the cross-key rules
+  const auto counts = std::make_shared<testing::Counts>();
+  const int& checks = counts->checks;
+  const Scenario s = counted_scenario(counts);
+  EXPECT_EQ(checks, 0);  // reading the file checks keys and ranges, not the cross-key rules
   const RunPlan plan = compile(s, "counted.toml");
-  EXPECT_EQ(*checks, 1);
+  EXPECT_EQ(checks, 1);
   const RunOutcome in_memory = run_plan(plan);
   ASSERT_EQ(in_memory.result.status, RolloutStatus::kOk) << in_memory.result.reason;
   const std::string dir = ::cartpole::testing::fresh_dir("run_plan_streamed");
   std::filesystem::create_directories(dir);
   const RunOutcome streamed = run_plan_into(plan, dir);
-  EXPECT_EQ(*checks, 1);  // neither run validated again
+  EXPECT_EQ(checks, 1);  // neither run validated again
   EXPECT_EQ(metrics_json(streamed), metrics_json(in_memory));
   // A variant is validated once more, as itself.
   Scenario longer = plan.scenario;
   longer.sim.duration = 0.4;
   (void)compile(plan, longer, "longer");
-  EXPECT_EQ(*checks, 2);
+  EXPECT_EQ(checks, 2);
 }
 
 TEST(RunPlan, TheUrdfIsReadByCompileAndNeverByARun) {

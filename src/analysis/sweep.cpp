@@ -46,47 +46,6 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
-// Every rollout's scenario through the checks of compile (run_plan.h),
-// before the first rollout: a point whose values are
-// each in range but break a rule between keys (truth.cart_static >=
-// truth.cart_coulomb, sim.duration a multiple of sim.control_period, a
-// controller's own check) refuses the sweep, naming its values and the
-// fixed keys of the rule. A value outside its own key's range (a normal
-// draw's tail) stays that rollout's "invalid" row.
-void check_every_rollout(const SweepPlan& plan) {
-  const std::vector<std::string> keys = plan.spec.keys();
-  const std::size_t points = plan.spec.points();
-  for (std::size_t i = 0; i < plan.rollouts(); ++i) {
-    const std::vector<double> values = plan.spec.point(i % points);
-    Scenario scenario = plan.base.scenario;
-    try {
-      set_up_rollout(scenario, plan, i, values);
-    } catch (const InputError&) {
-      continue;
-    }
-    std::vector<std::string> point;
-    for (std::size_t k = 0; k < keys.size(); ++k) point.push_back(keys[k] + " = " + format_number(values[k]));
-    const std::string where = "sweep point " + join(point) + " (rollout " + std::to_string(i) + ", " +
-                              plan.controllers.at(i / points) + ")";
-    try {
-      (void)compile(plan.base, scenario, where);
-    } catch (const InputError& e) {
-      std::string what = e.what();
-      if (what.rfind(where, 0) != 0) what = where + ": " + what;
-      std::vector<std::string> swept, fixed;
-      for (const std::string& key : keys_named_in(e.what(), scenario)) {
-        (std::find(keys.begin(), keys.end(), key) != keys.end() ? swept : fixed).push_back(key);
-      }
-      if (!fixed.empty()) {
-        what += "; " + join(fixed) + (fixed.size() == 1 ? " is" : " are") + " not swept: set " +
-                (fixed.size() == 1 ? "it" : "them") + " with " + (swept.empty() ? "the swept keys" : join(swept)) +
-                " (--set KEY=VALUE that suits every point, or sweep " + (fixed.size() == 1 ? "it" : "them") + " too)";
-      }
-      throw InputError(what);
-    }
-  }
-}
-
 }  // namespace
 
 std::vector<std::string> parse_controller_list(const Registry& registry, const std::string& text) {
@@ -108,11 +67,16 @@ std::vector<std::string> parse_controller_list(const Registry& registry, const s
 
 SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<std::string>& overrides,
                           const std::string& controllers, const std::string& plant, SweepSpec spec) {
+  Scenario base = load_builtin_scenario(scenario_path);
+  for (const std::string& o : overrides) apply_override(base, o);
+  return make_sweep_plan(std::move(base), scenario_path, overrides, controllers, plant, std::move(spec));
+}
+
+SweepPlan make_sweep_plan(Scenario base, const std::string& scenario_path, const std::vector<std::string>& overrides,
+                          const std::string& controllers, const std::string& plant, SweepSpec spec) {
   SweepPlan plan;
   plan.scenario_path = scenario_path;
   plan.overrides = overrides;
-  Scenario base = load_builtin_scenario(scenario_path);
-  for (const std::string& o : overrides) apply_override(base, o);
   // The plant every rollout runs on, so that base_scenario in sweep.json says so.
   if (!plant.empty()) base.select_plant(plant);
   // Once here rather than in every rollout (the URDF parse is serialised).
@@ -127,13 +91,46 @@ SweepPlan make_sweep_plan(const std::string& scenario_path, const std::vector<st
                      " rollouts are allowed");
   }
   plan.spec = std::move(spec);
-  check_every_rollout(plan);
   return plan;
 }
 
 SweepDescription describe_sweep(const SweepPlan& plan) {
   return {plan.scenario_path, plan.overrides, plan.plant,       plan.controllers,   plan.spec.keys(),
           metric_names(),     plan.spec,      plan.spec.points(), plan.rollouts(), plan.base.toml};
+}
+
+void check_rollouts(const SweepPlan& plan, const std::vector<std::size_t>& indices) {
+  const std::vector<std::string> keys = plan.spec.keys();
+  const std::size_t points = plan.spec.points();
+  for (const std::size_t i : indices) {
+    const std::vector<double> values = plan.spec.point(i % points);
+    Scenario scenario = plan.base.scenario;
+    try {
+      set_up_rollout(scenario, plan, i, values);
+    } catch (const InputError&) {
+      continue;
+    }
+    std::vector<std::string> point;
+    for (std::size_t k = 0; k < keys.size(); ++k) point.push_back(keys[k] + " = " + format_number(values[k]));
+    const std::string where = "sweep point " + join(point) + " (rollout " + std::to_string(i) + ", " +
+                              plan.controllers.at(i / points) + ")";
+    try {
+      check_variant(plan.base, scenario, where);
+    } catch (const InputError& e) {
+      std::string what = e.what();
+      if (what.rfind(where, 0) != 0) what = where + ": " + what;
+      std::vector<std::string> swept, fixed;
+      for (const std::string& key : keys_named_in(e.what(), scenario)) {
+        (std::find(keys.begin(), keys.end(), key) != keys.end() ? swept : fixed).push_back(key);
+      }
+      if (!fixed.empty()) {
+        what += "; " + join(fixed) + (fixed.size() == 1 ? " is" : " are") + " not swept: set " +
+                (fixed.size() == 1 ? "it" : "them") + " with " + (swept.empty() ? "the swept keys" : join(swept)) +
+                " (--set KEY=VALUE that suits every point, or sweep " + (fixed.size() == 1 ? "it" : "them") + " too)";
+      }
+      throw InputError(what);
+    }
+  }
 }
 
 SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::atomic<bool>* stop) {
@@ -148,9 +145,9 @@ SweepRow run_sweep_rollout(const SweepPlan& plan, std::size_t index, const std::
   Scenario scenario = plan.base.scenario;
   RunPlan rollout;
   try {
-    // make_sweep_plan has checked the rules between keys (check_every_rollout).
+    // check_rollouts has checked the rules between keys: compiled once, here.
     set_up_rollout(scenario, plan, index, row.parameters);
-    rollout = compile(plan.base, scenario, "rollout " + std::to_string(index));
+    rollout = compile_checked(plan.base, scenario);
   } catch (const InputError& e) {
     row.status = std::string(kInvalidStatus);
     row.duration = scenario.sim.duration;
@@ -175,6 +172,7 @@ std::vector<std::size_t> shard_indices(std::size_t rollouts, const Shard& shard)
 
 std::vector<SweepRow> run_sweep(const SweepPlan& plan, const Shard& shard, unsigned jobs, ProgressLine& progress) {
   const std::vector<std::size_t> indices = shard_indices(plan.rollouts(), shard);
+  check_rollouts(plan, indices);
   std::vector<SweepRow> rows(indices.size());
   run_parallel(
       indices.size(), jobs, [&](std::size_t slot) { rows[slot] = run_sweep_rollout(plan, indices[slot]); },

@@ -82,12 +82,12 @@ SweepRunResult run_sweep_into(const SweepPlan& plan, const SweepRunOptions& o, c
   OutputFolder folder = claim_output_folder({o.out, default_folder(plan, o.shard), "sweep", "--out", o.resume});
   const std::string& out = folder.path;
   result.out = out;
-  fs::create_directories(out);
 
   SweepTable& table = result.table;
   table.sweep = describe_sweep(plan);
   table.shard = o.shard;
   const bool has_pending = fs::exists(out + "/" + kSweepPendingFile);
+  JournalContents done;
   if (o.resume) {
     if (!has_pending) {
       if (fs::exists(out + "/sweep.json") && read_sweep_dir(out).sweep == table.sweep) {
@@ -101,18 +101,21 @@ SweepRunResult run_sweep_into(const SweepPlan& plan, const SweepRunOptions& o, c
       throw InputError("--resume: the arguments differ from those of the interrupted sweep in " + out + " (" +
                        differs + "); give the same arguments, or drop --resume and choose another --out");
     }
+    done = read_sweep_journal(out, table.columns());
   } else if (has_pending) {
     throw InputError("--out " + out + " holds an interrupted sweep: add --resume (same arguments) to finish it, or choose another folder");
-  } else {
+  }
+  const std::vector<std::size_t> todo = rollouts_to_run(plan, o.shard.value_or(Shard{}), done.rows);
+  // Before anything is written: a rollout that breaks a rule between keys refuses the sweep.
+  check_rollouts(plan, todo);
+  if (!o.resume) {
     // A fresh sweep: nothing of an earlier one may stay beside it.
+    fs::create_directories(out);
     for (const char* f : {"sweep.csv", "sweep.json", kSweepJournalFile}) remove_file(out + "/" + f);
     write_output_marker(out, "sweep");
     write_sweep_pending(out, table.sweep, o.shard);  // also proves the folder writable
   }
-
-  JournalContents done = read_sweep_journal(out, table.columns());
   if (done.dropped_torn_line) say(messages.err, "note: dropped a torn last line of " + out + "/" + kSweepJournalFile + "\n");
-  const std::vector<std::size_t> todo = rollouts_to_run(plan, o.shard.value_or(Shard{}), done.rows);
   result.done_before = done.rows.size();
   result.todo = todo.size();
   if (o.resume) say(messages.out, printed("resuming: %zu rollouts done, %zu to run\n", done.rows.size(), todo.size()));

@@ -61,6 +61,16 @@ RunPlan compile(const Scenario& scenario, const std::string& origin) {
 
 RunPlan compile(const RunPlan& base, const Scenario& variant, const std::string& origin) {
   validate_scenario(variant, origin);
+  return compile_checked(base, variant);
+}
+
+void check_variant(const RunPlan& base, const Scenario& variant, const std::string& origin) {
+  validate_scenario(variant, origin);
+  Scenario resolved = variant;
+  resolve_truth(resolved, &base.scenario.truth);
+}
+
+RunPlan compile_checked(const RunPlan& base, const Scenario& variant) {
   Scenario resolved = variant;
   resolve_truth(resolved, &base.scenario.truth);
   return finish(std::move(resolved));

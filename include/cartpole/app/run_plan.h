@@ -36,4 +36,12 @@ struct RunPlan {
 // read again only if the variant names another file.
 [[nodiscard]] RunPlan compile(const RunPlan& base, const Scenario& variant, const std::string& origin);
 
+// compile(base, variant, origin) in two halves, for a sweep, which checks
+// every variant it will run before the first runs and compiles each when it
+// runs, keeping none: check_variant throws what that compile would throw and
+// derives nothing; compile_checked compiles a variant check_variant accepted
+// without validating it again.
+void check_variant(const RunPlan& base, const Scenario& variant, const std::string& origin);
+[[nodiscard]] RunPlan compile_checked(const RunPlan& base, const Scenario& variant);
+
 }  // namespace cartpole
