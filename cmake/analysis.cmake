@@ -7,6 +7,7 @@ add_library(cartpole_studies STATIC
   src/analysis/statistics.cpp
   src/analysis/sample_stream.cpp
   src/analysis/sweep_spec.cpp
+  src/analysis/sweep_description.cpp
   src/analysis/sweep_row.cpp
   src/analysis/sweep_summary.cpp
   src/analysis/progress.cpp
@@ -30,6 +31,7 @@ add_library(cartpole_analysis STATIC
   src/analysis/compare_report.cpp
   src/analysis/run_overlay.cpp
   src/analysis/sweep_plots.cpp
+  src/analysis/sweep_flow.cpp
   src/analysis/axis_text.cpp
   src/analysis/fixed_time_outputs.cpp
   src/analysis/prediction_study.cpp
@@ -48,6 +50,7 @@ if(CARTPOLE_BUILD_TESTS)
     tests/test_sweep_spec.cpp
     tests/test_sweep_run.cpp
     tests/test_sweep_cli.cpp
+    tests/test_sweep_flow.cpp
     tests/test_report_setup.cpp
     tests/test_report_markdown.cpp
     tests/test_claims.cpp

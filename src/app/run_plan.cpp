@@ -51,6 +51,14 @@ RunPlan finish(Scenario scenario, ControllerContext context) {
   return plan;
 }
 
+// A variant's truth resolved against its base (the URDF read again only if
+// the variant names another file), then the rest derived.
+RunPlan finish_variant(const RunPlan& base, const Scenario& variant, ControllerContext context) {
+  Scenario resolved = variant;
+  resolve_truth(resolved, &base.scenario.truth);
+  return finish(std::move(resolved), std::move(context));
+}
+
 }  // namespace
 
 // The nominal model is the scenario's [nominal] table, not the truth:
@@ -66,9 +74,17 @@ RunPlan compile(const Scenario& scenario, const std::string& origin) {
 RunPlan compile(const RunPlan& base, const Scenario& variant, const std::string& origin) {
   ControllerContext context = controller_context(variant);
   validate_scenario(variant, context, origin);
+  return finish_variant(base, variant, std::move(context));
+}
+
+void check_variant(const RunPlan& base, const Scenario& variant, const std::string& origin) {
+  validate_scenario(variant, origin);
   Scenario resolved = variant;
   resolve_truth(resolved, &base.scenario.truth);
-  return finish(std::move(resolved), std::move(context));
+}
+
+RunPlan compile_checked(const RunPlan& base, const Scenario& variant) {
+  return finish_variant(base, variant, controller_context(variant));
 }
 
 }  // namespace cartpole
