@@ -167,3 +167,15 @@ def test_ctrl_c_leaves_an_earlier_compare_untouched(tmp_path):
     interrupted_compare(tmp_path / "c")
     assert folder_bytes(tmp_path / "c") == before
     assert staging_folders(tmp_path) == []
+
+
+def test_the_paper_claims_are_judged_by_default_only_for_the_paper_controllers(tmp_path):
+    short = {"sim.duration": 1.0}
+    paper = cp.compare(PAPER, ["aftsmc-do", "afotvsmc"], plants=["paper"], overrides=short, out=tmp_path / "p")
+    assert list(paper["compare"]["claims"]["verdicts"]) == [
+        "faster convergence", "lower steady-state error", "better tracking under disturbance",
+        "lower control effort", "accurate disturbance estimation"]
+    assert "The paper's claims" in (tmp_path / "p" / "report.md").read_text()
+    other = cp.compare(PAPER, ["aftsmc-do", "lqr"], plants=["paper"], overrides=short, out=tmp_path / "o")
+    assert "claims" not in other["compare"]
+    assert "claims" not in (tmp_path / "o" / "report.md").read_text().lower()
