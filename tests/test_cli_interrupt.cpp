@@ -3,12 +3,14 @@
 // program stops depends on the machine's load, so no test measures it.
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -229,6 +231,38 @@ TEST(Kill, ACompareKilledOverAnEarlierOneLeavesTheEarlierWhole) {
   }
   EXPECT_TRUE(fs::exists(out + "/report.md"));
   ASSERT_EQ(run_cli(compare("0.5")).exit_code, 0);
+  expect_no_temporaries(root);
+}
+
+// An audit over an earlier one, SIGKILLed while its runs are under way in
+// its staging folder: the folder still holds the earlier audit byte for byte
+// (audit.json, audit.md, its marker), and the next audit clears the killed
+// one's staging folder.
+TEST(Kill, AnAuditKilledOverAnEarlierOneLeavesTheEarlierWhole) {
+  const std::string root = fresh_dir("kill_audit");
+  const std::string out = root + "/a";
+  const auto audit = [&](const char* duration) {
+    return std::vector<std::string>{"audit", testing::kPaperScenario, "--plants", "exact", "--jobs", "1", "--set",
+                                    std::string("sim.duration=") + duration, "--out", out};
+  };
+  ASSERT_EQ(run_cli(audit("0.2")).exit_code, 0);
+  std::vector<std::pair<std::string, std::string>> earlier;
+  for (const auto& e : fs::directory_iterator(out)) earlier.emplace_back(e.path().filename().string(), slurp(e.path().string()));
+  std::sort(earlier.begin(), earlier.end());
+  ASSERT_EQ(earlier.size(), 3u);  // .cartpole-output, audit.json, audit.md
+  const auto running = testing::start_cli(audit("300"), "kill_audit");
+  // The new audit is under way in its staging folder (its marker written).
+  ASSERT_TRUE(wait_until([&] {
+    const std::string staging = staging_of(out);
+    return !staging.empty() && fs::exists(staging + "/.cartpole-output");
+  }));
+  kill(running.pid, SIGKILL);
+  EXPECT_EQ(testing::wait_cli(running).exit_code, 128 + SIGKILL);
+  std::vector<std::pair<std::string, std::string>> after;
+  for (const auto& e : fs::directory_iterator(out)) after.emplace_back(e.path().filename().string(), slurp(e.path().string()));
+  std::sort(after.begin(), after.end());
+  EXPECT_EQ(after, earlier);
+  ASSERT_EQ(run_cli(audit("0.2")).exit_code, 0);
   expect_no_temporaries(root);
 }
 

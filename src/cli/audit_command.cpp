@@ -12,6 +12,7 @@
 #include "cartpole/app/claims_file.h"
 #include "cartpole/app/claims_output.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "commands.h"
 
 namespace cartpole::cli {
@@ -30,10 +31,16 @@ int audit_command(const AuditOptions& o, const std::atomic<bool>* stop) {
   spec.stop = stop;
   const OutputFolder folder = claim_output_folder(
       {o.out, "renders/" + std::filesystem::path(o.scenario).stem().string() + "/audit", "audit"});
-  spec.out_dir = folder.path;
+  // Written in a staging folder and published whole, as compare's (an
+  // interrupted audit too, with the runs it finished): a killed audit leaves
+  // the earlier one as it was, never its audit.json beside a new audit.md.
+  StagedDir staged(folder.path, "--out");
+  const std::string& out = folder.path;
+  spec.out_dir = staged.path();
   analysis::ProgressLine progress("audit", analysis::audit_runs(spec));
   const nlohmann::ordered_json doc = analysis::run_audit(spec, progress);
   progress.finish(analysis::audit_runs(spec));
+  staged.publish();
   for (const auto& c : doc["claims"]) {
     std::printf("%-34s %-7s baseline %-15s holds %zu/%zu\n", c["claim"].get<std::string>().c_str(),
                 c["plant"].get<std::string>().c_str(), c["baseline"].get<std::string>().c_str(),
@@ -42,7 +49,7 @@ int audit_command(const AuditOptions& o, const std::atomic<bool>* stop) {
   if (doc["status"] == "interrupted") {
     std::printf("interrupted: audit.json says \"status\": \"interrupted\"; unfinished runs count as such\n");
   }
-  std::printf("-> %s/audit.md, %s/audit.json\n", spec.out_dir.c_str(), spec.out_dir.c_str());
+  std::printf("-> %s/audit.md, %s/audit.json\n", out.c_str(), out.c_str());
   return 0;
 }
 
