@@ -12,7 +12,7 @@
 file(GLOB CARTPOLE_BASE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/base/*.cpp)
 add_library(cartpole_base STATIC ${CARTPOLE_BASE_SOURCES})
 target_include_directories(cartpole_base PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(cartpole_base PRIVATE ${CMAKE_DL_LIBS} Boost::headers)  # module_loader.cpp; mean_interval.cpp (Boost.Math)
+target_link_libraries(cartpole_base PRIVATE ${CMAKE_DL_LIBS} Boost::headers Threads::Threads)  # module_loader.cpp; mean_interval.cpp (Boost.Math); parallel.cpp
 target_compile_definitions(cartpole_base PUBLIC CARTPOLE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 add_library(cartpole_model STATIC

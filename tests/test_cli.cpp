@@ -2,6 +2,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -130,6 +132,47 @@ TEST(Cli, CompareWritesEveryRunAndTheTables) {
   const auto bad = run_cli({"compare", kPaper, "--controllers", "aftsmc-do,mpc", "--out", fresh_dir("compare_bad")});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--controllers mpc: must be one of"), std::string::npos) << bad.err;
+}
+
+// Every file of a folder, its bytes; a PDF's /CreationDate (the moment
+// gnuplot drew it, a timing) masked.
+std::map<std::string, std::string> folder_bytes(const std::string& dir) {
+  static const std::regex creation_date("/CreationDate \\(D:[0-9]+Z?\\)");
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    std::string bytes = slurp(e.path().string());
+    if (e.path().extension() == ".pdf") bytes = std::regex_replace(bytes, creation_date, "/CreationDate ()");
+    files[fs::relative(e.path(), dir).string()] = std::move(bytes);
+  }
+  return files;
+}
+
+// compare --jobs runs the controller x plant x seed runs on worker threads:
+// every file (the runs, the seeds' folders, compare.json, the report, the
+// figures) is the same byte for byte with 1 or 3 of them.
+TEST(Cli, CompareWritesTheSameBytesWhateverTheJobs) {
+  std::map<std::string, std::string> outputs[2];
+  std::string printed[2];
+  for (int j = 0; j < 2; ++j) {
+    const std::string out = fresh_dir(j == 0 ? "compare_jobs1" : "compare_jobs3");
+    const auto r = run_cli({"compare", kPaper, "--plants", "paper,exact", "--seeds", "2", "--set", "sim.duration=1",
+                            "--jobs", j == 0 ? "1" : "3", "--out", out});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    outputs[j] = folder_bytes(out);
+    printed[j] = r.out.substr(0, r.out.rfind("-> "));  // the last line names the folder
+  }
+  EXPECT_TRUE(outputs[0].count("seeds/1/afotvsmc-exact/trajectory.csv")) << "no second seed's run";
+  EXPECT_EQ(outputs[0].size(), outputs[1].size());
+  for (const auto& [name, bytes] : outputs[0]) {
+    const auto other = outputs[1].find(name);
+    ASSERT_NE(other, outputs[1].end()) << name;
+    EXPECT_TRUE(other->second == bytes) << name << " differs between --jobs 1 and --jobs 3";
+  }
+  EXPECT_EQ(printed[0], printed[1]);
+  const auto bad = run_cli({"compare", kPaper, "--jobs", "0", "--out", fresh_dir("compare_jobs0")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--jobs = 0: must be at least 1"), std::string::npos) << bad.err;
 }
 
 // compare --video writes three videos and reports them in this order: each

@@ -129,11 +129,12 @@ class CompareResult(TypedDict):
 def compare(scenario: Union[Scenario, str, "os.PathLike[str]"],
             controllers: Union[Mapping[str, Union[str, PythonController]], list[Union[str, PythonController]]],
             plants: list[str] = ["paper", "exact", "bullet"], overrides: Optional[Mapping[str, Value]] = None,
-            seeds: int = 1, claims: Union[None, str, "os.PathLike[str]"] = None,
+            seeds: int = 1, claims: Union[None, str, "os.PathLike[str]"] = None, jobs: Optional[int] = None,
             out: Union[None, str, "os.PathLike[str]"] = None) -> CompareResult:
-    """`cartpole compare --seeds SEEDS --claims CLAIMS`: seeds in [1, 1000]; claims a claims file (naming
-    controllers by label), None for the CLI's default (the paper's claims for the paper's scenario with
-    'aftsmc-do' and 'afotvsmc' compared, else none). Bad input raises ValueError with the CLI's line."""
+    """`cartpole compare --seeds SEEDS --claims CLAIMS --jobs JOBS`: seeds in [1, 1000]; claims a claims file
+    (naming controllers by label), None for the CLI's default (the paper's claims for the paper's scenario with
+    'aftsmc-do' and 'afotvsmc' compared, else none); jobs the runs in parallel (None: one per core), every
+    file the same whatever it is. Bad input raises ValueError with the CLI's line."""
 
 class AuditResult(TypedDict):
     dir: str

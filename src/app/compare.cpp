@@ -16,6 +16,7 @@
 #include "cartpole/base/errors.h"
 #include "cartpole/app/run_output.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/parallel.h"
 #include "cartpole/base/run_folder.h"
 #include "cartpole/base/staged_dir.h"
 #include "cartpole/sim/metric_table.h"
@@ -132,6 +133,7 @@ void check_compare_spec(const CompareSpec& spec) {
   if (spec.controllers.empty() || spec.plants.empty()) {
     throw InputError("--controllers and --plants need at least one name each");
   }
+  if (spec.jobs < 1) throw InputError("--jobs = 0: must be at least 1");
   if (spec.seeds < 1 || spec.seeds > kMaxSeeds) {
     throw InputError("--seeds = " + std::to_string(spec.seeds) + ": must be in [1, " + std::to_string(kMaxSeeds) + "]");
   }
@@ -160,52 +162,65 @@ CompareResult run_compare(const CompareSpec& spec) {
   }
   const std::size_t all_runs = spec.controllers.size() * spec.plants.size() * spec.seeds;
   const bool with_delta = spec.claims.has_value();
-  std::size_t done = 0;
   std::filesystem::create_directories(spec.out_dir);
   write_output_marker(spec.out_dir, "compare");
-  std::size_t next = 0;
-  for (const CompareController& c : spec.controllers) {
-    if (out.interrupted) break;
-    for (const std::string& p : spec.plants) {
-      const std::vector<RunPlan>& seeded = plans[next++];
-      if (spec.stop != nullptr && spec.stop->load()) {
+  // Run i is pair i / seeds (controllers outer, plants inner) with seed
+  // i % seeds: seed 0 in <label>-<plant>/, seed k >= 1 in seeds/<k>/. Each
+  // writes only its own slot; a run not started once stopped stays empty.
+  const auto run_dir = [&](std::size_t i) {
+    const std::size_t pair = i / spec.seeds;
+    const std::size_t k = i % spec.seeds;
+    const std::string dir = run_dir_name(spec.controllers[pair / spec.plants.size()].label,
+                                         spec.plants[pair % spec.plants.size()]);
+    return k == 0 ? dir : seed_folder(k) + "/" + dir;
+  };
+  std::vector<std::optional<RunOutcome>> ran(all_runs);
+  std::vector<ClaimSeed> records(all_runs);
+  run_parallel(
+      all_runs, spec.jobs,
+      [&](std::size_t i) {
+        if (spec.stop != nullptr && spec.stop->load()) return;
+        const std::string dir = run_dir(i);
+        if (i % spec.seeds != 0) std::filesystem::create_directories(spec.out_dir + "/" + seed_folder(i % spec.seeds));
+        // The rows stream into the run's folder, published whole (staged_dir.h).
+        StagedDir staged(spec.out_dir + "/" + dir, "--out");
+        RunOutcome run = run_plan_into(plans[i / spec.seeds][i % spec.seeds], staged.path(), spec.stop);
+        staged.publish();
+        records[i] = record(run, spec.out_dir + "/" + dir, with_delta);
+        ran[i].emplace(std::move(run));
+      },
+      [&](std::size_t done, bool) {
+        if (spec.on_run) spec.on_run(done, all_runs);
+      });
+  // The runs in order up to the first that was interrupted (kept) or not
+  // started, as one run after another would have left them.
+  std::size_t kept = 0;
+  for (std::size_t pair = 0; pair < plans.size() && !out.interrupted; ++pair) {
+    for (std::size_t k = 0; k < spec.seeds; ++k) {
+      std::optional<RunOutcome>& run = ran[pair * spec.seeds + k];
+      if (!run) {
         out.interrupted = true;
         break;
       }
-      const std::string dir = run_dir_name(c.label, p);
-      // The rows stream into the run's folder, published whole (staged_dir.h).
-      StagedDir staged(spec.out_dir + "/" + dir, "--out");
-      RunOutcome run = run_plan_into(seeded.front(), staged.path(), spec.stop);
-      staged.publish();
-      out.interrupted = run.result.status == RolloutStatus::kInterrupted;
-      if (spec.on_run) spec.on_run(++done, all_runs);
-      out.all_ok = out.all_ok && run.result.status == RolloutStatus::kOk;
-      out.seeds.push_back({record(run, spec.out_dir + "/" + dir, with_delta)});
-      out.runs.push_back(std::move(run));
-      out.labels.push_back(c.label);
-      out.run_dirs.push_back(dir);
-      out.seed_runs.emplace_back();
-      // The other seeds of the same pair: their folders under seeds/<k>/, their records beside seed 0's.
-      for (std::size_t k = 1; k < spec.seeds && !out.interrupted; ++k) {
-        if (spec.stop != nullptr && spec.stop->load()) {
-          out.interrupted = true;
-          break;
-        }
-        const std::string seed_dir = seed_folder(k) + "/" + dir;
-        std::filesystem::create_directories(spec.out_dir + "/" + seed_folder(k));
-        StagedDir staged_seed(spec.out_dir + "/" + seed_dir, "--out");
-        RunOutcome seed_run = run_plan_into(seeded[k], staged_seed.path(), spec.stop);
-        staged_seed.publish();
-        out.interrupted = seed_run.result.status == RolloutStatus::kInterrupted;
-        if (spec.on_run) spec.on_run(++done, all_runs);
-        out.seeds.back().push_back(record(seed_run, spec.out_dir + "/" + seed_dir, with_delta));
-        out.seed_runs.back().push_back(std::move(seed_run));
+      ++kept;
+      out.interrupted = run->result.status == RolloutStatus::kInterrupted;
+      if (k == 0) {
+        out.all_ok = out.all_ok && run->result.status == RolloutStatus::kOk;
+        out.seeds.push_back({records[pair * spec.seeds]});
+        out.runs.push_back(std::move(*run));
+        out.labels.push_back(spec.controllers[pair / spec.plants.size()].label);
+        out.run_dirs.push_back(run_dir(pair * spec.seeds));
+        out.seed_runs.emplace_back();
+      } else {
+        out.seeds.back().push_back(records[pair * spec.seeds + k]);
+        out.seed_runs.back().push_back(std::move(*run));
       }
       if (out.interrupted) break;
     }
-    if (out.interrupted) break;
+    if (out.interrupted || (pair + 1) % spec.plants.size() != 0) continue;
     // Model vs engine: every other plant against the ground-truth plant
     // (the registry marks it) when one is listed, else against the last.
+    const std::string& label = out.labels.back();
     const std::size_t first = out.runs.size() - spec.plants.size();
     std::size_t engine = out.runs.size() - 1;
     for (std::size_t i = 0; i < spec.plants.size(); ++i) {
@@ -213,9 +228,14 @@ CompareResult run_compare(const CompareSpec& spec) {
     }
     for (std::size_t i = first; i < out.runs.size(); ++i) {
       if (i == engine) continue;
-      out.divergence.push_back(run_divergence(c.label, out.runs[i], trajectory_path(spec.out_dir, out.run_dirs[i]),
+      out.divergence.push_back(run_divergence(label, out.runs[i], trajectory_path(spec.out_dir, out.run_dirs[i]),
                                               out.runs[engine], trajectory_path(spec.out_dir, out.run_dirs[engine])));
     }
+  }
+  // Runs that other threads finished past the first interrupted one are not
+  // the compare's: their folders go, so the folder holds what compare.json lists.
+  for (std::size_t i = kept; i < all_runs; ++i) {
+    if (ran[i]) std::filesystem::remove_all(spec.out_dir + "/" + run_dir(i));
   }
   if (spec.claims && !out.interrupted) {
     ClaimEvidence evidence;

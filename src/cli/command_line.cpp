@@ -111,6 +111,7 @@ void add_compare(CLI::App& app, const Registry& registry, int& exit_code, const 
                   "Seeds of the disturbance and the sensor noise per run: seed k adds k to disturbance.seed and "
                   "sensor.seed; the tables give mean, sd and a 95 % interval")
       ->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Runs in parallel (default: the number of cores); results do not depend on it");
   add_render_flags(*cmd, o->render);
   cmd->callback([o, &exit_code, stop]() { exit_code = compare_command(*o, stop); });
 }

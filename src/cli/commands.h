@@ -89,6 +89,7 @@ struct CompareOptions {
   std::string out;
   std::string claims;      // --claims FILE; empty: the paper's for the paper's scenario, else none
   std::size_t seeds = 1;   // --seeds N
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());  // --jobs N: runs in parallel, as audit's
   RenderRequest render;
 };
 int compare_command(const CompareOptions& o, const std::atomic<bool>* stop);

@@ -62,6 +62,7 @@ int compare_command(const CompareOptions& o, const std::atomic<bool>* stop) {
   for (const std::string& p : o.plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "--plants").name);
   // The seeds and the claims checked before any folder exists.
   spec.seeds = o.seeds;
+  spec.jobs = o.jobs;
   spec.claims = o.claims.empty() ? default_claims(spec.base.scenario, o.controllers) : read_claims_file(o.claims);
   check_compare_spec(spec);
   check_render_tools(o.render);

@@ -2,8 +2,11 @@
 // names or Python controllers, run by the same engine (app/compare.h) into the
 // same folder: run folders, compare.json, compare.md, figures/, report.md.
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <pybind11/pybind11.h>
@@ -29,7 +32,8 @@ namespace cartpole::python {
 namespace {
 
 py::dict compare(const py::object& scenario, const py::object& controllers, const std::vector<std::string>& plants,
-                 const py::object& overrides, std::size_t seeds, const py::object& claims, const py::object& out) {
+                 const py::object& overrides, std::size_t seeds, const py::object& claims,
+                 const std::optional<unsigned>& jobs, const py::object& out) {
   PyScenario s = as_scenario(scenario);
   apply_overrides(s.scenario, overrides);
   CompareSpec spec;
@@ -39,6 +43,7 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
   for (const std::string& p : plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "plants").name);
   // The seeds and the claims checked before any folder exists, as the CLI checks them.
   spec.seeds = seeds;
+  spec.jobs = jobs ? *jobs : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::string> labels;
   for (const CompareController& c : spec.controllers) labels.push_back(c.label);
   spec.claims = claims.is_none() ? default_claims(spec.base.scenario, labels) : read_claims_file(fspath(claims));
@@ -77,7 +82,7 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
 void bind_compare(py::module_& m) {
   m.def("compare", &compare, py::arg("scenario"), py::arg("controllers"),
         py::arg("plants") = std::vector<std::string>{"paper", "exact", "bullet"}, py::arg("overrides") = py::none(),
-        py::arg("seeds") = 1, py::arg("claims") = py::none(), py::arg("out") = py::none(),
+        py::arg("seeds") = 1, py::arg("claims") = py::none(), py::arg("jobs") = py::none(), py::arg("out") = py::none(),
         "`cartpole compare`: every controller on every plant, into the folder that command writes (out, default\n"
         "renders/<scenario>/compare): '<label>-<plant>/' run folders, compare.json, compare.md, figures/ and report.md.\n"
         "controllers: {label: registered name or Python controller} (or a list of names). seeds: as --seeds, runs each\n"
@@ -85,9 +90,9 @@ void bind_compare(py::module_& m) {
         "seeds/<k>/) and reports mean, sd and 95 % interval. claims: a claims file's path, as --claims (the claims name\n"
         "controllers by label); None: the paper's claims for the paper's scenario with 'aftsmc-do' and 'afotvsmc'\n"
         "compared, else none. A bad seed count or claims file raises ValueError with the CLI's line, before any folder.\n"
-        "A Python controller is copied (copy.deepcopy) for each run and recorded as 'python:<Class>'. The runs are\n"
-        "made one after another; the loop and the files run without the GIL, which a Python controller takes for each\n"
-        "call. The folder is written in a staging folder beside it and published whole at the end. Returns {'dir',\n"
+        "A Python controller is copied (copy.deepcopy) for each run and recorded as 'python:<Class>'. jobs: runs in\n"
+        "parallel (None: one per core, as --jobs); every file is the same whatever jobs is. The loop and the files run\n"
+        "without the GIL, which a Python controller takes for each call. The folder is written in a staging folder beside it and published whole at the end. Returns {'dir',\n"
         "'compare' (compare.json's document), 'all_ok'}. Ctrl-C stops it within a control period and raises\n"
         "KeyboardInterrupt, publishing nothing: out is left as it was (absent, or the earlier folder untouched).");
 }

@@ -2,6 +2,7 @@
 
 import json
 import math
+import re
 
 import pytest
 
@@ -74,6 +75,27 @@ def test_each_run_gets_its_own_copy_of_a_python_controller(tmp_path):
     runs = result["compare"]["runs"]
     assert [(r["controller"], r["plant"]) for r in runs] == [("a", "paper"), ("a", "exact"), ("b", "paper"), ("b", "exact")]
     assert len({r["metrics"]["iae"] for r in runs if r["plant"] == "exact"}) == 1
+
+
+def test_the_same_files_whatever_the_jobs(tmp_path):
+    """The runs on 1 or 3 worker threads, a Python controller among them (it takes the GIL per call):
+    every file the same byte for byte, a PDF's creation date (when gnuplot drew it) aside."""
+    def files(folder):
+        return {name: re.sub(rb"/CreationDate \(D:\d+Z?\)", b"", data) if name.endswith(".pdf") else data
+                for name, data in folder_bytes(folder).items()}
+
+    outputs = []
+    for jobs in (1, 3):
+        cp.compare(PAPER, {"aftsmc-do": "aftsmc-do", "open-loop": Sine()}, plants=PLANTS,
+                   overrides={**OVERRIDES, "sim.duration": 1.0}, seeds=2, jobs=jobs, out=tmp_path / f"jobs{jobs}")
+        outputs.append(files(tmp_path / f"jobs{jobs}"))
+    assert "seeds/1/open-loop-exact/trajectory.csv" in outputs[0]
+    assert sorted(outputs[0]) == sorted(outputs[1])
+    for name in outputs[0]:
+        assert outputs[0][name] == outputs[1][name], name
+    with pytest.raises(ValueError, match="--jobs = 0: must be at least 1"):
+        cp.compare(PAPER, ["lqr"], plants=PLANTS, jobs=0, out=tmp_path / "none")
+    assert not (tmp_path / "none").exists()
 
 
 def test_bad_controllers_and_plants_are_refused_before_any_folder(tmp_path):

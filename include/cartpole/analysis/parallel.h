@@ -1,12 +1,6 @@
 #pragma once
-// Runs independent work items on a fixed number of worker threads.
-//
-// task(i) is called exactly once for each i in [0, count), from one of `jobs`
-// std::threads (jobs is clamped to [1, count]); items are handed out in
-// increasing order. The caller's thread only waits and redraws `progress`.
-// If tasks throw, the remaining items are skipped and the exception of the
-// lowest item that threw is rethrown once all threads have stopped.
-// Results must not depend on `jobs`: write item i's result to slot i.
+// base/parallel.h's worker pool with a progress line: `progress` is
+// redrawn while the items run and finished once they have.
 
 #include <cstddef>
 #include <functional>

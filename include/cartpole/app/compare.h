@@ -46,8 +46,12 @@ struct CompareSpec {
   std::vector<std::string> plants;
   std::string out_dir;
   const std::atomic<bool>* stop = nullptr;  // stop token (may be null)
-  // Called after each run with (runs done, runs in all); may be empty.
+  // Called on the calling thread, about every 0.1 s while the runs run and
+  // once when they have ended, with (runs done, runs in all); may be empty.
   std::function<void(std::size_t, std::size_t)> on_run;
+  // Worker threads for the runs (base/parallel.h); every output byte is the
+  // same whatever the number (timings aside).
+  unsigned jobs = 1;
   // Seeds per run (seed_statistics.h: seed k adds k to disturbance.seed and
   // sensor.seed; seed k >= 1 runs in seeds/<k>/<label>-<plant>/).
   std::size_t seeds = 1;
