@@ -196,6 +196,51 @@ TEST_P(Interrupt, ACompareStopsWhileDrawingItsFigures) {
   fs::remove_all(bin);
 }
 
+// A compare on three worker threads, stopped while its runs are under way:
+// it keeps the runs in order up to the first interrupted one, as one run
+// after another would, and the folder holds exactly the run folders
+// compare.json lists (the runs other threads had under way are not left
+// unlisted beside them).
+TEST_P(Interrupt, AParallelCompareHoldsTheRunsItLists) {
+  const std::string out = fresh_dir("interrupt_jobs_" + std::to_string(GetParam()));
+  const auto running = testing::start_cli({"compare", testing::kPaperScenario, "--plants", "paper,exact", "--seeds",
+                                           "2", "--jobs", "3", "--set", "sim.duration=3000", "--out", out},
+                                          "int_jobs");
+  // Three runs under way (each in its own staging folder) in the compare's staging folder.
+  ASSERT_TRUE(wait_until([&] {
+    const std::string staging = staging_of(out);
+    if (staging.empty()) return false;
+    std::size_t running_runs = 0;
+    std::error_code ec;
+    for (auto e = fs::recursive_directory_iterator(staging, ec); !ec && e != fs::recursive_directory_iterator();
+         e.increment(ec)) {
+      if (e->path().filename().string().find(".staging.") != std::string::npos) ++running_runs;
+    }
+    return running_runs >= 3;
+  }));
+  const auto r = stop_with(running, GetParam());
+  EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
+  const auto doc = parse_json(slurp(out + "/compare.json"));
+  EXPECT_EQ(doc["status"], "interrupted");
+  std::vector<std::string> listed;
+  for (const auto& run : doc["runs"]) {
+    for (const auto& seed : run["seeds"]) listed.push_back(seed["dir"].get<std::string>());
+  }
+  std::vector<std::string> present;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const bool run_folder = e.is_directory() && (fs::exists(e.path() / "summary.json") ||
+                                                 fs::exists(e.path() / "trajectory.csv") ||
+                                                 fs::exists(e.path() / "scenario.toml"));
+    if (run_folder) present.push_back(fs::relative(e.path(), out).string());
+    if (e.is_directory()) EXPECT_FALSE(fs::is_empty(e.path())) << e.path() << " is left empty";
+  }
+  std::sort(listed.begin(), listed.end());
+  std::sort(present.begin(), present.end());
+  EXPECT_FALSE(listed.empty());
+  EXPECT_EQ(present, listed);
+  expect_no_temporaries(out);
+}
+
 // A compare over an earlier one, SIGKILLed once its new runs exist: the
 // folder still holds the earlier compare whole (its compare.json and every
 // run of 0.5 s), and the next compare clears the killed one's staging folder.

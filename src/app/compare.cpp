@@ -237,6 +237,13 @@ CompareResult run_compare(const CompareSpec& spec) {
   for (std::size_t i = kept; i < all_runs; ++i) {
     if (ran[i]) std::filesystem::remove_all(spec.out_dir + "/" + run_dir(i));
   }
+  for (std::size_t k = 1; k < spec.seeds; ++k) {
+    std::error_code not_empty;  // a seed's folder left empty goes too
+    std::filesystem::remove(spec.out_dir + "/" + seed_folder(k), not_empty);
+    if (k + 1 == spec.seeds) {
+      std::filesystem::remove(spec.out_dir + "/" + std::filesystem::path(seed_folder(k)).parent_path().string(), not_empty);
+    }
+  }
   if (spec.claims && !out.interrupted) {
     ClaimEvidence evidence;
     evidence.plants = spec.plants;
