@@ -1,6 +1,6 @@
 """Kill probe: SIGKILL of cartpole commands writing over their earlier outputs.
 
-Each trial makes a finished output (run, compare, sweep, merge or render --frames),
+Each trial makes a finished output (run, compare, audit, sweep, merge or render --frames),
 starts the same command over it with other arguments, SIGKILLs it after a random
 delay (or, with --kill-at first-write, as soon as it has written its first file:
 the moment a folder replaced in place is mixed for certain), and then checks:
@@ -30,7 +30,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "assets" / "scenarios" / "paper.toml")
-KINDS = ("run", "compare", "sweep", "merge", "render")
+KINDS = ("run", "compare", "audit", "sweep", "merge", "render")
 DEBRIS = re.compile(r"(\.staging\.\d+\.\d+$|\.tmp\.\d+\.\d+(\.log)?$|\.(png|svg|pdf)\.tmp$)")
 
 
@@ -44,6 +44,9 @@ def commands(kind, cli, root, new):
         return [make(True)], make(False), out
     if kind == "compare":
         make = lambda old: [cli, "compare", PAPER, "--plants", "paper,exact", "--set", duration(old), "--out", out]
+        return [make(True)], make(False), out
+    if kind == "audit":
+        make = lambda old: [cli, "audit", PAPER, "--plants", "exact", "--set", duration(old), "--jobs", "2", "--out", out]
         return [make(True)], make(False), out
     if kind == "sweep":
         make = lambda old: [cli, "sweep", PAPER, "--plant", "exact", "--controllers", "aftsmc-do", "--grid",

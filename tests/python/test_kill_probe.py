@@ -12,7 +12,7 @@ import kill_probe  # noqa: E402
 
 
 def test_killed_commands_leave_whole_folders_and_no_debris(capsys):
-    code = kill_probe.main(["--kills", "1", "--kinds", "run,compare,merge,render", "--seed", "7",
+    code = kill_probe.main(["--kills", "1", "--kinds", "run,compare,audit,merge,render", "--seed", "7",
                             "--cli", str(BUILD / "cartpole")])
     assert code == 0, capsys.readouterr().out
 
