@@ -17,7 +17,7 @@ class KeyRecorder final : public ParamVisitor {
     keys.push_back(key);
     units.emplace_back(unit);
   }
-  void integer(const std::string& key, std::uint64_t&, std::uint64_t) override { keys.push_back(key); }
+  void integer(const std::string& key, std::uint64_t&, std::uint64_t, std::uint64_t) override { keys.push_back(key); }
   void choice(const std::string& key, int&, const std::vector<std::string_view>&) override {
     keys.push_back(key);
   }

@@ -10,6 +10,7 @@
 #include "cartpole/app/run_output.h"
 #include "cartpole/app/builtin_registry.h"
 #include "cartpole/app/run_scenario.h"
+#include "cartpole/sim/sensor.h"
 #include "cartpole/sim/trajectory.h"
 
 namespace cartpole {
@@ -108,6 +109,24 @@ TEST(Realism, EncoderQuantisationLimitsTheSteadyStateError) {
               s.sensor.theta_resolution, clean.metrics.max_abs_e1_tail);
   EXPECT_GT(q.metrics.rms_e1_tail, clean.metrics.rms_e1_tail);
   EXPECT_LT(q.metrics.max_abs_e1_tail, 5.0 * s.sensor.theta_resolution);
+}
+
+// A step finer than a double can tell apart at the angle (5e-324, the least
+// positive double: v / step overflows) quantises nothing: the run is the
+// clean one, not a NaN blamed on the controller.
+TEST(Realism, AnEncoderStepBelowTheAnglesPrecisionChangesNothing) {
+  Scenario s = exact_scenario();
+  const RunOutcome clean = run_scenario(s);
+  s.sensor.theta_resolution = 5e-324;
+  const RunOutcome fine = run_scenario(s);
+  ASSERT_EQ(fine.result.status, RolloutStatus::kOk) << fine.result.reason;
+  EXPECT_EQ(csv_of(fine), csv_of(clean));
+  // Q(v) by hand: a 0.01 rad step rounds 0.123 to 0.12, and 1e-300 leaves 0.123 as it is.
+  SensorParams p;
+  p.theta_resolution = 0.01;
+  EXPECT_DOUBLE_EQ(Sensor(p).measure(0.0, {0.0, 0.0, 0.123, 0.0}).theta, 0.12);
+  p.theta_resolution = 1e-300;
+  EXPECT_EQ(Sensor(p).measure(0.0, {0.0, 0.0, 0.123, 0.0}).theta, 0.123);
 }
 
 TEST(Realism, FrictionDampsAFreeSwing) {

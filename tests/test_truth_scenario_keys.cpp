@@ -78,9 +78,21 @@ TEST(TruthScenarioKeys, ABrokenRuleReadsTheSameFromTheScenarioAndFromThePlant) {
   }
 }
 
-TEST(TruthScenarioKeys, ZeroSegmentsAreRefusedNamingTheKey) {
-  EXPECT_EQ(run_error(with({"truth.pole_segments=0"})),
-            "truth.pole_segments = 0 must be at least 1 (1 = a rigid pole)");
+// One message with the true range, from --set and from a file alike.
+TEST(TruthScenarioKeys, ZeroSegmentsAreRefusedWithTheTrueRange) {
+  Scenario s = default_scenario();
+  try {
+    apply_override(s, "truth.pole_segments=0");
+    ADD_FAILURE() << "truth.pole_segments=0 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--set truth.pole_segments=0: must be an integer in [1, 32]");
+  }
+  try {
+    (void)parse_scenario("[truth]\npole_segments = 0\n", "zero.toml", builtin_registry());
+    ADD_FAILURE() << "pole_segments = 0 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "zero.toml: truth.pole_segments must be an integer in [1, 32], got 0");
+  }
 }
 
 TEST(TruthScenarioKeys, AFlexiblePoleNeedsABendingFrequency) {
@@ -116,7 +128,7 @@ TEST(TruthScenarioKeys, OutOfRangeValuesAreRefusedAtTheOverride) {
   refused("truth.pole_damping_ratio=2", "in [0, 1]");
   refused("truth.pivot_height=0", "truth.pivot_height=0");
   refused("truth.pole_bending_hz=-1", "truth.pole_bending_hz=-1");
-  refused("truth.pole_segments=33", "truth.pole_segments=33");
+  refused("truth.pole_segments=33", "--set truth.pole_segments=33: must be an integer in [1, 32]");
   refused("track.end_stop=wall", "track.end_stop=wall");
 }
 

@@ -34,7 +34,9 @@ std::vector<GainValue> gain_values(const ParamSet& params) {
         values.push_back({k, format_toml_float(v)});
       }
     }
-    void integer(const std::string& k, std::uint64_t& v, std::uint64_t) override { values.push_back({k, v}); }
+    void integer(const std::string& k, std::uint64_t& v, std::uint64_t, std::uint64_t) override {
+      values.push_back({k, v});
+    }
     void choice(const std::string& k, int& index, const std::vector<std::string_view>& names) override {
       values.push_back({k, std::string(names.at(static_cast<std::size_t>(index)))});
     }

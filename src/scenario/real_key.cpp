@@ -19,7 +19,7 @@ class RealKeyVisitor final : public ParamVisitor {
     if (assign_) v = *assign_;
     found = RealKey{k, v, range, std::string(unit)};
   }
-  void integer(const std::string&, std::uint64_t&, std::uint64_t) override {}
+  void integer(const std::string&, std::uint64_t&, std::uint64_t, std::uint64_t) override {}
   void choice(const std::string&, int&, const std::vector<std::string_view>&) override {}
   void text(const std::string&, std::string&) override {}
   void boolean(const std::string&, bool&) override {}

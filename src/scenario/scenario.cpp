@@ -40,7 +40,7 @@ class KeyCollector final : public ParamVisitor {
  public:
   std::vector<std::string> keys;
   void real(const std::string& k, double&, const Range&, std::string_view) override { keys.push_back(k); }
-  void integer(const std::string& k, std::uint64_t&, std::uint64_t) override { keys.push_back(k); }
+  void integer(const std::string& k, std::uint64_t&, std::uint64_t, std::uint64_t) override { keys.push_back(k); }
   void choice(const std::string& k, int&, const std::vector<std::string_view>&) override {
     keys.push_back(k);
   }
@@ -59,7 +59,9 @@ std::vector<std::string> schema_keys(const Scenario& scenario) {
 
 namespace {
 
-std::string integer_range(std::uint64_t max) { return "an integer in [0, " + std::to_string(max) + "]"; }
+std::string integer_range(std::uint64_t min, std::uint64_t max) {
+  return "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+}
 
 std::string unknown_key_message(const Scenario& scenario, const std::string& key) {
   const std::string table = table_of(key);
@@ -105,12 +107,13 @@ class TomlReader final : public ParamVisitor {
     if (!range.contains(value)) fail(key, "= " + format_toml_float(value) + ": must be " + range.describe());
   }
 
-  void integer(const std::string& key, std::uint64_t& value, std::uint64_t max) override {
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t min, std::uint64_t max) override {
     const toml::node* node = find(key);
     if (node == nullptr) return;
     const auto* i = node->as_integer();
-    if (i == nullptr || i->get() < 0 || static_cast<std::uint64_t>(i->get()) > max) {
-      fail(key, "must be " + integer_range(max) + ", got " +
+    if (i == nullptr || i->get() < 0 || static_cast<std::uint64_t>(i->get()) < min ||
+        static_cast<std::uint64_t>(i->get()) > max) {
+      fail(key, "must be " + integer_range(min, max) + ", got " +
                     (i ? std::to_string(i->get()) : std::string("a ") + type_name(*node)));
     }
     value = static_cast<std::uint64_t>(i->get());
@@ -202,15 +205,15 @@ class OverrideWriter final : public ParamVisitor {
     if (!range.contains(parsed)) fail("must be " + range.describe());
     value = parsed;
   }
-  void integer(const std::string& key, std::uint64_t& value, std::uint64_t max) override {
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t min, std::uint64_t max) override {
     if (key != key_) return;
     matched = true;
     std::int64_t parsed = 0;
     const char* end = value_.data() + value_.size();
     const auto result = std::from_chars(value_.data(), end, parsed);
     if (value_.empty() || result.ec != std::errc() || result.ptr != end || parsed < 0 ||
-        static_cast<std::uint64_t>(parsed) > max) {
-      fail("must be " + integer_range(max));
+        static_cast<std::uint64_t>(parsed) < min || static_cast<std::uint64_t>(parsed) > max) {
+      fail("must be " + integer_range(min, max));
     }
     value = static_cast<std::uint64_t>(parsed);
   }
@@ -255,7 +258,7 @@ class TomlWriter final : public ParamVisitor {
   void real(const std::string& key, double& value, const Range&, std::string_view unit) override {
     line(key, format_toml_float(value), unit);
   }
-  void integer(const std::string& key, std::uint64_t& value, std::uint64_t) override {
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t, std::uint64_t) override {
     line(key, std::to_string(value), {});
   }
   void boolean(const std::string& key, bool& value) override { line(key, value ? "true" : "false", {}); }
@@ -369,7 +372,7 @@ std::optional<KeyValue> key_value(const Scenario& scenario, std::string_view key
     explicit ValueFinder(std::string_view k) : key_(k) {}
     std::optional<KeyValue> value;
     void real(const std::string& k, double& v, const Range&, std::string_view) override { take(k, v); }
-    void integer(const std::string& k, std::uint64_t& v, std::uint64_t) override { take(k, v); }
+    void integer(const std::string& k, std::uint64_t& v, std::uint64_t, std::uint64_t) override { take(k, v); }
     void choice(const std::string& k, int& index, const std::vector<std::string_view>& names) override {
       take(k, std::string(names.at(static_cast<std::size_t>(index))));
     }
@@ -427,8 +430,8 @@ class KeyDescriber final : public ParamVisitor {
   void real(const std::string& k, double& v, const Range& range, std::string_view unit) override {
     keys.push_back({k, format_toml_float(v), std::string(unit), range.describe()});
   }
-  void integer(const std::string& k, std::uint64_t& v, std::uint64_t max) override {
-    keys.push_back({k, std::to_string(v), {}, integer_range(max)});
+  void integer(const std::string& k, std::uint64_t& v, std::uint64_t min, std::uint64_t max) override {
+    keys.push_back({k, std::to_string(v), {}, integer_range(min, max)});
   }
   void choice(const std::string& k, int& index, const std::vector<std::string_view>& names) override {
     keys.push_back({k, "\"" + std::string(names.at(static_cast<std::size_t>(index))) + "\"", {},

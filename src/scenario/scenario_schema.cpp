@@ -75,7 +75,7 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   v.real("truth.tip_mass", s.truth.engine.tip_mass, kNonNegativeOrUrdf,
          "kg, point mass at the pole tip, nan = the URDF's tip links, bullet and exact");
   // 1 (the default) lets a segmented URDF decide; any other value overrides it.
-  v.integer("truth.pole_segments", s.truth.engine.pole_segments, kMaxPoleSegments);
+  v.integer("truth.pole_segments", s.truth.engine.pole_segments, 1, kMaxPoleSegments);
   v.real("truth.pole_bending_hz", s.truth.engine.pole_bending_hz, kNonNegative,
          "Hz, first bending mode (pivot clamped), needed when pole_segments > 1, bullet only");
   v.real("truth.pole_damping_ratio", s.truth.engine.pole_damping_ratio, Range{0.0, 1.0, false, false},
@@ -88,7 +88,7 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   // [disturbance]'s own keys before its sub-tables, so scenario.toml has one [disturbance].
   int kind = static_cast<int>(r.disturbances.index_of(s.disturbance.name));
   v.choice("disturbance.kind", kind, r.disturbances.names());
-  v.integer("disturbance.seed", s.disturbance_seed, kTomlIntegerMax);
+  v.integer("disturbance.seed", s.disturbance_seed, 0, kTomlIntegerMax);
   visit_choice(v, "disturbance.channel", s.disturbance_channel, {"pole", "cart_force"});
   s.disturbance.name = r.disturbances.entries().at(static_cast<std::size_t>(kind)).name;
   visit_tables(v, "disturbance", s.disturbance, r.disturbances);
@@ -98,11 +98,11 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
   v.real("actuator.u_max", s.actuator.u_max, kNonNegative, "N, 0 = no saturation");
   v.real("actuator.gain", s.actuator.gain, Range{0.0, 10.0, true, false}, "force per unit of command, N/N");
   v.real("actuator.lag", s.actuator.lag, kNonNegative, "s, 0 = no lag");
-  v.integer("actuator.delay_periods", s.actuator.delay_periods, 100000);
+  v.integer("actuator.delay_periods", s.actuator.delay_periods, 0, 100000);
   v.real("sensor.theta_noise", s.sensor.theta_noise, kNonNegative, "rad, standard deviation");
   v.real("sensor.theta_dot_noise", s.sensor.theta_dot_noise, kNonNegative, "rad/s, standard deviation");
   v.real("sensor.theta_resolution", s.sensor.theta_resolution, kNonNegative, "rad, 0 = continuous");
-  v.integer("sensor.seed", s.sensor.seed, kTomlIntegerMax);
+  v.integer("sensor.seed", s.sensor.seed, 0, kTomlIntegerMax);
   v.real("track.half_length", s.track.half_length, kNonNegative, "m, 0 = endless");
   visit_choice(v, "track.end_stop", s.track.end_stop, {"stop", "bumper"});
   v.real("track.restitution", s.track.restitution, Range{0.0, 1.0, false, false}, "rebound / impact speed, bumper only");
@@ -112,7 +112,7 @@ void visit_scenario(Scenario& s, ParamVisitor& v) {
            std::string(b.unit) + ", bound on " + b.what + ", 0 = none");
   }
   v.real("metrics.settle_band", s.metrics.settle_band, kPositive, "rad");
-  v.integer("log.every", s.log.every, 100000000);
+  v.integer("log.every", s.log.every, 0, 100000000);
 }
 
 }  // namespace cartpole

@@ -22,7 +22,10 @@ Observation Sensor::measure(double t, const CartPoleState& truth) {
     obs.theta_dot += params_.theta_dot_noise * standard_normal(engine_);
   }
   if (params_.theta_resolution > 0.0) {
-    obs.theta = params_.theta_resolution * std::round(obs.theta / params_.theta_resolution);
+    // At 2^52 steps or more (or when v / step overflows, step = 5e-324) the
+    // step is below the angle's own precision: Q(v) is v to within half a step.
+    const double steps = obs.theta / params_.theta_resolution;
+    if (std::abs(steps) < 0x1p52) obs.theta = params_.theta_resolution * std::round(steps);
   }
   return obs;
 }

@@ -50,8 +50,8 @@ class ParamVisitor {
   virtual ~ParamVisitor() = default;
   virtual void real(const std::string& key, double& value, const Range& range,
                     std::string_view unit) = 0;
-  // An integer in [0, max].
-  virtual void integer(const std::string& key, std::uint64_t& value, std::uint64_t max) = 0;
+  // An integer in [min, max].
+  virtual void integer(const std::string& key, std::uint64_t& value, std::uint64_t min, std::uint64_t max) = 0;
   // `index` selects one of `names`.
   virtual void choice(const std::string& key, int& index,
                       const std::vector<std::string_view>& names) = 0;
@@ -77,8 +77,8 @@ class PrefixedVisitor final : public ParamVisitor {
             std::string_view unit) override {
     inner_.real(prefix_ + key, value, range, unit);
   }
-  void integer(const std::string& key, std::uint64_t& value, std::uint64_t max) override {
-    inner_.integer(prefix_ + key, value, max);
+  void integer(const std::string& key, std::uint64_t& value, std::uint64_t min, std::uint64_t max) override {
+    inner_.integer(prefix_ + key, value, min, max);
   }
   void choice(const std::string& key, int& index,
               const std::vector<std::string_view>& names) override {

@@ -2,7 +2,8 @@
 // Measurement model between the truth and the controller (all off by default):
 //   theta_meas     = Q(theta + n_theta),   n_theta ~ N(0, theta_noise^2)
 //   theta_dot_meas = theta_dot + n_rate,   n_rate  ~ N(0, theta_dot_noise^2)
-//   Q(v) = theta_resolution * round(v / theta_resolution)   (encoder; 0 = off)
+//   Q(v) = theta_resolution * round(v / theta_resolution)   (encoder; 0 = off;
+//          v itself when |v| / theta_resolution >= 2^52: a step below v's precision)
 // Noise is drawn once per control period from its own seeded mt19937_64
 // stream (Box-Muller on 53-bit uniforms), so it is reproducible on any
 // standard library and independent of the disturbance's stream.
