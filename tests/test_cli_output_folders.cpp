@@ -156,6 +156,12 @@ TEST(OutputFolders, MergeOntoAShardFolderIsRefused) {
   const std::string before = slurp(root + "/s1/sweep.csv");
   expect_one_error_line(run_cli({"merge", root + "/s1", root + "/s2", "--out", root + "/s1"}), "--out " + root + "/s1");
   expect_one_error_line(run_cli({"merge", root + "/s2", "--out", root + "/s1"}), "is a shard folder");
+  // Nor inside one: a sweep in a shard's folder.
+  expect_one_error_line(run_cli({"merge", root + "/s1", root + "/s2", "--out", root + "/s1/sub"}),
+                        "--out " + root + "/s1/sub: is inside " + root + "/s1, one of the shard folders being merged");
+  expect_one_error_line(run_cli({"merge", root + "/s2", "--out", root + "/s1/a/b"}),
+                        "--out " + root + "/s1/a/b: is inside the shard folder " + fs::canonical(root + "/s1").string());
+  EXPECT_EQ(names_in(root + "/s1"), (std::set<std::string>{".cartpole-output", "sweep.csv", "sweep.json"}));
   EXPECT_EQ(slurp(root + "/s1/sweep.csv"), before);
   EXPECT_EQ(run_cli({"merge", root + "/s1", root + "/s2", "--out", root + "/all"}).exit_code, 0);
 }

@@ -23,24 +23,40 @@ void draw_sweep_plots(const std::string& dir, const analysis::SweepTable& table,
 
 namespace {
 
-// Writing the merge over a shard (one of its inputs or any other) would lose
-// that shard's rows.
-void refuse_shard_output(const std::string& out, const std::vector<std::string>& dirs) {
-  namespace fs = std::filesystem;
+namespace fs = std::filesystem;
+
+bool is_shard_folder(const fs::path& dir) {
   std::error_code ec;
-  for (const std::string& d : dirs) {
-    if (fs::exists(out, ec) && fs::equivalent(out, d, ec)) {
-      throw InputError("--out " + out + ": is one of the shard folders being merged; choose a new folder");
-    }
-  }
-  const std::string json = out + "/sweep.json";
-  if (!fs::is_regular_file(json, ec)) return;
+  const fs::path json = dir / "sweep.json";
+  if (!fs::is_regular_file(json, ec)) return false;
   try {
-    if (!parse_json(read_file(json)).at("shard").is_null()) {
-      throw InputError("--out " + out + ": is a shard folder (sweep.json has a \"shard\"); choose a new folder");
-    }
+    return !parse_json(read_file(json.string())).at("shard").is_null();
   } catch (const nlohmann::json::exception&) {
-    // Not a sweep.json this build reads: the kind check decides.
+    return false;  // not a sweep.json this build reads: the kind check decides
+  }
+}
+
+// Writing the merge over a shard (one of its inputs or any other) would lose
+// that shard's rows, and writing it inside one would put a sweep in a shard's
+// folder: --out and every folder above it are checked.
+void refuse_shard_output(const std::string& out, const std::vector<std::string>& dirs) {
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(fs::absolute(out, ec), ec);
+  for (fs::path at = target; !at.empty(); at = at.parent_path()) {
+    const bool itself = at == target;
+    for (const std::string& d : dirs) {
+      if (fs::exists(at, ec) && fs::equivalent(at, d, ec)) {
+        throw InputError("--out " + out + (itself ? ": is one of the shard folders being merged"
+                                                  : ": is inside " + d + ", one of the shard folders being merged") +
+                         "; choose a new folder");
+      }
+    }
+    if (is_shard_folder(at)) {
+      throw InputError("--out " + out +
+                       (itself ? std::string(": is a shard folder") : ": is inside the shard folder " + at.string()) +
+                       " (sweep.json has a \"shard\"); choose a new folder");
+    }
+    if (at == at.root_path()) break;
   }
 }
 
