@@ -171,6 +171,18 @@ TEST(UrdfTruth, ZeroCartMassIsRejected) {
                "cart mass is 0 kg");
 }
 
+// urdfdom reads these as 0: the message says what the file says.
+TEST(UrdfTruth, ANonFiniteMassOrInertiaIsReportedAsWritten) {
+  for (const char* mass : {"nan", "inf", "-inf", "1e999", "abc"}) {
+    expect_error(variant("bad_mass", "<mass value=\"1.0\"/>", "<mass value=\"" + std::string(mass) + "\"/>"),
+                 "link 'cart' mass is \"" + std::string(mass) + "\" kg; allowed: finite and > 0");
+  }
+  expect_error(variant("bad_inertia", "ixx=\"0.00208333333333333\"", "ixx=\"nan\""),
+               "link 'pole' inertia ixx is \"nan\" kg m^2; allowed: finite");
+  expect_error(variant("bad_cart_inertia", "izz=\"0.0108333333333333\"", "izz=\"inf\""),
+               "link 'cart' inertia izz is \"inf\" kg m^2; allowed: finite");
+}
+
 TEST(UrdfTruth, MissingInertialIsRejected) {
   const std::string text = shipped_text();
   const std::size_t pole = text.find("<link name=\"pole\">");

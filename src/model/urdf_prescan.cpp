@@ -1,7 +1,11 @@
 #include "urdf_prescan.h"
 
+#include <cctype>
+#include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <string_view>
 #include <map>
 #include <set>
 
@@ -115,6 +119,42 @@ void check_joint_tree(const TiXmlElement* robot, const std::string& origin) {
   }
 }
 
+// Whether `text` (surrounding blanks allowed) is a finite number.
+bool finite_number(std::string_view text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size() && std::isfinite(value);
+}
+
+// Each link's mass and inertia as written: urdfdom reads "nan", "inf" or
+// "abc" as 0, which the truth's checks would then report as "0 kg".
+void check_inertial_numbers(const TiXmlElement* robot, const std::string& origin) {
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const TiXmlElement* inertial = link->FirstChildElement("inertial");
+    if (inertial == nullptr) continue;
+    const char* name = link->Attribute("name");
+    const std::string who = "link '" + std::string(name != nullptr ? name : "") + "' ";
+    if (const TiXmlElement* mass = inertial->FirstChildElement("mass"); mass != nullptr) {
+      const char* value = mass->Attribute("value");
+      if (value != nullptr && !finite_number(value)) {
+        throw InputError(origin + ": " + who + "mass is \"" + value + "\" kg; allowed: finite and > 0");
+      }
+    }
+    if (const TiXmlElement* inertia = inertial->FirstChildElement("inertia"); inertia != nullptr) {
+      for (const char* key : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
+        const char* value = inertia->Attribute(key);
+        if (value != nullptr && !finite_number(value)) {
+          throw InputError(origin + ": " + who + "inertia " + key + " is \"" + value + "\" kg m^2; allowed: finite");
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void prescan_urdf(const std::string& xml, const std::string& origin) {
@@ -123,7 +163,9 @@ void prescan_urdf(const std::string& xml, const std::string& origin) {
   if (doc.Error()) return;
   check_attributes(doc, origin);
   const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (robot != nullptr) check_joint_tree(robot, origin);
+  if (robot == nullptr) return;
+  check_joint_tree(robot, origin);
+  check_inertial_numbers(robot, origin);
 }
 
 }  // namespace cartpole

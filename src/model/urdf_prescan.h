@@ -19,6 +19,9 @@
 // - The joints must form a tree, each link the child of at most one joint,
 //   no cycle (regression_joint_cycle.urdf). urdfdom builds its link graph
 //   from shared pointers and, on a cycle, rejects the model but leaks it.
+// - A link's mass and inertia must be finite numbers as written: urdfdom
+//   reads "nan", "inf" or "abc" as 0, and the truth's own check then said
+//   "mass is 0 kg" of a mass of nan.
 
 #include <cstddef>
 #include <string>
@@ -36,7 +39,8 @@ void check_urdf_text(const std::string& xml, const std::string& origin);
 
 // Throws InputError "<origin>: not a valid URDF: ..." on a '%' in an
 // attribute value (after entity decoding), a joint cycle or a link with two
-// parent joints. Call it on text check_urdf_text accepted. Text that is not
+// parent joints; InputError "<origin>: link 'L' mass is \"nan\" kg; allowed:
+// finite and > 0" (or its inertia's, in kg m^2) on a number that is not finite. Call it on text check_urdf_text accepted. Text that is not
 // XML is left to urdfdom's own message.
 void prescan_urdf(const std::string& xml, const std::string& origin);
 
