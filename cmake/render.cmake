@@ -22,7 +22,7 @@ add_library(cartpole_subprocess STATIC
   src/render/subprocess.cpp
 )
 target_include_directories(cartpole_subprocess PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(cartpole_subprocess PRIVATE Threads::Threads)
+target_link_libraries(cartpole_subprocess PUBLIC cartpole_base PRIVATE Threads::Threads)  # base/child_process.h
 
 add_library(cartpole_render STATIC
   src/render/backdrop.cpp
