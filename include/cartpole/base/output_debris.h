@@ -4,8 +4,10 @@
 // folder's lock):
 //   beside it   ".<name>.staging.<pid>.<n>"     a staging folder (staged_dir.h)
 //   in it       ".<run>.staging.<pid>.<n>"      a run's, in a compare or sweep folder
+//               ".frames.staging.<pid>.<n>"     a render's frames (render_runs.h)
 //               "<file>.tmp.<pid>.<n>"          a temporary (atomic_file.h)
-//               "<file>.tmp.<pid>.<n>.log"      ffmpeg's log beside a video's
+//               "<file>.tmp.<pid>.<n>.log"      ffmpeg's log beside a video's, as
+//                                               versions that kept it on disk left it
 //               "<figure>.<png|svg|pdf>.tmp"    a picture gnuplot was drawing
 // All but the last only when no process <pid> is running any more; the last
 // always, since the lock says nobody is drawing in the folder.
