@@ -63,11 +63,15 @@ TEST(FullDisk, RenderAndCompareSayTheDiskIsFullAndLeaveNothing) {
   if (!small.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
   if (std::system("ffmpeg -version > /dev/null 2>&1") == 0) {
     SCOPED_TRACE("render --video");
-    expect_disk_full_error(run_cli({"render", run, "--video", "--out", disk + "/video"}));
+    const auto r = run_cli({"render", run, "--video", "--out", disk + "/video"});
+    expect_disk_full_error(r);
+    EXPECT_NE(r.err.find("cannot write " + disk + "/video/video.mp4"), std::string::npos) << r.err;
   }
   {
     SCOPED_TRACE("render --frames");
-    expect_disk_full_error(run_cli({"render", run, "--frames", "--out", disk + "/frames"}));
+    const auto r = run_cli({"render", run, "--frames", "--out", disk + "/frames"});
+    expect_disk_full_error(r);
+    EXPECT_NE(r.err.find("cannot write " + disk + "/frames/frames/frame_0000"), std::string::npos) << r.err;
   }
   {
     SCOPED_TRACE("compare");

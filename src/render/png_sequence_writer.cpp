@@ -15,8 +15,8 @@ std::string frame_file_name(std::size_t index) {
   return name;
 }
 
-PngSequenceWriter::PngSequenceWriter(std::string dir, int threads)
-    : dir_(std::move(dir)), max_queued_(2 * static_cast<std::size_t>(std::max(1, threads))) {
+PngSequenceWriter::PngSequenceWriter(std::string dir, int threads, std::string shown_dir)
+    : dir_(std::move(dir)), shown_dir_(shown_dir.empty() ? dir_ : std::move(shown_dir)), max_queued_(2 * static_cast<std::size_t>(std::max(1, threads))) {
   for (int i = 0; i < std::max(1, threads); ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -66,18 +66,19 @@ void PngSequenceWriter::work() {
     changed_.notify_all();  // room in the queue
 
     const std::string path = dir_ + "/" + frame_file_name(job.index);
+    const std::string shown = shown_dir_ + "/" + frame_file_name(job.index);
     std::string tmp;
     try {
       const std::string png = encode_png(job.image);
       job.image = Image{};
       tmp = make_unique_temp(path);
       std::FILE* file = std::fopen(tmp.c_str(), "wb");
-      if (file == nullptr) throw_io_error("cannot write " + path, errno);
+      if (file == nullptr) throw_io_error("cannot write " + shown, errno);
       const bool written = std::fwrite(png.data(), 1, png.size(), file) == png.size();
       if (std::fclose(file) != 0 || !written) {
         const int code = errno;
         std::remove(tmp.c_str());
-        throw_io_error("cannot write " + path, code);  // a full disk is exit 2 (io_error.h)
+        throw_io_error("cannot write " + shown, code);  // a full disk is exit 2 (io_error.h)
       }
       // Rename in index order: the folder only ever holds frames 1..k.
       std::unique_lock lock(mutex_);

@@ -154,7 +154,7 @@ RenderReport render_runs(const std::vector<RunToRender>& runs, const RenderOptio
   if (options.write_frames) {
     report.frames_dir = (out / "frames").string();
     staged_frames.emplace(report.frames_dir, "--out");
-    frames = std::make_unique<PngSequenceWriter>(staged_frames->path(), png_threads(options));
+    frames = std::make_unique<PngSequenceWriter>(staged_frames->path(), png_threads(options), report.frames_dir);
   }
 
   const std::size_t rendered = render_each_frame(runs, options, clock, [&](std::size_t k, const Image& image) {

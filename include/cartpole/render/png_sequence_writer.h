@@ -26,7 +26,9 @@ namespace cartpole {
 class PngSequenceWriter {
  public:
   // threads >= 1 workers; at most 2 * threads frames wait in the queue.
-  PngSequenceWriter(std::string dir, int threads);
+  // Errors name the frames as in `shown_dir` (default `dir`): the folder a
+  // staging folder `dir` is published as.
+  PngSequenceWriter(std::string dir, int threads, std::string shown_dir = "");
   // Waits for the workers; a pending error is dropped (call finish() to see it).
   ~PngSequenceWriter();
   PngSequenceWriter(const PngSequenceWriter&) = delete;
@@ -47,6 +49,7 @@ class PngSequenceWriter {
   void stop_workers();
 
   std::string dir_;
+  std::string shown_dir_;
   std::size_t max_queued_ = 2;
   std::mutex mutex_;
   std::condition_variable changed_;  // queue, commit turn, error or stop changed
