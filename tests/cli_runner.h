@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "cartpole/base/staged_dir.h"
 #include "fresh_dir.h"
 
 namespace cartpole::testing {
@@ -51,6 +52,9 @@ inline std::string slurp(const std::string& path) {
 // The shipped paper scenario.
 inline const std::string kPaperScenario = std::string(CARTPOLE_ASSET_DIR) + "/scenarios/paper.toml";
 
+
+// Where a sweep into `out` works until it is finished (analysis/sweep_journal.h).
+inline std::string pending_sweep_of(const std::string& out) { return hidden_sibling(out, ".pending"); }
 
 inline int line_count(const std::string& text) {
   int n = 0;

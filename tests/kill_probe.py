@@ -8,7 +8,10 @@ delay, and then checks:
   orphan   a process of the killed command (gnuplot, ffmpeg) still runs a second after
            it died (found by the folder's path in its command line or working folder);
   debris   after the next command on the folder has finished, a staging folder,
-           temporary, gnuplot picture temporary or ffmpeg log is left under the root.
+           temporary, gnuplot picture temporary, ffmpeg log or a sweep's pending
+           folder is left under the root.
+The next command is the killed one again; for a sweep that left an interrupted
+sweep in its pending folder, with --resume (as scripts/slurm/sweep.sbatch does).
 
     /usr/bin/python3 tests/kill_probe.py --kills 40 [--kinds run,compare] [--seed 1]
 
@@ -30,7 +33,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "assets" / "scenarios" / "paper.toml")
 KINDS = ("run", "compare", "sweep", "merge", "render")
-DEBRIS = re.compile(r"(\.staging\.\d+\.\d+$|\.tmp\.\d+\.\d+(\.log)?$|\.(png|svg|pdf)\.tmp$)")
+DEBRIS = re.compile(r"(\.staging\.\d+\.\d+$|\.tmp\.\d+\.\d+(\.log)?$|\.(png|svg|pdf)\.tmp$|^\..+\.pending$)")
 
 
 def commands(kind, cli, root, new):
@@ -66,6 +69,12 @@ def commands(kind, cli, root, new):
                             "--fps", "30", "--out", out]
         return [[cli, "run", PAPER, "--set", "sim.duration=2", "--out", run], make(True)], make(False), out
     raise ValueError(kind)
+
+
+def next_command(kind, command, out):
+    """The command run after the kill: the same, resuming an interrupted sweep."""
+    pending = Path(out).parent / f".{Path(out).name}.pending" / "sweep.pending.json"
+    return command + ["--resume"] if kind == "sweep" and pending.exists() else command
 
 
 def files_under(folder):
@@ -127,7 +136,7 @@ def trial(kind, cli, rng, max_delay):
         if Path(out).is_dir() and mixed(out, started):
             findings.append("mixed")
         # The next command on the folder: it must clear what the killed one left.
-        done = subprocess.run(command, capture_output=True, text=True)
+        done = subprocess.run(next_command(kind, command, out), capture_output=True, text=True)
         if done.returncode not in (0, 3):
             findings.append(f"next command failed ({done.returncode}): {done.stderr.strip()[:200]}")
         if left := debris(root):

@@ -84,18 +84,21 @@ TEST_P(Interrupt, ASweepStopsAndResumes) {
                                          "aftsmc-do", "--grid", "initial.theta=-0.5:0.5:200", "--set",
                                          "sim.duration=2", "--no-plots", "--jobs", "2", "--out", out};
   const auto running = testing::start_cli(args, "int_sweep");
-  ASSERT_TRUE(wait_until([&] { return line_count(slurp(out + "/rollouts.csv")) > 5; }));
+  const std::string pending = testing::pending_sweep_of(out);
+  ASSERT_TRUE(wait_until([&] { return line_count(slurp(pending + "/rollouts.csv")) > 5; }));
   const auto r = stop_with(running, GetParam());
   EXPECT_EQ(r.exit_code, expected_exit()) << r.err;
   EXPECT_NE(r.out.find("interrupted:"), std::string::npos) << r.out;
-  EXPECT_TRUE(fs::exists(out + "/sweep.pending.json"));
+  EXPECT_TRUE(fs::exists(pending + "/sweep.pending.json"));
   EXPECT_FALSE(fs::exists(out + "/sweep.csv"));
   expect_no_temporaries(out);
+  expect_no_temporaries(pending);
   std::vector<std::string> resume = args;
   resume.push_back("--resume");
   const auto resumed = run_cli(resume);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(line_count(slurp(out + "/sweep.csv")), 201);
+  EXPECT_FALSE(fs::exists(pending));
 }
 
 TEST_P(Interrupt, ARenderKeepsItsFinishedFrames) {

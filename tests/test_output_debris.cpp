@@ -12,6 +12,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/output_debris.h"
 #include "cartpole/base/output_folder.h"
+#include "dead_pid.h"
 #include "fresh_dir.h"
 
 namespace cartpole {
@@ -19,13 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The pid of a process that has exited and been reaped.
-pid_t dead_pid() {
-  const pid_t child = fork();
-  if (child == 0) _exit(0);
-  waitpid(child, nullptr, 0);
-  return child;
-}
+using testing::dead_pid;
 
 TEST(OutputDebris, NamesGiveThePidOfTheirWriter) {
   EXPECT_EQ(debris_pid(".run.staging.123.0"), 123);

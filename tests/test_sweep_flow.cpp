@@ -65,11 +65,13 @@ TEST(SweepFlow, EachRolloutThisProcessRunsIsValidatedAndCompiledOnceWhenItRuns) 
   // An interrupted sweep that finished rollouts 1 and 3: --resume checks and runs 0 and 2 only,
   // and the folder ends as the uninterrupted one, file for file and byte for byte.
   const std::string resumed = testing::fresh_dir("flow_resumed");
-  fs::create_directories(resumed);
-  write_output_marker(resumed, "sweep");
-  write_sweep_pending(resumed, describe_sweep(plan), std::nullopt);
+  const std::string pending = pending_sweep_folder(resumed);
+  fs::remove_all(pending);
+  fs::create_directories(pending);
+  write_output_marker(pending, "sweep");
+  write_sweep_pending(pending, describe_sweep(plan), std::nullopt);
   {
-    SweepJournal journal(resumed, all.table.columns());
+    SweepJournal journal(pending, all.table.columns());
     journal.append(all.table.rows[1]);
     journal.append(all.table.rows[3]);
   }
@@ -87,6 +89,7 @@ TEST(SweepFlow, EachRolloutThisProcessRunsIsValidatedAndCompiledOnceWhenItRuns) 
   std::sort(names_whole.begin(), names_whole.end());
   std::sort(names_resumed.begin(), names_resumed.end());
   EXPECT_EQ(names_resumed, names_whole);
+  EXPECT_FALSE(fs::exists(pending));
   for (const std::string& name : names_whole) {
     EXPECT_EQ(read_file(resumed + "/" + name), read_file(whole + "/" + name)) << name;
   }

@@ -22,6 +22,7 @@ out=$2
 shift 2
 dir="$out/shard-$SLURM_ARRAY_TASK_ID"
 resume=()
-if [ -f "$dir/sweep.pending.json" ]; then resume=(--resume); fi
+# An interrupted shard's rows wait in its pending folder beside it (analysis/sweep_journal.h).
+if [ -f "$out/.shard-$SLURM_ARRAY_TASK_ID.pending/sweep.pending.json" ]; then resume=(--resume); fi
 exec "${CARTPOLE:-build/cartpole}" sweep "$@" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
   --shard "$SLURM_ARRAY_TASK_ID/$shards" --out "$dir" "${resume[@]}"

@@ -14,7 +14,9 @@
 #include "cartpole/analysis/sweep_journal.h"
 #include "cartpole/analysis/sweep_plots.h"
 #include "cartpole/base/errors.h"
+#include "cartpole/base/output_debris.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 
 namespace cartpole::analysis {
 
@@ -57,8 +59,8 @@ std::vector<std::size_t> rollouts_to_run(const SweepPlan& plan, const Shard& sha
 
 }  // namespace
 
-void draw_sweep_plots(const std::string& dir, const SweepTable& table, const std::string& metric,
-                      const SweepMessages& messages) {
+void draw_sweep_plots(const std::string& dir, const std::string& shown_as, const SweepTable& table,
+                      const std::string& metric, const SweepMessages& messages) {
   SweepPlotsResult plots;
   try {
     plots = write_sweep_plots(dir, table, metric);
@@ -70,10 +72,57 @@ void draw_sweep_plots(const std::string& dir, const SweepTable& table, const std
   }
   if (plots.gnuplot_missing && !plots.drawn.empty()) say(messages.err, "note: " + Gnuplot::missing_message() + "\n");
   if (!plots.drawn.empty()) {
-    say(messages.out, "plots: " + dir + "/plots (" + std::to_string(plots.drawn.size()) + " figure" +
+    say(messages.out, "plots: " + shown_as + "/plots (" + std::to_string(plots.drawn.size()) + " figure" +
                           (plots.drawn.size() == 1 ? "" : "s") + ")\n");
   }
 }
+
+namespace {
+
+// The rows an earlier, interrupted sweep into `out` finished, from its
+// pending folder `work`, after checking that it is this sweep (--resume);
+// nullopt when there is nothing left to resume. Without --resume an
+// interrupted sweep there is refused. Throws InputError.
+std::optional<JournalContents> resumed_rows(const std::string& out, const std::string& work, const SweepTable& table,
+                                            const SweepRunOptions& o) {
+  const bool has_pending = fs::exists(work + "/" + kSweepPendingFile);
+  if (!o.resume) {
+    if (has_pending) {
+      throw InputError("--out " + out + " holds an interrupted sweep (in " + work +
+                       "): add --resume (same arguments) to finish it, or choose another folder");
+    }
+    return JournalContents{};
+  }
+  if (!has_pending) {
+    // Killed between finishing the sweep and swapping it in: swap it in now.
+    if (fs::exists(work + "/sweep.json") && read_sweep_dir(work).sweep == table.sweep) {
+      swap_into_place(work, out, "--out");
+    }
+    if (fs::exists(out + "/sweep.json") && read_sweep_dir(out).sweep == table.sweep) return std::nullopt;
+    throw InputError("--resume: " + out + " holds no interrupted sweep (no " + kSweepPendingFile + " in " + work + ")");
+  }
+  if (const std::string differs = pending_sweep_difference(work, table.sweep, o.shard); !differs.empty()) {
+    throw InputError("--resume: the arguments differ from those of the interrupted sweep in " + out + " (" + differs +
+                     "); give the same arguments, or drop --resume and choose another --out");
+  }
+  return read_sweep_journal(work, table.columns());
+}
+
+// A new sweep's pending folder `work`, beside `out`, which keeps what it
+// holds; a new `out` is made (marked, empty) so that its name is taken.
+void start_pending(const std::string& out, const std::string& work, const SweepTable& table) {
+  std::error_code ec;
+  fs::remove_all(work, ec);  // a sweep killed before it wrote sweep.pending.json
+  fs::create_directories(work);
+  write_output_marker(work, "sweep");
+  write_sweep_pending(work, table.sweep, table.shard);  // also proves the folder writable
+  if (!fs::exists(out)) {
+    fs::create_directories(out);
+    write_output_marker(out, "sweep");
+  }
+}
+
+}  // namespace
 
 SweepRunResult run_sweep_into(const SweepPlan& plan, const SweepRunOptions& o, const std::atomic<bool>* stop) {
   const SweepMessages& messages = o.messages;
@@ -82,45 +131,28 @@ SweepRunResult run_sweep_into(const SweepPlan& plan, const SweepRunOptions& o, c
   OutputFolder folder = claim_output_folder({o.out, default_folder(plan, o.shard), "sweep", "--out", o.resume});
   const std::string& out = folder.path;
   result.out = out;
+  const std::string work = pending_sweep_folder(out);
+  remove_stale_debris(work);  // held now: what killed writers left there is nobody's
 
   SweepTable& table = result.table;
   table.sweep = describe_sweep(plan);
   table.shard = o.shard;
-  const bool has_pending = fs::exists(out + "/" + kSweepPendingFile);
-  JournalContents done;
-  if (o.resume) {
-    if (!has_pending) {
-      if (fs::exists(out + "/sweep.json") && read_sweep_dir(out).sweep == table.sweep) {
-        say(messages.out, "nothing to resume: the sweep in " + out + " is complete\n");
-        result.end = SweepEnd::kAlreadyComplete;
-        return result;
-      }
-      throw InputError("--resume: " + out + " holds no interrupted sweep (no " + kSweepPendingFile + ")");
-    }
-    if (const std::string differs = pending_sweep_difference(out, table.sweep, o.shard); !differs.empty()) {
-      throw InputError("--resume: the arguments differ from those of the interrupted sweep in " + out + " (" +
-                       differs + "); give the same arguments, or drop --resume and choose another --out");
-    }
-    done = read_sweep_journal(out, table.columns());
-  } else if (has_pending) {
-    throw InputError("--out " + out + " holds an interrupted sweep: add --resume (same arguments) to finish it, or choose another folder");
+  std::optional<JournalContents> done = resumed_rows(out, work, table, o);
+  if (!done) {
+    say(messages.out, "nothing to resume: the sweep in " + out + " is complete\n");
+    result.end = SweepEnd::kAlreadyComplete;
+    return result;
   }
-  const std::vector<std::size_t> todo = rollouts_to_run(plan, o.shard.value_or(Shard{}), done.rows);
+  const std::vector<std::size_t> todo = rollouts_to_run(plan, o.shard.value_or(Shard{}), done->rows);
   // Before anything is written: a rollout that breaks a rule between keys refuses the sweep.
   check_rollouts(plan, todo);
-  if (!o.resume) {
-    // A fresh sweep: nothing of an earlier one may stay beside it.
-    fs::create_directories(out);
-    for (const char* f : {"sweep.csv", "sweep.json", kSweepJournalFile}) remove_file(out + "/" + f);
-    write_output_marker(out, "sweep");
-    write_sweep_pending(out, table.sweep, o.shard);  // also proves the folder writable
-  }
-  if (done.dropped_torn_line) say(messages.err, "note: dropped a torn last line of " + out + "/" + kSweepJournalFile + "\n");
-  result.done_before = done.rows.size();
+  if (!o.resume) start_pending(out, work, table);
+  if (done->dropped_torn_line) say(messages.err, "note: dropped a torn last line of " + work + "/" + kSweepJournalFile + "\n");
+  result.done_before = done->rows.size();
   result.todo = todo.size();
-  if (o.resume) say(messages.out, printed("resuming: %zu rollouts done, %zu to run\n", done.rows.size(), todo.size()));
+  if (o.resume) say(messages.out, printed("resuming: %zu rollouts done, %zu to run\n", done->rows.size(), todo.size()));
 
-  SweepJournal journal(out, table.columns());
+  SweepJournal journal(work, table.columns());
   std::vector<SweepRow> fresh(todo.size());
   std::vector<char> finished(todo.size(), 0);
   ProgressLine progress("sweep", todo.size());
@@ -142,24 +174,26 @@ SweepRunResult run_sweep_into(const SweepPlan& plan, const SweepRunOptions& o, c
   if (stop != nullptr && stop->load()) {
     say(messages.out, printed("interrupted: %zu of %zu rollouts finished, kept in %s/%s; resume with the same "
                               "arguments and --resume\n",
-                              done.rows.size() + result.ran, done.rows.size() + todo.size(), out.c_str(),
+                              done->rows.size() + result.ran, done->rows.size() + todo.size(), work.c_str(),
                               kSweepJournalFile));
     result.end = SweepEnd::kInterrupted;
     return result;
   }
-  table.rows = std::move(done.rows);
+  table.rows = std::move(done->rows);
   for (SweepRow& row : fresh) table.rows.push_back(std::move(row));
   std::sort(table.rows.begin(), table.rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.index < b.index; });
-  write_sweep_outputs(out, table);
-  remove_file(out + "/" + kSweepJournalFile);
-  remove_file(out + "/" + kSweepPendingFile);
+  write_sweep_outputs(work, table);
 
   say(messages.out, sweep_summary_text(table));
   const std::string shard_text = o.shard ? " shard " + std::to_string(o.shard->k) + "/" + std::to_string(o.shard->n) : "";
   say(messages.out, printed("%zu rollouts in %.2f s (%.1f rollouts/s, %u jobs)%s -> %s\n", todo.size(), result.seconds,
                             result.seconds > 0 ? static_cast<double>(todo.size()) / result.seconds : 0.0, result.jobs,
                             shard_text.c_str(), out.c_str()));
-  if (o.plots && !o.shard) draw_sweep_plots(out, table, o.metric, messages);
+  if (o.plots && !o.shard) draw_sweep_plots(work, out, table, o.metric, messages);
+  // The journal goes last, so that a sweep killed while drawing resumes (with nothing left to run).
+  remove_file(work + "/" + kSweepJournalFile);
+  remove_file(work + "/" + kSweepPendingFile);
+  swap_into_place(work, out, "--out");
   return result;
 }
 

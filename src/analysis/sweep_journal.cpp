@@ -13,6 +13,7 @@
 #include "cartpole/base/atomic_file.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/io_error.h"
+#include "cartpole/base/staged_dir.h"
 
 namespace cartpole::analysis {
 
@@ -38,6 +39,8 @@ std::string first_difference(const nlohmann::ordered_json& saved, const nlohmann
 }
 
 }  // namespace
+
+std::string pending_sweep_folder(const std::string& out) { return hidden_sibling(out, ".pending"); }
 
 void write_sweep_pending(const std::string& dir, const SweepDescription& sweep, const std::optional<Shard>& shard) {
   write_file_atomically((fs::path(dir) / kSweepPendingFile).string(), pending_identity(sweep, shard).dump(2) + "\n");

@@ -11,21 +11,13 @@
 
 #include "cartpole/base/errors.h"
 #include "cartpole/base/io_error.h"
+#include "cartpole/base/staged_dir.h"
 
 namespace cartpole {
 
 namespace fs = std::filesystem;
 
-std::string lock_file_of(const std::string& dir) {
-  fs::path p = fs::path(dir).lexically_normal();
-  if (p.has_filename() == false) p = p.parent_path();  // "a/b/" -> "a/b"
-  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  // Appended, not "." + name: GCC 12 warns falsely (-Wrestrict) on that form.
-  std::string hidden = ".";
-  hidden += p.filename().string();
-  hidden += ".lock";
-  return (parent / hidden).string();
-}
+std::string lock_file_of(const std::string& dir) { return hidden_sibling(dir, ".lock"); }
 
 namespace {
 

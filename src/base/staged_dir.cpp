@@ -41,10 +41,7 @@ StagedDir::StagedDir(std::string target, const std::string& option)
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw_io_error(option_ + " " + target_ + ": cannot create " + parent.string(), ec.value());
-  std::string hidden = ".";  // appended, not "." + name: GCC 12 warns falsely (-Wrestrict) on that form
-  hidden += t.filename().string();
-  hidden += ".staging." + std::to_string(::getpid()) + ".";
-  const std::string stem = (parent / hidden).string();
+  const std::string stem = hidden_sibling(target_, ".staging." + std::to_string(::getpid()) + ".");
   for (unsigned n = 0;; ++n) {
     const std::string candidate = stem + std::to_string(n);
     if (::mkdir(candidate.c_str(), 0755) == 0) {
@@ -64,27 +61,37 @@ StagedDir::~StagedDir() {
 }
 
 void StagedDir::publish() {
+  swap_into_place(staging_, target_, option_);
+  published_ = true;
+}
+
+std::string hidden_sibling(const std::string& dir, const std::string& tail) {
+  const fs::path t(normal_target(dir));
+  const fs::path parent = t.has_parent_path() ? t.parent_path() : fs::path(".");
+  std::string hidden = ".";  // appended, not "." + name: GCC 12 warns falsely (-Wrestrict) on that form
+  hidden += t.filename().string();
+  hidden += tail;
+  return (parent / hidden).string();
+}
+
+void swap_into_place(const std::string& staging, const std::string& target, const std::string& option) {
   std::error_code ec;
-  const bool exists = fs::is_directory(fs::symlink_status(target_, ec));
+  const bool exists = fs::is_directory(fs::symlink_status(target, ec));
   if (!exists) {
-    if (std::rename(staging_.c_str(), target_.c_str()) != 0) {
-      throw_io_error(option_ + " " + target_ + ": cannot move the finished folder into place", errno);
+    if (std::rename(staging.c_str(), target.c_str()) != 0) {
+      throw_io_error(option + " " + target + ": cannot move the finished folder into place", errno);
     }
-    published_ = true;
     return;
   }
-  if (exchange(staging_, target_) == 0) {
-    // staging_ now holds the old folder.
-    published_ = true;
-    fs::remove_all(staging_, ec);
+  if (exchange(staging, target) == 0) {
+    fs::remove_all(staging, ec);  // staging now holds the old folder
     return;
   }
   // No RENAME_EXCHANGE (EINVAL on some file systems): old aside, new in.
-  const std::string old = staging_ + ".old";
-  if (std::rename(target_.c_str(), old.c_str()) != 0 || std::rename(staging_.c_str(), target_.c_str()) != 0) {
-    throw_io_error(option_ + " " + target_ + ": cannot replace the folder", errno);
+  const std::string old = staging + ".old";
+  if (std::rename(target.c_str(), old.c_str()) != 0 || std::rename(staging.c_str(), target.c_str()) != 0) {
+    throw_io_error(option + " " + target + ": cannot replace the folder", errno);
   }
-  published_ = true;
   fs::remove_all(old, ec);
 }
 

@@ -58,7 +58,7 @@ int merge_command(const MergeOptions& o) {
   write_output_marker(staged.path(), "sweep");
   analysis::write_sweep_outputs(staged.path(), table);
   std::fputs(analysis::sweep_summary_text(table).c_str(), stdout);
-  if (!o.no_plots) analysis::draw_sweep_plots(staged.path(), table, o.metric, printed_messages());
+  if (!o.no_plots) analysis::draw_sweep_plots(staged.path(), o.out, table, o.metric, printed_messages());
   staged.publish();
   std::printf("merged %zu folders, %zu rollouts -> %s\n", o.dirs.size(), table.rows.size(), o.out.c_str());
   return 0;

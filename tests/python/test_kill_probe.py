@@ -1,7 +1,8 @@
 """A few trials of tests/kill_probe.py (SIGKILL of commands over their earlier outputs):
 no mixed folder, no process left running, no debris once the next command has run.
-`sweep` and `render --frames` are left out: over a finished output they are not staged yet
-(the probe finds them mixed)."""
+`render --frames` is left out: over a finished output it is not staged yet (the probe
+finds it mixed). A killed sweep leaves its earlier sweep whole, and the next sweep
+(--resume when it left an interrupted one) swaps the new one in."""
 
 import sys
 from pathlib import Path
@@ -13,6 +14,11 @@ import kill_probe  # noqa: E402
 
 
 def test_killed_commands_leave_whole_folders_and_no_debris(capsys):
-    code = kill_probe.main(["--kills", "1", "--kinds", "run,compare,merge", "--seed", "7",
+    code = kill_probe.main(["--kills", "1", "--kinds", "run,compare,sweep,merge", "--seed", "7",
                             "--cli", str(BUILD / "cartpole")])
+    assert code == 0, capsys.readouterr().out
+
+
+def test_killed_sweeps_leave_the_earlier_sweep_whole(capsys):
+    code = kill_probe.main(["--kills", "4", "--kinds", "sweep", "--seed", "11", "--cli", str(BUILD / "cartpole")])
     assert code == 0, capsys.readouterr().out

@@ -1,10 +1,13 @@
 #pragma once
-// A sweep run into its folder, from a checked plan (sweep.h) to the files:
-// the folder chosen and locked (base/output_folder.h), the shard's rollouts,
-// on --resume those the journal (sweep_journal.h) has not finished, the
-// rollouts run on worker threads with each row journalled as it finishes,
-// then sweep.csv and sweep.json from the rows in index order
-// (sweep_io.h), the summary and, unless sharded, the plots (sweep_plots.h).
+// A sweep run into its folder, from a plan (sweep.h) to the files: the
+// folder chosen and locked (base/output_folder.h), the shard's rollouts, on
+// --resume those the journal has not finished, each checked before the first
+// runs, then run on worker threads with each row journalled as it finishes
+// in the sweep's pending folder beside its folder (sweep_journal.h), then
+// sweep.csv and sweep.json from the rows in index order (sweep_io.h), the
+// summary and, unless sharded, the plots (sweep_plots.h), and the pending
+// folder swapped whole into the folder's place: the folder holds the earlier
+// sweep until the new one is complete, and nothing of the earlier one stays.
 // `cartpole sweep` parses its arguments into a plan and these options and
 // calls run_sweep_into; Python's sweep() calls the same.
 
@@ -39,7 +42,7 @@ struct SweepRunOptions {
 
 enum class SweepEnd {
   kFinished,         // every rollout done: sweep.csv and sweep.json written
-  kInterrupted,      // stopped: the finished rows are kept in the journal for --resume
+  kInterrupted,      // stopped: the finished rows are kept in the pending folder's journal for --resume
   kAlreadyComplete,  // --resume over a sweep with nothing left to run
 };
 
@@ -62,10 +65,11 @@ struct SweepRunResult {
 [[nodiscard]] SweepRunResult run_sweep_into(const SweepPlan& plan, const SweepRunOptions& options,
                                             const std::atomic<bool>* stop);
 
-// Draws a sweep folder's plots and says where they are (sweep and merge).
-// sweep.csv and sweep.json are on disk by then: a gnuplot failure is a
-// warning, not a lost sweep. Throws InputError for an unknown metric.
-void draw_sweep_plots(const std::string& dir, const SweepTable& table, const std::string& metric,
-                      const SweepMessages& messages);
+// Draws the plots of the sweep folder `dir` (a staging folder that becomes
+// `shown_as`) and says where they will be (sweep and merge). sweep.csv and
+// sweep.json are on disk by then: a gnuplot failure is a warning, not a lost
+// sweep. Throws InputError for an unknown metric.
+void draw_sweep_plots(const std::string& dir, const std::string& shown_as, const SweepTable& table,
+                      const std::string& metric, const SweepMessages& messages);
 
 }  // namespace cartpole::analysis

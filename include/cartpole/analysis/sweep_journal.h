@@ -1,6 +1,9 @@
 #pragma once
 // A sweep in progress, append-only, so that an interrupted or killed sweep
-// loses nothing it finished and resumes where it stopped:
+// loses nothing it finished and resumes where it stopped. Until it is
+// finished a sweep into `out` works in a hidden folder beside it,
+// "<parent>/.<name>.pending" (pending_sweep_folder), and `out` keeps the
+// earlier sweep whole (or, for a new folder, only its marker):
 //
 //   sweep.pending.json  {"sweep": describe_sweep(plan), "shard": ...}: what is
 //                       being run, written before the first rollout; resume
@@ -12,8 +15,11 @@
 //
 // Reading it back, a last line without its newline (torn by a crash) is
 // dropped; any other malformed line is an error. When every rollout is
-// done, sweep.csv and sweep.json are written from the rows in index order
-// (the same bytes as an uninterrupted sweep) and both journal files go.
+// done, sweep.csv, sweep.json and the plots are written into the pending
+// folder from the rows in index order (the same bytes as an uninterrupted
+// sweep), both journal files go, and the pending folder replaces `out` as a
+// whole (base/staged_dir.h swap_into_place): a kill at any moment leaves
+// `out` holding the old sweep or the new one, never a mix.
 
 #include <chrono>
 #include <mutex>
@@ -29,6 +35,9 @@ namespace cartpole::analysis {
 
 inline constexpr const char* kSweepPendingFile = "sweep.pending.json";
 inline constexpr const char* kSweepJournalFile = "rollouts.csv";
+
+// "<parent>/.<name>.pending" of the sweep folder `out`.
+[[nodiscard]] std::string pending_sweep_folder(const std::string& out);
 
 class SweepJournal {
  public:

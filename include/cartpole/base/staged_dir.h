@@ -36,4 +36,13 @@ class StagedDir {
 // True for a staging folder's name (".<name>.staging.<pid>.<n>").
 [[nodiscard]] bool is_staging_name(const std::string& name);
 
+// "<parent>/.<name><tail>" of `dir` ("a/b/" is "a/b"): a hidden file or
+// folder beside it (its lock, its staging folders, a sweep in progress).
+[[nodiscard]] std::string hidden_sibling(const std::string& dir, const std::string& tail);
+
+// Moves the finished folder `staging` to `target` as a whole, as publish()
+// does, and deletes what `target` held. Throws InputError naming `option`
+// and `target`.
+void swap_into_place(const std::string& staging, const std::string& target, const std::string& option);
+
 }  // namespace cartpole
