@@ -9,6 +9,7 @@ The C++ testbed's scenarios, runs and loop, bound with pybind11:
     r.summary["metrics"]       # summary.json as a dict
     r.save("renders/py-run")   # the run folder `cartpole run --out` writes
     cp.compare(s, {"mine": MyController(), "lqr": "lqr"}, out="renders/py-compare")
+    cp.sweep(s, [MyController(), "lqr"], grid={"initial.theta": (0.1, 0.5, 5)}, out="renders/py-sweep")
 
 Simulator steps the loop by hand; CartPoleEnv wraps it in the Gymnasium API.
 Bad input raises ValueError (InputError) with the line the CLI prints.
@@ -34,6 +35,7 @@ from ._core import (  # noqa: F401
     render_frames,
     render_video,
     run,
+    sweep,
 )
 from .env import CartPoleEnv  # noqa: F401
 
@@ -58,4 +60,5 @@ __all__ = [
     "render_frames",
     "render_video",
     "run",
+    "sweep",
 ]

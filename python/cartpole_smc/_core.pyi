@@ -131,6 +131,20 @@ def compare(scenario: Union[Scenario, str, "os.PathLike[str]"],
             plants: list[str] = ["paper", "exact", "bullet"], overrides: Optional[Mapping[str, Value]] = None,
             out: Union[None, str, "os.PathLike[str]"] = None) -> CompareResult: ...
 
+class SweepResult(TypedDict):
+    dir: str
+    status: str  # "finished", "interrupted" or "complete" (resume=True over a finished sweep)
+    log: str  # what `cartpole sweep` prints
+    sweep: Optional[dict[str, Any]]  # sweep.json as a dict, when finished
+
+def sweep(scenario: Union[Scenario, str, "os.PathLike[str]"],
+          controllers: Union[Mapping[str, Union[str, PythonController]], list[Union[str, PythonController]]],
+          grid: Union[None, list[str], Mapping[str, Union[str, tuple[float, float, int]]]] = None,
+          random: Union[None, list[str], Mapping[str, str]] = None, samples: int = 1, seed: int = 0,
+          plant: str = "", overrides: Optional[Mapping[str, Value]] = None, shard: str = "", jobs: int = 0,
+          metric: str = "settling_time", plots: bool = True, resume: bool = False,
+          out: Union[None, str, "os.PathLike[str]"] = None) -> SweepResult: ...
+
 class Controller:
     @property
     def name(self) -> str: ...

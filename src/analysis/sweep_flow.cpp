@@ -59,6 +59,23 @@ std::vector<std::size_t> rollouts_to_run(const SweepPlan& plan, const Shard& sha
 
 }  // namespace
 
+void check_metric_list(const std::string& metric) {
+  for (std::size_t at = 0; at <= metric.size();) {
+    const std::size_t comma = std::min(metric.find(',', at), metric.size());
+    if (comma > at) (void)metric_index(metric_names(), metric.substr(at, comma - at));
+    at = comma + 1;
+  }
+}
+
+const char* to_string(SweepEnd end) {
+  switch (end) {
+    case SweepEnd::kFinished: return "finished";
+    case SweepEnd::kInterrupted: return "interrupted";
+    case SweepEnd::kAlreadyComplete: return "complete";
+  }
+  return "finished";
+}
+
 void draw_sweep_plots(const std::string& dir, const std::string& shown_as, const SweepTable& table,
                       const std::string& metric, const SweepMessages& messages) {
   SweepPlotsResult plots;

@@ -24,11 +24,7 @@ analysis::SweepMessages printed_messages() {
 
 int sweep_command(const SweepOptions& o, const std::atomic<bool>* stop) {
   // Everything that needs no rollout is checked first: a bad option costs nothing.
-  for (std::size_t at = 0; at <= o.metric.size();) {
-    const std::size_t comma = std::min(o.metric.find(',', at), o.metric.size());
-    if (comma > at) (void)analysis::metric_index(analysis::metric_names(), o.metric.substr(at, comma - at));
-    at = comma + 1;
-  }
+  analysis::check_metric_list(o.metric);
   if (!o.out.empty()) check_output_path(o.out, "--out");
   if (o.samples < 1) throw InputError("--samples " + std::to_string(o.samples) + ": must be an integer >= 1");
   analysis::SweepSpec spec;

@@ -27,11 +27,17 @@ py::object get_key(const PyScenario& s, const std::string& key) {
 
 }  // namespace
 
-void apply_overrides(Scenario& scenario, const py::object& overrides) {
-  if (overrides.is_none()) return;
+std::vector<std::string> override_lines(const py::object& overrides) {
+  std::vector<std::string> lines;
+  if (overrides.is_none()) return lines;
   for (const auto& [key, value] : overrides.cast<py::dict>()) {
-    apply_override(scenario, py::str(key).cast<std::string>() + "=" + override_text(value));
+    lines.push_back(py::str(key).cast<std::string>() + "=" + override_text(value));
   }
+  return lines;
+}
+
+void apply_overrides(Scenario& scenario, const py::object& overrides) {
+  for (const std::string& line : override_lines(overrides)) apply_override(scenario, line);
 }
 
 PyScenario as_scenario(const py::handle& scenario) {

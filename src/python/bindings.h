@@ -2,6 +2,7 @@
 // The parts of the cartpole_smc module, one bind function per file.
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
@@ -42,6 +43,8 @@ void select_controller(Scenario& scenario, const pybind11::handle& controller);
 // A JSON document as Python objects (dict, list, float, int, str, bool, None).
 [[nodiscard]] pybind11::object to_python(const nlohmann::ordered_json& j);
 
+// A dict of dotted keys as --set's KEY=VALUE texts, in order (None: none).
+[[nodiscard]] std::vector<std::string> override_lines(const pybind11::object& overrides);
 // Applies a dict of dotted keys through apply_override, as --set does.
 void apply_overrides(Scenario& scenario, const pybind11::object& overrides);
 // [x, x_dot, theta, theta_dot] as a float64 array of 4 (states, observations).
@@ -51,6 +54,7 @@ void bind_types(pybind11::module_& m);      // Observation, ReferenceSample, sta
 void bind_scenario(pybind11::module_& m);   // Scenario, load_scenario
 void bind_run(pybind11::module_& m);        // run, Result, make_controller
 void bind_compare(pybind11::module_& m);    // compare
+void bind_sweep(pybind11::module_& m);      // sweep
 void bind_simulator(pybind11::module_& m);  // Simulator
 void bind_renderer(pybind11::module_& m);   // Renderer, render_frames, render_video
 

@@ -23,6 +23,7 @@ PYBIND11_MODULE(_core, m) {
   cartpole::python::bind_scenario(m);
   cartpole::python::bind_run(m);
   cartpole::python::bind_compare(m);
+  cartpole::python::bind_sweep(m);
   cartpole::python::bind_simulator(m);
   cartpole::python::bind_renderer(m);
 }

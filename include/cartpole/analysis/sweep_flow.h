@@ -46,6 +46,9 @@ enum class SweepEnd {
   kAlreadyComplete,  // --resume over a sweep with nothing left to run
 };
 
+// "finished", "interrupted", "complete".
+[[nodiscard]] const char* to_string(SweepEnd end);
+
 struct SweepRunResult {
   SweepEnd end = SweepEnd::kFinished;
   std::string out;              // the folder
@@ -56,6 +59,11 @@ struct SweepRunResult {
   unsigned jobs = 0;
   double seconds = 0.0;         // wall-clock time of the rollouts
 };
+
+// Throws InputError unless every name of the comma-separated `metric` list
+// (SweepRunOptions::metric) is a metric of the table: checked before a
+// sweep starts, so that a typo costs no rollout.
+void check_metric_list(const std::string& metric);
 
 // Runs `plan` into its folder (see above). `stop` set: the workers stop
 // after their current rollout and the result is kInterrupted. Throws
