@@ -9,6 +9,7 @@ The C++ testbed's scenarios, runs and loop, bound with pybind11:
     r.summary["metrics"]       # summary.json as a dict
     r.save("renders/py-run")   # the run folder `cartpole run --out` writes
     cp.compare(s, {"mine": MyController(), "lqr": "lqr"}, out="renders/py-compare")
+    cp.audit(s, plants=["exact"], out="renders/py-audit")   # `cartpole audit`'s folder
     cp.sweep(s, [MyController(), "lqr"], grid={"initial.theta": (0.1, 0.5, 5)}, out="renders/py-sweep")
 
 Simulator steps the loop by hand; CartPoleEnv wraps it in the Gymnasium API.
@@ -28,6 +29,7 @@ from ._core import (  # noqa: F401
     Scenario,
     Simulator,
     State,
+    audit,
     compare,
     load_scenario,
     make_controller,
@@ -53,6 +55,7 @@ __all__ = [
     "Scenario",
     "Simulator",
     "State",
+    "audit",
     "compare",
     "load_scenario",
     "make_controller",

@@ -13,11 +13,14 @@
 #include "cartpole/analysis/compare_figures.h"
 #include "cartpole/analysis/compare_report.h"
 #include "cartpole/analysis/compare_set.h"
+#include "cartpole/app/claims_file.h"
+#include "cartpole/app/claims_output.h"
 #include "cartpole/app/compare.h"
 #include "cartpole/base/errors.h"
 #include "cartpole/base/output_folder.h"
+#include "cartpole/base/staged_dir.h"
 #include "interruptible.h"
-#include "python_controller.h"
+#include "labelled_controllers.h"
 
 namespace py = pybind11;
 
@@ -25,59 +28,46 @@ namespace cartpole::python {
 
 namespace {
 
-// {label: registered name or Python controller}, or a list of either (a
-// name labels itself, a Python controller is labelled "python:<Class>").
-std::vector<std::pair<std::string, py::object>> labelled(const py::object& controllers) {
-  std::vector<std::pair<std::string, py::object>> out;
-  if (py::isinstance<py::dict>(controllers)) {
-    for (const auto& [label, value] : controllers.cast<py::dict>()) {
-      out.emplace_back(py::str(label).cast<std::string>(), py::reinterpret_borrow<py::object>(value));
-    }
-    return out;
-  }
-  for (const py::handle value : controllers) {
-    const std::string label = py::isinstance<py::str>(value) ? value.cast<std::string>() : python_controller_name(value);
-    out.emplace_back(label, py::reinterpret_borrow<py::object>(value));
-  }
-  return out;
-}
-
 py::dict compare(const py::object& scenario, const py::object& controllers, const std::vector<std::string>& plants,
-                 const py::object& overrides, const py::object& out) {
+                 const py::object& overrides, std::size_t seeds, const py::object& claims, const py::object& out) {
   PyScenario s = as_scenario(scenario);
   apply_overrides(s.scenario, overrides);
   CompareSpec spec;
   spec.scenario_path = s.origin;
-  for (const auto& [label, value] : labelled(controllers)) {
-    if (py::isinstance<py::str>(value)) {
-      spec.controllers.emplace_back(label, s.scenario.registry->controllers.at(value.cast<std::string>(), "controllers").name);
-    } else {
-      // Each run gets its own copy of the object: runs do not share a controller's state.
-      spec.controllers.emplace_back(label, python_controller_entry(python_controller_name(value), value, true));
-    }
-  }
+  spec.controllers = labelled_controllers(controllers, *s.scenario.registry);
   spec.base = compile(s.scenario, s.origin);
   for (const std::string& p : plants) spec.plants.push_back(spec.base.scenario.registry->plants.at(p, "plants").name);
-  const std::string out_dir = out.is_none() ? std::string() : py::module_::import("os").attr("fspath")(out).cast<std::string>();
+  // The seeds and the claims checked before any folder exists, as the CLI checks them.
+  spec.seeds = seeds;
+  std::vector<std::string> labels;
+  for (const CompareController& c : spec.controllers) labels.push_back(c.label);
+  spec.claims = claims.is_none() ? default_claims(spec.base.scenario, labels) : read_claims_file(fspath(claims));
+  check_compare_spec(spec);
+  const std::string out_dir = fspath(out);
   const std::string default_dir = "renders/" + std::filesystem::path(s.origin).stem().string() + "/compare";
   std::string chosen;
-  std::string compare_json;  // compare.json's text, as written
+  // Written in a staging folder and published whole once everything is
+  // written, as the CLI does; stopped (Ctrl-C), nothing is published: `out`
+  // keeps what it held, as run() leaves it.
   const CompareResult result = run_interruptibly<CompareResult>([&](const std::atomic<bool>* stop) {
     const OutputFolder folder = claim_output_folder({out_dir, default_dir, "compare"});
+    StagedDir staged(folder.path, "--out");
     CompareSpec run = spec;
-    run.out_dir = chosen = folder.path;
+    run.out_dir = staged.path();
     run.stop = stop;
     CompareResult done = run_compare(run);
     if (done.interrupted) return done;
     const analysis::CompareSet set = analysis::compare_set(run, done);
-    (void)analysis::write_compare_figures(set);
+    (void)analysis::write_compare_figures(set, stop);
+    if (stop->load()) return done;
     analysis::write_compare_report(set);
-    compare_json = compare_json_text(run, done);
+    staged.publish();
+    chosen = folder.path;
     return done;
   });
   py::dict d;
   d["dir"] = chosen;
-  d["compare"] = to_python(nlohmann::ordered_json::parse(compare_json));
+  d["compare"] = to_python(compare_json(spec, result));  // the document compare.json holds, node by node
   d["all_ok"] = result.all_ok;
   return d;
 }
@@ -87,14 +77,19 @@ py::dict compare(const py::object& scenario, const py::object& controllers, cons
 void bind_compare(py::module_& m) {
   m.def("compare", &compare, py::arg("scenario"), py::arg("controllers"),
         py::arg("plants") = std::vector<std::string>{"paper", "exact", "bullet"}, py::arg("overrides") = py::none(),
-        py::arg("out") = py::none(),
-        "`cartpole compare`: every controller on every plant with the scenario's seed, into the folder that command\n"
-        "writes (out, default renders/<scenario>/compare): '<label>-<plant>/' run folders, compare.json, compare.md,\n"
-        "figures/ and report.md. controllers: {label: registered name or Python controller} (or a list of names).\n"
+        py::arg("seeds") = 1, py::arg("claims") = py::none(), py::arg("out") = py::none(),
+        "`cartpole compare`: every controller on every plant, into the folder that command writes (out, default\n"
+        "renders/<scenario>/compare): '<label>-<plant>/' run folders, compare.json, compare.md, figures/ and report.md.\n"
+        "controllers: {label: registered name or Python controller} (or a list of names). seeds: as --seeds, runs each\n"
+        "pair with seeds 0 .. seeds-1 (seed k adds k to disturbance.seed and sensor.seed; seed k >= 1 in\n"
+        "seeds/<k>/) and reports mean, sd and 95 % interval. claims: a claims file's path, as --claims (the claims name\n"
+        "controllers by label); None: the paper's claims for the paper's scenario with 'aftsmc-do' and 'afotvsmc'\n"
+        "compared, else none. A bad seed count or claims file raises ValueError with the CLI's line, before any folder.\n"
         "A Python controller is copied (copy.deepcopy) for each run and recorded as 'python:<Class>'. The runs are\n"
         "made one after another; the loop and the files run without the GIL, which a Python controller takes for each\n"
-        "call. Returns {'dir', 'compare' (compare.json as a dict), 'all_ok'}. Ctrl-C stops it within a control period\n"
-        "and raises KeyboardInterrupt; the folder is then left as an interrupted CLI compare leaves it.");
+        "call. The folder is written in a staging folder beside it and published whole at the end. Returns {'dir',\n"
+        "'compare' (compare.json's document), 'all_ok'}. Ctrl-C stops it within a control period and raises\n"
+        "KeyboardInterrupt, publishing nothing: out is left as it was (absent, or the earlier folder untouched).");
 }
 
 }  // namespace cartpole::python

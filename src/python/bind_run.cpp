@@ -45,7 +45,7 @@ OutputFolder claim_run_folder(const std::string& dir) { return claim_output_fold
 // as it was when `stop` is set (Ctrl-C: the run is dropped).
 RunOutcome run_into(const RunPlan& plan, const std::string& out, const std::atomic<bool>* stop) {
   const OutputFolder folder = claim_run_folder(out);
-  StagedDir staged(out, "--out");
+  StagedDir staged(folder.path, "--out");
   RunOutcome outcome = run_plan_into(plan, staged.path(), stop);
   if (!stop->load()) staged.publish();
   return outcome;
@@ -58,7 +58,7 @@ PyResult run(const py::object& scenario, const py::object& controller, const py:
   if (!controller.is_none()) select_controller(s.scenario, controller);
   if (!plant.is_none()) s.scenario.select_plant(plant.cast<std::string>());
   const RunPlan plan = compile(s.scenario, s.origin);
-  const std::string dir = out.is_none() ? std::string() : py::module_::import("os").attr("fspath")(out).cast<std::string>();
+  const std::string dir = fspath(out);
   // The loop runs without the GIL; a Python controller takes it for each call.
   RunOutcome outcome = run_interruptibly<RunOutcome>([&](const std::atomic<bool>* stop) {
     return dir.empty() ? run_plan(plan, stop) : run_into(plan, dir, stop);
@@ -105,7 +105,7 @@ void bind_run(py::module_& m) {
              const OutputFolder folder = claim_run_folder(dir);
              RunOutcome run = r.outcome;
              if (!r.dir.empty()) run.result.trajectory = r.trajectory();
-             write_run(dir, run);
+             write_run(folder.path, run);
            },
            py::arg("dir"), "Writes trajectory.csv, summary.json and scenario.toml into dir, as `cartpole run --out dir`:\n"
            "a folder that command refuses (another command's, one of other files, one another writer holds)\n"
