@@ -93,6 +93,26 @@ TEST(SweepFlow, EachRolloutThisProcessRunsIsValidatedAndCompiledOnceWhenItRuns) 
   for (const std::string& name : names_whole) {
     EXPECT_EQ(read_file(resumed + "/" + name), read_file(whole + "/" + name)) << name;
   }
+
+  // Interrupted by a build that journalled in the folder itself: resumed the same way.
+  const std::string in_place = testing::fresh_dir("flow_in_place");
+  fs::create_directories(in_place + "/plots");
+  write_output_marker(in_place, "sweep");
+  write_sweep_pending(in_place, describe_sweep(plan), std::nullopt);
+  {
+    SweepJournal journal(in_place, all.table.columns());
+    journal.append(all.table.rows[0]);
+  }
+  resume.out = in_place;
+  const SweepRunResult older = run_sweep_into(plan, resume, nullptr);
+  ASSERT_EQ(older.end, SweepEnd::kFinished);
+  EXPECT_EQ(older.done_before, 1u);
+  EXPECT_EQ(older.ran, 3u);
+  for (const std::string& name : names_whole) {
+    EXPECT_EQ(read_file(in_place + "/" + name), read_file(whole + "/" + name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(in_place + "/plots"));
+  EXPECT_FALSE(fs::exists(pending_sweep_folder(in_place)));
 }
 
 }  // namespace

@@ -102,6 +102,14 @@ namespace {
 // interrupted sweep there is refused. Throws InputError.
 std::optional<JournalContents> resumed_rows(const std::string& out, const std::string& work, const SweepTable& table,
                                             const SweepRunOptions& o) {
+  if (!fs::exists(work) && fs::exists(out + "/" + kSweepPendingFile)) {
+    // Interrupted by a build that kept the journal in the folder itself, where nothing of the
+    // earlier sweep stayed but its plots: the folder becomes the pending folder.
+    fs::rename(out, work);
+    fs::remove_all(work + "/plots");
+    fs::create_directories(out);
+    write_output_marker(out, "sweep");
+  }
   const bool has_pending = fs::exists(work + "/" + kSweepPendingFile);
   if (!o.resume) {
     if (has_pending) {

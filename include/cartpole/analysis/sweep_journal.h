@@ -19,7 +19,8 @@
 // folder from the rows in index order (the same bytes as an uninterrupted
 // sweep), both journal files go, and the pending folder replaces `out` as a
 // whole (base/staged_dir.h swap_into_place): a kill at any moment leaves
-// `out` holding the old sweep or the new one, never a mix.
+// `out` holding the old sweep or the new one, never a mix. (Earlier builds
+// journalled in `out` itself; such a folder becomes the pending folder.)
 
 #include <chrono>
 #include <mutex>
