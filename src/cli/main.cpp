@@ -9,6 +9,8 @@
 // LeakSanitizer hook (CARTPOLE_SANITIZE builds): Mesa keeps a few hundred
 // bytes per destroyed OSMesa context, which is not this program's leak.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+// And no "Suppressions used" table at exit: an error stays one line on stderr.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 
 int main(int argc, char** argv) {
   const std::atomic<bool>* stop = cartpole::cli::install_stop_handlers();
