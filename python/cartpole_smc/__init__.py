@@ -10,6 +10,7 @@ The C++ testbed's scenarios, runs and loop, bound with pybind11:
     r.save("renders/py-run")   # the run folder `cartpole run --out` writes
     cp.compare(s, {"mine": MyController(), "lqr": "lqr"}, out="renders/py-compare")
     cp.audit(s, plants=["exact"], out="renders/py-audit")   # `cartpole audit`'s folder
+    cp.sweep(s, [MyController(), "lqr"], grid={"initial.theta": (0.1, 0.5, 5)}, out="renders/py-sweep")
 
 Simulator steps the loop by hand; CartPoleEnv wraps it in the Gymnasium API.
 Bad input raises ValueError (InputError) with the line the CLI prints.
@@ -36,6 +37,7 @@ from ._core import (  # noqa: F401
     render_frames,
     render_video,
     run,
+    sweep,
 )
 from .env import CartPoleEnv  # noqa: F401
 
@@ -61,4 +63,5 @@ __all__ = [
     "render_frames",
     "render_video",
     "run",
+    "sweep",
 ]
