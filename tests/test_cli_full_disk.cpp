@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -46,9 +47,16 @@ void expect_nothing_but_locks(const std::string& dir) {
   }
 }
 
+// stderr without the progress lines ("render: 77/121 frames ..."), which a
+// slow machine or build prints every 10 s (analysis/progress.h).
+std::string without_progress(const std::string& err) {
+  const std::regex progress(R"(^[a-z-]+: \d+/\d+ .*\n)", std::regex::multiline);
+  return std::regex_replace(err, progress, "");
+}
+
 void expect_disk_full_error(const testing::CliResult& r) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_EQ(line_count(without_progress(r.err)), 1) << r.err;
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("ffmpeg"), std::string::npos) << r.err;
 }
