@@ -235,7 +235,9 @@ TEST_P(Interrupt, AParallelCompareHoldsTheRunsItLists) {
                                                  fs::exists(e.path() / "trajectory.csv") ||
                                                  fs::exists(e.path() / "scenario.toml"));
     if (run_folder) present.push_back(fs::relative(e.path(), out).string());
-    if (e.is_directory()) EXPECT_FALSE(fs::is_empty(e.path())) << e.path() << " is left empty";
+    if (e.is_directory()) {
+      EXPECT_FALSE(fs::is_empty(e.path())) << e.path() << " is left empty";
+    }
   }
   std::sort(listed.begin(), listed.end());
   std::sort(present.begin(), present.end());
