@@ -18,8 +18,6 @@ namespace cartpole {
 
 namespace {
 
-const std::string kDevNull = "/dev/null";
-
 // In the child, before exec: reports `err` to the parent and exits.
 [[noreturn]] void fail_in_child(int report_fd, int err) {
   while (::write(report_fd, &err, sizeof err) < 0 && errno == EINTR) {
@@ -36,9 +34,9 @@ int set_child_fd(int target, const ChildFd& want) {
     }
     return ::dup2(want.fd, target) < 0 ? errno : 0;
   }
-  const std::string& path = want.path.empty() ? kDevNull : want.path;
+  const char* path = want.path.empty() ? "/dev/null" : want.path.c_str();
   const int flags = want.path.empty() ? (target == STDIN_FILENO ? O_RDONLY : O_WRONLY) : want.flags;
-  const int fd = ::open(path.c_str(), flags | O_CLOEXEC, 0644);
+  const int fd = ::open(path, flags | O_CLOEXEC, 0644);
   if (fd < 0) return errno;
   if (fd == target) return set_child_fd(target, ChildFd::of(fd));
   const int err = ::dup2(fd, target) < 0 ? errno : 0;
